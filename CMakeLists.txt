@@ -1,0 +1,43 @@
+# Aeroelastic LCO solver: fluid (Euler), structure (shells) and coupler as three DDS processes.
+cmake_minimum_required(VERSION 3.20)
+project(aeroelastic_lco VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# -march=native makes the binaries fast on this machine and possibly unusable on another CPU.
+# Portable binaries: cmake -DAEROELASTIC_NATIVE=OFF (or scripts/setup.sh --portable).
+option(AEROELASTIC_NATIVE "Compile Release builds with -O3 -march=native" ON)
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+if(AEROELASTIC_NATIVE)
+  string(APPEND CMAKE_CXX_FLAGS_RELEASE " -march=native")
+endif()
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(OpenMP REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+
+enable_testing()
+
+# The directory of the repository, for tests that need configs/ and scripts/.
+set(AEROELASTIC_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+add_subdirectory(common)
+add_subdirectory(idl)
+add_subdirectory(structure_node)
+add_subdirectory(fluid_node)
+add_subdirectory(coupler_node)
+add_subdirectory(tests)

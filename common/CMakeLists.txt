@@ -1,0 +1,12 @@
+# aero_geometry: planform and the shared wing-surface point distribution (no I/O).
+add_library(aero_geometry geometry/wing_planform.cpp)
+target_include_directories(aero_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
+# aero_common: configuration (TOML case files), errors and logging, used by the node mains.
+find_package(tomlplusplus REQUIRED)
+add_library(aero_common
+  config/config_reader.cpp
+  config/case_config.cpp
+  log/log.cpp)
+target_include_directories(aero_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(aero_common PUBLIC aero_geometry tomlplusplus::tomlplusplus)

@@ -1,0 +1,126 @@
+#include "config/case_config.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <algorithm>
+#include <sstream>
+
+namespace aero::config {
+
+namespace {
+
+const std::vector<std::string> kSections = {"case", "fluid", "structure", "coupler"};
+
+void apply_override(toml::table& root, const std::string& file, const std::string& ov) {
+  const auto eq = ov.find('=');
+  const auto dot = ov.find('.');
+  if (eq == std::string::npos || dot == std::string::npos || dot > eq)
+    throw ConfigError("override '" + ov + "': expected section.key=value (e.g. case.dynamic_pressure_psi=5.46)");
+  const std::string section = ov.substr(0, dot);
+  const std::string key = ov.substr(dot + 1, eq - dot - 1);
+  const std::string value = ov.substr(eq + 1);
+  if (std::find(kSections.begin(), kSections.end(), section) == kSections.end()) {
+    std::string hint;
+    if (auto m = closest_match(section, kSections); !m.empty()) hint = " (did you mean '" + m + "'?)";
+    throw ConfigError("override '" + ov + "': unknown section [" + section + "]" + hint);
+  }
+  toml::table parsed;
+  try {
+    parsed = toml::parse("v = " + value);
+  } catch (const toml::parse_error&) {
+    // Bare words are taken as strings, so that --set structure.model=von-karman works.
+    parsed = toml::table{{"v", value}};
+  }
+  if (!root.contains(section)) root.insert(section, toml::table{});
+  toml::table* t = root[section].as_table();
+  if (!t) throw ConfigError(file + ": [" + section + "] is not a table");
+  t->insert_or_assign(key, *parsed.get("v"));
+}
+
+}  // namespace
+
+std::string CaseConfig::hash_hex() const {
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash));
+  return buf;
+}
+
+std::uint64_t fnv1a64(const std::string& text) {
+  std::uint64_t h = 1469598103934665603ULL;
+  for (unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+CaseConfig load_case_config(const std::string& path, const std::vector<std::string>& overrides) {
+  if (!std::filesystem::exists(path))
+    throw ConfigError(path + ": case file not found (give an existing file, e.g. configs/delta_wing_coarse.toml)");
+  toml::table root;
+  try {
+    root = toml::parse_file(path);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream o;
+    o << path << ":" << e.source().begin.line << ":" << e.source().begin.column << ": TOML syntax error: "
+      << e.description();
+    throw ConfigError(o.str());
+  }
+  for (const auto& ov : overrides) apply_override(root, path, ov);
+
+  std::string errors;
+  for (const auto& [k, node] : root) {
+    const std::string key(k.str());
+    if (std::find(kSections.begin(), kSections.end(), key) != kSections.end()) {
+      if (!node.is_table()) errors += path + ":" + std::to_string(node.source().begin.line) + ": '" + key +
+                                      "' must be a section [" + key + "]\n";
+      continue;
+    }
+    std::string msg = path + ":" + std::to_string(node.source().begin.line) + ": unknown top-level key or section '" +
+                      key + "'";
+    if (auto m = closest_match(key, kSections); !m.empty()) msg += " (did you mean [" + m + "]?)";
+    else msg += " (the sections are [case], [fluid], [structure], [coupler])";
+    errors += msg + "\n";
+  }
+  if (!errors.empty()) {
+    errors.pop_back();
+    throw ConfigError(errors);
+  }
+
+  CaseConfig cfg;
+  cfg.file = path;
+  SectionReader rc(root["case"].as_table(), path, "case");
+  SectionReader rf(root["fluid"].as_table(), path, "fluid");
+  SectionReader rs(root["structure"].as_table(), path, "structure");
+  SectionReader rk(root["coupler"].as_table(), path, "coupler");
+  cfg.case_ = read_case_section(rc);
+  cfg.fluid = read_fluid_section(rf);
+  cfg.structure = read_structure_section(rs);
+  cfg.coupler = read_coupler_section(rk);
+  for (const SectionReader* r : {&rc, &rf, &rs, &rk}) r->finish();
+
+  std::ostringstream o;
+  o << "# resolved configuration of " << path << " (every key, defaults included)\n";
+  for (const SectionReader* r : {&rc, &rf, &rs, &rk}) {
+    o << "\n[" << r->section() << "]\n";
+    for (const auto& [k, v] : r->resolved()) o << k << " = " << v << "\n";
+  }
+  cfg.resolved_toml = o.str();
+  // Hash only the key = value lines, so that the file's name does not change the hash.
+  cfg.hash = fnv1a64(cfg.resolved_toml.substr(cfg.resolved_toml.find('\n') + 1));
+  return cfg;
+}
+
+void write_resolved_config(const CaseConfig& cfg, const std::string& path) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    if (!f) throw std::runtime_error("cannot write " + tmp + ": check that the run folder exists and is writable");
+    f << cfg.resolved_toml << "\n# hash " << cfg.hash_hex() << "\n";
+    if (!f) throw std::runtime_error("error writing " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace aero::config

@@ -1,0 +1,1 @@
+# coupler_node: filled in by its issue

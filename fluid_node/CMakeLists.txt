@@ -1,0 +1,1 @@
+# fluid_node: filled in by its issue

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Installs every Debian package the build and the tests need (idempotent), then configures and
+# builds into build/. The single place where dependencies are listed: add new ones here.
+#
+#   scripts/setup.sh [--no-build] [--build-dir DIR] [--portable]
+#
+#   --portable   build without -march=native (binaries that run on any x86-64)
+set -euo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build_dir="$here/build"
+do_build=1
+cmake_extra=()
+while (($#)); do
+  case "$1" in
+    --no-build) do_build=0 ;;
+    --build-dir) build_dir=$2; shift ;;
+    --portable) cmake_extra+=(-DAEROELASTIC_NATIVE=OFF) ;;
+    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    *) echo "setup.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+packages=(
+  cmake g++ make pkg-config
+  libeigen3-dev            # dense and sparse linear algebra
+  libsuitesparse-dev       # CHOLMOD / UMFPACK sparse factorizations
+  libspectra-dev           # shift-invert Lanczos eigen-solver
+  cyclonedds-dev cyclonedds-tools   # DDS C API and idlc
+  libtomlplusplus-dev      # TOML case files
+  libgtest-dev libgmock-dev libbenchmark-dev
+  libgmsh-dev              # unstructured quad meshes of the wing
+  gnuplot-nox              # post-processing plots
+  iproute2 procps          # two-host test (network namespaces), process control
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if ((${#missing[@]})); then
+  echo "setup.sh: installing ${missing[*]}"
+  sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -q
+  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+if ((do_build)); then
+  cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${cmake_extra[@]}"
+  cmake --build "$build_dir" -j "$(nproc)"
+fi

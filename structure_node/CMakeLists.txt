@@ -1,0 +1,1 @@
+# structure_node: filled in by its issue
