@@ -7,6 +7,11 @@ find_package(tomlplusplus REQUIRED)
 add_library(aero_common
   config/config_reader.cpp
   config/case_config.cpp
-  log/log.cpp)
+  config/case_section.cpp
+  config/fluid_section.cpp
+  config/structure_section.cpp
+  config/coupler_section.cpp
+  log/log.cpp
+  cli/node_main.cpp)
 target_include_directories(aero_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aero_common PUBLIC aero_geometry tomlplusplus::tomlplusplus)

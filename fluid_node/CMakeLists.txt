@@ -1,1 +1,16 @@
-# fluid_node: filled in by its issue
+# fluid_node: the fluid_core library (core/, no DDS, no config, no files) and the executable.
+#   main.cpp        argument parsing and dispatch (common/cli/node_main.hpp)
+#   standalone.cpp  standalone modes (no DDS): see run_standalone() in standalone.hpp
+#   bus.cpp         the node on the DDS bus: see run_bus() in bus.hpp
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
+  add_subdirectory(core)
+endif()
+add_executable(fluid_node main.cpp standalone.cpp bus.cpp)
+target_include_directories(fluid_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fluid_node PRIVATE aero_common)
+if(TARGET fluid_core)
+  target_link_libraries(fluid_node PRIVATE fluid_core)
+endif()
+if(TARGET aero_transport)
+  target_link_libraries(fluid_node PRIVATE aero_transport)
+endif()

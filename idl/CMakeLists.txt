@@ -1,1 +1,1 @@
-# idl: filled in by its issue
+# idl: the DDS contract and the aero_transport library (foundation issue)

@@ -1,0 +1,72 @@
+#pragma once
+// The shared entry point of the three node executables: argument parsing, the case file, logging,
+// and the rule that every main catches, prints one clear line and exits non-zero.
+//
+// Common flags (every node):
+//   --config FILE        the case file (required)
+//   --set SEC.KEY=VALUE  override a case-file key (repeatable), e.g. --set case.dynamic_pressure_psi=4
+//   --domain N           DDS domain id (default: [case] dds_domain)
+//   --run-id ID          run id carried by every DDS sample (default: the case name)
+//   --dds-profile FILE   Cyclone DDS XML profile (default: configs/dds/loopback.xml)
+//   --run-dir DIR        where results and logs go (default: runs/<case name>)
+//   --log-level L        debug | info | warn | error
+//   --help
+// Node-specific flags are declared by each main as FlagSpec entries.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "config/case_config.hpp"
+
+namespace aero::cli {
+
+struct FlagSpec {
+  std::string name;         ///< without the leading "--"
+  bool takes_value = false;
+  std::string help;
+};
+
+/// Thrown for a bad command line; node_main prints it with the usage and exits 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class NodeArgs {
+ public:
+  std::string node;                    ///< e.g. "fluid_node"
+  std::string config_path;
+  std::vector<std::string> overrides;  ///< --set values, in order
+  std::optional<int> domain;
+  std::string run_id;
+  std::string dds_profile;
+  std::string run_dir;
+
+  [[nodiscard]] bool has(const std::string& flag) const;
+  /// The value of a flag that takes one (the last one given); throws UsageError if absent.
+  [[nodiscard]] std::string value(const std::string& flag) const;
+  /// A comma-separated list of numbers, e.g. --static-pressure 100,200; throws UsageError.
+  [[nodiscard]] std::vector<double> doubles(const std::string& flag) const;
+  [[nodiscard]] int integer(const std::string& flag) const;
+
+  /// The DDS domain: --domain, else [case] dds_domain.
+  [[nodiscard]] int domain_or(const config::CaseConfig& cfg) const { return domain.value_or(cfg.case_.dds_domain); }
+  /// --run-dir, else runs/<case name>; created if missing.
+  [[nodiscard]] std::string ensure_run_dir(const config::CaseConfig& cfg) const;
+
+  std::vector<std::pair<std::string, std::string>> flags;  ///< node-specific flags given
+};
+
+/// Parses the command line (common flags plus `extra`), throws UsageError.
+NodeArgs parse_node_args(const std::string& node, int argc, const char* const* argv, const std::vector<FlagSpec>& extra);
+
+using NodeBody = std::function<int(const NodeArgs&, const config::CaseConfig&)>;
+
+/// Parses, loads and validates the case file, sets up logging, runs `body`, and turns every
+/// exception into one "node: error: ..." line and a non-zero exit (2 for usage and configuration
+/// errors, 1 for everything else). Returns the process exit code.
+int node_main(const std::string& node, int argc, const char* const* argv, const std::vector<FlagSpec>& extra,
+              const NodeBody& body);
+
+}  // namespace aero::cli
