@@ -79,7 +79,10 @@ std::string SectionReader::where(std::string_view key) const {
   std::ostringstream o;
   o << file_;
   if (table_) {
-    if (const toml::node* n = table_->get(key)) o << ":" << n->source().begin.line;
+    if (const toml::node* n = table_->get(key)) {
+      if (n->source().begin.line > 0) o << ":" << n->source().begin.line;
+      else o << " (--set on the command line)";
+    }
   }
   o << ": [" << section_ << "] " << key;
   return o.str();
@@ -240,8 +243,9 @@ void SectionReader::finish() const {
   for (const auto& [k, node] : *table_) {
     const std::string key(k.str());
     if (std::find(known_.begin(), known_.end(), key) != known_.end()) continue;
-    std::string msg = file_ + ":" + std::to_string(node.source().begin.line) + ": [" + section_ + "] " + key +
-                      ": unknown key";
+    const auto line = node.source().begin.line;
+    std::string msg = file_ + (line > 0 ? ":" + std::to_string(line) : std::string(" (--set on the command line)")) +
+                      ": [" + section_ + "] " + key + ": unknown key";
     if (auto m = closest_match(key, known_); !m.empty()) msg += " (did you mean '" + m + "'?)";
     else msg += " (remove it; see docs/configuration.md for the keys of [" + section_ + "])";
     errors += (errors.empty() ? "" : "\n") + msg;

@@ -1,0 +1,5 @@
+# Tests of common/: configuration, geometry, command line.
+add_executable(test_common test_config.cpp test_wing_planform.cpp test_node_args.cpp)
+target_link_libraries(test_common PRIVATE aero_common GTest::gtest_main)
+target_compile_definitions(test_common PRIVATE AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+gtest_discover_tests(test_common PROPERTIES LABELS unit)
