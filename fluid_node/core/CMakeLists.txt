@@ -1,0 +1,11 @@
+# fluid_core: the Euler solver (grid, metrics, fluxes, dissipation, implicit sweeps, boundary
+# conditions, forces). No DDS, no configuration files, no file I/O.
+add_library(fluid_core
+  grid.cpp
+  grid_generation.cpp
+  metrics.cpp
+  euler_solver.cpp
+  boundary_conditions.cpp
+  forces.cpp)
+target_include_directories(fluid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fluid_core PUBLIC aero_geometry OpenMP::OpenMP_CXX)

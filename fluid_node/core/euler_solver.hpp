@@ -1,0 +1,120 @@
+#pragma once
+// The implicit Euler solver of the paper (section 2.2, Eq. 3): approximately factored
+// Beam-Warming in delta form, diagonalised after Pulliam & Chaussee (J. Comput. Phys. 39, 1981),
+// with Newton-like subiterations (Gordnier & Visbal 1991), second-order central fluxes and JST
+// artificial dissipation (Jameson, Schmidt & Turkel, AIAA 81-1259), on a StructuredGrid.
+//
+// Call order: construct (allocates every buffer once), set_uniform() or state() access, then
+//   steady:    steady_iteration(cfl) repeatedly;
+//   unsteady:  begin_step(); subiteration(dt, dt_s) p times; commit().
+// No allocation happens after construction (unless the OpenMP thread count grows).
+//
+// State (non-dimensional, conserved.hpp): U (current iterate U^p), U^n, U^{n-1}, 5 per node.
+#include <cstddef>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "conserved.hpp"
+#include "grid.hpp"
+#include "metrics.hpp"
+
+namespace aero::fluid {
+
+/// Coefficients of the scheme; defaults are the usual ones (see docs/fluid.md).
+struct SchemeParameters {
+  double gamma = 1.4;                     ///< ratio of specific heats [-]
+  double k2 = 0.5;                        ///< JST second-difference coefficient kappa_2 [-]
+  double k4 = 1.0 / 64.0;                 ///< JST fourth-difference coefficient kappa_4 [-]
+  double implicit_dissipation = 2.0;      ///< implicit/explicit dissipation ratio on the left-hand side [-]
+  double phi = 0.5;                       ///< time scheme of Eq. 3: 0.5 second order, 0 first order [-]
+};
+
+/// Free stream: Mach number and angle of attack [rad]; primitive state from free_stream().
+struct FreeStream {
+  double mach = 0.5;
+  double alpha_rad = 0.0;
+  [[nodiscard]] Primitive state(double gamma) const { return free_stream(mach, alpha_rad, gamma); }
+};
+
+/// Thrown when density or pressure becomes non-positive; what() names the node and the values.
+class PositivityError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class EulerSolver {
+ public:
+  EulerSolver(StructuredGrid grid, SchemeParameters par, FreeStream fs);
+
+  [[nodiscard]] const StructuredGrid& grid() const { return grid_; }
+  [[nodiscard]] const Metrics& metrics() const { return metrics_; }
+  [[nodiscard]] const SchemeParameters& parameters() const { return par_; }
+  [[nodiscard]] const FreeStream& free_stream_state() const { return fs_; }
+  void set_free_stream(FreeStream fs) { fs_ = fs; }
+
+  /// Sets U = U^n = U^{n-1} to a uniform state.
+  void set_uniform(const Primitive& q);
+  /// The current iterate U^p (5 per node, node index grid().index(i,j,k)). After editing it,
+  /// call set_time_levels_from_state() to start time stepping from it.
+  [[nodiscard]] std::vector<double>& state() { return U_; }
+  [[nodiscard]] const std::vector<double>& state() const { return U_; }
+  void set_time_levels_from_state();
+
+  /// Recomputes the metrics (e.g. after the grid coordinates changed). `grid_velocity`: 3 per node
+  /// [root chords per unit time], empty for a fixed grid.
+  void update_metrics(const std::vector<double>& grid_velocity = {});
+  [[nodiscard]] StructuredGrid& mutable_grid() { return grid_; }
+
+  /// One steady iteration (phi = 0, one subiteration, local time step dt_s = CFL / sum of spectral
+  /// radii). Returns the RMS of the density residual J R_rho over the updated nodes (before update).
+  double steady_iteration(double cfl);
+
+  /// Starts time level n+1 from the committed levels: U^p = U^n.
+  void begin_step();
+  /// One Newton-like subiteration of Eq. 3 with physical step dt and subiteration step dt_s
+  /// (non-dimensional). Returns the RMS of the density residual of Eq. 3 (before update).
+  double subiteration(double dt, double dt_s);
+  /// Commits level n+1: U^{n-1} = U^n, U^n = U.
+  void commit();
+
+  // The pieces of a subiteration (public for the benchmark and tests).
+  /// R = time terms (if dt > 0) - U GCL + delta F + delta G + delta H - D (J^-1 scaled residual).
+  void compute_residual(double dt);
+  /// Right-hand side -h J R and the row scale h J (steady: cfl / sum sigma; unsteady phi^i dt_s J).
+  double scale_residual(double cfl_or_zero, double dt_s);
+  /// One implicit sweep along direction d (0 xi, 1 eta, 2 zeta) on the right-hand side in place.
+  void implicit_sweep(int d);
+  /// U += Delta U on the nodes not set by boundary conditions.
+  void update();
+  void apply_boundary_conditions();
+  /// Throws PositivityError naming the first node with rho <= 0 or p <= 0 and its values.
+  void check_positivity() const;
+
+  /// The residual array (5 per node) after compute_residual / the sweeps.
+  [[nodiscard]] const std::vector<double>& residual() const { return R_; }
+  /// Bytes held by the solver's buffers (grid, metrics, state, scratch) [bytes].
+  [[nodiscard]] std::size_t bytes_allocated() const;
+  /// Marks nodes set by boundary conditions (face nodes, wing slot walls).
+  [[nodiscard]] const std::vector<unsigned char>& bc_mask() const { return bc_; }
+
+ private:
+  struct Scratch {
+    std::vector<double> u, p, f, dis, sig, lam, nu, w, cp, cm, hj, band;
+  };
+  void ensure_scratch();
+  void flux_line(Scratch& s, int d, std::size_t base, std::size_t stride, const Segment& seg);
+  void sweep_line(Scratch& s, int d, std::size_t base, std::size_t stride, const Segment& seg);
+
+  StructuredGrid grid_;
+  SchemeParameters par_;
+  FreeStream fs_;
+  Metrics metrics_;
+  MetricWorkspace metric_ws_;
+  std::vector<double> U_, Un_, Unm1_, R_, hJ_;
+  std::vector<unsigned char> bc_;
+  std::vector<Scratch> scratch_;
+  int max_line_ = 0;
+};
+
+}  // namespace aero::fluid

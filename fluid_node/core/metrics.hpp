@@ -1,0 +1,52 @@
+#pragma once
+// Metrics of the curvilinear transformation x(xi, eta, zeta, t), stored per node (14 values):
+//   xi_hat  = (xi_x, xi_y, xi_z) / J,  eta_hat, zeta_hat      (contravariant area vectors)
+//   1/J                                                       (cell volume)
+//   xi_t / J, eta_t / J, zeta_t / J                           (time metrics; 0 on a fixed grid)
+//   gcl = (xi_t/J)_xi + (eta_t/J)_eta + (zeta_t/J)_zeta        (paper Eq. 3 and 5)
+//
+// Spatial metrics use the symmetric conservative form of Thomas & Lombard (AIAA J. 17(10), 1979;
+// also Pulliam & Steger 1980), e.g.
+//   xi_x / J = (y_eta z)_zeta - (y_zeta z)_eta,   eta_x / J = (y_zeta z)_xi - (y_xi z)_zeta, ...
+// with the SAME second-order central difference operators as the fluxes, so that
+//   (xi_x/J)_xi + (eta_x/J)_eta + (zeta_x/J)_zeta = 0
+// holds discretely (the difference operators commute) and a uniform stream is preserved to round-off
+// on any grid. Coordinates are extended by two ghost layers (periodic images, or linear
+// extrapolation, which makes the central difference at a face one-sided). Across the wing slot the
+// zeta difference is one-sided on each face, as the flux difference is (grid.hpp).
+//
+// Grid motion (fluid issue part 2) enters through grid velocities x_t (3 per node): the time
+// metrics are xi_t/J = -(x_t . xi_hat), and the GCL term is differenced with the same operators.
+#include <vector>
+
+#include "grid.hpp"
+
+namespace aero::fluid {
+
+enum MetricComp : int {
+  kXiX = 0, kXiY, kXiZ,        ///< xi_hat = grad(xi)/J   (direction d starts at 3 d)
+  kEtaX, kEtaY, kEtaZ,
+  kZetaX, kZetaY, kZetaZ,
+  kJinv,                       ///< 1/J [root chord^3 per unit computational volume]
+  kXiT, kEtaT, kZetaT,         ///< xi_t/J, eta_t/J, zeta_t/J (direction d at kXiT + d)
+  kGcl,                        ///< sum_d (xi^d_t / J)_{xi^d}
+  kNumMetric
+};
+
+struct Metrics {
+  std::vector<double> m;  ///< kNumMetric per node
+  [[nodiscard]] const double* at(std::size_t node) const { return m.data() + kNumMetric * node; }
+};
+
+/// Scratch buffers of the metric computation, allocated once per grid size.
+struct MetricWorkspace {
+  std::vector<double> ext;   ///< coordinates with 2 ghost layers, 3 per node
+  std::vector<double> p1, p2;
+};
+
+/// Computes the metrics of `grid`. `grid_velocity` (3 per node, [root chords per unit time]) may
+/// be empty for a fixed grid. Throws std::runtime_error naming the node when 1/J <= 0.
+void compute_metrics(const StructuredGrid& grid, const std::vector<double>& grid_velocity, Metrics& out,
+                     MetricWorkspace& ws);
+
+}  // namespace aero::fluid
