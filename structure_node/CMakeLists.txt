@@ -1,9 +1,13 @@
-# structure_node: the structure_core library (core/, no DDS, no config, no files) and the executable.
+# structure_node: the structure_core library (core/, no DDS, no config, no files), the
+# structure_io library (io/: VTK, Gmsh) and the executable.
 #   main.cpp        argument parsing and dispatch (common/cli/node_main.hpp)
 #   standalone.cpp  standalone modes (no DDS): see run_standalone() in standalone.hpp
 #   bus.cpp         the node on the DDS bus: see run_bus() in bus.hpp
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
   add_subdirectory(core)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
+  add_subdirectory(io)
 endif()
 add_executable(structure_node main.cpp standalone.cpp bus.cpp)
 target_include_directories(structure_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -11,6 +15,12 @@ target_link_libraries(structure_node PRIVATE aero_common)
 if(TARGET structure_core)
   target_link_libraries(structure_node PRIVATE structure_core)
 endif()
+if(TARGET structure_io)
+  target_link_libraries(structure_node PRIVATE structure_io)
+endif()
 if(TARGET aero_transport)
   target_link_libraries(structure_node PRIVATE aero_transport)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
 endif()

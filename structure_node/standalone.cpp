@@ -1,10 +1,191 @@
 #include "standalone.hpp"
 
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "atomic_file.hpp"
+#include "gmsh_wing_mesher.hpp"
+#include "linear_shell_model.hpp"
+#include "linear_statics.hpp"
+#include "log/log.hpp"
+#include "mesh_quality.hpp"
+#include "modal_analysis.hpp"
+#include "msh_reader.hpp"
+#include "vtu_writer.hpp"
+
 namespace aero::structure {
+
+namespace {
+
+std::string num(double v) {
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+/// The structural mesh the case file asks for ([structure] mesh).
+ShellMesh build_mesh(const config::CaseConfig& cfg) {
+  const auto& s = cfg.structure;
+  const auto& pf = cfg.case_.planform;
+  if (s.mesh == "matched") {
+    ShellMesh m = matched_wing_mesh(pf, cfg.case_.surface);
+    log::info("structural mesh: matched to the wing-surface points, ", m.n_chord, " x ", m.n_span, " nodes, ",
+              m.n_elements(), " quads");
+    return m;
+  }
+  if (s.mesh == "gmsh") {
+    io::GmshMeshReport r;
+    ShellMesh m = io::gmsh_wing_mesh(pf, s.mesh_target_elements, &r);
+    log::info("structural mesh: Gmsh unstructured quads, ", r.elements, " elements (requested ", r.requested,
+              ", size ", r.size_m, " m after ", r.attempts, " tries), ", m.n_nodes(), " nodes");
+    return m;
+  }
+  std::filesystem::path p(s.mesh_file);
+  if (p.is_relative()) p = std::filesystem::path(cfg.file).parent_path() / p;
+  ShellMesh m = io::read_msh(p.string());
+  m.clamped_nodes = nodes_on_root(m, 1e-9 * pf.root_chord_m);
+  if (m.clamped_nodes.empty())
+    throw std::runtime_error("mesh file " + p.string() + " has no nodes on the root y = 0, so nothing is clamped");
+  log::info("structural mesh: ", p.string(), ", ", m.n_elements(), " quads, ", m.n_nodes(), " nodes, ",
+            m.clamped_nodes.size(), " clamped on the root");
+  return m;
+}
+
+void log_quality(const ShellMesh& m) {
+  const MeshQuality q = mesh_quality(m);
+  auto line = [](const char* name, const QualityStat& s) {
+    log::info("  ", name, ": min ", s.min, ", mean ", s.mean, ", max ", s.max, " (worst element ", s.worst, ")");
+  };
+  log::info("element quality of ", m.n_elements(), " quads:");
+  line("aspect ratio [-]      ", q.aspect_ratio);
+  line("skew [deg]            ", q.skew_deg);
+  line("warping [-]           ", q.warping);
+  line("Jacobian ratio [-]    ", q.jacobian_ratio);
+}
+
+std::vector<io::VtuField> quality_fields(const ShellMesh& m) {
+  io::VtuField ar{"aspect_ratio", 1, {}}, sk{"skew_deg", 1, {}}, wp{"warping", 1, {}}, jr{"jacobian_ratio", 1, {}};
+  for (int e = 0; e < m.n_elements(); ++e) {
+    const ElementQuality q = element_quality(m.element_nodes(e));
+    ar.values.push_back(q.aspect_ratio);
+    sk.values.push_back(q.skew_deg);
+    wp.values.push_back(q.warping);
+    jr.values.push_back(q.jacobian_ratio);
+  }
+  return {ar, sk, wp, jr};
+}
+
+LinearShellModel build_model(const config::CaseConfig& cfg, const std::string& run_dir) {
+  const auto& s = cfg.structure;
+  ShellMesh mesh = build_mesh(cfg);
+  log_quality(mesh);
+  io::write_vtu(run_dir + "/structure_mesh.vtu", mesh, {}, quality_fields(mesh));
+  const ShellMaterial mat{s.youngs_modulus_pa, s.poisson_ratio, s.thickness_m, s.density_kg_m3};
+  ShellElementOptions opt;
+  opt.drilling_factor = s.drilling_stiffness_factor;
+  opt.mass = s.mass_matrix == "lumped" ? MassKind::lumped : MassKind::consistent;
+  LinearShellModel model = LinearShellModel::clamped(std::move(mesh), mat, opt);
+  log::info("shell model: E = ", mat.youngs_modulus_pa, " Pa, nu = ", mat.poisson_ratio, ", t = ", mat.thickness_m,
+            " m, rho = ", mat.density_kg_m3, " kg/m^3, drilling factor ", opt.drilling_factor, ", ", s.mass_matrix,
+            " mass; ", model.dofs().n_free(), " free DOFs, total mass ", model.total_mass_kg(), " kg");
+  return model;
+}
+
+std::string model_name(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  if (!args.has("model")) return cfg.structure.model;
+  const std::string m = args.value("model");
+  if (m != "linear" && m != "corotational" && m != "von-karman")
+    throw cli::UsageError("--model " + m + ": give linear, corotational or von-karman");
+  return m;
+}
+
+int run_modal(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  const int n = args.integer("modal");
+  if (n < 1) throw cli::UsageError("--modal " + std::to_string(n) + ": give the number of modes, at least 1");
+  const std::string run_dir = args.ensure_run_dir(cfg);
+  const LinearShellModel model = build_model(cfg, run_dir);
+  const auto t0 = std::chrono::steady_clock::now();
+  SparseMatrix K = model.make_matrix(), M = model.make_matrix();
+  model.assemble_stiffness(K);
+  model.assemble_mass(M);
+  // Shift below zero: K - sigma M is positive definite; the wing's modes are all above it.
+  const Modes modes = lowest_modes(K, M, n, -1.0);
+  const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::vector<double> f = modes.frequencies_hz();
+  std::ostringstream json;
+  json << "{\"frequencies_hz\": [";
+  for (int k = 0; k < n; ++k) {
+    json << (k ? ", " : "") << num(f[k]);
+    log::info("mode ", k + 1, ": ", f[k], " Hz");
+  }
+  json << "], \"nodes\": " << model.mesh().n_nodes() << ", \"elements\": " << model.mesh().n_elements() << "}\n";
+  log::info(n, " modes of the undeformed structure (the same for every model) in ", dt, " s");
+  std::vector<io::VtuField> fields;
+  for (int k = 0; k < n; ++k) {
+    const auto f2 = io::displacement_fields("mode_" + std::to_string(k + 1) + "_", model.dofs().expand(modes.phi.col(k)));
+    fields.insert(fields.end(), f2.begin(), f2.end());
+  }
+  io::write_vtu(run_dir + "/structure_modes.vtu", model.mesh(), fields);
+  log::info("mode shapes (mass-normalised) written to ", run_dir, "/structure_modes.vtu");
+  if (args.has("json")) io::write_file_atomically(args.value("json"), json.str());
+  else std::fputs(json.str().c_str(), stdout);
+  return 0;
+}
+
+int run_static(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  const std::string model_kind = model_name(args, cfg);
+  if (model_kind != "linear")
+    throw cli::UsageError("--static-pressure with the " + model_kind +
+                          " model is not available yet (the geometrically nonlinear models are issue 4): use "
+                          "--model linear");
+  const std::vector<double> p = args.doubles("static-pressure");
+  const std::string run_dir = args.ensure_run_dir(cfg);
+  const LinearShellModel model = build_model(cfg, run_dir);
+  const int tip = tip_trailing_edge_node(model.mesh(), cfg.case_.planform);
+  const Eigen::Vector3d xt = model.mesh().nodes_m[tip];
+  log::info("trailing-edge tip node ", tip, " at (", xt.x(), ", ", xt.y(), ", ", xt.z(), ") m");
+  Eigen::MatrixXd f(model.dofs().n_free(), static_cast<Eigen::Index>(p.size()));
+  for (std::size_t k = 0; k < p.size(); ++k) f.col(k) = model.pressure_load(p[k]);
+  const Eigen::MatrixXd u = solve_linear_static(model, f);
+  std::ostringstream json;
+  json << "{\"load_steps\": [";
+  std::vector<io::VtuField> fields;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const Eigen::Vector3d d = u.col(k).segment<3>(6 * tip);
+    json << (k ? ", " : "") << "{\"pressure_pa\": " << num(p[k]) << ", \"tip_te_displacement_m\": [" << num(d.x())
+         << ", " << num(d.y()) << ", " << num(d.z()) << "]}";
+    log::info("linear, p = ", p[k], " Pa: tip trailing-edge displacement (", d.x(), ", ", d.y(), ", ", d.z(), ") m");
+    const auto f2 = io::displacement_fields("load_" + std::to_string(k + 1) + "_", u.col(k));
+    fields.insert(fields.end(), f2.begin(), f2.end());
+  }
+  json << "]}\n";
+  io::write_vtu(run_dir + "/structure_static.vtu", model.mesh(), fields);
+  if (args.has("json")) io::write_file_atomically(args.value("json"), json.str());
+  else std::fputs(json.str().c_str(), stdout);
+  return 0;
+}
+
+}  // namespace
+
 const std::vector<cli::FlagSpec>& standalone_flags() {
-  static const std::vector<cli::FlagSpec> flags;
+  static const std::vector<cli::FlagSpec> flags = {
+      {"modal", true, "N: compute the N lowest vibration modes (standalone, no DDS)"},
+      {"static-pressure", true, "P1,P2,...: linear static response to uniform pressure jumps [Pa] (+z)"},
+      {"model", true, "linear | corotational | von-karman: overrides [structure] model"},
+      {"json", true, "FILE: write the standalone results as JSON (atomically)"},
+  };
   return flags;
 }
-bool wants_standalone(const cli::NodeArgs&) { return false; }
-int run_standalone(const cli::NodeArgs&, const config::CaseConfig&) { return 2; }
+
+bool wants_standalone(const cli::NodeArgs& args) { return args.has("modal") || args.has("static-pressure"); }
+
+int run_standalone(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  if (args.has("modal") && args.has("static-pressure"))
+    throw cli::UsageError("give either --modal or --static-pressure, not both");
+  return args.has("modal") ? run_modal(args, cfg) : run_static(args, cfg);
+}
+
 }  // namespace aero::structure

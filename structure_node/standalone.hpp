@@ -1,4 +1,14 @@
 #pragma once
+// Standalone modes of structure_node (no DDS):
+//   --modal N [--json FILE]                     the N lowest vibration modes: frequencies to the
+//        JSON {"frequencies_hz": [...], "nodes": N, "elements": E}, mode shapes to
+//        RUN_DIR/structure_modes.vtu
+//   --static-pressure P1,P2,... [--json FILE]   uniform pressure jumps [Pa] pushing the wing in +z:
+//        {"load_steps": [{"pressure_pa": P, "tip_te_displacement_m": [ux, uy, uz]}, ...]},
+//        displacement fields to RUN_DIR/structure_static.vtu
+//   --model linear|corotational|von-karman      overrides [structure] model (part 1: linear statics;
+//        the modes are those of the undeformed structure, the same for every model)
+// Both also write RUN_DIR/structure_mesh.vtu with the element quality as cell data.
 #include <vector>
 
 #include "cli/node_main.hpp"

@@ -2,12 +2,35 @@
 #include <string>
 
 #include "config/config_reader.hpp"
+#include "units.hpp"
 
 namespace aero::config {
 
-/// [structure]: the structure node's settings. Documented key by key in docs/configuration.md.
+/// [structure]: the structure node's settings (docs/structure.md lists every key). Defaults are
+/// the cropped delta wing's cold-rolled steel plate of ../shared/reference/delta_wing_case.md,
+/// given there in imperial units and converted here with common/units.hpp.
 struct StructureSection {
   std::string model = "corotational";  ///< corotational | von-karman | linear
+  /// Young's modulus E [Pa] (30e6 lbf/in^2).
+  double youngs_modulus_pa = 30.0e6 * units::pa_per_psi;
+  /// Poisson's ratio nu [-], in (-1, 0.5).
+  double poisson_ratio = 0.25;
+  /// Plate thickness t [m] (0.035 in).
+  double thickness_m = 0.035 * units::m_per_in;
+  /// Density rho [kg/m^3] (0.283 lbm/in^3).
+  double density_kg_m3 = 0.283 * units::kg_per_lbm / (units::m_per_in * units::m_per_in * units::m_per_in);
+  /// Drilling penalty factor alpha [-]: gamma = alpha G t in the Hughes-Brezzi term (small).
+  double drilling_stiffness_factor = 1.0e-3;
+  /// Mass matrix: consistent (with rotary inertia) | lumped.
+  std::string mass_matrix = "consistent";
+  /// Structural mesh: matched (nodes = [case] wing-surface points) | gmsh (unstructured quads of
+  /// about mesh_target_elements elements) | file (a Gmsh .msh file, mesh_file).
+  std::string mesh = "matched";
+  /// Requested element count of the Gmsh mesh [-] (mesh = "gmsh"); the paper used 262 and 1260.
+  int mesh_target_elements = 262;
+  /// Gmsh MSH 4.1 ASCII file of quads in z = 0, root on y = 0 (mesh = "file"); a relative path is
+  /// taken relative to the case file's folder.
+  std::string mesh_file;
 };
 
 StructureSection read_structure_section(SectionReader& r);
