@@ -7,3 +7,20 @@ gtest_discover_tests(structure_unit_tests PROPERTIES LABELS unit)
 add_executable(structure_verification_tests test_plate_modes.cpp test_statics.cpp)
 target_link_libraries(structure_verification_tests PRIVATE structure_core GTest::gtest_main)
 gtest_discover_tests(structure_verification_tests PROPERTIES LABELS verification)
+
+add_executable(structure_io_tests test_io.cpp)
+target_link_libraries(structure_io_tests PRIVATE structure_io GTest::gtest_main)
+gtest_discover_tests(structure_io_tests PROPERTIES LABELS unit)
+
+add_executable(structure_wing_tests test_wing_modes.cpp)
+target_link_libraries(structure_wing_tests PRIVATE structure_io GTest::gtest_main)
+gtest_discover_tests(structure_wing_tests PROPERTIES LABELS verification)
+
+if(TARGET structure_node)
+  add_executable(structure_cli_tests test_cli.cpp)
+  target_compile_definitions(structure_cli_tests PRIVATE STRUCTURE_NODE_EXE="$<TARGET_FILE:structure_node>"
+                             AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+  target_link_libraries(structure_cli_tests PRIVATE GTest::gtest_main)
+  add_dependencies(structure_cli_tests structure_node)
+  gtest_discover_tests(structure_cli_tests PROPERTIES LABELS integration)
+endif()
