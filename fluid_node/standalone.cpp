@@ -1,10 +1,180 @@
 #include "standalone.hpp"
 
+#include <omp.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <numbers>
+#include <sstream>
+
+#include "config/config_error.hpp"
+#include "forces.hpp"
+#include "grid_generation.hpp"
+#include "json_writer.hpp"
+#include "atomic_file.hpp"
+#include "log/log.hpp"
+#include "plot3d.hpp"
+#include "vtk_writer.hpp"
+
 namespace aero::fluid {
+
 const std::vector<cli::FlagSpec>& standalone_flags() {
-  static const std::vector<cli::FlagSpec> flags;
+  static const std::vector<cli::FlagSpec> flags{
+      {"steady", false, "compute the steady flow (local time stepping) and stop"},
+      {"alpha-deg", true, "angle of attack [deg] (default: [case] alpha_deg)"},
+      {"mach", true, "free-stream Mach number (default: [case] mach)"},
+      {"json", true, "write {cl, cd, cm, iterations, residual_drop_orders} to this file"},
+  };
   return flags;
 }
-bool wants_standalone(const cli::NodeArgs&) { return false; }
-int run_standalone(const cli::NodeArgs&, const config::CaseConfig&) { return 2; }
+
+bool wants_standalone(const cli::NodeArgs& args) { return args.has("steady"); }
+
+namespace {
+
+DeltaWingGridSpec delta_spec(const config::CaseConfig& cfg) {
+  DeltaWingGridSpec s;
+  s.n = cfg.fluid.grid_points;
+  s.planform = cfg.case_.planform;
+  s.surface = cfg.case_.surface;
+  s.upstream = cfg.fluid.upstream_c;
+  s.downstream = cfg.fluid.downstream_c;
+  s.normal = cfg.fluid.normal_extent_c;
+  s.beyond_tip = cfg.fluid.beyond_tip_semispans;
+  s.slot_thickness = cfg.fluid.slot_thickness_c;
+  s.wall_spacing = cfg.fluid.wall_spacing_c;
+  return s;
+}
+
+}  // namespace
+
+StructuredGrid make_case_grid(const config::CaseConfig& cfg) {
+  const auto spec = delta_spec(cfg);
+  StructuredGrid g;
+  try {
+    g = make_delta_wing_grid(spec);
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(cfg.file + ": [fluid] grid_points = [" + std::to_string(spec.n[0]) + ", " +
+                              std::to_string(spec.n[1]) + ", " + std::to_string(spec.n[2]) + "] with [case] surface_points_chord = " +
+                              std::to_string(spec.surface.n_chord) + ", surface_points_span = " + std::to_string(spec.surface.n_span) +
+                              ": " + e.what());
+  }
+  if (!cfg.fluid.grid_file.empty()) {
+    const auto p3 = io::read_plot3d(cfg.fluid.grid_file);
+    if (p3.n != g.n)
+      throw config::ConfigError(cfg.file + ": [fluid] grid_file '" + cfg.fluid.grid_file + "' has " + std::to_string(p3.n[0]) +
+                                " x " + std::to_string(p3.n[1]) + " x " + std::to_string(p3.n[2]) +
+                                " nodes but [fluid] grid_points says otherwise: make them agree (the file must have the H-H topology)");
+    g.xyz = p3.xyz;
+  }
+  return g;
+}
+
+SchemeParameters make_scheme_parameters(const config::CaseConfig& cfg) {
+  SchemeParameters p;
+  p.gamma = cfg.case_.gamma;
+  p.k2 = cfg.fluid.dissipation_k2;
+  p.k4 = cfg.fluid.dissipation_k4;
+  p.implicit_dissipation = cfg.fluid.implicit_dissipation;
+  p.phi = cfg.fluid.phi;
+  return p;
+}
+
+namespace {
+
+int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  const auto& f = cfg.fluid;
+  const auto& c = cfg.case_;
+  if (f.threads > 0) omp_set_num_threads(f.threads);
+  const double mach = args.has("mach") ? args.doubles("mach").at(0) : c.mach;
+  const double alpha_deg = args.has("alpha-deg") ? args.doubles("alpha-deg").at(0) : c.alpha_deg;
+  if (!(mach > 0.0 && mach < 10.0)) throw cli::UsageError("--mach must lie in (0, 10) (got " + std::to_string(mach) + ")");
+  if (!(std::abs(alpha_deg) <= 30.0)) throw cli::UsageError("--alpha-deg must lie in [-30, 30] (got " + std::to_string(alpha_deg) + ")");
+  const std::string run_dir = args.ensure_run_dir(cfg);
+  config::write_resolved_config(cfg, run_dir + "/fluid_resolved.toml");
+
+  EulerSolver solver(make_case_grid(cfg), make_scheme_parameters(cfg), FreeStream{mach, alpha_deg * std::numbers::pi / 180.0});
+  const auto& g = solver.grid();
+  log::info("fluid: grid ", g.n[0], " x ", g.n[1], " x ", g.n[2], " (", g.points(), " nodes), M = ", mach, ", alpha = ",
+            alpha_deg, " deg, ", omp_get_max_threads(), " threads, ", solver.bytes_allocated() / g.points(), " bytes/node");
+  ForceReference ref;
+  ref.area = slot_planform_area(g);
+  ref.length = 1.0;
+  ref.moment_point = {0.25, 0.0, 0.0};
+  solver.apply_boundary_conditions();
+
+  std::ostringstream hist;
+  hist << "iteration,residual,drop_orders,cl,cd,cm\n" << std::setprecision(8);
+  double r0 = 0.0, drop = 0.0;
+  int it = 0;
+  ForceCoefficients fc;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (it = 1; it <= f.steady_max_iterations; ++it) {
+    const double r = solver.steady_iteration(f.steady_cfl);
+    if (!std::isfinite(r)) throw std::runtime_error("fluid: the steady residual is not finite at iteration " + std::to_string(it));
+    if (it == 1) r0 = r;
+    drop = r > 0.0 && r0 > 0.0 ? std::log10(r0 / r) : 0.0;
+    fc = integrate_forces(solver, ref);
+    hist << it << ',' << r << ',' << drop << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << '\n';
+    if (it % 100 == 0) log::info("fluid: iteration ", it, " residual ", r, " drop ", drop, " orders, CL ", fc.cl);
+    if (drop >= f.steady_residual_drop_orders || r == 0.0) break;
+  }
+  it = std::min(it, f.steady_max_iterations);
+  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  log::info("fluid: steady run ", it, " iterations, residual drop ", drop, " orders, CL ", fc.cl, " CD ", fc.cd, " CM ", fc.cm,
+            " (", secs, " s, ", 1e6 * secs / (it * static_cast<double>(g.points())), " us/node/iteration)");
+  if (drop < f.steady_residual_drop_orders)
+    log::warn("fluid: the residual fell only ", drop, " orders in ", it, " iterations (asked for ", f.steady_residual_drop_orders,
+              "): raise [fluid] steady_max_iterations");
+  io::write_atomically(run_dir + "/residual_history.csv", [&](std::ostream& o) { o << hist.str(); });
+
+  // Dimensional output at the boundary of the node: p [Pa] = p_nd rho_inf U_inf^2.
+  const double rho_inf = c.density_kg_m3(), u_inf = c.velocity_m_s(), cr = c.planform.root_chord_m;
+  const double p_scale = rho_inf * u_inf * u_inf;
+  const double q_pa = 0.5 * p_scale;
+  if (g.slot) {
+    const auto sp = slot_surface_pressure(solver);
+    const auto pts = geometry::wing_surface_points(c.planform, c.surface);
+    io::write_atomically(run_dir + "/surface_pressure.csv", [&](std::ostream& o) {
+      o << "i_chord,j_span,x_m,y_m,cp_lower,cp_upper,dp_lower_minus_upper_pa\n" << std::setprecision(10);
+      for (std::size_t q = 0; q < pts.size(); ++q)
+        o << pts[q].i_chord << ',' << pts[q].j_span << ',' << pts[q].x_m << ',' << pts[q].y_m << ',' << sp.cp_lower[q] << ','
+          << sp.cp_upper[q] << ',' << (sp.cp_lower[q] - sp.cp_upper[q]) * q_pa << '\n';
+    });
+  }
+  if (f.write_vtk) {
+    const std::size_t np = g.points();
+    std::vector<double> xyz(g.xyz.size());
+    for (std::size_t q = 0; q < xyz.size(); ++q) xyz[q] = g.xyz[q] * cr;
+    io::VtsField rho{"density_kg_m3", 1, std::vector<double>(np)}, vel{"velocity_m_s", 3, std::vector<double>(3 * np)},
+        pr{"pressure_pa", 1, std::vector<double>(np)}, cp{"cp", 1, std::vector<double>(np)}, ma{"mach", 1, std::vector<double>(np)};
+    const double pinf = solver.free_stream_state().state(c.gamma).p;
+    for (std::size_t q = 0; q < np; ++q) {
+      const auto w = to_primitive(solver.state().data() + kNumCons * q, c.gamma);
+      rho.data[q] = w.rho * rho_inf;
+      vel.data[3 * q] = w.u * u_inf;
+      vel.data[3 * q + 1] = w.v * u_inf;
+      vel.data[3 * q + 2] = w.w * u_inf;
+      pr.data[q] = w.p * p_scale;
+      cp.data[q] = (w.p - pinf) / 0.5;
+      ma.data[q] = std::sqrt((w.u * w.u + w.v * w.v + w.w * w.w) * w.rho / (c.gamma * w.p));
+    }
+    io::write_vts(run_dir + "/flow.vts", g.n, xyz, {rho, vel, pr, cp, ma});
+  }
+  if (args.has("json"))
+    io::write_json_numbers(args.value("json"), {{"cl", fc.cl}, {"cd", fc.cd}, {"cm", fc.cm}, {"iterations", it},
+                                               {"residual_drop_orders", drop}, {"mach", mach}, {"alpha_deg", alpha_deg}});
+  log::info("fluid: results in ", run_dir);
+  return 0;
+}
+
+}  // namespace
+
+int run_standalone(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  if (args.has("steady")) return run_steady(args, cfg);
+  throw cli::UsageError("fluid_node: no standalone mode asked for (use --steady)");
+}
+
 }  // namespace aero::fluid

@@ -1,7 +1,14 @@
 #pragma once
+// Standalone modes of the fluid node (no DDS):
+//   --steady [--alpha-deg A] [--mach M] [--json FILE]
+//       steady solution with local time stepping; writes FILE = {"cl","cd","cm","iterations",
+//       "residual_drop_orders"} atomically, and to the run folder: residual_history.csv,
+//       surface_pressure.csv (Cp on both faces and the pressure jump [Pa] on the wing-surface
+//       points), flow.vts (ParaView) and the resolved configuration.
 #include <vector>
 
 #include "cli/node_main.hpp"
+#include "euler_solver.hpp"
 
 namespace aero::fluid {
 /// The node-specific flags of the standalone modes (no DDS).
@@ -10,4 +17,10 @@ const std::vector<cli::FlagSpec>& standalone_flags();
 bool wants_standalone(const cli::NodeArgs& args);
 /// Runs the standalone mode asked for. Returns the exit code.
 int run_standalone(const cli::NodeArgs& args, const config::CaseConfig& cfg);
+
+/// The fluid grid of the case: the H-H delta wing grid from [case] and [fluid], or the PLOT3D file
+/// [fluid] grid_file with the same topology (patches and wing slot from the surface distribution).
+StructuredGrid make_case_grid(const config::CaseConfig& cfg);
+/// Scheme coefficients from [case] and [fluid].
+SchemeParameters make_scheme_parameters(const config::CaseConfig& cfg);
 }  // namespace aero::fluid

@@ -7,6 +7,24 @@ FluidSection read_fluid_section(SectionReader& r) {
   const auto n = r.get_int_array("grid_points", {f.grid_points[0], f.grid_points[1], f.grid_points[2]},
                                  Range::closed(5, 4000), 3);
   for (int d = 0; d < 3; ++d) f.grid_points[static_cast<std::size_t>(d)] = static_cast<int>(n[static_cast<std::size_t>(d)]);
+  f.grid_file = r.get_string("grid_file", f.grid_file);
+  f.upstream_c = r.get_double("upstream_c", f.upstream_c, {0.0, 100.0, true, false});
+  f.downstream_c = r.get_double("downstream_c", f.downstream_c, {0.0, 100.0, true, false});
+  f.normal_extent_c = r.get_double("normal_extent_c", f.normal_extent_c, {0.0, 100.0, true, false});
+  f.beyond_tip_semispans = r.get_double("beyond_tip_semispans", f.beyond_tip_semispans, {0.0, 100.0, true, false});
+  f.slot_thickness_c = r.get_double("slot_thickness_c", f.slot_thickness_c, {0.0, 0.01, true, false});
+  f.wall_spacing_c = r.get_double("wall_spacing_c", f.wall_spacing_c, {0.0, 0.1, true, false});
+  f.dissipation_k2 = r.get_double("dissipation_k2", f.dissipation_k2, Range::closed(0.0, 4.0));
+  f.dissipation_k4 = r.get_double("dissipation_k4", f.dissipation_k4, Range::closed(0.0, 0.25));
+  f.implicit_dissipation = r.get_double("implicit_dissipation", f.implicit_dissipation, Range::closed(0.0, 10.0));
+  f.phi = r.get_double("phi", f.phi, Range::closed(0.0, 1.0));
+  f.subiterations = static_cast<int>(r.get_int("subiterations", f.subiterations, Range::closed(1, 100)));
+  f.dt_subiteration_ratio = r.get_double("dt_subiteration_ratio", f.dt_subiteration_ratio, {0.0, 100.0, true, false});
+  f.steady_cfl = r.get_double("steady_cfl", f.steady_cfl, {0.0, 1000.0, true, false});
+  f.steady_max_iterations = static_cast<int>(r.get_int("steady_max_iterations", f.steady_max_iterations, Range::closed(1, 1000000)));
+  f.steady_residual_drop_orders = r.get_double("steady_residual_drop_orders", f.steady_residual_drop_orders, {0.0, 16.0, true, false});
+  f.threads = static_cast<int>(r.get_int("threads", f.threads, Range::closed(0, 1024)));
+  f.write_vtk = r.get_bool("write_vtk", f.write_vtk);
   return f;
 }
 

@@ -1,13 +1,33 @@
 #pragma once
 #include <array>
+#include <string>
 
 #include "config/config_reader.hpp"
 
 namespace aero::config {
 
-/// [fluid]: the fluid node's settings. Documented key by key in docs/configuration.md.
+/// [fluid]: the fluid node's settings (documented in docs/fluid.md). Lengths are in root chords
+/// (suffix _c), the solver being non-dimensional inside; times in units of c_r / U_inf.
 struct FluidSection {
-  std::array<int, 3> grid_points{141, 109, 161};  ///< grid points (i streamwise, j spanwise, k normal) [-]
+  std::array<int, 3> grid_points{141, 109, 161};  ///< grid nodes (i streamwise, j spanwise, k normal) [-]
+  std::string grid_file;            ///< PLOT3D whole-format single-block grid [root chords]; "" = generate the H-H grid
+  double upstream_c = 2.0;          ///< inflow boundary ahead of the apex [root chords], (0, 100]
+  double downstream_c = 2.0;        ///< outflow boundary behind the root trailing edge [root chords], (0, 100]
+  double normal_extent_c = 2.0;     ///< upper/lower boundary distance from the wing [root chords], (0, 100]
+  double beyond_tip_semispans = 2.8;  ///< span extent beyond the tip [semispans], (0, 100]
+  double slot_thickness_c = 5e-5;   ///< wing slot thickness dz [root chords] (paper: 0.00005), (0, 0.01]
+  double wall_spacing_c = 5e-5;     ///< first normal grid spacing at the wing plane [root chords], (0, 0.1]
+  double dissipation_k2 = 0.5;      ///< JST second-difference coefficient [-], [0, 4]
+  double dissipation_k4 = 1.0 / 64.0;  ///< JST fourth-difference coefficient [-], [0, 0.25]
+  double implicit_dissipation = 2.0;   ///< implicit/explicit dissipation ratio [-], [0, 10]
+  double phi = 0.5;                 ///< time scheme (paper Eq. 3): 0.5 second order, 0 first order [-], [0, 1]
+  int subiterations = 3;            ///< Newton-like subiterations per time step [-], [1, 100]
+  double dt_subiteration_ratio = 1.0;  ///< dt_s / dt (paper: chosen independently) [-], (0, 100]
+  double steady_cfl = 10.0;         ///< local-time-step Courant number of steady runs [-], (0, 1000]
+  int steady_max_iterations = 3000; ///< iteration limit of steady runs [-], [1, 1000000]
+  double steady_residual_drop_orders = 8.0;  ///< steady runs stop after this residual drop [orders], (0, 16]
+  int threads = 0;                  ///< OpenMP threads, 0 = OMP default [-], [0, 1024]
+  bool write_vtk = true;            ///< write flow.vts and the surface files to the run folder
 };
 
 FluidSection read_fluid_section(SectionReader& r);

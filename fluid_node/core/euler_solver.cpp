@@ -110,11 +110,13 @@ void EulerSolver::set_uniform(const Primitive& q) {
     for (int c = 0; c < NC; ++c) U_[NC * p + static_cast<std::size_t>(c)] = u[c];
   Un_ = U_;
   Unm1_ = U_;
+  have_previous_level_ = false;
 }
 
 void EulerSolver::set_time_levels_from_state() {
   std::copy(U_.begin(), U_.end(), Un_.begin());
   std::copy(U_.begin(), U_.end(), Unm1_.begin());
+  have_previous_level_ = false;
 }
 
 void EulerSolver::begin_step() { std::copy(Un_.begin(), Un_.end(), U_.begin()); }
@@ -122,6 +124,7 @@ void EulerSolver::begin_step() { std::copy(Un_.begin(), Un_.end(), U_.begin()); 
 void EulerSolver::commit() {
   std::swap(Unm1_, Un_);
   std::copy(U_.begin(), U_.end(), Un_.begin());
+  have_previous_level_ = true;
 }
 
 std::size_t EulerSolver::bytes_allocated() const {
@@ -459,8 +462,11 @@ double EulerSolver::steady_iteration(double cfl) {
 }
 
 double EulerSolver::subiteration(double dt, double dt_s) {
+  const double saved_phi = par_.phi;
+  if (!have_previous_level_) par_.phi = 0.0;
   compute_residual(dt);
   const double res = scale_residual(0.0, dt_s);
+  par_.phi = saved_phi;
   for (int d = 0; d < 3; ++d) implicit_sweep(d);
   update();
   apply_boundary_conditions();

@@ -75,7 +75,9 @@ class EulerSolver {
   /// One Newton-like subiteration of Eq. 3 with physical step dt and subiteration step dt_s
   /// (non-dimensional). Returns the RMS of the density residual of Eq. 3 (before update).
   double subiteration(double dt, double dt_s);
-  /// Commits level n+1: U^{n-1} = U^n, U^n = U.
+  /// Commits level n+1: U^{n-1} = U^n, U^n = U. The first step after set_uniform() or
+  /// set_time_levels_from_state() uses phi = 0 (backward Euler): with U^{n-1} = U^n the three-level
+  /// formula would advance by 2/3 dt only and make the run first-order accurate.
   void commit();
 
   // The pieces of a subiteration (public for the benchmark and tests).
@@ -114,6 +116,7 @@ class EulerSolver {
   std::vector<double> U_, Un_, Unm1_, R_, hJ_;
   std::vector<unsigned char> bc_;
   std::vector<Scratch> scratch_;
+  bool have_previous_level_ = false;  ///< U^{n-1} valid; the first step after a start is phi = 0
   int max_line_ = 0;
 };
 

@@ -1,4 +1,17 @@
-# Fluid core tests. Labels: unit (fast), verification (physics, default run), long (excluded).
-add_executable(fluid_unit_tests test_grid.cpp test_free_stream.cpp)
-target_link_libraries(fluid_unit_tests PRIVATE fluid_core GTest::gtest_main)
+# Fluid core tests. Labels: unit (fast), verification (physics, default run), long (excluded from
+# the default run: ctest -L long).
+add_executable(fluid_unit_tests test_grid.cpp test_io.cpp)
+target_link_libraries(fluid_unit_tests PRIVATE fluid_core fluid_io GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+
+add_executable(fluid_verification_tests test_free_stream.cpp test_vortex.cpp)
+target_link_libraries(fluid_verification_tests PRIVATE fluid_core GTest::gtest_main)
+gtest_discover_tests(fluid_verification_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+
+add_executable(fluid_long_tests test_long.cpp)
+target_link_libraries(fluid_long_tests PRIVATE fluid_core GTest::gtest_main)
+gtest_discover_tests(fluid_long_tests PROPERTIES LABELS "long" ENVIRONMENT "OMP_NUM_THREADS=2" DISCOVERY_TIMEOUT 60)
+
+# Development driver: steady delta wing iterations with residual/force printout.
+add_executable(fluid_explore_delta explore_delta.cpp)
+target_link_libraries(fluid_explore_delta PRIVATE fluid_core)

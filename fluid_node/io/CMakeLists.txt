@@ -1,0 +1,3 @@
+# fluid_io: the fluid node's file formats (PLOT3D grids, VTK .vts, JSON), kept out of fluid_core.
+add_library(fluid_io plot3d.cpp vtk_writer.cpp json_writer.cpp)
+target_include_directories(fluid_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
