@@ -59,9 +59,9 @@ void serendipity8(double xi, double eta, Eigen::Matrix<double, 1, 8>& N, Eigen::
   dN(1, 7) = -eta * (1.0 - xi);
 }
 
-Eigen::Matrix<double, 3, 12> dkq_curvature_matrix(const QuadXY& xy, const DkqInterpolation& h, double xi,
-                                                  double eta) {
-  const BilinearPoint p = bilinear_point(xy, xi, eta);
+namespace {
+// B at (xi, eta) given the bilinear geometry there (its Jacobian maps the natural derivatives).
+Eigen::Matrix<double, 3, 12> curvature_matrix(const BilinearPoint& p, const DkqInterpolation& h, double xi, double eta) {
   Eigen::Matrix<double, 1, 8> N;
   Eigen::Matrix<double, 2, 8> dnat;
   serendipity8(xi, eta, N, dnat);
@@ -72,6 +72,12 @@ Eigen::Matrix<double, 3, 12> dkq_curvature_matrix(const QuadXY& xy, const DkqInt
   B.row(2) = dxy.row(1) * h.Ax + dxy.row(0) * h.Ay;
   return B;
 }
+}  // namespace
+
+Eigen::Matrix<double, 3, 12> dkq_curvature_matrix(const QuadXY& xy, const DkqInterpolation& h, double xi,
+                                                  double eta) {
+  return curvature_matrix(bilinear_point(xy, xi, eta), h, xi, eta);
+}
 
 Mat12 dkq_stiffness(const QuadXY& xy, const Eigen::Matrix3d& Db) {
   const DkqInterpolation h = dkq_interpolation(xy);
@@ -81,7 +87,7 @@ Mat12 dkq_stiffness(const QuadXY& xy, const Eigen::Matrix3d& Db) {
       const double xi = (gi == 0 ? -kGauss2 : kGauss2);
       const double eta = (gj == 0 ? -kGauss2 : kGauss2);
       const BilinearPoint p = bilinear_point(xy, xi, eta);
-      const Eigen::Matrix<double, 3, 12> B = dkq_curvature_matrix(xy, h, xi, eta);
+      const Eigen::Matrix<double, 3, 12> B = curvature_matrix(p, h, xi, eta);
       K.noalias() += p.detJ * B.transpose() * (Db * B);
     }
   }
