@@ -1,0 +1,136 @@
+// Cost of the thin-plate-spline mapping (coupler_core, mapping/thin_plate_spline.hpp) for the
+// paper's sizes: 3600 structural nodes (60 x 60 on the wing) to the 15369 = 141 x 109 fluid
+// surface points, and 3600 -> 3600 (a second, non-coincident 60 x 60 distribution).
+// Stages: build + factor (Phi, QR of P, Cholesky of Q2^T Phi Q2: n^3/3 flops), the interpolation
+// matrix H^T (2 n^2 m flops), one consistent map of 6 components with H (a product) or on the
+// fly (fit + evaluate), and the conservative map on the fly. Google Benchmark; run:
+//   build/bin/bench_tps_mapping            (OMP_NUM_THREADS sets the threads)
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+
+#include "coupler_node/core/mapping/interface_mapping.hpp"
+#include "coupler_node/core/mapping/planar_frame.hpp"
+#include "coupler_node/core/mapping/thin_plate_spline.hpp"
+#include "geometry/wing_planform.hpp"
+
+namespace {
+
+using namespace aero::coupler;
+
+PointMatrix wing_points(int n_chord, int n_span, double chord_clustering) {
+  const aero::geometry::CroppedDeltaPlanform planform;
+  const aero::geometry::SurfaceDistribution dist{n_chord, n_span, chord_clustering, 0.5};
+  const auto pts = aero::geometry::wing_surface_points(planform, dist);
+  PointMatrix p(static_cast<Eigen::Index>(pts.size()), 3);
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    p.row(static_cast<Eigen::Index>(i)) << pts[i].x_m, pts[i].y_m, 0.0;
+  }
+  return p;
+}
+
+struct Case {
+  PointMatrix source, target;
+  PlanarFrame frame;
+  Eigen::MatrixX2d source_plane, target_plane;
+  Eigen::MatrixXd fields;  // 6 smooth components on the source points
+};
+
+const Case& get_case(int target_kind) {
+  static Case cases[2];
+  static bool ready[2] = {false, false};
+  Case& c = cases[target_kind];
+  if (!ready[target_kind]) {
+    c.source = wing_points(60, 60, 0.5);
+    c.target = target_kind == 0 ? wing_points(141, 109, 0.5) : wing_points(60, 60, 0.3);
+    c.frame = fit_planar_frame(c.source, "structure");
+    c.source_plane = c.frame.to_plane(c.source);
+    c.target_plane = c.frame.to_plane(c.target);
+    c.fields.resize(c.source.rows(), 6);
+    for (Eigen::Index i = 0; i < c.source.rows(); ++i) {
+      const double x = c.source(i, 0), y = c.source(i, 1);
+      for (int f = 0; f < 6; ++f) c.fields(i, f) = std::sin((f + 1) * x) * std::cos(3.0 * y);
+    }
+    ready[target_kind] = true;
+  }
+  return c;
+}
+
+void set_label(benchmark::State& state, const Case& c) {
+  state.SetLabel(std::to_string(c.source.rows()) + " -> " + std::to_string(c.target.rows()));
+}
+
+void BM_TpsBuildFactor(benchmark::State& state) {
+  const Case& c = get_case(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    ThinPlateSpline tps(c.source_plane);
+    benchmark::DoNotOptimize(tps.size());
+  }
+  set_label(state, c);
+}
+
+void BM_TpsInterpolationMatrix(benchmark::State& state) {
+  const Case& c = get_case(static_cast<int>(state.range(0)));
+  const ThinPlateSpline tps(c.source_plane);
+  for (auto _ : state) {
+    Eigen::MatrixXd ht = tps.interpolation_matrix_transpose(c.target_plane);
+    benchmark::DoNotOptimize(ht.data());
+  }
+  set_label(state, c);
+}
+
+void BM_MappingBuildTotal(benchmark::State& state) {
+  const Case& c = get_case(static_cast<int>(state.range(0)));
+  MappingOptions o;
+  o.method = MappingMethod::kThinPlateSpline;
+  for (auto _ : state) {
+    InterfaceMapping m(c.source, c.target, o);
+    benchmark::DoNotOptimize(m.target_size());
+  }
+  set_label(state, c);
+}
+
+void BM_ApplyConsistentMatrix(benchmark::State& state) {
+  const Case& c = get_case(static_cast<int>(state.range(0)));
+  MappingOptions o;
+  o.method = MappingMethod::kThinPlateSpline;
+  const InterfaceMapping m(c.source, c.target, o);
+  for (auto _ : state) {
+    Eigen::MatrixXd out = m.map_consistent(c.fields);
+    benchmark::DoNotOptimize(out.data());
+  }
+  set_label(state, c);
+}
+
+void BM_ApplyConsistentOnTheFly(benchmark::State& state) {
+  const Case& c = get_case(static_cast<int>(state.range(0)));
+  const ThinPlateSpline tps(c.source_plane);
+  for (auto _ : state) {
+    Eigen::MatrixXd out = tps.evaluate(tps.fit(c.fields), c.target_plane);
+    benchmark::DoNotOptimize(out.data());
+  }
+  set_label(state, c);
+}
+
+void BM_ApplyConservativeOnTheFly(benchmark::State& state) {
+  const Case& c = get_case(static_cast<int>(state.range(0)));
+  const ThinPlateSpline tps(c.source_plane);
+  const Eigen::MatrixXd g = Eigen::MatrixXd::Ones(c.target.rows(), 6);
+  for (auto _ : state) {
+    Eigen::MatrixXd out = tps.apply_transpose(c.target_plane, g);
+    benchmark::DoNotOptimize(out.data());
+  }
+  set_label(state, c);
+}
+
+// Argument: 0 = 3600 -> 15369 (141 x 109), 1 = 3600 -> 3600.
+BENCHMARK(BM_TpsBuildFactor)->Arg(0)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_TpsInterpolationMatrix)->Arg(0)->Arg(1)->Iterations(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MappingBuildTotal)->Arg(0)->Arg(1)->Iterations(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ApplyConsistentMatrix)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ApplyConsistentOnTheFly)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ApplyConservativeOnTheFly)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();
