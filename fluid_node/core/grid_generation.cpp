@@ -115,7 +115,7 @@ StructuredGrid make_naca0012_ogrid(const AirfoilOGridSpec& s) {
     const double th = 2.0 * pi * i / ni;
     // Blend uniform-in-x with cosine spacing: x = 1/2 (1 + cos th) clusters at both edges.
     const double xc = 0.5 * (1.0 + std::cos(th));
-    const double xu = 1.0 - std::abs(1.0 - th / pi);  // uniform: 1 at TE, 0 at LE
+    const double xu = std::abs(1.0 - th / pi);  // uniform in x: 1 at TE, 0 at LE
     const double x = s.le_clustering * xc + (1.0 - s.le_clustering) * xu;
     sx[static_cast<std::size_t>(i)] = x;
     sz[static_cast<std::size_t>(i)] = (th < pi ? -1.0 : 1.0) * half_thickness(x);

@@ -4,7 +4,7 @@ add_executable(fluid_unit_tests test_grid.cpp test_io.cpp)
 target_link_libraries(fluid_unit_tests PRIVATE fluid_core fluid_io GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
-add_executable(fluid_verification_tests test_free_stream.cpp test_vortex.cpp)
+add_executable(fluid_verification_tests test_free_stream.cpp test_vortex.cpp test_delta_wing.cpp)
 target_link_libraries(fluid_verification_tests PRIVATE fluid_core GTest::gtest_main)
 gtest_discover_tests(fluid_verification_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
 
@@ -15,3 +15,9 @@ gtest_discover_tests(fluid_long_tests PROPERTIES LABELS "long" ENVIRONMENT "OMP_
 # Development driver: steady delta wing iterations with residual/force printout.
 add_executable(fluid_explore_delta explore_delta.cpp)
 target_link_libraries(fluid_explore_delta PRIVATE fluid_core)
+
+# Benchmark (not a test): scripts/bench_fluid.sh
+add_executable(fluid_bench bench_fluid.cpp)
+target_link_libraries(fluid_bench PRIVATE fluid_core benchmark::benchmark)
+add_executable(fluid_explore_naca explore_naca.cpp)
+target_link_libraries(fluid_explore_naca PRIVATE fluid_core)
