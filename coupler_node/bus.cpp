@@ -1,9 +1,128 @@
+// coupler_node on the DDS bus: owns time and orders the two other nodes.
+//
+// Today this is the "transport check" mode (idl/support/transport_check.hpp): honest
+// scaffolding, NOT the coupling scheme. It runs the real protocol at full size: handshake
+// (configuration hashes), both interface meshes, then [coupler] steps x max_subiterations
+// exchanges of
+//     SUBITERATE -> fluid_node       + Displacement on the fluid points
+//     fluid_node -> SurfacePressure  + Status
+//     SUBITERATE -> structure_node   + StructuralLoads on the structure nodes
+//     structure_node -> Displacement + Status
+// then COMMIT each step and STOP at the end, with synthetic values checked exactly on both sides.
+// The coupler issue replaces the marked parts by the mapping, the predictor, the convergence
+// test and the acceleration.
 #include "bus.hpp"
 
-#include <stdexcept>
+#include <algorithm>
+#include <chrono>
+
+#include "log/log.hpp"
+#include "support/bus_setup.hpp"
+#include "support/transport_check.hpp"
+#include "transport/coupling.hpp"
 
 namespace aero::coupler {
-int run_bus(const cli::NodeArgs&, const config::CaseConfig&) {
-  throw std::runtime_error("the coupler's DDS mode is not built yet (foundation issue)");
+
+namespace {
+/// The q-quantile (0..1) of `v` [same unit], by nearest rank; v is reordered.
+double quantile(std::vector<double>& v, double q) {
+  if (v.empty()) return 0.0;
+  const auto k = static_cast<std::size_t>(std::min<double>(v.size() - 1, q * static_cast<double>(v.size())));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
 }
+}  // namespace
+
+int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  using namespace transport;
+  namespace check = bus::check;
+  using Clock = std::chrono::steady_clock;
+  const bus::BusSetup setup = bus::bus_setup(args, cfg, kCouplerNode, check::kMode);
+
+  Session session(setup.session);
+  CouplerLink link(session, {kFluidNode, kStructureNode}, setup.timeout_s);
+  auto& fluid_mesh_in = session.reader<InterfaceMesh>(topics::kFluidMesh, QosKind::latched, {{kFluidNode}});
+  auto& structure_mesh_in = session.reader<InterfaceMesh>(topics::kStructureMesh, QosKind::latched, {{kStructureNode}});
+  auto& to_fluid = session.writer<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kFluidNode}});
+  auto& from_fluid = session.reader<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kFluidNode}});
+  auto& to_structure = session.writer<StructuralLoads>(topics::kStructureLoads, QosKind::bulk, {{kStructureNode}});
+  auto& from_structure =
+      session.reader<Displacement>(topics::kStructureDisplacement, QosKind::bulk, {{kStructureNode}});
+
+  try {
+    link.join();
+    const double timeout = setup.timeout_s;
+    const InterfaceMesh fluid_mesh = session.await(fluid_mesh_in, {0, 0, kFluidNode}, timeout, "the fluid interface mesh");
+    const InterfaceMesh structure_mesh =
+        session.await(structure_mesh_in, {0, 0, kStructureNode}, timeout, "the structure interface mesh");
+    check::verify_mesh(fluid_mesh, check::fluid_mesh(cfg), "fluid interface mesh");
+    check::verify_mesh(structure_mesh, check::structure_mesh(cfg), "structure interface mesh");
+    const std::size_t nf = fluid_mesh.n_points(), ns = structure_mesh.n_points();
+    const int steps = cfg.coupler.steps, subs = cfg.coupler.max_subiterations;
+    const double dt = cfg.coupler.dt_s;
+    log::info("transport check (scaffolding, not the coupling scheme): both nodes joined; fluid mesh ", nf,
+              " points, structure mesh ", ns, " nodes; running ", steps, " steps x ", subs, " subiterations");
+
+    const auto t_start = Clock::now();
+    link.command(CommandKind::init, "", 0, 0, 0.0, dt);
+    for (const auto& node : link.nodes()) link.await_status(node, 0, 0, NodeState::ready);
+
+    Displacement d_fluid;
+    d_fluid.translation_m.resize(3 * nf);
+    d_fluid.rotation_rad.resize(3 * nf);
+    StructuralLoads loads;
+    loads.pressure_jump_pa.resize(ns);
+    std::vector<double> round_trip_ms;
+    round_trip_ms.reserve(static_cast<std::size_t>(steps) * static_cast<std::size_t>(subs));
+
+    for (int step = 1; step <= steps; ++step) {
+      const double t = step * dt;
+      for (int sub = 1; sub <= subs; ++sub) {
+        // --- transport check: synthetic displacement (the predictor / relaxation goes here)
+        check::fill(check::Field::fluid_translation, step, sub, d_fluid.translation_m);
+        check::fill(check::Field::fluid_rotation, step, sub, d_fluid.rotation_rad);
+        // ---
+        const auto t0 = Clock::now();
+        d_fluid.header = session.header(step, sub, t);
+        to_fluid.write(d_fluid);
+        link.command(CommandKind::subiterate, kFluidNode, step, sub, t, dt);
+        const SurfacePressure p =
+            session.await(from_fluid, {step, sub, kFluidNode}, timeout, "the pressure from " + std::string(kFluidNode));
+        round_trip_ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+        link.await_status(kFluidNode, step, sub, NodeState::subiterated);
+        // --- transport check: verify the pressure, synthetic loads (the mapping goes here)
+        check::verify(check::Field::pressure_jump, step, sub, p.pressure_jump_pa, nf, "fluid pressure");
+        check::fill(check::Field::loads, step, sub, loads.pressure_jump_pa);
+        // ---
+        loads.header = session.header(step, sub, t);
+        to_structure.write(loads);
+        link.command(CommandKind::subiterate, kStructureNode, step, sub, t, dt);
+        const Displacement d_structure = session.await(from_structure, {step, sub, kStructureNode}, timeout,
+                                                       "the displacement from " + std::string(kStructureNode));
+        link.await_status(kStructureNode, step, sub, NodeState::subiterated);
+        // --- transport check: verify the displacement (the convergence test goes here)
+        check::verify(check::Field::structure_translation, step, sub, d_structure.translation_m, 3 * ns,
+                      "structure displacement");
+        check::verify(check::Field::structure_rotation, step, sub, d_structure.rotation_rad, 3 * ns,
+                      "structure rotation");
+        // ---
+      }
+      link.command(CommandKind::commit, "", step, 0, t, dt);
+      for (const auto& node : link.nodes()) link.await_status(node, step, 0, NodeState::committed);
+      if (step % 50 == 0 || step == steps) log::info("step ", step, " of ", steps, " committed");
+    }
+    link.stop(steps, steps * dt, "transport check complete");
+    const double wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
+    const std::size_t exchanges = round_trip_ms.size();
+    const double median = quantile(round_trip_ms, 0.5), p95 = quantile(round_trip_ms, 0.95);
+    log::info("transport check passed: ", exchanges, " exchanges (", steps, " steps x ", subs,
+              " subiterations), every value checked; fluid round trip (", 6 * nf, " displacement values out, ", nf,
+              " pressures back) median ", median, " ms, 95th percentile ", p95, " ms; ", wall_s, " s in all");
+    return 0;
+  } catch (const std::exception& e) {
+    link.abort(std::string(kCouplerNode) + " stopped the run: " + e.what());
+    throw;
+  }
+}
+
 }  // namespace aero::coupler

@@ -1,9 +1,86 @@
+// fluid_node on the DDS bus.
+//
+// Today this is the "transport check" mode (idl/support/transport_check.hpp): honest
+// scaffolding, NOT a flow solver. It runs the real protocol at full size (handshake, its
+// interface mesh, every command, a Displacement in and a SurfacePressure out per subiteration)
+// with synthetic values that the coupler checks exactly, and checks the coupler's in turn. The
+// fluid issue replaces the marked body of the SUBITERATE / COMMIT cases by solver calls.
 #include "bus.hpp"
 
-#include <stdexcept>
+#include "log/log.hpp"
+#include "support/bus_setup.hpp"
+#include "support/transport_check.hpp"
+#include "transport/coupling.hpp"
 
 namespace aero::fluid {
-int run_bus(const cli::NodeArgs&, const config::CaseConfig&) {
-  throw std::runtime_error("the fluid node's DDS mode is not built yet (foundation issue)");
+
+int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  using namespace transport;
+  namespace check = bus::check;
+  const bus::BusSetup setup = bus::bus_setup(args, cfg, kFluidNode, check::kMode);
+
+  Session session(setup.session);
+  NodeLink link(session, setup.timeout_s);
+  auto& mesh_out = session.writer<InterfaceMesh>(topics::kFluidMesh, QosKind::latched, {{kCouplerNode}});
+  auto& displacement_in = session.reader<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kCouplerNode}});
+  auto& pressure_out = session.writer<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kCouplerNode}});
+
+  try {
+    link.join();
+    InterfaceMesh mesh = check::fluid_mesh(cfg);
+    mesh.header = session.header(0, 0, 0.0);
+    mesh_out.write(mesh);
+    const std::size_t n = mesh.n_points();
+    log::info("transport check (scaffolding, not a flow solver): joined the run; interface mesh of ", n, " points (",
+              cfg.fluid.grid_points[0], " x ", cfg.fluid.grid_points[1], ")");
+
+    check::Bookkeeping book;
+    SurfacePressure pressure;
+    pressure.pressure_jump_pa.resize(n);
+    for (;;) {
+      const Command c = link.next_command();
+      book.on_command(c);
+      const std::int32_t step = c.header.step, sub = c.header.subiteration;
+      switch (c.kind) {
+        case CommandKind::init:
+          link.report(c, NodeState::ready);
+          break;
+        case CommandKind::subiterate: {
+          const Displacement d = session.await(displacement_in, {step, sub, kCouplerNode}, setup.timeout_s,
+                                               "the displacement of the fluid points");
+          // --- transport check: verify what came, send synthetic pressures (the solver goes here)
+          check::verify(check::Field::fluid_translation, step, sub, d.translation_m, 3 * n, "fluid displacement");
+          check::verify(check::Field::fluid_rotation, step, sub, d.rotation_rad, 3 * n, "fluid rotation");
+          check::fill(check::Field::pressure_jump, step, sub, pressure.pressure_jump_pa);
+          // ---
+          pressure.header = session.header(step, sub, c.header.time_s);
+          pressure_out.write(pressure);
+          link.report(c, NodeState::subiterated);
+          break;
+        }
+        case CommandKind::commit:
+          link.report(c, NodeState::committed);
+          break;
+        case CommandKind::stop:
+          link.report(c, NodeState::stopped, "transport check: " + std::to_string(book.subiterations()) +
+                                                 " displacements checked, " + std::to_string(book.committed_step()) +
+                                                 " steps committed");
+          link.flush(setup.timeout_s);
+          log::info("transport check passed: ", book.subiterations(), " displacements of ", n,
+                    " points checked over ", book.committed_step(), " steps; stopping (", c.reason, ")");
+          return 0;
+        default:
+          throw std::runtime_error(std::string("the transport check mode does not implement ") + to_string(c.kind));
+      }
+    }
+  } catch (const RunAborted&) {
+    throw;  // the coupler knows
+  } catch (const PeerLost&) {
+    throw;  // nobody to tell
+  } catch (const std::exception& e) {
+    link.report_failure(e.what());
+    throw;
+  }
 }
+
 }  // namespace aero::fluid

@@ -1,9 +1,90 @@
+// structure_node on the DDS bus.
+//
+// Today this is the "transport check" mode (idl/support/transport_check.hpp): honest
+// scaffolding, NOT a structural solver. It runs the real protocol at full size (handshake, its
+// interface mesh of the shared wing-surface points, every command, StructuralLoads in and a
+// Displacement out per subiteration) with synthetic values that the coupler checks exactly, and
+// checks the coupler's in turn. The structure issue replaces the marked body of the SUBITERATE /
+// COMMIT cases by the Newmark step.
 #include "bus.hpp"
 
-#include <stdexcept>
+#include "log/log.hpp"
+#include "support/bus_setup.hpp"
+#include "support/transport_check.hpp"
+#include "transport/coupling.hpp"
 
 namespace aero::structure {
-int run_bus(const cli::NodeArgs&, const config::CaseConfig&) {
-  throw std::runtime_error("the structure node's DDS mode is not built yet (foundation issue)");
+
+int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  using namespace transport;
+  namespace check = bus::check;
+  const bus::BusSetup setup = bus::bus_setup(args, cfg, kStructureNode, check::kMode);
+
+  Session session(setup.session);
+  NodeLink link(session, setup.timeout_s);
+  auto& mesh_out = session.writer<InterfaceMesh>(topics::kStructureMesh, QosKind::latched, {{kCouplerNode}});
+  auto& loads_in = session.reader<StructuralLoads>(topics::kStructureLoads, QosKind::bulk, {{kCouplerNode}});
+  auto& displacement_out =
+      session.writer<Displacement>(topics::kStructureDisplacement, QosKind::bulk, {{kCouplerNode}});
+
+  try {
+    link.join();
+    InterfaceMesh mesh = check::structure_mesh(cfg);
+    mesh.header = session.header(0, 0, 0.0);
+    mesh_out.write(mesh);
+    const std::size_t n = mesh.n_points();
+    log::info("transport check (scaffolding, not a structural solver): joined the run; interface mesh of ", n,
+              " nodes (", cfg.case_.surface.n_chord, " x ", cfg.case_.surface.n_span, "), model ", cfg.structure.model,
+              " (not used in this mode)");
+
+    check::Bookkeeping book;
+    Displacement displacement;
+    displacement.translation_m.resize(3 * n);
+    displacement.rotation_rad.resize(3 * n);
+    for (;;) {
+      const Command c = link.next_command();
+      book.on_command(c);
+      const std::int32_t step = c.header.step, sub = c.header.subiteration;
+      switch (c.kind) {
+        case CommandKind::init:
+          link.report(c, NodeState::ready);
+          break;
+        case CommandKind::subiterate: {
+          const StructuralLoads loads =
+              session.await(loads_in, {step, sub, kCouplerNode}, setup.timeout_s, "the loads on the structure nodes");
+          // --- transport check: verify what came, send synthetic displacements (the solver goes here)
+          check::verify(check::Field::loads, step, sub, loads.pressure_jump_pa, n, "structural loads");
+          check::fill(check::Field::structure_translation, step, sub, displacement.translation_m);
+          check::fill(check::Field::structure_rotation, step, sub, displacement.rotation_rad);
+          // ---
+          displacement.header = session.header(step, sub, c.header.time_s);
+          displacement_out.write(displacement);
+          link.report(c, NodeState::subiterated);
+          break;
+        }
+        case CommandKind::commit:
+          link.report(c, NodeState::committed);
+          break;
+        case CommandKind::stop:
+          link.report(c, NodeState::stopped, "transport check: " + std::to_string(book.subiterations()) +
+                                                 " loads checked, " + std::to_string(book.committed_step()) +
+                                                 " steps committed");
+          link.flush(setup.timeout_s);
+          log::info("transport check passed: ", book.subiterations(), " loads of ", n, " nodes checked over ",
+                    book.committed_step(), " steps; stopping (", c.reason, ")");
+          return 0;
+        default:
+          throw std::runtime_error(std::string("the transport check mode does not implement ") + to_string(c.kind));
+      }
+    }
+  } catch (const RunAborted&) {
+    throw;  // the coupler knows
+  } catch (const PeerLost&) {
+    throw;  // nobody to tell
+  } catch (const std::exception& e) {
+    link.report_failure(e.what());
+    throw;
+  }
 }
+
 }  // namespace aero::structure

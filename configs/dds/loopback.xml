@@ -1,0 +1,48 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<!--
+  Cyclone DDS profile for runs on one machine, over the loopback interface only.
+  Used by default (scripts/run.sh, every node without dash-dash-dds-profile) and by every test.
+  Traffic never leaves 127.0.0.1: no multicast, the only peer is the loopback address.
+
+  - ParticipantIndex auto + Peers: unicast discovery needs well-known ports; each participant of a
+    domain takes the first free index (ports 7410 + 250 domain + 2 index and up), and discovery
+    probes indices 0..MaxAutoParticipantIndex. 3 nodes a run, several runs side by side in one
+    domain (partition = run id keeps them apart): 60 leaves room for 20 runs a domain.
+  - Socket buffers: the largest sample is a Displacement of 141 x 109 points
+    (2 x 3 x 15369 doubles = 738 kB); 4 MiB of socket buffer holds several of them in flight.
+  - MaxMessageSize / FragmentSize: fewer, larger datagrams on loopback (MTU 64 kB).
+  - WriterLingerDuration: how long a deleted writer keeps trying to deliver unacknowledged
+    data; short, so that a node exits promptly after a peer died (a clean stop waits for the
+    acknowledgements explicitly).
+  - LeaseDuration: participant lease; writer liveliness (the run's lease, a few seconds) is
+    set per writer by the nodes ([coupler] liveliness_lease_s).
+-->
+<CycloneDDS xmlns="https://cdds.io/config">
+  <Domain Id="any">
+    <General>
+      <Interfaces>
+        <NetworkInterface address="127.0.0.1"/>
+      </Interfaces>
+      <AllowMulticast>false</AllowMulticast>
+      <MaxMessageSize>65000B</MaxMessageSize>
+      <FragmentSize>64000B</FragmentSize>
+    </General>
+    <Discovery>
+      <ParticipantIndex>auto</ParticipantIndex>
+      <MaxAutoParticipantIndex>60</MaxAutoParticipantIndex>
+      <Peers>
+        <Peer address="127.0.0.1"/>
+      </Peers>
+      <LeaseDuration>5s</LeaseDuration>
+    </Discovery>
+    <Internal>
+      <SocketReceiveBufferSize min="1MiB" max="4MiB"/>
+      <SocketSendBufferSize min="1MiB" max="4MiB"/>
+      <WriterLingerDuration>100ms</WriterLingerDuration>
+    </Internal>
+    <Tracing>
+      <Verbosity>warning</Verbosity>
+      <OutputFile>stderr</OutputFile>
+    </Tracing>
+  </Domain>
+</CycloneDDS>

@@ -1,0 +1,46 @@
+#pragma once
+// Errors of the transport layer. Every message says what failed, where (domain, partition, DDS
+// profile) and what to do about it; node_main prints it as the node's one error line.
+#include <string>
+#include <stdexcept>
+
+#include <dds/dds.h>
+
+namespace aero::transport {
+
+/// Any failure of the DDS layer (creating entities, writing, waiting).
+class TransportError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// A node that was part of the run is gone: its liveliness lease expired (killed, hung, or cut
+/// off) or it left without being told to stop.
+class PeerLost : public TransportError {
+ public:
+  PeerLost(std::string node, const std::string& message) : TransportError(message), node_(std::move(node)) {}
+  [[nodiscard]] const std::string& node() const { return node_; }
+
+ private:
+  std::string node_;
+};
+
+/// A node announced a configuration hash different from ours.
+class ConfigMismatch : public TransportError {
+ public:
+  using TransportError::TransportError;
+};
+
+/// The coupler ordered ABORT (another node failed); the message carries its reason.
+class RunAborted : public TransportError {
+ public:
+  using TransportError::TransportError;
+};
+
+/// Throws TransportError("<what>: <dds reason>") when `rc` is a DDS error (< 0); returns rc.
+inline dds_return_t check_dds(dds_return_t rc, const std::string& what) {
+  if (rc < 0) throw TransportError(what + ": " + dds_strretcode(rc));
+  return rc;
+}
+
+}  // namespace aero::transport

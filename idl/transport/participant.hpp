@@ -1,0 +1,55 @@
+#pragma once
+// A DDS domain participant of one node, with the publisher and subscriber of its run.
+//
+// Run isolation: the participant joins DDS domain `domain`, and its publisher and subscriber use
+// the partition `run_id`, so that runs side by side (tests under ctest -j) never see each other's
+// samples, whether they share a domain or not.
+//
+// The Cyclone DDS configuration comes from an XML profile (configs/dds/loopback.xml by default):
+// the constructor sets CYCLONEDDS_URI to it before creating the participant, replacing any value
+// inherited from the environment, so that a node never talks to a network it was not told to.
+#include <map>
+#include <string>
+
+#include "transport/entity.hpp"
+
+namespace aero::transport {
+
+struct ParticipantOptions {
+  std::string node;          ///< this node's name (for messages)
+  int domain = 0;            ///< DDS domain id [0, 230]
+  std::string run_id;        ///< the run; also the DDS partition (no '*' or '?')
+  std::string dds_profile;   ///< Cyclone XML profile path; empty: default_dds_profile()
+};
+
+/// The default profile: $AEROELASTIC_DDS_PROFILE if set, else <source dir>/configs/dds/loopback.xml
+/// (the source dir compiled in as AEROELASTIC_SOURCE_DIR), so that it is found from any cwd.
+std::string default_dds_profile();
+
+class Participant {
+ public:
+  /// Throws TransportError when the profile is missing or Cyclone refuses it or the domain.
+  explicit Participant(ParticipantOptions options);
+
+  [[nodiscard]] dds_entity_t get() const { return participant_.get(); }
+  [[nodiscard]] dds_entity_t publisher() const { return publisher_.get(); }
+  [[nodiscard]] dds_entity_t subscriber() const { return subscriber_.get(); }
+  [[nodiscard]] const ParticipantOptions& options() const { return options_; }
+  /// Absolute path of the DDS profile in use.
+  [[nodiscard]] const std::string& profile() const { return profile_; }
+  /// "domain 7, partition 'run-12', DDS profile /path/loopback.xml", for messages.
+  [[nodiscard]] std::string where() const;
+
+  /// The topic `name` of type `descriptor`, created on first use.
+  dds_entity_t topic(const std::string& name, const dds_topic_descriptor_t* descriptor);
+
+ private:
+  ParticipantOptions options_;
+  std::string profile_;
+  Entity participant_;   // declared first: deleted last (dds_delete also deletes its children)
+  Entity publisher_;
+  Entity subscriber_;
+  std::map<std::string, dds_entity_t> topics_;  // owned by the participant
+};
+
+}  // namespace aero::transport

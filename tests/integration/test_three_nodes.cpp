@@ -1,0 +1,162 @@
+// The three real executables as separate processes over loopback DDS, in the "transport check"
+// mode (scaffolding: synthetic fields, every value checked exactly by its receiver).
+//
+// Each test has its own domain id and run id (partition), so ctest -j runs them side by side.
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <thread>
+#include <unistd.h>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "process.hpp"
+
+namespace aero::test {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+
+const char* const kCase = AERO_SOURCE_DIR "/configs/delta_wing_coarse.toml";
+
+/// One run: its folder, domain and run id, and the three nodes.
+class NodeRun {
+ public:
+  explicit NodeRun(int index) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    run_id_ = std::string("it-") + info->name() + "-" + std::to_string(getpid());
+    domain_ = 1 + static_cast<int>((getpid() * 7 + index) % 99);  // [1, 99], not the default 0
+    dir_ = std::filesystem::temp_directory_path() / ("aero_" + run_id_);
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  ~NodeRun() {
+    nodes_.clear();  // kills and reaps what is still running
+    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir_);
+  }
+
+  /// Starts `node` with the common flags and `extra` (e.g. --set overrides).
+  Process& start(const std::string& node, const std::vector<std::string>& extra) {
+    const std::string exe = node == "fluid_node" ? AERO_FLUID_NODE
+                            : node == "structure_node" ? AERO_STRUCTURE_NODE
+                                                       : AERO_COUPLER_NODE;
+    std::vector<std::string> args = {"--config", kCase, "--domain", std::to_string(domain_), "--run-id", run_id_,
+                                     "--run-dir", dir_.string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    nodes_[node] = std::make_unique<Process>(exe, args, (dir_ / (node + ".log")).string());
+    return *nodes_[node];
+  }
+
+  Process& operator[](const std::string& node) { return *nodes_.at(node); }
+  [[nodiscard]] int domain() const { return domain_; }
+
+  /// Waits until `node`'s log contains `text`; false after `timeout_s`.
+  bool wait_for_log(const std::string& node, const std::string& text, double timeout_s) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    while (std::chrono::steady_clock::now() < deadline) {
+      if ((*this)[node].log().find(text) != std::string::npos) return true;
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    }
+    return false;
+  }
+
+ private:
+  std::string run_id_;
+  int domain_ = 0;
+  std::filesystem::path dir_;
+  std::map<std::string, std::unique_ptr<Process>> nodes_;
+};
+
+std::vector<std::string> sets(std::initializer_list<std::string> kv) {
+  std::vector<std::string> out;
+  for (const auto& s : kv) {
+    out.push_back("--set");
+    out.push_back(s);
+  }
+  return out;
+}
+
+const std::vector<std::string> kNodes = {"fluid_node", "structure_node", "coupler_node"};
+
+TEST(IntegrationThreeNodes, ThousandExchangesOfBaselineSizeFieldsEveryValueChecked) {
+  // 250 steps x 4 subiterations = 1000 exchanges; fluid interface 141 x 109 points (baseline).
+  NodeRun run(0);
+  const auto args = sets({"fluid.grid_points=[141,109,161]", "coupler.steps=250", "coupler.min_subiterations=4",
+                          "coupler.max_subiterations=4"});
+  for (const auto& n : kNodes) run.start(n, args);
+  for (const auto& n : kNodes) EXPECT_EQ(run[n].wait(90.0), 0) << n << " log:\n" << run[n].log();
+  EXPECT_THAT(run["coupler_node"].log(), HasSubstr("transport check passed: 1000 exchanges (250 steps x 4 subiterations)"));
+  EXPECT_THAT(run["coupler_node"].log(), HasSubstr("fluid mesh 15369 points"));
+  EXPECT_THAT(run["fluid_node"].log(), HasSubstr("transport check passed: 1000 displacements of 15369 points checked over 250 steps"));
+  EXPECT_THAT(run["structure_node"].log(), HasSubstr("transport check passed: 1000 loads of"));
+}
+
+/// Starts a long run, SIGKILLs `victim` once the exchange runs, and checks that the two others
+/// exit non-zero within the liveliness lease (+1 s to wind down), naming the victim.
+void kill_and_expect_detection(const std::string& victim, int index) {
+  const double lease_s = 2.0;
+  NodeRun run(index);
+  const auto args = sets({"coupler.steps=100000000", "coupler.liveliness_lease_s=2.0"});
+  for (const auto& n : kNodes) run.start(n, args);
+  ASSERT_TRUE(run.wait_for_log("coupler_node", "both nodes joined", 30.0)) << run["coupler_node"].log();
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto t_kill = std::chrono::steady_clock::now();
+  run[victim].kill(SIGKILL);
+  EXPECT_EQ(run[victim].wait(5.0), 128 + SIGKILL);
+  for (const auto& n : kNodes) {
+    if (n == victim) continue;
+    const int code = run[n].wait(lease_s + 10.0);
+    const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_kill).count();
+    EXPECT_NE(code, 0) << n << " did not fail after " << victim << " was killed";
+    EXPECT_NE(code, -1) << n << " still runs " << after_s << " s after " << victim << " was killed";
+    EXPECT_LE(after_s, lease_s + 1.0) << n << " took " << after_s << " s to notice (lease " << lease_s << " s)";
+    const std::string log = run[n].log();
+    EXPECT_THAT(log, HasSubstr(n + ": error:")) << log;
+    EXPECT_THAT(log, HasSubstr("lost " + victim)) << log;
+  }
+  for (const auto& n : kNodes) EXPECT_FALSE(run[n].running()) << n << " left behind";
+}
+
+TEST(IntegrationFaults, KilledFluidNodeIsDetectedWithinTheLease) { kill_and_expect_detection("fluid_node", 1); }
+TEST(IntegrationFaults, KilledStructureNodeIsDetectedWithinTheLease) { kill_and_expect_detection("structure_node", 2); }
+TEST(IntegrationFaults, KilledCouplerIsDetectedWithinTheLease) { kill_and_expect_detection("coupler_node", 3); }
+
+TEST(IntegrationFaults, ANodeWithAnotherConfigurationIsRefused) {
+  NodeRun run(4);
+  const auto args = sets({"coupler.node_timeout_s=5"});
+  auto fluid_args = args;
+  for (const auto& s : sets({"case.dynamic_pressure_psi=4.0"})) fluid_args.push_back(s);
+  run.start("coupler_node", args);
+  run.start("structure_node", args);
+  run.start("fluid_node", fluid_args);
+  for (const auto& n : kNodes) EXPECT_NE(run[n].wait(20.0), 0) << n << " ran with a mismatched fluid_node";
+  const std::string coupler = run["coupler_node"].log();
+  EXPECT_THAT(coupler, HasSubstr("coupler_node: refusing fluid_node (pid "));
+  EXPECT_THAT(coupler, HasSubstr("configuration hash is"));
+  EXPECT_THAT(coupler, HasSubstr("same --config and --set"));
+  EXPECT_THAT(run["fluid_node"].log(), HasSubstr("refusing coupler_node"));
+  // The structure node is told by the coupler's ABORT, or notices that the coupler left.
+  const std::string structure = run["structure_node"].log();
+  EXPECT_TRUE(structure.find("refusing fluid_node") != std::string::npos ||
+              structure.find("lost coupler_node") != std::string::npos)
+      << structure;
+}
+
+TEST(IntegrationFaults, AMissingNodeIsNamedWithTheDomainAndProfile) {
+  NodeRun run(5);
+  const auto args = sets({"coupler.node_timeout_s=1.5"});
+  run.start("coupler_node", args);
+  run.start("fluid_node", args);
+  EXPECT_EQ(run["coupler_node"].wait(20.0), 1);
+  EXPECT_NE(run["fluid_node"].wait(20.0), 0);
+  const std::string coupler = run["coupler_node"].log();
+  EXPECT_THAT(coupler, HasSubstr("structure_node did not appear within 1.5"));
+  EXPECT_THAT(coupler, HasSubstr("domain " + std::to_string(run.domain())));
+  EXPECT_THAT(coupler, HasSubstr("loopback.xml"));
+  EXPECT_THAT(coupler, Not(HasSubstr("fluid_node did not appear")));
+}
+
+}  // namespace
+}  // namespace aero::test

@@ -1,0 +1,138 @@
+// Session and reader behaviour: the stale/foreign filter, the handshake's refusals and timeouts,
+// the loss of a peer, the DDS profile. Error messages are checked for what a user needs.
+#include <chrono>
+#include <filesystem>
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "test_util.hpp"
+#include "transport/coupling.hpp"
+
+namespace aero::transport {
+namespace {
+
+using ::testing::HasSubstr;
+
+TEST(TransportReader, KeepsOnlyTheCurrentRunStepAndSubiteration) {
+  Session s(test::options("filter"));
+  auto& w = s.writer<SurfacePressure>("t_filter", QosKind::bulk);
+  auto& r = s.reader<SurfacePressure>("t_filter", QosKind::bulk);
+  w.wait_for_readers(1, 10.0);
+  auto send = [&](const std::string& run, std::int32_t step, std::int32_t sub, const std::string& sender) {
+    SurfacePressure p;
+    p.header = {run, step, sub, 0.0, sender};
+    p.pressure_jump_pa = {static_cast<double>(100 * step + sub)};
+    w.write(p);
+  };
+  const std::string run = s.options().run_id;
+  send(run, 3, 1, "fluid_node");      // stale: earlier subiteration
+  send("another-run", 3, 2, "fluid_node");  // foreign
+  send(run, 2, 7, "fluid_node");      // stale: earlier step
+  send(run, 3, 2, "structure_node");  // another sender: kept for its consumer
+  send(run, 3, 2, "fluid_node");      // the one
+  s.wait_until([&] { return r.pending() == 4; }, 10.0, "4 samples of this run");
+  const auto got = r.take({3, 2, "fluid_node"});
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->pressure_jump_pa, std::vector<double>{302.0});
+  EXPECT_EQ(r.dropped(), 3u) << "one foreign and two stale samples must be dropped";
+  EXPECT_EQ(r.pending(), 1u);
+  EXPECT_EQ(r.take({3, 2, "structure_node"})->header.sender, "structure_node");
+  EXPECT_FALSE(r.take({3, 2, "fluid_node"}).has_value());
+}
+
+TEST(TransportHandshake, RefusesAPeerWithAnotherConfigurationHash) {
+  Session coupler(test::options("coupler_node", "1111111111111111"));
+  Session fluid(test::options("fluid_node", "2222222222222222"));
+  fluid.announce(false);
+  coupler.announce(false);
+  try {
+    coupler.await_peers({"fluid_node"}, 10.0);
+    FAIL() << "a peer with another configuration hash was accepted";
+  } catch (const ConfigMismatch& e) {
+    EXPECT_THAT(e.what(), HasSubstr("refusing fluid_node"));
+    EXPECT_THAT(e.what(), HasSubstr("its configuration hash is 2222222222222222, mine is 1111111111111111"));
+    EXPECT_THAT(e.what(), HasSubstr("same --config and --set"));
+  }
+}
+
+TEST(TransportHandshake, NamesTheNodeThatDidNotAppearAndWhere) {
+  Session coupler(test::options("coupler_node"));
+  coupler.announce(false);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    coupler.await_peers({"fluid_node", "structure_node"}, 0.5);
+    FAIL() << "no peer, yet no timeout";
+  } catch (const TransportError& e) {
+    const std::string m = e.what();
+    EXPECT_THAT(m, HasSubstr("fluid_node, structure_node did not appear within 0.5"));
+    EXPECT_THAT(m, HasSubstr("domain " + std::to_string(test::unique_domain())));
+    EXPECT_THAT(m, HasSubstr("partition '" + test::unique_run_id() + "'"));
+    EXPECT_THAT(m, HasSubstr("DDS profile /"));
+    EXPECT_THAT(m, HasSubstr("loopback.xml"));
+  }
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
+}
+
+TEST(TransportLiveliness, APeerThatGoesAwayIsNamed) {
+  Session coupler(test::options("coupler_node"));
+  auto peer = std::make_unique<Session>(test::options("fluid_node"));
+  peer->announce(true);
+  coupler.announce(true);
+  coupler.await_peers({"fluid_node"}, 10.0, true);
+  peer.reset();  // the peer's participant is deleted without a STOP
+  try {
+    coupler.wait_until([] { return false; }, 10.0, "nothing");
+    FAIL() << "the loss of fluid_node went unnoticed";
+  } catch (const PeerLost& e) {
+    EXPECT_EQ(e.node(), "fluid_node");
+    EXPECT_THAT(e.what(), HasSubstr("lost fluid_node (pid "));
+  }
+}
+
+TEST(TransportLiveliness, ARunAbortedByTheCouplerCarriesItsReason) {
+  Session coupler(test::options("coupler_node"));
+  Session fluid(test::options("fluid_node"));
+  CouplerLink c(coupler, {"fluid_node"}, 10.0);
+  NodeLink f(fluid, 10.0);
+  fluid.announce(false);
+  coupler.announce(false);
+  fluid.await_peers({"coupler_node"}, 10.0);
+  coupler.await_peers({"fluid_node"}, 10.0);
+  coupler.await_endpoints(10.0);
+  fluid.await_endpoints(10.0);
+  c.abort("structure_node failed: out of memory");
+  try {
+    f.next_command();
+    FAIL() << "ABORT was not raised";
+  } catch (const RunAborted& e) {
+    EXPECT_THAT(e.what(), HasSubstr("the coupler aborted the run: structure_node failed: out of memory"));
+  }
+}
+
+TEST(TransportProfile, TheDefaultIsTheLoopbackProfileOfTheSourceTree) {
+  const std::string p = default_dds_profile();
+  EXPECT_THAT(p, HasSubstr("configs/dds/loopback.xml"));
+  EXPECT_TRUE(std::filesystem::is_regular_file(p)) << p;
+}
+
+TEST(TransportProfile, AMissingProfileIsAnActionableError) {
+  SessionOptions o = test::options("fluid_node");
+  o.dds_profile = "/nonexistent/profile.xml";
+  try {
+    Session s(o);
+    FAIL() << "a missing profile was accepted";
+  } catch (const TransportError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("DDS profile '/nonexistent/profile.xml' not found"));
+    EXPECT_THAT(e.what(), HasSubstr("--dds-profile"));
+  }
+}
+
+TEST(TransportProfile, ARunIdThatIsNotAPartitionNameIsRefused) {
+  SessionOptions o = test::options("fluid_node");
+  o.run_id = "run*";
+  EXPECT_THROW(Session s(o), TransportError);
+}
+
+}  // namespace
+}  // namespace aero::transport
