@@ -24,7 +24,13 @@ class CholmodShiftInvert {
   [[nodiscard]] Eigen::Index rows() const { return K_.rows(); }
   [[nodiscard]] Eigen::Index cols() const { return K_.cols(); }
   void set_shift(double sigma) {
-    const SparseMatrix A = K_ - sigma * M_;
+    // K and M share one assembly pattern: K - sigma M value by value, no sparse addition.
+    SparseMatrix A = K_;
+    if (A.nonZeros() == M_.nonZeros() && std::equal(A.innerIndexPtr(), A.innerIndexPtr() + A.nonZeros(), M_.innerIndexPtr()))
+      Eigen::Map<Eigen::VectorXd>(A.valuePtr(), A.nonZeros()) -=
+          sigma * Eigen::Map<const Eigen::VectorXd>(M_.valuePtr(), M_.nonZeros());
+    else
+      A = K_ - sigma * M_;
     solver_.analyze(A);
     solver_.factorize(A);
   }

@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "linear_solver.hpp"
 #include "shell_test_util.hpp"
 
 using namespace aero::structure;
@@ -178,4 +179,31 @@ TEST(ShellMass, ConsistentAndLumpedMassCarryTheTotalMass) {
     EXPECT_NEAR(u.dot(M * u), model.total_mass_kg(), 1e-12 * model.total_mass_kg());
     EXPECT_LT((M - M.transpose()).norm(), 1e-15 * M.norm());
   }
+}
+
+TEST(SparseSolvers, CholmodAndUmfpackSolveTheAssembledSystems) {
+  // A clamped plate: CHOLMOD solves K u = f; UMFPACK (the unsymmetric solver of part 2) solves
+  // (K + S) u = f with an unsymmetric S on the same pattern. Residuals at round-off.
+  ShellMesh mesh = rectangle_mesh(1.0, 0.5, 4, 2);
+  for (int j = 0; j <= 2; ++j) mesh.clamped_nodes.push_back(j * 5);
+  const LinearShellModel model = LinearShellModel::clamped(mesh, kMat, {});
+  SparseMatrix K = model.make_matrix();
+  model.assemble_stiffness(K);
+  const Eigen::VectorXd f = model.pressure_load(1.0);
+  SpdSolver chol;
+  chol.analyze(K);
+  chol.factorize(K);
+  const Eigen::VectorXd u = chol.solve(f);
+  EXPECT_LT((K * u - f).norm(), 1e-10 * f.norm());
+  SparseMatrix A = K;
+  for (int k = 0; k < A.outerSize(); ++k)
+    for (SparseMatrix::InnerIterator it(A, k); it; ++it)
+      if (it.row() < it.col()) it.valueRef() *= 1.01;  // unsymmetric, same pattern
+  UnsymmetricSolver lu;
+  lu.analyzePattern(A);
+  lu.factorize(A);
+  ASSERT_EQ(lu.info(), Eigen::Success);
+  const Eigen::VectorXd v = lu.solve(f);
+  EXPECT_LT((A * v - f).norm(), 1e-10 * f.norm());
+  EXPECT_GT((v - u).norm(), 1e-6 * u.norm()) << "the perturbation must matter";
 }
