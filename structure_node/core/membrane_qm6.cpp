@@ -54,7 +54,7 @@ Mat12 qm6_drilling_membrane_stiffness(const QuadXY& xy, const Eigen::Matrix3d& C
         g(3 * a + 1) = -0.5 * p.dN(0, a);
         g(3 * a + 2) = p.N(a);
       }
-      Kd.noalias() += (gamma * dA) * g.transpose() * g;
+      Kd.noalias() += ((gamma * dA) * g.transpose()).lazyProduct(g);
     }
   }
   // Static condensation of the incompatible modes: K = Kcc - Kci Kii^-1 Kic.

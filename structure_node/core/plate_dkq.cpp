@@ -67,9 +67,10 @@ Eigen::Matrix<double, 3, 12> curvature_matrix(const BilinearPoint& p, const DkqI
   serendipity8(xi, eta, N, dnat);
   const Eigen::Matrix<double, 2, 8> dxy = p.J.inverse() * dnat;  // (d/dx; d/dy) of N8
   Eigen::Matrix<double, 3, 12> B;
-  B.row(0) = dxy.row(0) * h.Ax;
-  B.row(1) = dxy.row(1) * h.Ay;
-  B.row(2) = dxy.row(1) * h.Ax + dxy.row(0) * h.Ay;
+  // Small fixed-size products: lazyProduct keeps them coefficient-wise (no dynamic GEMM kernels).
+  B.row(0) = dxy.row(0).lazyProduct(h.Ax);
+  B.row(1) = dxy.row(1).lazyProduct(h.Ay);
+  B.row(2) = dxy.row(1).lazyProduct(h.Ax) + dxy.row(0).lazyProduct(h.Ay);
   return B;
 }
 }  // namespace
@@ -88,7 +89,8 @@ Mat12 dkq_stiffness(const QuadXY& xy, const Eigen::Matrix3d& Db) {
       const double eta = (gj == 0 ? -kGauss2 : kGauss2);
       const BilinearPoint p = bilinear_point(xy, xi, eta);
       const Eigen::Matrix<double, 3, 12> B = curvature_matrix(p, h, xi, eta);
-      K.noalias() += p.detJ * B.transpose() * (Db * B);
+      const Eigen::Matrix<double, 3, 12> DB = (p.detJ * Db).lazyProduct(B);
+      K.noalias() += B.transpose().lazyProduct(DB);
     }
   }
   return K;

@@ -73,8 +73,8 @@ Mat24 shell_local_mass(const ElementFrame& frame, const ShellMaterial& m, MassKi
       Eigen::Matrix<double, 1, 8> N8;
       Eigen::Matrix<double, 2, 8> dN8;
       serendipity8(xi, eta, N8, dN8);
-      const Eigen::Matrix<double, 1, 12> Hx = N8 * h.Ax, Hy = N8 * h.Ay;
-      const Mat12 Mr = (rho_i * dA) * (Hx.transpose() * Hx + Hy.transpose() * Hy);
+      const Eigen::Matrix<double, 1, 12> Hx = N8.lazyProduct(h.Ax), Hy = N8.lazyProduct(h.Ay);
+      const Mat12 Mr = (rho_i * dA) * (Hx.transpose().lazyProduct(Hx) + Hy.transpose().lazyProduct(Hy));
       for (int a = 0; a < 4; ++a)
         for (int b = 0; b < 4; ++b)
           for (int i = 0; i < 3; ++i)
@@ -85,11 +85,12 @@ Mat24 shell_local_mass(const ElementFrame& frame, const ShellMaterial& m, MassKi
 }
 
 Mat24 to_global(const ElementFrame& frame, const Mat24& K_local) {
-  Mat24 K;
+  // K_g = T^T K_l T in two passes over 3-column / 3-row strips (T = diag(R, ..., R)).
   const Eigen::Matrix3d& R = frame.R;
-  for (int I = 0; I < 8; ++I)
-    for (int J = 0; J < 8; ++J)
-      K.block<3, 3>(3 * I, 3 * J).noalias() = R.transpose() * K_local.block<3, 3>(3 * I, 3 * J) * R;
+  const Eigen::Matrix3d Rt = R.transpose();
+  Mat24 KT, K;
+  for (int J = 0; J < 8; ++J) KT.middleCols<3>(3 * J).noalias() = K_local.middleCols<3>(3 * J).lazyProduct(R);
+  for (int I = 0; I < 8; ++I) K.middleRows<3>(3 * I).noalias() = Rt.lazyProduct(KT.middleRows<3>(3 * I));
   return K;
 }
 
