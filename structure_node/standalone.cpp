@@ -27,7 +27,9 @@ std::string num(double v) {
 }
 
 /// The structural mesh the case file asks for ([structure] mesh).
-ShellMesh build_mesh(const config::CaseConfig& cfg) {
+/// Gmsh meshes are also saved as RUN_DIR/structure_mesh.msh (MSH 4.1), to inspect or reuse with
+/// mesh = "file".
+ShellMesh build_mesh(const config::CaseConfig& cfg, const std::string& run_dir) {
   const auto& s = cfg.structure;
   const auto& pf = cfg.case_.planform;
   if (s.mesh == "matched") {
@@ -41,6 +43,8 @@ ShellMesh build_mesh(const config::CaseConfig& cfg) {
     ShellMesh m = io::gmsh_wing_mesh(pf, s.mesh_target_elements, &r);
     log::info("structural mesh: Gmsh unstructured quads, ", r.elements, " elements (requested ", r.requested,
               ", size ", r.size_m, " m after ", r.attempts, " tries), ", m.n_nodes(), " nodes");
+    io::write_msh(run_dir + "/structure_mesh.msh", m);
+    log::info("Gmsh mesh saved as ", run_dir, "/structure_mesh.msh");
     return m;
   }
   std::filesystem::path p(s.mesh_file);
@@ -80,7 +84,7 @@ std::vector<io::VtuField> quality_fields(const ShellMesh& m) {
 
 LinearShellModel build_model(const config::CaseConfig& cfg, const std::string& run_dir) {
   const auto& s = cfg.structure;
-  ShellMesh mesh = build_mesh(cfg);
+  ShellMesh mesh = build_mesh(cfg, run_dir);
   log_quality(mesh);
   io::write_vtu(run_dir + "/structure_mesh.vtu", mesh, {}, quality_fields(mesh));
   const ShellMaterial mat{s.youngs_modulus_pa, s.poisson_ratio, s.thickness_m, s.density_kg_m3};

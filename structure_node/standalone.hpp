@@ -8,7 +8,8 @@
 //        displacement fields to RUN_DIR/structure_static.vtu
 //   --model linear|corotational|von-karman      overrides [structure] model (part 1: linear statics;
 //        the modes are those of the undeformed structure, the same for every model)
-// Both also write RUN_DIR/structure_mesh.vtu with the element quality as cell data.
+// Both also write RUN_DIR/structure_mesh.vtu with the element quality as cell data (and, for
+// mesh = "gmsh", the mesh as RUN_DIR/structure_mesh.msh).
 #include <vector>
 
 #include "cli/node_main.hpp"

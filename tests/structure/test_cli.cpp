@@ -116,3 +116,26 @@ TEST(StructureNodeCli, BadInputFailsWithAClearMessage) {
   EXPECT_NE(log.find("missing.msh"), std::string::npos) << log;
   EXPECT_FALSE(fs::exists(d / "x.json")) << "nothing may be written on failure";
 }
+
+TEST(StructureNodeCli, GmshMeshSavedAndReadBackGivesTheSameModes) {
+  // mesh = "gmsh" saves RUN_DIR/structure_mesh.msh; mesh = "file" on that file must give the
+  // same frequencies (the .msh writer and reader lose nothing that matters).
+  const fs::path d = scratch();
+  std::string log;
+  const std::string base = "--config " + kConfigs + "/delta_wing_coarse.toml --modal 4 --run-dir " + (d / "g").string();
+  ASSERT_EQ(run(base + " --set structure.mesh=gmsh --set structure.mesh_target_elements=262 --json " +
+                    (d / "g.json").string(),
+                &log),
+            0)
+      << log;
+  ASSERT_TRUE(fs::exists(d / "g" / "structure_mesh.msh"));
+  ASSERT_EQ(run(base + " --set structure.mesh=file --set structure.mesh_file=\\\"" + (d / "g" / "structure_mesh.msh").string() +
+                    "\\\" --json " + (d / "f.json").string(),
+                &log),
+            0)
+      << log;
+  const auto fg = numbers_after(slurp(d / "g.json"), "\"frequencies_hz\""), ff = numbers_after(slurp(d / "f.json"), "\"frequencies_hz\"");
+  ASSERT_EQ(fg.size(), 4u);
+  ASSERT_EQ(ff.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(ff[k], fg[k], 1e-8 * fg[k]) << "mode " << k + 1;
+}
