@@ -18,7 +18,7 @@ struct FluidSection {
   double slot_thickness_c = 5e-5;   ///< wing slot thickness dz [root chords] (paper: 0.00005), (0, 0.01]
   double wall_spacing_c = 5e-5;     ///< first normal grid spacing at the wing plane [root chords], (0, 0.1]
   double dissipation_k2 = 0.5;      ///< JST second-difference coefficient [-], [0, 4]
-  double dissipation_k4 = 1.0 / 64.0;  ///< JST fourth-difference coefficient [-], [0, 0.25]
+  double dissipation_k4 = 1.0 / 32.0;  ///< JST fourth-difference coefficient [-], [0, 0.25]
   double implicit_dissipation = 2.0;   ///< implicit/explicit dissipation ratio [-], [0, 10]
   double phi = 0.5;                 ///< time scheme (paper Eq. 3): 0.5 second order, 0 first order [-], [0, 1]
   int subiterations = 3;            ///< Newton-like subiterations per time step [-], [1, 100]

@@ -25,7 +25,7 @@ namespace aero::fluid {
 struct SchemeParameters {
   double gamma = 1.4;                     ///< ratio of specific heats [-]
   double k2 = 0.5;                        ///< JST second-difference coefficient kappa_2 [-]
-  double k4 = 1.0 / 64.0;                 ///< JST fourth-difference coefficient kappa_4 [-]
+  double k4 = 1.0 / 32.0;                 ///< JST fourth-difference coefficient kappa_4 [-]
   double implicit_dissipation = 2.0;      ///< implicit/explicit dissipation ratio on the left-hand side [-]
   double phi = 0.5;                       ///< time scheme of Eq. 3: 0.5 second order, 0 first order [-]
 };

@@ -74,8 +74,12 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
   fill_ghosts(g, x, ws.ext);
 
   const int kl = g.slot ? g.slot->k_lower : -100;
-  // Central difference of f along d at (i,j,k); one-sided on the faces of the wing slot.
-  auto diff = [&](const double* f, std::size_t stride_f, std::size_t comp, int d, int i, int j, int k) {
+  // Central difference of f along d at (i,j,k); with `cut`, one-sided on the faces of the wing slot.
+  // The area vectors use the uncut operator everywhere: an operator that changed between cut and
+  // uncut columns would not commute with the xi and eta differences and would break the
+  // free-stream identity at the nodes next to the planform edges. Only 1/J is one-sided (the
+  // nodes on the slot faces are wall nodes, whose own flux balance is never used).
+  auto diff = [&](const double* f, std::size_t stride_f, std::size_t comp, int d, int i, int j, int k, bool cut = false) {
     std::array<int, 3> q{i, j, k};
     auto val = [&](int s) {
       std::array<int, 3> r = q;
@@ -83,7 +87,7 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
       return f[stride_f * x.idx(r[0], r[1], r[2]) + comp];
     };
     const int s = q[static_cast<std::size_t>(d)];
-    if (d == 2 && g.cut(i, j)) {
+    if (cut && d == 2 && g.cut(i, j)) {
       if (k == kl) return val(s) - val(s - 1);
       if (k == kl + 1) return val(s + 1) - val(s);
     }
@@ -117,7 +121,7 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
       for (int i = 0; i < g.n[0]; ++i) {
         double t[3][3];
         for (int d = 0; d < 3; ++d)
-          for (int c = 0; c < 3; ++c) t[d][c] = diff(ws.ext.data(), 3, static_cast<std::size_t>(c), d, i, j, k);
+          for (int c = 0; c < 3; ++c) t[d][c] = diff(ws.ext.data(), 3, static_cast<std::size_t>(c), d, i, j, k, true);
         const double jinv = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1]) -
                             t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0]) +
                             t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);

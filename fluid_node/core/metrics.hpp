@@ -12,8 +12,11 @@
 //   (xi_x/J)_xi + (eta_x/J)_eta + (zeta_x/J)_zeta = 0
 // holds discretely (the difference operators commute) and a uniform stream is preserved to round-off
 // on any grid. Coordinates are extended by two ghost layers (periodic images, or linear
-// extrapolation, which makes the central difference at a face one-sided). Across the wing slot the
-// zeta difference is one-sided on each face, as the flux difference is (grid.hpp).
+// extrapolation, which makes the central difference at a face one-sided). The area vectors are
+// differenced straight across the wing slot (an operator that changes between cut and uncut
+// columns does not commute and breaks the identity next to the planform edges); the slot normal
+// zeta_hat contains no zeta difference and is exactly the face normal. 1/J on the slot faces is
+// one-sided (those are wall nodes).
 //
 // Grid motion (fluid issue part 2) enters through grid velocities x_t (3 per node): the time
 // metrics are xi_t/J = -(x_t . xi_hat), and the GCL term is differenced with the same operators.

@@ -60,3 +60,26 @@ TEST(FreeStream, PreservedOnDeltaWingGridWithoutWing) {
 
 }  // namespace
 }  // namespace aero::fluid
+
+namespace aero::fluid {
+namespace {
+
+TEST(FreeStream, AlignedWingSlotAtZeroIncidenceStaysUniform) {
+  // At alpha = 0 the zero-thickness wing is aligned with the stream: the uniform flow satisfies
+  // the slot wall conditions exactly, and the one-sided differencing on the slot faces keeps it.
+  DeltaWingGridSpec spec;
+  spec.n = {41, 31, 45};
+  spec.surface.n_chord = 21;
+  spec.surface.n_span = 17;
+  spec.wall_spacing = 2e-3;
+  EulerSolver s(make_delta_wing_grid(spec), SchemeParameters{}, FreeStream{0.87, 0.0});
+  s.apply_boundary_conditions();
+  const std::vector<double> u0 = s.state();
+  for (int it = 0; it < 50; ++it) s.steady_iteration(10.0);
+  double m = 0.0;
+  for (std::size_t q = 0; q < u0.size(); ++q) m = std::max(m, std::abs(s.state()[q] - u0[q]));
+  EXPECT_LT(m, 1e-12) << "the aligned wing disturbs the uniform stream";
+}
+
+}  // namespace
+}  // namespace aero::fluid
