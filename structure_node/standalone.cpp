@@ -84,6 +84,9 @@ std::vector<io::VtuField> quality_fields(const ShellMesh& m) {
 
 LinearShellModel build_model(const config::CaseConfig& cfg, const std::string& run_dir) {
   const auto& s = cfg.structure;
+  config::write_resolved_config(cfg, run_dir + "/structure_resolved.toml");
+  log::info("resolved configuration of ", cfg.file, " (hash ", cfg.hash_hex(), ") written to ", run_dir,
+            "/structure_resolved.toml");
   ShellMesh mesh = build_mesh(cfg, run_dir);
   log_quality(mesh);
   io::write_vtu(run_dir + "/structure_mesh.vtu", mesh, {}, quality_fields(mesh));
