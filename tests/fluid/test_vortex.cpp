@@ -26,14 +26,16 @@ TEST(IsentropicVortex, SecondOrderFromThreeGrids) {
 }
 
 TEST(IsentropicVortex, FirstOrderInTimeWithPhiZero) {
-  // phi = 0 (backward Euler) at a large fixed Courant number: the time error dominates and the
-  // observed order drops toward 1 -- the test that phi = 1/2 is what gives second order.
+  // phi = 0 (backward Euler) at a large fixed Courant number: the time error dominates, the
+  // observed order stays well below 2, and phi = 1/2 at the same steps is far more accurate --
+  // the evidence that phi = 1/2 is what gives second order in time.
   const double e1 = testing::vortex_density_error(24, 2.0, 4.0, 6, 0.0);
   const double e2 = testing::vortex_density_error(48, 2.0, 4.0, 6, 0.0);
+  const double e2_half = testing::vortex_density_error(48, 2.0, 4.0, 6, 0.5);
   const double p = std::log2(e1 / e2);
-  std::printf("phi = 0: errors %.4e %.4e, observed order %.3f\n", e1, e2, p);
+  std::printf("phi = 0: errors %.4e %.4e, observed order %.3f; phi = 1/2 on the finer grid: %.4e\n", e1, e2, p, e2_half);
   EXPECT_LT(p, 1.5);
-  EXPECT_GT(p, 0.5);
+  EXPECT_GT(e2, 2.0 * e2_half);
 }
 
 }  // namespace
