@@ -2,7 +2,8 @@
 // oscillation that grows and saturates. Its envelope solves the Landau (Stuart-Landau) amplitude
 // equation da/dt = sigma a (1 - a^2 / A^2), whose exact solution is
 //   a(t) = A / sqrt(1 + (A^2 / a0^2 - 1) e^{-2 sigma t})
-// (Landau & Lifshitz, Fluid Mechanics, sec. 26), so the settled amplitude is A exactly.
+// (the Landau equation: Landau & Lifshitz, Fluid Mechanics, 2nd ed. 1987, sec. 26), so the
+// settled amplitude is A exactly.
 #include <gtest/gtest.h>
 
 #include <cmath>

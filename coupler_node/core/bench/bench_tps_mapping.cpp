@@ -99,6 +99,10 @@ void BM_ApplyConsistentMatrix(benchmark::State& state) {
     Eigen::MatrixXd out = m.map_consistent(c.fields);
     benchmark::DoNotOptimize(out.data());
   }
+  // Accuracy check at this size: a linear field must be reproduced exactly (round-off) [m].
+  const Eigen::MatrixXd lin_s = (0.01 + 0.05 * c.source.col(0).array() - 0.2 * c.source.col(1).array()).matrix();
+  const Eigen::MatrixXd lin_t = (0.01 + 0.05 * c.target.col(0).array() - 0.2 * c.target.col(1).array()).matrix();
+  state.counters["linear_max_err_m"] = (m.map_consistent(lin_s) - lin_t).cwiseAbs().maxCoeff();
   set_label(state, c);
 }
 

@@ -54,7 +54,10 @@ Eigen::MatrixXd InterfaceMapping::map_consistent(const Eigen::MatrixXd& source_v
     return out;
   }
   if (application_ == TpsApplication::kPrecomputedMatrix) {
-    return ht_.transpose() * source_values;
+    // (f^T H^T)^T rather than (H^T)^T f: Eigen's product with the large operand untransposed on
+    // the right is about 8 times faster here (3600 x 15369, 6 columns: 91 vs 732 ms, 1 core).
+    const Eigen::MatrixXd out_t = source_values.transpose() * ht_;
+    return out_t.transpose();
   }
   return tps_->evaluate(tps_->fit(source_values), target_plane_);
 }

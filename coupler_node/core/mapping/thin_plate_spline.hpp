@@ -46,7 +46,8 @@ struct TpsCoefficients {
 class ThinPlateSpline {
  public:
   /// Throws std::invalid_argument when there are fewer than 3 centres, a coordinate is not
-  /// finite, two centres coincide (distance < 1e-8 of the point-set radius; the message names
+  /// finite, two centres coincide (distance < 1e-8 in the given coordinates, i.e. 1e-8 of the
+  /// point-set radius for the scaled in-plane coordinates; the message names
   /// both), the centres are collinear, or the factorization fails.
   explicit ThinPlateSpline(Eigen::MatrixX2d centres);
 
