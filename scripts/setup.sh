@@ -26,6 +26,7 @@ packages=(
   cmake g++ make pkg-config
   libeigen3-dev            # dense and sparse linear algebra
   libsuitesparse-dev       # CHOLMOD / UMFPACK sparse factorizations
+  libopenblas0-serial      # optimised single-threaded BLAS/LAPACK under CHOLMOD (4x faster than reference BLAS)
   libspectra-dev           # shift-invert Lanczos eigen-solver
   cyclonedds-dev cyclonedds-tools   # DDS C API and idlc
   libtomlplusplus-dev      # TOML case files
