@@ -17,11 +17,12 @@ struct AirfoilResult {
   int iterations = 0;
 };
 
-inline AirfoilResult run_naca0012(int n_around, int n_normal, int max_iterations, double cfl, bool verbose) {
+inline AirfoilResult run_naca0012(int n_around, int n_normal, int max_iterations, double cfl, bool verbose,
+                                  double wall_spacing = 0.0) {
   AirfoilOGridSpec spec;
   spec.n_around = n_around;
   spec.n_normal = n_normal;
-  spec.wall_spacing = 4e-3 * 49.0 / n_normal * 193.0 / n_around;
+  spec.wall_spacing = wall_spacing > 0.0 ? wall_spacing : 4e-3 * 49.0 / n_normal * 193.0 / n_around;
   EulerSolver s(make_naca0012_ogrid(spec), SchemeParameters{}, FreeStream{0.8, 1.25 * std::numbers::pi / 180.0});
   s.apply_boundary_conditions();
   ForceReference ref;

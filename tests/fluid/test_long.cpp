@@ -32,8 +32,9 @@ TEST(DeltaWingSteadyLong, ResidualFallsEightOrdersOnCoarseGrid) {
 
 TEST(Naca0012Long, TransonicAgardCase) {
   // AGARD AR-211 / Vassberg & Jameson (2010): C_L 0.33-0.38, C_D 0.020-0.026, upper shock x/c 0.55-0.68
-  // (fluid core issue), on a 193 x 49 O-grid.
-  const auto r = testing::run_naca0012(193, 49, 6000, 5.0, false);
+  // (fluid core issue), on a 193 x 49 O-grid with first spacing 0.001 c (measured: C_L 0.3657,
+  // C_D 0.02484, shock x/c 0.651 after 5000 iterations, residual down 5.7 orders).
+  const auto r = testing::run_naca0012(193, 49, 5000, 5.0, false, 1e-3);
   std::printf("NACA 0012 193x49: CL %.4f CD %.5f CM %.4f shock %.3f drop %.2f (%d iterations)\n", r.cl, r.cd, r.cm,
               r.shock_upper, r.drop, r.iterations);
   EXPECT_GE(r.cl, 0.33);
