@@ -6,6 +6,9 @@
 #include <benchmark/benchmark.h>
 #include <omp.h>
 
+#include <time.h>
+
+#include <chrono>
 #include <cmath>
 #include <memory>
 
@@ -33,26 +36,43 @@ EulerSolver& medium_solver() {
   return *s;
 }
 
-void set_counters(benchmark::State& st, const EulerSolver& s) {
+double process_cpu_seconds() {
+  timespec t{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
+// Wall-clock and process-CPU (all threads) microseconds per grid point per call; on a loaded
+// machine the CPU figure divided by the thread count is the better estimate of the unloaded time.
+struct PerPoint {
+  std::chrono::steady_clock::time_point t0 = std::chrono::steady_clock::now();
+  double c0 = process_cpu_seconds();
+};
+
+void set_counters(benchmark::State& st, const EulerSolver& s, const PerPoint& t) {
   const double np = static_cast<double>(s.grid().points());
-  st.counters["us_per_point"] = benchmark::Counter(np * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  st.counters["bytes_per_point"] = static_cast<double>(s.bytes_allocated()) / np;
-  st.counters["points"] = np;
+  const double n = static_cast<double>(st.iterations());
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t.t0).count();
+  st.counters["wall_us_per_pt"] = 1e6 * wall / (n * np);
+  st.counters["cpu_us_per_pt"] = 1e6 * (process_cpu_seconds() - t.c0) / (n * np);
+  st.counters["bytes_per_pt"] = static_cast<double>(s.bytes_allocated()) / np;
 }
 
 void BM_Subiteration(benchmark::State& st) {
   omp_set_num_threads(static_cast<int>(st.range(0)));
   auto& s = medium_solver();
   s.begin_step();
+  PerPoint t;
   for (auto _ : st) benchmark::DoNotOptimize(s.subiteration(0.01, 0.01));
-  set_counters(st, s);
+  set_counters(st, s, t);
 }
 
 void BM_Residual(benchmark::State& st) {
   omp_set_num_threads(static_cast<int>(st.range(0)));
   auto& s = medium_solver();
+  PerPoint t;
   for (auto _ : st) s.compute_residual(0.01);
-  set_counters(st, s);
+  set_counters(st, s, t);
 }
 
 void BM_Sweep(benchmark::State& st) {
@@ -61,8 +81,9 @@ void BM_Sweep(benchmark::State& st) {
   const int d = static_cast<int>(st.range(1));
   s.compute_residual(0.01);
   s.scale_residual(0.0, 0.01);
+  PerPoint t;
   for (auto _ : st) s.implicit_sweep(d);
-  set_counters(st, s);
+  set_counters(st, s, t);
 }
 
 void BM_UpdateAndBoundaryConditions(benchmark::State& st) {
@@ -71,12 +92,13 @@ void BM_UpdateAndBoundaryConditions(benchmark::State& st) {
   s.compute_residual(0.01);
   s.scale_residual(0.0, 0.01);
   for (int d = 0; d < 3; ++d) s.implicit_sweep(d);
+  PerPoint t;
   for (auto _ : st) {
     s.update();
     s.apply_boundary_conditions();
     s.check_positivity();
   }
-  set_counters(st, s);
+  set_counters(st, s, t);
 }
 
 BENCHMARK(BM_Subiteration)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
