@@ -87,11 +87,19 @@ while ((${#remaining[@]})); do
     wait "${pid[$n]}"; rc=$?
     if ((rc != 0)) && ((status == 0)); then
       status=$rc
-      msg=$(grep -m1 "^$n: error:" "$out/$n.log" || tail -n 1 "$out/$n.log")
+      msg=$(grep -m1 "^$n: error:" "$out/$n.log" || true)
+      if [ -z "$msg" ]; then
+        if ((rc > 128)); then msg="killed by signal $((rc - 128))"; else msg=$(tail -n 1 "$out/$n.log"); fi
+      fi
       echo "run.sh: $n failed (exit $rc): $msg" >&2
       echo "run.sh: logs in $out" >&2
-      # Give the others a lease to notice and exit on their own, then stop them.
-      sleep 5
+      # Give the others a few seconds (a liveliness lease) to notice and exit, then stop them.
+      for _ in $(seq 50); do
+        alive=0
+        for m in "${nodes[@]}"; do kill -0 "${pid[$m]}" 2>/dev/null && alive=1; done
+        ((alive)) || break
+        sleep 0.1
+      done
       stop_all
       exit "$status"
     fi

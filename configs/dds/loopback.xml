@@ -9,7 +9,10 @@
     probes indices 0..MaxAutoParticipantIndex. 3 nodes a run, several runs side by side in one
     domain (partition = run id keeps them apart): 60 leaves room for 20 runs a domain.
   - Socket buffers: the largest sample is a Displacement of 141 x 109 points
-    (2 x 3 x 15369 doubles = 738 kB); 4 MiB of socket buffer holds several of them in flight.
+    (2 x 3 x 15369 doubles = 738 kB); up to 4 MiB of socket buffer holds several of them in
+    flight. min="default": where the kernel allows less (net.core.rmem_max, wmem_max; Debian's
+    default is 208 KiB) Cyclone takes what it gets instead of refusing to start; reliable
+    retransmission then covers the overflow, at some cost in round-trip time.
   - MaxMessageSize / FragmentSize: fewer, larger datagrams on loopback (MTU 64 kB).
   - WriterLingerDuration: how long a deleted writer keeps trying to deliver unacknowledged
     data; short, so that a node exits promptly after a peer died (a clean stop waits for the
@@ -36,8 +39,8 @@
       <LeaseDuration>5s</LeaseDuration>
     </Discovery>
     <Internal>
-      <SocketReceiveBufferSize min="1MiB" max="4MiB"/>
-      <SocketSendBufferSize min="1MiB" max="4MiB"/>
+      <SocketReceiveBufferSize min="default" max="4MiB"/>
+      <SocketSendBufferSize min="default" max="4MiB"/>
       <WriterLingerDuration>100ms</WriterLingerDuration>
     </Internal>
     <Tracing>

@@ -1,6 +1,8 @@
 #include "transport/session.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <thread>
 #include <unistd.h>
 
 #include "transport/error.hpp"
@@ -103,6 +105,7 @@ void Session::await_peers(const std::vector<std::string>& peers, double timeout_
         continue;
       }
       const Announcement& a = it->second;
+      if (a.config_hash != options_.config_hash || a.mode != options_.mode) deliver_announcement(peers, 2.0);
       if (a.config_hash != options_.config_hash)
         throw ConfigMismatch(options_.node + ": refusing " + describe(p) + ": its configuration hash is " +
                              a.config_hash + ", mine is " + options_.config_hash +
@@ -123,6 +126,27 @@ void Session::await_peers(const std::vector<std::string>& peers, double timeout_
                            " (start every node with the same --domain, --run-id and --dds-profile; see its log)");
     waitset_.wait(std::min(left, 0.1));
   }
+}
+
+void Session::deliver_announcement(const std::vector<std::string>& peers, double timeout_s) {
+  const auto t0 = std::chrono::steady_clock::now();
+  // Wait (briefly) for the peers that have not announced yet, so that they hear of this node.
+  for (;;) {
+    scan_announcements();
+    const bool all = std::all_of(peers.begin(), peers.end(), [&](const std::string& p) { return announced_.count(p) > 0; });
+    if (all || seconds_since(t0) >= timeout_s) break;
+    waitset_.wait(std::min(0.05, timeout_s - seconds_since(t0)));
+  }
+  // Then until every node that announced has matched this announcement and acknowledged it.
+  const auto t1 = std::chrono::steady_clock::now();
+  const double ack_s = 1.0;
+  dds_publication_matched_status_t st{};
+  // (this node's own reader counts: it matches locally and is among the announced)
+  while (dds_get_publication_matched_status(announce_writer_.get(), &st) == DDS_RETCODE_OK &&
+         st.current_count < announced_.size() && seconds_since(t1) < ack_s)
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  const double left = std::max(0.0, ack_s - seconds_since(t1));
+  dds_wait_for_acks(announce_writer_.get(), static_cast<dds_duration_t>(left * 1e9));
 }
 
 void Session::await_endpoints(double timeout_s) {

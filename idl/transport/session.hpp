@@ -113,6 +113,10 @@ class Session {
   /// Reads the announcement reader's instances: records new announcements and which ones are gone.
   void scan_announcements();
   [[nodiscard]] std::string describe(const std::string& node) const;
+  /// Before refusing a peer: wait for `peers` to appear and make sure they received this node's
+  /// announcement, so that they refuse it too (by hash) or notice it leave, instead of waiting
+  /// for it to appear. At most `timeout_s` [s].
+  void deliver_announcement(const std::vector<std::string>& peers, double timeout_s);
 
   SessionOptions options_;
   Participant participant_;  // first: destroyed last

@@ -27,7 +27,7 @@ class NodeRun {
   explicit NodeRun(int index) {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     run_id_ = std::string("it-") + info->name() + "-" + std::to_string(getpid());
-    domain_ = 1 + static_cast<int>((getpid() * 7 + index) % 99);  // [1, 99], not the default 0
+    domain_ = 150 + index;  // one domain a test (150..155): never shared within a ctest run
     dir_ = std::filesystem::temp_directory_path() / ("aero_" + run_id_);
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);

@@ -2,6 +2,8 @@
 // the loss of a peer, the DDS profile. Error messages are checked for what a user needs.
 #include <chrono>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -114,6 +116,19 @@ TEST(TransportProfile, TheDefaultIsTheLoopbackProfileOfTheSourceTree) {
   const std::string p = default_dds_profile();
   EXPECT_THAT(p, HasSubstr("configs/dds/loopback.xml"));
   EXPECT_TRUE(std::filesystem::is_regular_file(p)) << p;
+}
+
+TEST(TransportProfile, TheLoopbackProfileNeverLeavesTheLoopbackInterface) {
+  std::ifstream f(default_dds_profile());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string xml = ss.str();
+  EXPECT_THAT(xml, HasSubstr("<AllowMulticast>false</AllowMulticast>"));
+  EXPECT_THAT(xml, HasSubstr("<ParticipantIndex>auto</ParticipantIndex>"));
+  std::size_t n = 0;
+  for (std::size_t at = xml.find("address=\""); at != std::string::npos; at = xml.find("address=\"", at + 1), ++n)
+    EXPECT_EQ(xml.substr(at + 9, 10), "127.0.0.1\"") << "a non-loopback address in the loopback profile";
+  EXPECT_EQ(n, 2u) << "the interface and the one peer";
 }
 
 TEST(TransportProfile, AMissingProfileIsAnActionableError) {

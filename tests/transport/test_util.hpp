@@ -16,8 +16,8 @@ inline std::string unique_run_id() {
   return std::string("unit-") + info->name() + "-" + std::to_string(getpid());
 }
 
-/// A domain id in [100, 199] that depends on the process id.
-inline int unique_domain() { return 100 + static_cast<int>(getpid() % 100); }
+/// A domain id in [100, 139] that depends on the process id (integration tests use 150..155).
+inline int unique_domain() { return 100 + static_cast<int>(getpid() % 40); }
 
 inline SessionOptions options(const std::string& node, const std::string& hash = "0123456789abcdef") {
   SessionOptions o;
