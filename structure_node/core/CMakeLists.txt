@@ -21,6 +21,7 @@ add_library(structure_core
   mesh_quality.cpp
   dof_map.cpp
   sparse_assembler.cpp
+  corotational_element.cpp
   linear_shell_model.cpp
   modal_analysis.cpp
   linear_statics.cpp)

@@ -1,0 +1,190 @@
+#include "corotational_element.hpp"
+
+#include <stdexcept>
+
+#include "jet.hpp"
+
+namespace aero::structure {
+
+namespace {
+
+template <class S> using V3 = std::array<S, 3>;
+
+template <class S> V3<S> operator-(const V3<S>& a, const V3<S>& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+template <class S> V3<S> operator+(const V3<S>& a, const V3<S>& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+template <class S, class T> V3<S> scaled(const T& s, const V3<S>& a) { return {s * a[0], s * a[1], s * a[2]}; }
+template <class S> S dot(const V3<S>& a, const V3<S>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+template <class S> V3<S> cross(const V3<S>& a, const V3<S>& b) {
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+/// The best-fit element frame of element_frame.hpp (rows e1, e2, e3 of R_c) and the centroid,
+/// on node positions of any scalar type.
+template <class S>
+void corotated_frame(const std::array<V3<S>, 4>& x, std::array<V3<S>, 3>& e, V3<S>& c) {
+  c = scaled(0.25, x[0] + x[1] + x[2] + x[3]);
+  const V3<S> n = cross(x[2] - x[0], x[3] - x[1]);
+  e[2] = scaled(rsqrt(dot(n, n)), n);
+  V3<S> a = scaled(0.5, (x[1] - x[0]) + (x[2] - x[3]));
+  a = a - scaled(dot(a, e[2]), e[2]);
+  e[0] = scaled(rsqrt(dot(a, a)), a);
+  e[1] = cross(e[2], e[0]);
+}
+
+/// g(x) = asin(sqrt(x)) / sqrt(x) and its first two derivatives: the factor theta / sin(theta)
+/// of the rotation log as a function of x = sin^2(theta) (theta in [0, 90 deg)).
+void asin_ratio(double x, double& g0, double& g1, double& g2) {
+  if (x < 1e-3) {  // Taylor series of asin(r)/r in x = r^2 (error below 1e-16 here)
+    g0 = 1.0 + x * (1.0 / 6.0 + x * (3.0 / 40.0 + x * (5.0 / 112.0 + x * (35.0 / 1152.0 + x * 63.0 / 2816.0))));
+    g1 = 1.0 / 6.0 + x * (3.0 / 20.0 + x * (15.0 / 112.0 + x * (35.0 / 288.0 + x * 315.0 / 2816.0)));
+    g2 = 3.0 / 20.0 + x * (15.0 / 56.0 + x * (105.0 / 288.0 + x * 945.0 / 2112.0));
+    return;
+  }
+  const double r = std::sqrt(x), q = 1.0 / std::sqrt(1.0 - x);
+  g0 = std::asin(r) / r;
+  // g' = (1/(2x)) (1/sqrt(1-x) - g);  g'' = -g'/x + (1/(2x)) (q^3/2 - g').
+  g1 = 0.5 / x * (q - g0);
+  g2 = -g1 / x + 0.5 / x * (0.5 * q * q * q - g1);
+}
+
+/// Rotation vector of the (near-identity, angle < 90 deg) rotation Q: theta = g(|v|^2) v with v
+/// the axial vector of the skew part of Q.
+template <int N> V3<Jet<N>> rotation_log_jet(const std::array<V3<Jet<N>>, 3>& Q) {
+  const V3<Jet<N>> v = {0.5 * (Q[2][1] - Q[1][2]), 0.5 * (Q[0][2] - Q[2][0]), 0.5 * (Q[1][0] - Q[0][1])};
+  const double trace = Q[0][0].v + Q[1][1].v + Q[2][2].v;
+  if (!(0.5 * (trace - 1.0) > 0.0))
+    throw std::runtime_error(
+        "co-rotational element: a deformational rotation exceeds 90 degrees (refine the mesh or reduce the load step)");
+  const Jet<N> s2 = dot(v, v);
+  double g0, g1, g2;
+  asin_ratio(s2.v, g0, g1, g2);
+  const Jet<N> g = chain(s2, g0, g1, g2);
+  return {g * v[0], g * v[1], g * v[2]};
+}
+
+// Global element DOF of the translation variable 3a + k (a node, k component).
+constexpr int translation_dof(int j) { return 6 * (j / 3) + j % 3; }
+
+struct Kinematics {
+  Vec24 d;      // deformational displacements, element frame
+  Mat24 B;      // dd/dq
+  Mat24 K_geo;  // sum_i lambda_i d^2 d_i / dq^2 (when lambda is given)
+};
+
+// Evaluates d and B and, with kSecond, the stress-stiffening matrix sum_i f_l,i d^2 d_i / dq^2
+// (f_l = K_local d, contracted stage by stage once d is known).
+template <bool kSecond>
+void kinematics(const ElementFrame& frame0, const CorotationalNodes& nodes, const Mat24* K_local, Vec24& d, Mat24& B,
+                Mat24* K_geo) {
+  using J12 = Jet<12>;
+  using J15 = Jet<15>;
+  std::array<V3<J12>, 4> x;
+  for (int a = 0; a < 4; ++a)
+    for (int k = 0; k < 3; ++k) x[a][k] = J12::variable(nodes.x(a, k), 3 * a + k);
+  std::array<V3<J12>, 3> e;
+  V3<J12> c;
+  corotated_frame(x, e, c);
+
+  B.setZero();
+  // Translational deformational displacements u_d,a,i = e_i . (x_a - c) - X0_a,i.
+  std::array<J12, 12> du;
+  for (int a = 0; a < 4; ++a) {
+    const V3<J12> r = x[a] - c;
+    const double X0[3] = {frame0.xy(a, 0), frame0.xy(a, 1), frame0.warp_m(a)};
+    for (int i = 0; i < 3; ++i) {
+      du[3 * a + i] = dot(e[i], r);
+      d(6 * a + i) = du[3 * a + i].v - X0[i];
+      for (int j = 0; j < 12; ++j) B(6 * a + i, translation_dof(j)) = du[3 * a + i].g(j);
+    }
+  }
+  // Rotational: theta_d,a = log(R_c exp([phi]x) R_a R_0^T) at phi = 0, phi the variables 12..14.
+  static constexpr int kIdentity12[12] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11};
+  std::array<V3<J15>, 3> e15;
+  for (int i = 0; i < 3; ++i)
+    for (int k = 0; k < 3; ++k) e15[i][k] = lift<15>(e[i][k], kIdentity12);
+  std::array<V3<J15>, 4> dth;
+  for (int a = 0; a < 4; ++a) {
+    // E = I + [phi]x + [phi]x^2 / 2 (exact to second order at phi = 0).
+    std::array<V3<J15>, 3> E;
+    const J15 p[3] = {J15::variable(0.0, 12), J15::variable(0.0, 13), J15::variable(0.0, 14)};
+    const V3<J15> S[3] = {{J15(0.0), -p[2], p[1]}, {p[2], J15(0.0), -p[0]}, {-p[1], p[0], J15(0.0)}};
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) {
+        J15 s2 = S[i][0] * S[0][j] + S[i][1] * S[1][j] + S[i][2] * S[2][j];
+        E[i][j] = S[i][j] + 0.5 * s2;
+        if (i == j) E[i][j].v += 1.0;
+      }
+    // P = R_c E (rows of R_c are e_i), Q = P C with C = R_a R_0^T constant.
+    const Eigen::Matrix3d C = nodes.R[a] * frame0.R.transpose();
+    std::array<V3<J15>, 3> P, Q;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) P[i][j] = e15[i][0] * E[0][j] + e15[i][1] * E[1][j] + e15[i][2] * E[2][j];
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) Q[i][j] = C(0, j) * P[i][0] + C(1, j) * P[i][1] + C(2, j) * P[i][2];
+    dth[a] = rotation_log_jet(Q);
+    for (int i = 0; i < 3; ++i) {
+      d(6 * a + 3 + i) = dth[a][i].v;
+      for (int j = 0; j < 12; ++j) B(6 * a + 3 + i, translation_dof(j)) = dth[a][i].g(j);
+      for (int k = 0; k < 3; ++k) B(6 * a + 3 + i, 6 * a + 3 + k) = dth[a][i].g(12 + k);
+    }
+  }
+  if constexpr (kSecond) {
+    const Vec24 lambda = (*K_local) * d;  // f_l
+    K_geo->setZero();
+    Eigen::Matrix<double, 12, 12> Ht = Eigen::Matrix<double, 12, 12>::Zero();
+    for (int a = 0; a < 4; ++a)
+      for (int i = 0; i < 3; ++i) Ht.noalias() += lambda(6 * a + i) * du[3 * a + i].H;
+    for (int i = 0; i < 12; ++i)
+      for (int j = 0; j < 12; ++j) (*K_geo)(translation_dof(i), translation_dof(j)) += Ht(i, j);
+    for (int a = 0; a < 4; ++a) {
+      Eigen::Matrix<double, 15, 15> Hr = lambda(6 * a + 3) * dth[a][0].H;
+      Hr.noalias() += lambda(6 * a + 4) * dth[a][1].H;
+      Hr.noalias() += lambda(6 * a + 5) * dth[a][2].H;
+      int dof[15];
+      for (int j = 0; j < 12; ++j) dof[j] = translation_dof(j);
+      for (int k = 0; k < 3; ++k) dof[12 + k] = 6 * a + 3 + k;
+      for (int i = 0; i < 15; ++i)
+        for (int j = 0; j < 15; ++j) (*K_geo)(dof[i], dof[j]) += Hr(i, j);
+    }
+  }
+}
+
+}  // namespace
+
+Vec24 corotational_deformation(const ElementFrame& frame0, const CorotationalNodes& nodes) {
+  Vec24 d;
+  Mat24 B;
+  kinematics<false>(frame0, nodes, nullptr, d, B, nullptr);
+  return d;
+}
+
+double corotational_element(const ElementFrame& frame0, const Mat24& K_local, const CorotationalNodes& nodes,
+                            Vec24& f, Mat24* K, Mat24* B_out) {
+  Vec24 d;
+  Mat24 B;
+  if (K) {
+    kinematics<true>(frame0, nodes, &K_local, d, B, K);  // K holds the stress-stiffening part
+  } else {
+    kinematics<false>(frame0, nodes, nullptr, d, B, nullptr);
+  }
+  const Vec24 fl = K_local * d;
+  f.noalias() = B.transpose() * fl;
+  if (K) {
+    const Mat24 KlB = K_local * B;
+    K->noalias() += B.transpose() * KlB;
+    for (int a = 0; a < 4; ++a) {
+      const Eigen::Vector3d m = f.segment<3>(6 * a + 3);
+      // -1/2 [m]x on the rotation block of node a.
+      (*K)(6 * a + 3, 6 * a + 4) += 0.5 * m.z();
+      (*K)(6 * a + 3, 6 * a + 5) -= 0.5 * m.y();
+      (*K)(6 * a + 4, 6 * a + 3) -= 0.5 * m.z();
+      (*K)(6 * a + 4, 6 * a + 5) += 0.5 * m.x();
+      (*K)(6 * a + 5, 6 * a + 3) += 0.5 * m.y();
+      (*K)(6 * a + 5, 6 * a + 4) -= 0.5 * m.x();
+    }
+  }
+  if (B_out) *B_out = B;
+  return 0.5 * d.dot(fl);
+}
+
+}  // namespace aero::structure

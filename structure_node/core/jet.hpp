@@ -1,0 +1,110 @@
+#pragma once
+// Second-order forward automatic differentiation over a fixed number N of variables: a "jet"
+// carries a value, its gradient and its (symmetric) Hessian, so that one evaluation of a smooth
+// kinematic map gives the map, its Jacobian and its second derivatives exactly (to round-off).
+// Used for the co-rotational element kinematics (corotational_element.hpp), where the second
+// derivatives of the deformational displacements are the stress-stiffening (geometric) terms of the
+// consistent tangent. Fixed-size Eigen storage: no allocation.
+#include <cmath>
+
+#include <Eigen/Core>
+
+namespace aero::structure {
+
+template <int N>
+struct Jet {
+  using Grad = Eigen::Matrix<double, N, 1>;
+  using Hess = Eigen::Matrix<double, N, N>;
+  double v = 0.0;
+  Grad g = Grad::Zero();
+  Hess H = Hess::Zero();
+
+  Jet() = default;
+  Jet(double value) : v(value) {}  // NOLINT: constants promote implicitly
+  /// The independent variable number i with value `value`.
+  static Jet variable(double value, int i) {
+    Jet j(value);
+    j.g(i) = 1.0;
+    return j;
+  }
+};
+
+template <int N> Jet<N> operator+(const Jet<N>& a, const Jet<N>& b) {
+  Jet<N> r;
+  r.v = a.v + b.v;
+  r.g = a.g + b.g;
+  r.H = a.H + b.H;
+  return r;
+}
+template <int N> Jet<N> operator-(const Jet<N>& a, const Jet<N>& b) {
+  Jet<N> r;
+  r.v = a.v - b.v;
+  r.g = a.g - b.g;
+  r.H = a.H - b.H;
+  return r;
+}
+template <int N> Jet<N> operator-(const Jet<N>& a) {
+  Jet<N> r;
+  r.v = -a.v;
+  r.g = -a.g;
+  r.H = -a.H;
+  return r;
+}
+template <int N> Jet<N> operator*(double s, const Jet<N>& a) {
+  Jet<N> r;
+  r.v = s * a.v;
+  r.g = s * a.g;
+  r.H = s * a.H;
+  return r;
+}
+template <int N> Jet<N> operator*(const Jet<N>& a, double s) { return s * a; }
+/// Product rule to second order: (ab)'' = a b'' + b a'' + a' b'^T + b' a'^T.
+template <int N> Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
+  Jet<N> r;
+  r.v = a.v * b.v;
+  r.g = a.v * b.g + b.v * a.g;
+  r.H.noalias() = a.v * b.H + b.v * a.H;
+  r.H.noalias() += a.g * b.g.transpose();
+  r.H.noalias() += b.g * a.g.transpose();
+  return r;
+}
+template <int N> Jet<N>& operator+=(Jet<N>& a, const Jet<N>& b) {
+  a.v += b.v;
+  a.g += b.g;
+  a.H += b.H;
+  return a;
+}
+
+/// Chain rule of a scalar function f with f(a.v) = f0, f'(a.v) = f1, f''(a.v) = f2.
+template <int N> Jet<N> chain(const Jet<N>& a, double f0, double f1, double f2) {
+  Jet<N> r;
+  r.v = f0;
+  r.g = f1 * a.g;
+  r.H.noalias() = f1 * a.H;
+  r.H.noalias() += f2 * (a.g * a.g.transpose());
+  return r;
+}
+
+/// 1 / sqrt(x), x > 0.
+template <int N> Jet<N> rsqrt(const Jet<N>& a) {
+  const double s = 1.0 / std::sqrt(a.v);
+  return chain(a, s, -0.5 * s * s * s, 0.75 * s * s * s * s * s);
+}
+
+// Plain doubles take the same code path as jets in the templated kinematics.
+inline double rsqrt(double x) { return 1.0 / std::sqrt(x); }
+inline double value_of(double x) { return x; }
+template <int N> double value_of(const Jet<N>& a) { return a.v; }
+
+/// Lifts a jet over N variables into one over M >= N variables: variable i of `a` becomes
+/// variable map[i] of the result.
+template <int M, int N> Jet<M> lift(const Jet<N>& a, const int (&map)[N]) {
+  Jet<M> r(a.v);
+  for (int i = 0; i < N; ++i) {
+    r.g(map[i]) = a.g(i);
+    for (int j = 0; j < N; ++j) r.H(map[i], map[j]) = a.H(i, j);
+  }
+  return r;
+}
+
+}  // namespace aero::structure

@@ -1,0 +1,137 @@
+// Co-rotational element: consistent tangent against central differences of the internal force
+// at a strongly deformed state, invariance under a finite rigid rotation, the projector.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include <Eigen/Geometry>
+
+#include "corotational_element.hpp"
+#include "rotation.hpp"
+#include "shell_element.hpp"
+
+using namespace aero::structure;
+
+namespace {
+
+// A warped, distorted quad [m] and a steel-like plate.
+QuadXYZ test_quad() {
+  QuadXYZ X;
+  X << 0.0, 0.0, 0.0, 1.1, -0.1, 0.02, 1.2, 0.9, -0.01, -0.1, 1.0, 0.015;
+  return X;
+}
+const ShellMaterial kMat{2.0e11, 0.3, 0.01, 7800.0};
+
+// A strongly deformed state: a large rigid rotation (about 60 degrees) times finite
+// deformations of ~10% strain and ~0.3 rad relative rotations.
+CorotationalNodes deformed(const QuadXYZ& X) {
+  const Eigen::Matrix3d Rr = rotation_exp(Eigen::Vector3d(0.5, -0.7, 0.6));
+  CorotationalNodes n;
+  const double du[4][6] = {{0.01, -0.02, 0.05, 0.1, -0.2, 0.05},
+                           {0.08, 0.03, -0.12, -0.25, 0.15, -0.1},
+                           {-0.05, 0.1, 0.2, 0.3, 0.1, 0.08},
+                           {0.03, -0.06, -0.07, -0.1, -0.3, 0.02}};
+  for (int a = 0; a < 4; ++a) {
+    const Eigen::Vector3d u(du[a][0], du[a][1], du[a][2]), th(du[a][3], du[a][4], du[a][5]);
+    n.x.row(a) = (Rr * (X.row(a).transpose() + u) + Eigen::Vector3d(0.3, -0.2, 0.5)).transpose();
+    n.R[a] = Rr * rotation_exp(th);
+  }
+  return n;
+}
+
+// The state moved by the global-DOF increment h e_j: translation or spatial rotation increment.
+CorotationalNodes perturbed(const CorotationalNodes& n, int j, double h) {
+  CorotationalNodes p = n;
+  const int a = j / 6, k = j % 6;
+  if (k < 3) p.x(a, k) += h;
+  else p.R[a] = rotation_exp(h * Eigen::Vector3d::Unit(k - 3)) * n.R[a];
+  return p;
+}
+
+}  // namespace
+
+TEST(CorotationalElement, TangentMatchesCentralDifferenceAtStronglyDeformedState) {
+  // K = df/dq along x_a += dq, R_a <- exp(dphi) R_a; central differences with h = 1e-6 have a
+  // truncation error ~h^2 |f'''| and a round-off ~eps |f| / h, both far below 1e-6 of |K|.
+  const QuadXYZ X = test_quad();
+  const ElementFrame f0 = flat_element_frame(X);
+  const Mat24 Kl = shell_local_stiffness(f0, kMat, {});
+  const CorotationalNodes n = deformed(X);
+  Vec24 f;
+  Mat24 K;
+  corotational_element(f0, Kl, n, f, &K);
+  Mat24 Kfd;
+  const double h = 1e-6;
+  for (int j = 0; j < 24; ++j) {
+    Vec24 fp, fm;
+    corotational_element(f0, Kl, perturbed(n, j, h), fp, nullptr);
+    corotational_element(f0, Kl, perturbed(n, j, -h), fm, nullptr);
+    Kfd.col(j) = (fp - fm) / (2.0 * h);
+  }
+  const double rel = (K - Kfd).norm() / Kfd.norm();
+  std::printf("|f| = %.4e, |K| = %.4e, |K - K_fd| / |K_fd| = %.3e\n", f.norm(), K.norm(), rel);
+  EXPECT_LT(rel, 1e-6);
+  // The stress-stiffening terms matter at this state: without them the error would be large.
+  Mat24 B;
+  corotational_element(f0, Kl, n, f, nullptr, &B);
+  const Mat24 Km = B.transpose() * Kl * B;
+  EXPECT_GT((Km - Kfd).norm() / Kfd.norm(), 1e-3);
+}
+
+TEST(CorotationalElement, FiniteRigidRotationRotatesInternalForces) {
+  // A 90-degree rigid rotation about an in-plane axis (x) of the deformed element: forces and
+  // moments rotate with it, their magnitudes unchanged (to round-off).
+  const QuadXYZ X = test_quad();
+  const ElementFrame f0 = flat_element_frame(X);
+  const Mat24 Kl = shell_local_stiffness(f0, kMat, {});
+  const CorotationalNodes n = deformed(X);
+  const Eigen::Matrix3d Q = rotation_exp(Eigen::Vector3d(0.5 * M_PI, 0.0, 0.0));
+  CorotationalNodes r = n;
+  for (int a = 0; a < 4; ++a) {
+    r.x.row(a) = (Q * n.x.row(a).transpose()).transpose();
+    r.R[a] = Q * n.R[a];
+  }
+  Vec24 f, fr;
+  Mat24 K, Kr;
+  const double E = corotational_element(f0, Kl, n, f, &K);
+  const double Er = corotational_element(f0, Kl, r, fr, &Kr);
+  Vec24 f_expected;
+  for (int b = 0; b < 8; ++b) f_expected.segment<3>(3 * b) = Q * f.segment<3>(3 * b);
+  std::printf("|f| = %.6e, |f_rot| = %.6e, |f_rot - Q f| = %.3e, energy %.6e / %.6e\n", f.norm(), fr.norm(),
+              (fr - f_expected).norm(), E, Er);
+  EXPECT_LT((fr - f_expected).norm(), 1e-12 * f.norm());
+  EXPECT_NEAR(fr.norm(), f.norm(), 1e-12 * f.norm());
+  EXPECT_NEAR(Er, E, 1e-12 * E);
+  for (int a = 0; a < 4; ++a) EXPECT_NEAR(fr.segment<3>(6 * a).norm(), f.segment<3>(6 * a).norm(), 1e-12 * f.norm());
+}
+
+TEST(CorotationalElement, ProjectorFiltersRigidMotionAndUndeformedIsStressFree) {
+  const QuadXYZ X = test_quad();
+  const ElementFrame f0 = flat_element_frame(X);
+  const Mat24 Kl = shell_local_stiffness(f0, kMat, {});
+  // Undeformed: d = 0, f = 0 and K = T^T K_l T (the linear element).
+  CorotationalNodes n0{X, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(),
+                           Eigen::Matrix3d::Identity()}};
+  Vec24 f;
+  Mat24 K, B;
+  corotational_element(f0, Kl, n0, f, &K);
+  EXPECT_LT(f.norm(), 1e-6);
+  EXPECT_LT((K - to_global(f0, Kl)).norm(), 1e-9 * K.norm());
+  // At a deformed state, B annihilates the six infinitesimal rigid motions about the current
+  // configuration: translations t and spins w (dx_a = w x x_a, dphi_a = w).
+  const CorotationalNodes n = deformed(X);
+  corotational_element(f0, Kl, n, f, nullptr, &B);
+  for (int k = 0; k < 6; ++k) {
+    Vec24 r = Vec24::Zero();
+    for (int a = 0; a < 4; ++a) {
+      if (k < 3) r(6 * a + k) = 1.0;
+      else {
+        const Eigen::Vector3d w = Eigen::Vector3d::Unit(k - 3);
+        r.segment<3>(6 * a) = w.cross(Eigen::Vector3d(n.x.row(a).transpose()));
+        r.segment<3>(6 * a + 3) = w;
+      }
+    }
+    EXPECT_LT((B * r).norm(), 1e-12 * B.norm()) << "rigid mode " << k;
+  }
+}
