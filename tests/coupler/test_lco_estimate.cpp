@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -65,18 +66,22 @@ TEST(LcoEstimate, GrowthPhaseIsNotSettled) {
 
 TEST(LcoEstimate, NoisySignalUncertaintyCoversTheTruth) {
   // Noise of 0.5 % of A: the half peak to peak is biased up by the noise at the peaks (of the
-  // order of its standard deviation), so A is required within 1 %; the frequency within 0.1 %
-  // and within 3 uncertainties.
+  // order of its standard deviation), so A is required within 1 %; the frequency within 0.1 %;
+  // both within 3 of their estimated uncertainties.
   std::vector<double> t, y;
   history(6.0, 1e-3, 5e-3 * kA, t, y);
   LcoOptions o;
   o.cycles = 10;
   const LcoEstimate e = estimate_lco(t, y, o);
+  std::printf("noisy LCO: A = %.6e +- %.1e m (true %.1e), f = %.5f +- %.5f Hz (true %.1f)\n",
+              e.amplitude, e.amplitude_uncertainty, kA, e.frequency_Hz,
+              e.frequency_uncertainty_Hz, kF);
   EXPECT_TRUE(e.settled);
   EXPECT_NEAR(e.amplitude, kA, 0.01 * kA);
   EXPECT_NEAR(e.frequency_Hz, kF, 1e-3 * kF);
   EXPECT_LE(std::abs(e.frequency_Hz - kF), 3.0 * e.frequency_uncertainty_Hz + 1e-9);
   EXPECT_GT(e.amplitude_uncertainty, 0.0);
+  EXPECT_LE(std::abs(e.amplitude - kA), 3.0 * e.amplitude_uncertainty);
 }
 
 TEST(LcoEstimate, TooFewCyclesIsRefused) {

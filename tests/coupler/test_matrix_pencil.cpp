@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 
@@ -63,6 +64,9 @@ TEST(MatrixPencil, RecoversDampingAndFrequencyInNoise) {
   o.singular_value_threshold = 1e-2;
   const auto modes = matrix_pencil(y, 1e-3, o);
   ASSERT_GE(modes.size(), 2u);
+  std::printf("matrix pencil in noise: %zu modes; f = %.5f, %.5f Hz; sigma = %.4f, %.4f /s\n",
+              modes.size(), modes[0].frequency_Hz, modes[1].frequency_Hz,
+              modes[0].growth_rate_per_s, modes[1].growth_rate_per_s);
   EXPECT_NEAR(modes[0].frequency_Hz, 12.0, 0.01);
   EXPECT_NEAR(modes[0].growth_rate_per_s, 1.5, 0.05);
   EXPECT_NEAR(modes[0].amplitude, 1.0, 0.005);
