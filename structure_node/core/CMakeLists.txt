@@ -22,6 +22,10 @@ add_library(structure_core
   dof_map.cpp
   sparse_assembler.cpp
   corotational_element.cpp
+  von_karman_element.cpp
+  follower_pressure.cpp
+  nonlinear_shell_model.cpp
+  newton_statics.cpp
   linear_shell_model.cpp
   modal_analysis.cpp
   linear_statics.cpp)

@@ -159,7 +159,7 @@ Vec24 corotational_deformation(const ElementFrame& frame0, const CorotationalNod
 }
 
 double corotational_element(const ElementFrame& frame0, const Mat24& K_local, const CorotationalNodes& nodes,
-                            Vec24& f, Mat24* K, Mat24* B_out) {
+                            Vec24& f, Mat24* K, Mat24* B_out, bool spin_correction) {
   Vec24 d;
   Mat24 B;
   if (K) {
@@ -172,7 +172,7 @@ double corotational_element(const ElementFrame& frame0, const Mat24& K_local, co
   if (K) {
     const Mat24 KlB = K_local * B;
     K->noalias() += B.transpose() * KlB;
-    for (int a = 0; a < 4; ++a) {
+    for (int a = 0; a < 4 && spin_correction; ++a) {
       const Eigen::Vector3d m = f.segment<3>(6 * a + 3);
       // -1/2 [m]x on the rotation block of node a.
       (*K)(6 * a + 3, 6 * a + 4) += 0.5 * m.z();

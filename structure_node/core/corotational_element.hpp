@@ -51,7 +51,9 @@ Vec24 corotational_deformation(const ElementFrame& frame0, const CorotationalNod
 /// Internal force (global frame) [N, N m] and, when K != nullptr, the consistent tangent.
 /// K_local: the small-strain element stiffness in the undeformed element frame. Returns the
 /// strain energy 1/2 d^T K_l d [J].
+/// spin_correction = false leaves out the -1/2 [m_a]x terms: K is then the symmetric part of the
+/// consistent tangent (for the CHOLMOD solves; exact at equilibrium without applied moments).
 double corotational_element(const ElementFrame& frame0, const Mat24& K_local, const CorotationalNodes& nodes,
-                            Vec24& f, Mat24* K, Mat24* B = nullptr);
+                            Vec24& f, Mat24* K, Mat24* B = nullptr, bool spin_correction = true);
 
 }  // namespace aero::structure

@@ -5,7 +5,8 @@ add_executable(structure_unit_tests test_material.cpp test_element.cpp test_mesh
 target_link_libraries(structure_unit_tests PRIVATE structure_core GTest::gtest_main)
 gtest_discover_tests(structure_unit_tests PROPERTIES LABELS unit)
 
-add_executable(structure_verification_tests test_plate_modes.cpp test_statics.cpp)
+add_executable(structure_verification_tests test_plate_modes.cpp test_statics.cpp
+  test_nonlinear_statics.cpp)
 target_link_libraries(structure_verification_tests PRIVATE structure_core GTest::gtest_main)
 gtest_discover_tests(structure_verification_tests PROPERTIES LABELS verification)
 

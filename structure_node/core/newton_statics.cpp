@@ -1,0 +1,135 @@
+#include "newton_statics.hpp"
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+
+namespace aero::structure {
+
+NewtonSolver::NewtonSolver(const NonlinearShellModel& model, NewtonOptions options)
+    : model_(model), opt_(options), K_(model.base().make_matrix()) {}
+
+NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual) {
+  NewtonReport rep;
+  Eigen::VectorXd r(model_.n_free()), dq;
+  double e0 = 0.0, e_last = 0.0;
+  for (int it = 0;; ++it) {
+    const NewtonSolver::Scale sc = residual(s, r, &K_);
+    const double floor = opt_.roundoff_factor * std::numeric_limits<double>::epsilon() * sc.magnitude;
+    const double scale = opt_.force_tol * sc.external + floor;
+    const double rn = r.norm();
+    rep.iterations = it;
+    rep.residual_n = rn;
+    rep.force_scale = sc.external;
+    if (!std::isfinite(rn)) {
+      rep.failure = "the residual is not finite (NaN or Inf)";
+      return rep;
+    }
+    const bool force_ok = rn <= scale;
+    // At the round-off floor nothing more can be gained (the energy norm is then round-off too).
+    if (force_ok && (it == 0 || e_last <= opt_.energy_tol * e0 || rn <= floor)) {
+      rep.converged = true;
+      return rep;
+    }
+    if (it == opt_.max_iterations) {
+      std::ostringstream o;
+      o << "no convergence in " << it << " iterations (|r| = " << rn << " N, tolerance " << scale
+        << " N)";
+      rep.failure = o.str();
+      return rep;
+    }
+    bool solved = false;
+    if (opt_.tangent == TangentKind::symmetric) {
+      if (!spd_) {
+        spd_ = std::make_unique<SpdSolver>();
+        spd_->analyze(K_);
+      }
+      try {
+        spd_->factorize(K_);
+        dq = -spd_->solve(r);
+        solved = true;
+      } catch (const std::runtime_error&) {
+        // Not positive definite (compressive membrane forces, past a limit point): LU instead.
+        spd_.reset();
+      }
+    }
+    if (!solved) {
+      if (!lu_) {
+        lu_ = std::make_unique<UnsymmetricSolver>();
+        lu_->analyzePattern(K_);
+      }
+      lu_->factorize(K_);
+      if (lu_->info() != Eigen::Success) {
+        rep.failure = "UMFPACK factorization of the tangent failed (singular?)";
+        return rep;
+      }
+      dq = -lu_->solve(r);
+    }
+    const double e = std::abs(dq.dot(r));
+    if (it == 0) e0 = e;
+    e_last = e;
+    model_.apply_increment(s, dq);
+  }
+}
+
+std::vector<StaticStep> solve_static_path(const NonlinearShellModel& model, const LoadCase& load,
+                                          const std::vector<double>& targets, const NewtonOptions& newton,
+                                          const LoadStepping& stepping) {
+  NewtonSolver solver(model, newton);
+  const bool load_stiffness = newton.tangent == TangentKind::consistent;
+  const bool has_nodal = load.nodal.size() == model.n_free();
+  Eigen::VectorXd fp(model.n_free()), fi(model.n_free());
+  double lambda = 0.0;
+  auto residual = [&](const ShellState& s, Eigen::VectorXd& r, SparseMatrix* K) {
+    double magnitude = 0.0;
+    model.internal_force(s, fi, K, newton.tangent, &magnitude);
+    r = fi;
+    if (has_nodal) r -= lambda * load.nodal;
+    double scale = has_nodal ? std::abs(lambda) * load.nodal.norm() : 0.0;
+    if (load.pressure_pa != 0.0) {
+      model.pressure_force(s, lambda * load.pressure_pa, fp, load_stiffness ? K : nullptr);
+      r -= fp;
+      scale = std::max(scale, fp.norm());
+    }
+    return NewtonSolver::Scale{scale, magnitude};
+  };
+
+  std::vector<StaticStep> out;
+  ShellState s = model.initial_state();
+  double done = 0.0, inc = stepping.max_increment;
+  int total_iterations = 0, successes = 0;
+  for (const double target : targets) {
+    while (done < target) {
+      const double step = std::min(inc, target - done);
+      ShellState trial = s;
+      lambda = done + step;
+      NewtonReport rep;
+      try {
+        rep = solver.solve(trial, residual);
+      } catch (const std::runtime_error& e) {  // e.g. an element rotated beyond its frame
+        rep.converged = false;
+        rep.failure = e.what();
+      }
+      if (rep.converged) {
+        s = std::move(trial);
+        done = lambda;
+        total_iterations += rep.iterations;
+        if (++successes >= 2) inc = std::min(stepping.max_increment, 2.0 * inc);
+        continue;
+      }
+      successes = 0;
+      inc = 0.5 * step;
+      if (inc < stepping.min_increment) {
+        std::ostringstream o;
+        o << "static solution failed: " << rep.failure << " at load factor " << lambda
+          << " with the step cut to below " << stepping.min_increment << "; last converged load factor " << done;
+        throw StaticFailure(o.str(), done);
+      }
+    }
+    out.push_back({done, s, total_iterations});
+  }
+  return out;
+}
+
+}  // namespace aero::structure

@@ -1,0 +1,94 @@
+#pragma once
+// Newton-Raphson for the geometrically nonlinear models: the generic solver (residual and tangent
+// from a callback, used by the statics below and by Newmark) and static load stepping with
+// automatic step cutting.
+//
+// Convergence (both required): force residual |r| <= force_tol * |f_ext| + roundoff_factor * eps *
+// sum_e |f_e| (the second term is the round-off floor of the assembled internal force) and energy
+// norm |dq . r| <= energy_tol * |dq_0 . r_0| of the last increment (Bathe, "Finite Element
+// Procedures", 1996, Sec. 8.4.3).
+#include <functional>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "linear_solver.hpp"
+#include "nonlinear_shell_model.hpp"
+
+namespace aero::structure {
+
+struct NewtonOptions {
+  double force_tol = 1e-8;    ///< relative force-residual tolerance [-]
+  double energy_tol = 1e-14;  ///< relative energy-norm tolerance [-]
+  double roundoff_factor = 1e3;  ///< multiple of machine epsilon times sum_e |f_e| accepted [-]
+  int max_iterations = 25;
+  /// symmetric: CHOLMOD on the symmetric tangent; consistent: UMFPACK on the exact unsymmetric
+  /// tangent (with the follower-load stiffness of the pressure).
+  TangentKind tangent = TangentKind::symmetric;
+};
+
+struct NewtonReport {
+  bool converged = false;
+  int iterations = 0;
+  double residual_n = 0.0;   ///< final |r| [N]
+  double force_scale = 0.0;  ///< |f_ext| used in the test [N]
+  std::string failure;       ///< why it did not converge
+};
+
+/// Newton iterations on residual(state, r, K) = 0 (K the tangent dr/dq, pattern of the model).
+/// The factorizations' symbolic analysis is done once per solver object.
+class NewtonSolver {
+ public:
+  /// The scales of the force-residual test of one residual evaluation [N].
+  struct Scale {
+    double external = 0.0;   ///< |f_ext|
+    double magnitude = 0.0;  ///< sum of element force norms (internal, inertial, ...)
+  };
+  /// r = residual, K = its tangent (nullptr: not needed); returns the scales.
+  using Residual = std::function<Scale(const ShellState&, Eigen::VectorXd& r, SparseMatrix* K)>;
+
+  NewtonSolver(const NonlinearShellModel& model, NewtonOptions options);
+  /// Iterates from `s` (updated in place, also when it fails).
+  NewtonReport solve(ShellState& s, const Residual& residual);
+  [[nodiscard]] const NewtonOptions& options() const { return opt_; }
+
+ private:
+  const NonlinearShellModel& model_;
+  NewtonOptions opt_;
+  SparseMatrix K_;
+  std::unique_ptr<SpdSolver> spd_;  // dropped after a failed factorization (CHOLMOD keeps its state)
+  std::unique_ptr<UnsymmetricSolver> lu_;
+};
+
+/// Reference load: f_ext(lambda, s) = lambda (nodal + pressure(p_ref, s)).
+struct LoadCase {
+  Eigen::VectorXd nodal;    ///< fixed-direction nodal forces/moments, free DOFs [N, N m] (or empty)
+  double pressure_pa = 0.0; ///< uniform pressure jump [Pa] (follows the surface: nonlinear models)
+};
+
+struct StaticStep {
+  double load_factor = 0.0;
+  ShellState state;
+  int iterations = 0;  ///< Newton iterations summed over the substeps to this load
+};
+
+/// Thrown when load stepping cannot go on; names the last converged load factor.
+struct StaticFailure : std::runtime_error {
+  StaticFailure(const std::string& what, double last) : std::runtime_error(what), last_converged(last) {}
+  double last_converged;
+};
+
+struct LoadStepping {
+  double max_increment = 0.1;  ///< largest load-factor increment of a substep [-]
+  double min_increment = 1e-6; ///< give up below this increment [-]
+};
+
+/// Solves the equilibrium at each load factor of `targets` (ascending), stepping from zero with
+/// substeps of at most max_increment, halved when Newton fails (not converged, NaN, element
+/// inverted) and grown back after two successes.
+std::vector<StaticStep> solve_static_path(const NonlinearShellModel& model, const LoadCase& load,
+                                          const std::vector<double>& targets, const NewtonOptions& newton,
+                                          const LoadStepping& stepping = {});
+
+}  // namespace aero::structure
