@@ -10,6 +10,7 @@
 #   --structure M     structural model: corotational | von-karman | linear  (structure.model)
 #   --q-psi Q         free-stream dynamic pressure [psi]  (case.dynamic_pressure_psi)
 #   --set S.K=V       any other case-file override, passed to all three nodes
+#   AEROELASTIC_BIN   environment: folder of the executables (default build/bin)
 #
 # Every run gets a fresh DDS domain id and run id (the DDS partition), so runs side by side never
 # meet. Ctrl-C stops all three; when one node fails the others are stopped and this script
@@ -28,7 +29,7 @@ while (($#)); do
     --structure) overrides+=(--set "structure.model=\"$2\""); shift ;;
     --q-psi) overrides+=(--set "case.dynamic_pressure_psi=$2"); shift ;;
     --set) overrides+=(--set "$2"); shift ;;
-    -h|--help) sed -n '2,18p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
     --*) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) case_file=$1 ;;
   esac
