@@ -29,7 +29,7 @@ while (($#)); do
     --structure) overrides+=(--set "structure.model=\"$2\""); shift ;;
     --q-psi) overrides+=(--set "case.dynamic_pressure_psi=$2"); shift ;;
     --set) overrides+=(--set "$2"); shift ;;
-    -h|--help) sed -n '2,19p' "$0"; exit 0 ;;
+    -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     --*) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) case_file=$1 ;;
   esac
