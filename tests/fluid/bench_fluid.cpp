@@ -94,6 +94,7 @@ void BM_UpdateAndBoundaryConditions(benchmark::State& st) {
   for (int d = 0; d < 3; ++d) s.implicit_sweep(d);
   PerPoint t;
   for (auto _ : st) {
+    s.begin_step();  // restores U^p = U^n so that the same Delta U can be applied again (a copy, included)
     s.update();
     s.apply_boundary_conditions();
     s.check_positivity();
