@@ -84,3 +84,27 @@ TEST(AirfoilGrid, RightHandedAndClosed) {
 
 }  // namespace
 }  // namespace aero::fluid
+
+#include "euler_solver.hpp"
+
+namespace aero::fluid {
+namespace {
+
+TEST(Positivity, ViolationNamesTheNodeAndValues) {
+  const auto g = make_periodic_box({6, 5, 4}, {1.0, 1.0, 1.0}, 0.0);
+  EulerSolver s(g, SchemeParameters{}, FreeStream{0.5, 0.0});
+  EXPECT_NO_THROW(s.check_positivity());
+  double* u = s.state().data() + kNumCons * g.index(3, 2, 1);
+  u[kEnergy] = 0.1 * 0.5 * (u[kMomX] * u[kMomX]) / u[kRho];  // kinetic energy exceeds total: p < 0
+  try {
+    s.check_positivity();
+    FAIL() << "expected PositivityError";
+  } catch (const PositivityError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("pressure"), std::string::npos) << m;
+    EXPECT_NE(m.find("(3,2,1)"), std::string::npos) << m;
+  }
+}
+
+}  // namespace
+}  // namespace aero::fluid
