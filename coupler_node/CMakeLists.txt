@@ -1,13 +1,32 @@
-# coupler_node: the coupler_core library (core/: mapping, acceleration, convergence; no DDS, no
-# config, no files) and the executable (main.cpp dispatch, bus.cpp the coupling loop on DDS).
+# coupler_node: the coupler_core library (core/: mapping, acceleration, convergence, analysis;
+# no DDS, no config, no files), the coupler_loop library (loop/: the time-step loop with solver
+# callbacks, the run-folder outputs, summary.json; no DDS), the executable (main.cpp dispatch,
+# bus.cpp transport check, coupled_bus.cpp the coupling loop on DDS) and the postprocess tool.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
   add_subdirectory(core)
 endif()
-add_executable(coupler_node main.cpp bus.cpp)
+
+if(TARGET coupler_core)
+  add_library(coupler_loop
+    loop/coupling_loop.cpp
+    loop/loop_config.cpp
+    loop/run_outputs.cpp
+    loop/json_object.cpp
+    postprocess/history_csv.cpp
+    postprocess/response_report.cpp)
+  target_include_directories(coupler_loop PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(coupler_loop PUBLIC coupler_core aero_common)
+
+  # scripts/postprocess.sh RUN_DIR runs this on RUN_DIR/history.csv.
+  add_executable(postprocess postprocess/postprocess_main.cpp)
+  target_link_libraries(postprocess PRIVATE coupler_loop)
+endif()
+
+add_executable(coupler_node main.cpp bus.cpp coupled_bus.cpp)
 target_include_directories(coupler_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coupler_node PRIVATE aero_common)
-if(TARGET coupler_core)
-  target_link_libraries(coupler_node PRIVATE coupler_core)
+if(TARGET coupler_loop)
+  target_link_libraries(coupler_node PRIVATE coupler_loop)
 endif()
 if(TARGET aero_transport)
   target_link_libraries(coupler_node PRIVATE aero_transport)

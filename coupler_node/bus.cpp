@@ -1,6 +1,11 @@
 // coupler_node on the DDS bus: owns time and orders the two other nodes.
 //
-// Today this is the "transport check" mode (idl/support/transport_check.hpp): honest
+// Two bus modes, chosen by [coupler] mode (the same for all three nodes; it is part of the
+// configuration hash and of the announcement):
+//   "coupled"          the coupling scheme: coupled_bus.cpp (loop/coupling_loop.hpp);
+//   "transport-check"  (default until the physics nodes are on the bus) the scaffolding below.
+//
+// The "transport check" mode (idl/support/transport_check.hpp): honest
 // scaffolding, NOT the coupling scheme. It runs the real protocol at full size: handshake
 // (configuration hashes), both interface meshes, then [coupler] steps x max_subiterations
 // exchanges of
@@ -9,9 +14,9 @@
 //     SUBITERATE -> structure_node   + StructuralLoads on the structure nodes
 //     structure_node -> Displacement + Status
 // then COMMIT each step and STOP at the end, with synthetic values checked exactly on both sides.
-// The coupler issue replaces the marked parts by the mapping, the predictor, the convergence
-// test and the acceleration.
 #include "bus.hpp"
+
+#include "coupled_bus.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -34,6 +39,7 @@ double quantile(std::vector<double>& v, double q) {
 }  // namespace
 
 int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  if (cfg.coupler.mode == "coupled") return run_coupled(args, cfg);
   using namespace transport;
   namespace check = bus::check;
   using Clock = std::chrono::steady_clock;

@@ -1,0 +1,203 @@
+// coupler_node, bus mode "coupled": the real coupling scheme on the DDS bus.
+//
+//   handshake (mode "coupled": both physics nodes must run it too) -> both InterfaceMesh ->
+//   mappings (identity if coincident, else thin-plate spline; logged) -> INIT (the fluid's steady
+//   flow, the structure's initial state) -> CouplingLoop over [coupler] steps, whose callbacks are
+//   the exchanges below -> STOP. Outputs: history.csv, iterations.log, summary.json.
+//
+//   fluid callback:      Displacement(step, k) on the fluid points + SUBITERATE -> fluid_node;
+//                        SurfacePressure(step, k) + Status{SUBITERATED, residual, iterations}
+//   structure callback:  StructuralLoads(step, k) + SUBITERATE -> structure_node;
+//                        Displacement(step, k) + Status{SUBITERATED, residual, Newton iterations}
+//   commit:              COMMIT(step) -> all, Status{COMMITTED} from each
+//   checkpoint:          CHECKPOINT(step) -> all, Status{CHECKPOINTED} from each
+#include "coupled_bus.hpp"
+
+#include <chrono>
+#include <sstream>
+
+#include "coupler_node/loop/coupling_loop.hpp"
+#include "coupler_node/loop/json_object.hpp"
+#include "coupler_node/loop/loop_config.hpp"
+#include "coupler_node/loop/run_outputs.hpp"
+#include "log/log.hpp"
+#include "support/bus_setup.hpp"
+#include "transport/coupling.hpp"
+
+namespace aero::coupler {
+
+namespace {
+
+inline constexpr const char* kMode = "coupled";
+
+PointMatrix points_of(const transport::InterfaceMesh& m, const std::string& what) {
+  if (m.coordinates_m.size() != 3 * m.n_points())
+    throw std::runtime_error(what + ": " + std::to_string(m.coordinates_m.size()) + " coordinates for " +
+                             std::to_string(m.n_points()) + " points (expected 3 per point)");
+  PointMatrix p(static_cast<Eigen::Index>(m.n_points()), 3);
+  for (Eigen::Index i = 0; i < p.rows(); ++i)
+    for (int c = 0; c < 3; ++c) p(i, c) = m.coordinates_m[static_cast<std::size_t>(3 * i + c)];
+  return p;
+}
+
+/// summary.json of the coupler (scripts/postprocess.sh adds its "postprocess" member).
+void write_summary(const std::string& path, const config::CaseConfig& cfg, const std::string& status,
+                   const std::string& message, const CouplingLoop* loop, const std::string& mapping, double wall_s,
+                   Eigen::Index nf, Eigen::Index ns, Eigen::Index tip) {
+  JsonObject j;
+  try {
+    j = JsonObject::read(path);  // keep members written by others (postprocess)
+  } catch (const std::exception&) {
+  }
+  j.set_string("case", cfg.case_.name);
+  j.set_string("config_hash", cfg.hash_hex());
+  j.set_string("status", status);
+  j.set_string("message", message);
+  j.set("steps_requested", cfg.coupler.steps);
+  j.set("dt_s", cfg.coupler.dt_s);
+  j.set_string("structure_model", cfg.structure.model);
+  j.set("dynamic_pressure_pa", cfg.case_.dynamic_pressure_pa);
+  j.set_string("acceleration", cfg.coupler.acceleration);
+  j.set_string("mapping", mapping);
+  j.set("fluid_points", static_cast<long>(nf));
+  j.set("structure_nodes", static_cast<long>(ns));
+  j.set("te_tip_node", static_cast<long>(tip));
+  if (loop) {
+    const int n = loop->steps_done();
+    j.set("steps_done", n);
+    j.set("time_s", n * cfg.coupler.dt_s);
+    j.set("mean_subiterations", n > 0 ? static_cast<double>(loop->total_subiterations()) / n : 0.0);
+    j.set("max_subiterations_used", loop->max_subiterations_used());
+    j.set("unconverged_steps", loop->unconverged_steps());
+  }
+  j.set("wall_time_s", wall_s);
+  j.write_atomic(path);
+}
+
+}  // namespace
+
+int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  using namespace transport;
+  using Clock = std::chrono::steady_clock;
+  const bus::BusSetup setup = bus::bus_setup(args, cfg, kCouplerNode, kMode);
+  const std::string summary_path = setup.run_dir + "/summary.json";
+
+  Session session(setup.session);
+  CouplerLink link(session, {kFluidNode, kStructureNode}, setup.timeout_s);
+  auto& fluid_mesh_in = session.reader<InterfaceMesh>(topics::kFluidMesh, QosKind::latched, {{kFluidNode}});
+  auto& structure_mesh_in = session.reader<InterfaceMesh>(topics::kStructureMesh, QosKind::latched, {{kStructureNode}});
+  auto& to_fluid = session.writer<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kFluidNode}});
+  auto& from_fluid = session.reader<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kFluidNode}});
+  auto& to_structure = session.writer<StructuralLoads>(topics::kStructureLoads, QosKind::bulk, {{kStructureNode}});
+  auto& from_structure =
+      session.reader<Displacement>(topics::kStructureDisplacement, QosKind::bulk, {{kStructureNode}});
+
+  const auto t_start = Clock::now();
+  std::unique_ptr<CouplingLoop> loop;
+  std::unique_ptr<RunOutputs> outputs;
+  std::string mapping_text = "(not built)";
+  Eigen::Index nf = 0, ns = 0, tip = -1;
+  const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t_start).count(); };
+  try {
+    link.join();
+    const double timeout = setup.timeout_s;
+    const InterfaceMesh fluid_mesh = session.await(fluid_mesh_in, {0, 0, kFluidNode}, timeout, "the fluid interface mesh");
+    const InterfaceMesh structure_mesh =
+        session.await(structure_mesh_in, {0, 0, kStructureNode}, timeout, "the structure interface mesh");
+    const PointMatrix pf = points_of(fluid_mesh, "fluid interface mesh");
+    const PointMatrix ps = points_of(structure_mesh, "structure interface mesh");
+    nf = pf.rows();
+    ns = ps.rows();
+
+    // Mappings on the undeformed meshes (docs/coupling.md section 1).
+    const MappingOptions mo = mapping_options(cfg.coupler);
+    const auto t_map = Clock::now();
+    const InterfaceMapping s2f(ps, pf, mo);  // displacements, structure -> fluid
+    const InterfaceMapping f2s(pf, ps, mo);  // pressure jump, fluid -> structure
+    mapping_text = "structure -> fluid: " + s2f.description() + "; fluid -> structure: " + f2s.description();
+    log::info("mapping built in ", std::chrono::duration<double>(Clock::now() - t_map).count(), " s: ", mapping_text);
+    tip = trailing_edge_tip(ps);
+    log::info("trailing-edge tip node: index ", tip, " (id ", structure_mesh.point_ids[static_cast<std::size_t>(tip)],
+              ") at (", ps(tip, 0), ", ", ps(tip, 1), ", ", ps(tip, 2), ") m");
+
+    const double dt = cfg.coupler.dt_s;
+    link.command(CommandKind::init, "", 0, 0, 0.0, dt);
+    for (const auto& node : link.nodes()) link.await_status(node, 0, 0, NodeState::ready);
+
+    Displacement d_fluid;
+    d_fluid.translation_m.resize(static_cast<std::size_t>(3 * nf));
+    StructuralLoads loads;
+    loads.pressure_jump_pa.resize(static_cast<std::size_t>(ns));
+
+    CoupledSolvers solvers;
+    solvers.fluid = [&](int step, int k, double t, const Eigen::MatrixXd& d) {
+      for (Eigen::Index i = 0; i < nf; ++i)
+        for (int c = 0; c < 3; ++c) d_fluid.translation_m[static_cast<std::size_t>(3 * i + c)] = d(i, c);
+      d_fluid.header = session.header(step, k, t);
+      to_fluid.write(d_fluid);
+      link.command(CommandKind::subiterate, kFluidNode, step, k, t, dt);
+      const SurfacePressure p = session.await(from_fluid, {step, k, kFluidNode}, timeout, "the pressure from fluid_node");
+      const Status st = link.await_status(kFluidNode, step, k, NodeState::subiterated);
+      FluidAnswer a;
+      a.pressure_jump_pa = Eigen::Map<const Eigen::VectorXd>(p.pressure_jump_pa.data(),
+                                                             static_cast<Eigen::Index>(p.pressure_jump_pa.size()));
+      a.residual = st.residual;
+      a.iterations = st.iterations;
+      return a;
+    };
+    solvers.structure = [&](int step, int k, double t, const Eigen::VectorXd& p_s) {
+      for (Eigen::Index i = 0; i < ns; ++i) loads.pressure_jump_pa[static_cast<std::size_t>(i)] = p_s(i);
+      loads.header = session.header(step, k, t);
+      to_structure.write(loads);
+      link.command(CommandKind::subiterate, kStructureNode, step, k, t, dt);
+      const Displacement d =
+          session.await(from_structure, {step, k, kStructureNode}, timeout, "the displacement from structure_node");
+      const Status st = link.await_status(kStructureNode, step, k, NodeState::subiterated);
+      StructureAnswer a;
+      a.translation_m =
+          Eigen::Map<const Eigen::VectorXd>(d.translation_m.data(), static_cast<Eigen::Index>(d.translation_m.size()));
+      a.residual = st.residual;
+      a.newton_iterations = st.iterations;
+      return a;
+    };
+    solvers.commit = [&](int step, double t) {
+      link.command(CommandKind::commit, "", step, 0, t, dt);
+      for (const auto& node : link.nodes()) link.await_status(node, step, 0, NodeState::committed);
+    };
+    solvers.checkpoint = [&](int step, double t) {
+      link.command(CommandKind::checkpoint, "", step, 0, t, dt);
+      for (const auto& node : link.nodes()) link.await_status(node, step, 0, NodeState::checkpointed);
+    };
+
+    outputs = std::make_unique<RunOutputs>(setup.run_dir, cfg.coupler.iterations_log, cfg.coupler.history_flush_interval,
+                                           cfg.coupler.progress_interval);
+    loop = std::make_unique<CouplingLoop>(loop_options(cfg.coupler), s2f, f2s, tip, Eigen::VectorXd::Zero(3 * ns),
+                                          std::move(solvers), outputs.get());
+    log::info("coupled run: ", cfg.coupler.steps, " steps of ", dt, " s, acceleration ", loop->acceleration().name(),
+              ", subiterations ", cfg.coupler.min_subiterations, "..", cfg.coupler.max_subiterations,
+              ", tolerances relative ", cfg.coupler.relative_tolerance, ", absolute ", cfg.coupler.absolute_tolerance_m,
+              " m; history in ", outputs->history_path());
+    write_summary(summary_path, cfg, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
+    loop->run(1, cfg.coupler.steps);
+    outputs->flush();
+    const int steps = cfg.coupler.steps;
+    link.stop(steps, steps * dt, "coupled run complete");
+    std::ostringstream msg;
+    msg << steps << " steps, mean subiterations "
+        << (steps > 0 ? static_cast<double>(loop->total_subiterations()) / steps : 0.0) << ", "
+        << loop->unconverged_steps() << " steps not converged";
+    write_summary(summary_path, cfg, "completed", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip);
+    log::info("coupled run complete: ", msg.str(), "; ", wall(), " s in all");
+    return 0;
+  } catch (const std::exception& e) {
+    if (outputs) outputs->flush();
+    link.abort(std::string(kCouplerNode) + " stopped the run: " + e.what());
+    try {
+      write_summary(summary_path, cfg, "failed", e.what(), loop.get(), mapping_text, wall(), nf, ns, tip);
+    } catch (...) {
+    }
+    throw;
+  }
+}
+
+}  // namespace aero::coupler

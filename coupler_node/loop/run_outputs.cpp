@@ -1,0 +1,70 @@
+#include "coupler_node/loop/run_outputs.hpp"
+
+#include <stdexcept>
+
+#include "log/log.hpp"
+
+namespace aero::coupler {
+
+const char* history_csv_header() {
+  return "step,time_s,tip_ux_m,tip_uy_m,tip_uz_m,subiterations,converged,residual_abs_m,residual_rel,"
+         "fluid_residual,newton_iterations";
+}
+
+namespace {
+std::FILE* open_or_throw(const std::string& path) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) throw std::runtime_error(path + ": cannot be created (does the run folder exist and is it writable?)");
+  return f;
+}
+}  // namespace
+
+RunOutputs::RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval)
+    : history_path_(run_dir + "/history.csv"),
+      flush_interval_(std::max(1, flush_interval)),
+      progress_interval_(std::max(1, progress_interval)) {
+  history_ = open_or_throw(history_path_);
+  std::fprintf(history_, "%s\n", history_csv_header());
+  if (iterations_log) {
+    iterations_ = open_or_throw(run_dir + "/iterations.log");
+    std::fprintf(iterations_,
+                 "# step subiteration time_s residual_abs_m residual_rel decision fluid_residual fluid_iterations "
+                 "structure_residual newton_iterations\n");
+  }
+  flush();
+}
+
+RunOutputs::~RunOutputs() {
+  if (history_) std::fclose(history_);
+  if (iterations_) std::fclose(iterations_);
+}
+
+void RunOutputs::flush() {
+  if (history_) std::fflush(history_);
+  if (iterations_) std::fflush(iterations_);
+}
+
+void RunOutputs::on_subiteration(const SubiterationRecord& r) {
+  if (!iterations_) return;
+  std::fprintf(iterations_, "%d %d %.17g %.17g %.17g %s %.17g %d %.17g %d\n", r.step, r.subiteration, r.time_s,
+               r.norms.absolute_rms, r.norms.relative, to_string(r.decision), r.fluid_residual, r.fluid_iterations,
+               r.structure_residual, r.newton_iterations);
+}
+
+void RunOutputs::on_step(const StepRecord& r) {
+  std::fprintf(history_, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%.17g,%d\n", r.step, r.time_s,
+               r.tip_displacement_m.x(), r.tip_displacement_m.y(), r.tip_displacement_m.z(), r.subiterations,
+               r.converged ? 1 : 0, r.norms.absolute_rms, r.norms.relative, r.fluid_residual, r.newton_iterations);
+  if (r.step % flush_interval_ == 0) flush();
+  if (!r.converged)
+    log::warn("step ", r.step, ": not converged after ", r.subiterations, " subiterations (|r|_rms ",
+              r.norms.absolute_rms, " m, relative ", r.norms.relative,
+              "); continuing as [coupler] on_max_subiterations = \"continue\" asks");
+  if (r.step % progress_interval_ == 0 || !r.converged)
+    log::info("step ", r.step, "  t = ", r.time_s, " s  TE tip (", r.tip_displacement_m.x(), ", ",
+              r.tip_displacement_m.y(), ", ", r.tip_displacement_m.z(), ") m  subiterations ", r.subiterations,
+              "  |r|_rms ", r.norms.absolute_rms, " m  rel ", r.norms.relative, "  fluid res ", r.fluid_residual,
+              "  Newton ", r.newton_iterations, r.checkpointed ? "  [checkpoint]" : "");
+}
+
+}  // namespace aero::coupler

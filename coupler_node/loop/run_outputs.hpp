@@ -1,0 +1,45 @@
+#pragma once
+// The coupler's files in the run folder (docs/coupling.md section 5):
+//   history.csv     one line per committed step (header line first):
+//                   step, time_s, tip_ux_m, tip_uy_m, tip_uz_m (trailing-edge tip node),
+//                   subiterations, converged (1/0), residual_abs_m (|r|_rms), residual_rel,
+//                   fluid_residual, newton_iterations (sum over the step's subiterations)
+//   iterations.log  one line per subiteration (header line first):
+//                   step subiteration time_s residual_abs_m residual_rel decision
+//                   fluid_residual fluid_iterations structure_residual newton_iterations
+// Numbers are written with 17 significant digits (lossless for a restart comparison).
+// The progress line is logged every `progress_interval` steps.
+#include <cstdio>
+#include <string>
+
+#include "coupler_node/loop/coupling_loop.hpp"
+
+namespace aero::coupler {
+
+class RunOutputs final : public LoopObserver {
+ public:
+  /// Creates (truncates) run_dir/history.csv and, if iterations_log, run_dir/iterations.log.
+  /// Throws std::runtime_error naming the file when it cannot be created.
+  RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval);
+  ~RunOutputs() override;
+  RunOutputs(const RunOutputs&) = delete;
+  RunOutputs& operator=(const RunOutputs&) = delete;
+
+  void on_subiteration(const SubiterationRecord& r) override;
+  void on_step(const StepRecord& r) override;
+  /// Flushes both files (at the end, or before an abort).
+  void flush();
+
+  [[nodiscard]] const std::string& history_path() const { return history_path_; }
+
+ private:
+  std::string history_path_;
+  std::FILE* history_ = nullptr;
+  std::FILE* iterations_ = nullptr;
+  int flush_interval_, progress_interval_;
+};
+
+/// The header line of history.csv (without the newline).
+const char* history_csv_header();
+
+}  // namespace aero::coupler
