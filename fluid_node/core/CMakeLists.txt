@@ -6,6 +6,8 @@ add_library(fluid_core
   metrics.cpp
   euler_solver.cpp
   boundary_conditions.cpp
-  forces.cpp)
+  forces.cpp
+  grid_motion.cpp
+  deforming_flow.cpp)
 target_include_directories(fluid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fluid_core PUBLIC aero_geometry OpenMP::OpenMP_CXX)

@@ -119,6 +119,16 @@ void EulerSolver::set_time_levels_from_state() {
   have_previous_level_ = false;
 }
 
+void EulerSolver::restore_levels(const std::vector<double>& un, const std::vector<double>& unm1, bool have_previous) {
+  if (un.size() != Un_.size() || unm1.size() != Unm1_.size())
+    throw std::invalid_argument("fluid: restored time levels do not match the grid (" + std::to_string(un.size()) +
+                                " values for " + std::to_string(Un_.size()) + ")");
+  std::copy(un.begin(), un.end(), Un_.begin());
+  std::copy(unm1.begin(), unm1.end(), Unm1_.begin());
+  std::copy(un.begin(), un.end(), U_.begin());
+  have_previous_level_ = have_previous;
+}
+
 void EulerSolver::begin_step() { std::copy(Un_.begin(), Un_.end(), U_.begin()); }
 
 void EulerSolver::commit() {

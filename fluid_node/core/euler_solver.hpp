@@ -60,6 +60,14 @@ class EulerSolver {
   [[nodiscard]] std::vector<double>& state() { return U_; }
   [[nodiscard]] const std::vector<double>& state() const { return U_; }
   void set_time_levels_from_state();
+  /// The committed levels U^n and U^{n-1} (5 per node), and whether U^{n-1} is a real level
+  /// (false right after a start: the next step is backward Euler).
+  [[nodiscard]] const std::vector<double>& level_n() const { return Un_; }
+  [[nodiscard]] const std::vector<double>& level_nm1() const { return Unm1_; }
+  [[nodiscard]] bool has_previous_level() const { return have_previous_level_; }
+  /// Restores committed levels (checkpoint restart, repeating a step): U^n, U^{n-1}, U = U^n.
+  /// Throws std::invalid_argument on a size mismatch.
+  void restore_levels(const std::vector<double>& un, const std::vector<double>& unm1, bool have_previous);
 
   /// Recomputes the metrics (e.g. after the grid coordinates changed). `grid_velocity`: 3 per node
   /// [root chords per unit time], empty for a fixed grid.

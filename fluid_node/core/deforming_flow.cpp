@@ -1,0 +1,85 @@
+#include "deforming_flow.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace aero::fluid {
+
+DeformingGridFlow::DeformingGridFlow(EulerSolver solver, AlgebraicGridMotion motion, double dt)
+    : solver_(std::move(solver)), motion_(std::move(motion)), dt_(dt) {
+  if (!(dt > 0.0)) throw std::invalid_argument("deforming flow: the physical time step must be positive");
+  xn_ = solver_.grid().xyz;
+  xnm1_ = xn_;
+  gv_.assign(xn_.size(), 0.0);
+  jinv_n_.assign(solver_.grid().points(), 0.0);
+  for (std::size_t p = 0; p < jinv_n_.size(); ++p) jinv_n_[p] = solver_.metrics().at(p)[kJinv];
+  jinv_nm1_ = jinv_n_;
+}
+
+void DeformingGridFlow::begin_step() {
+  solver_.begin_step();
+  moved_ = false;
+}
+
+DeformationCheck DeformingGridFlow::move_grid(const std::vector<double>& d) {
+  StructuredGrid& g = solver_.mutable_grid();
+  DeformationCheck chk;
+  try {
+    chk = motion_.deform(d, g);
+  } catch (...) {
+    std::copy(xn_.begin(), xn_.end(), g.xyz.begin());
+    throw;
+  }
+  // x_t^{n+1} with the phi of Eq. 3 (backward Euler on the first step after a start).
+  const double phi = solver_.has_previous_level() ? solver_.parameters().phi : 0.0;
+  const double a = (1.0 + phi) / dt_, b = -(1.0 + 2.0 * phi) / dt_, c = phi / dt_;
+  const std::size_t n = gv_.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < n; ++q) gv_[q] = a * g.xyz[q] + b * xn_[q] + c * xnm1_[q];
+  solver_.update_metrics(gv_);
+  moved_ = true;
+  return chk;
+}
+
+double DeformingGridFlow::subiteration(double dt_s) {
+  if (!moved_) throw std::logic_error("deforming flow: call move_grid() after begin_step() and before subiteration()");
+  return solver_.subiteration(dt_, dt_s);
+}
+
+void DeformingGridFlow::commit() {
+  if (!moved_) throw std::logic_error("deforming flow: commit() without move_grid() in this step");
+  solver_.commit();
+  std::swap(xnm1_, xn_);
+  std::copy(solver_.grid().xyz.begin(), solver_.grid().xyz.end(), xn_.begin());
+  std::swap(jinv_nm1_, jinv_n_);
+  for (std::size_t p = 0; p < jinv_n_.size(); ++p) jinv_n_[p] = solver_.metrics().at(p)[kJinv];
+  time_ += dt_;
+  ++step_;
+  moved_ = false;
+}
+
+CommittedState DeformingGridFlow::committed() const {
+  return {solver_.level_n(), solver_.level_nm1(), xn_, xnm1_, solver_.has_previous_level(), step_, time_, dt_};
+}
+
+void DeformingGridFlow::restore(const CommittedState& s) {
+  if (s.xn.size() != xn_.size() || s.xnm1.size() != xnm1_.size())
+    throw std::invalid_argument("deforming flow: restored coordinates do not match the grid");
+  solver_.restore_levels(s.un, s.unm1, s.have_previous);
+  xn_ = s.xn;
+  xnm1_ = s.xnm1;
+  step_ = s.step;
+  time_ = s.time;
+  dt_ = s.dt;
+  // Metrics of x^n for the volumes at n; those at n-1 from x^{n-1} (both without time terms).
+  StructuredGrid& g = solver_.mutable_grid();
+  std::copy(xnm1_.begin(), xnm1_.end(), g.xyz.begin());
+  solver_.update_metrics();
+  for (std::size_t p = 0; p < jinv_nm1_.size(); ++p) jinv_nm1_[p] = solver_.metrics().at(p)[kJinv];
+  std::copy(xn_.begin(), xn_.end(), g.xyz.begin());
+  solver_.update_metrics();
+  for (std::size_t p = 0; p < jinv_n_.size(); ++p) jinv_n_[p] = solver_.metrics().at(p)[kJinv];
+  moved_ = false;
+}
+
+}  // namespace aero::fluid

@@ -1,0 +1,227 @@
+#include "grid_motion.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace aero::fluid {
+namespace {
+
+inline double h00(double s) { return 1.0 - s * s * (3.0 - 2.0 * s); }
+inline double h10(double s) { return s * (1.0 - s) * (1.0 - s); }
+
+inline double dist(const double* a, const double* b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+/// x(node + e_d) - x(node - e_d) (halved), one-sided at faces and across the slot, periodic wrap.
+inline void tangent(const StructuredGrid& g, int d, int i, int j, int k, double* t) {
+  std::array<int, 3> q{i, j, k};
+  const std::size_t du = static_cast<std::size_t>(d);
+  const int s = q[du], nd = g.n[du];
+  auto X = [&](int sv, int c) {
+    std::array<int, 3> r = q;
+    double off = 0.0;
+    if (g.periodic[du]) {
+      if (sv < 0) { sv += nd; off = -g.period_offset[du][static_cast<std::size_t>(c)]; }
+      if (sv >= nd) { sv -= nd; off = g.period_offset[du][static_cast<std::size_t>(c)]; }
+    }
+    r[du] = sv;
+    return g.xyz[3 * g.index(r[0], r[1], r[2]) + static_cast<std::size_t>(c)] + off;
+  };
+  int lo = s - 1, hi = s + 1;
+  double f = 0.5;
+  if (!g.periodic[du]) {
+    if (s == 0) { lo = 0; f = 1.0; }
+    if (s == nd - 1) { hi = nd - 1; f = 1.0; }
+  }
+  if (d == 2 && g.cut(i, j)) {
+    if (k == g.slot->k_lower) { hi = k; lo = k - 1; f = 1.0; }
+    if (k == g.slot->k_lower + 1) { lo = k; hi = k + 1; f = 1.0; }
+  }
+  for (int c = 0; c < 3; ++c) t[c] = f * (X(hi, c) - X(lo, c));
+}
+
+}  // namespace
+
+double node_volume(const StructuredGrid& g, int i, int j, int k) {
+  double t[3][3];
+  for (int d = 0; d < 3; ++d) tangent(g, d, i, j, k, t[d]);
+  return t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1]) - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0]) +
+         t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
+}
+
+double min_node_volume(const StructuredGrid& g, std::array<int, 3>& at) {
+  double best = 1e300;
+  std::size_t best_p = 0;
+#pragma omp parallel
+  {
+    double lb = 1e300;
+    std::size_t lp = 0;
+#pragma omp for schedule(static) nowait
+    for (int k = 0; k < g.n[2]; ++k)
+      for (int j = 0; j < g.n[1]; ++j)
+        for (int i = 0; i < g.n[0]; ++i) {
+          const double v = node_volume(g, i, j, k);
+          if (v < lb) { lb = v; lp = g.index(i, j, k); }
+        }
+#pragma omp critical
+    if (lb < best || (lb == best && lp < best_p)) { best = lb; best_p = lp; }
+  }
+  at = {static_cast<int>(best_p % static_cast<std::size_t>(g.n[0])),
+        static_cast<int>((best_p / static_cast<std::size_t>(g.n[0])) % static_cast<std::size_t>(g.n[1])),
+        static_cast<int>(best_p / (static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1])))};
+  return best;
+}
+
+AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane plane, double root_chord_m)
+    : n_(ref.n), plane_(plane), cr_(root_chord_m), x0_(ref.xyz) {
+  if (!(root_chord_m > 0.0)) throw std::invalid_argument("grid motion: root chord must be positive [m]");
+  const int n0 = n_[0], n1 = n_[1], n2 = n_[2], kl = plane.k_lower;
+  if (plane.i0 < 1 || plane.i1 > n0 - 2 || plane.i1 - plane.i0 < 1 || plane.j0 < 0 || plane.j1 > n1 - 2 ||
+      plane.j1 - plane.j0 < 1 || kl < 1 || kl + 2 > n2 - 1)
+    throw std::invalid_argument("grid motion: the wing plane does not fit strictly inside the grid");
+  nc_ = plane.i1 - plane.i0 + 1;
+  ns_ = plane.j1 - plane.j0 + 1;
+  for (const auto& p : ref.patches)
+    if (p.type == BcType::symmetry && p.dir == 1 && p.side == 0) symmetry_root_ = true;
+  auto X = [&](int i, int j, int k) { return x0_.data() + 3 * ref.index(i, j, k); };
+  auto P = [&](int i, int j) { return i + n0 * j; };
+  // Wing-plane extensions along i (for j on the planform), then along j (all i).
+  auto add_line = [&](std::vector<Extension>& out, auto node_of, int edge, int inner, int last) {
+    // node_of(s) -> (i, j) of position s on the line; nodes from edge (exclusive) to last.
+    const int step = last > edge ? 1 : -1;
+    double L = 0.0;
+    for (int s = edge; s != last; s += step) {
+      const auto a = node_of(s), b = node_of(s + step);
+      L += dist(X(a[0], a[1], kl), X(b[0], b[1], kl));
+    }
+    const auto e = node_of(edge), in = node_of(inner);
+    const double he = dist(X(e[0], e[1], kl), X(in[0], in[1], kl));
+    double arc = 0.0;
+    for (int s = edge + step;; s += step) {
+      const auto a = node_of(s - step), b = node_of(s);
+      arc += dist(X(a[0], a[1], kl), X(b[0], b[1], kl));
+      const double sv = std::min(1.0, arc / L);
+      out.push_back({P(b[0], b[1]), P(e[0], e[1]), P(in[0], in[1]), h00(sv), h10(sv) * L / he});
+      if (s == last) break;
+    }
+  };
+  for (int j = plane.j0; j <= plane.j1; ++j) {
+    auto on_i = [&](int s) { return std::array<int, 2>{s, j}; };
+    add_line(ext_i_, on_i, plane.i0, plane.i0 + 1, 0);
+    add_line(ext_i_, on_i, plane.i1, plane.i1 - 1, n0 - 1);
+  }
+  for (int i = 0; i < n0; ++i) {
+    auto on_j = [&](int s) { return std::array<int, 2>{i, s}; };
+    add_line(ext_j_, on_j, plane.j1, plane.j1 - 1, n1 - 1);
+    if (plane.j0 > 0) add_line(ext_j_, on_j, plane.j0, plane.j0 + 1, 0);
+  }
+  // Zeta blending weights along each column.
+  wz_.assign(ref.points(), 0.0);
+  for (int j = 0; j < n1; ++j)
+    for (int i = 0; i < n0; ++i)
+      for (int side = 0; side < 2; ++side) {
+        const int k0 = side == 0 ? kl : kl + 1, k_end = side == 0 ? 0 : n2 - 1, step = side == 0 ? -1 : 1;
+        double L = 0.0;
+        for (int k = k0; k != k_end; k += step) L += dist(X(i, j, k), X(i, j, k + step));
+        double arc = 0.0;
+        wz_[ref.index(i, j, k0)] = 1.0;
+        for (int k = k0 + step;; k += step) {
+          arc += dist(X(i, j, k - step), X(i, j, k));
+          wz_[ref.index(i, j, k)] = h00(std::min(1.0, arc / L));
+          if (k == k_end) break;
+        }
+      }
+  jinv0_.assign(ref.points(), 0.0);
+  for (int k = 0; k < n2; ++k)
+    for (int j = 0; j < n1; ++j)
+      for (int i = 0; i < n0; ++i) jinv0_[ref.index(i, j, k)] = node_volume(ref, i, j, k);
+  dplane_.assign(3 * static_cast<std::size_t>(n0) * static_cast<std::size_t>(n1), 0.0);
+}
+
+DeformationCheck AlgebraicGridMotion::deform(const std::vector<double>& dm, StructuredGrid& out) {
+  if (dm.size() != 3 * static_cast<std::size_t>(surface_points())) {
+    std::ostringstream m;
+    m << "grid motion: " << dm.size() << " displacement values for " << surface_points()
+      << " wing-surface points (3 per point expected)";
+    throw std::invalid_argument(m.str());
+  }
+  if (out.n != n_ || out.xyz.size() != x0_.size())
+    throw std::invalid_argument("grid motion: the target grid has other dimensions than the reference");
+  const int n0 = n_[0], n1 = n_[1], n2 = n_[2];
+  const double icr = 1.0 / cr_;
+  DeformationCheck chk;
+  // 1. Wing plane.
+  for (int j = plane_.j0; j <= plane_.j1; ++j)
+    for (int i = plane_.i0; i <= plane_.i1; ++i) {
+      const std::size_t s = 3 * static_cast<std::size_t>((i - plane_.i0) + nc_ * (j - plane_.j0));
+      double* d = dplane_.data() + 3 * static_cast<std::size_t>(i + n0 * j);
+      for (int c = 0; c < 3; ++c) d[c] = dm[s + static_cast<std::size_t>(c)] * icr;
+      chk.max_surface_displacement = std::max(chk.max_surface_displacement, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+    }
+  auto apply = [&](const std::vector<Extension>& ext) {
+    for (const auto& e : ext) {
+      double* d = dplane_.data() + 3 * static_cast<std::size_t>(e.node);
+      const double* de = dplane_.data() + 3 * static_cast<std::size_t>(e.edge);
+      const double* di = dplane_.data() + 3 * static_cast<std::size_t>(e.inner);
+      for (int c = 0; c < 3; ++c) d[c] = e.a * de[c] + e.b * (de[c] - di[c]);
+    }
+  };
+  apply(ext_i_);
+  apply(ext_j_);
+  if (symmetry_root_)
+    for (int i = 0; i < n0; ++i) dplane_[3 * static_cast<std::size_t>(i) + 1] = 0.0;
+  // 2. Blend along the zeta lines.
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < n2; ++k)
+    for (int j = 0; j < n1; ++j)
+      for (int i = 0; i < n0; ++i) {
+        const std::size_t p = out.index(i, j, k);
+        const double w = wz_[p];
+        const double* d = dplane_.data() + 3 * static_cast<std::size_t>(i + n0 * j);
+        for (int c = 0; c < 3; ++c) out.xyz[3 * p + static_cast<std::size_t>(c)] = x0_[3 * p + static_cast<std::size_t>(c)] + w * d[c];
+      }
+  // 3. Check: smallest volume and volume ratio.
+  double best = 1e300, bestv = 1e300;
+  std::size_t best_p = 0;
+#pragma omp parallel
+  {
+    double lr = 1e300, lv = 1e300;
+    std::size_t lp = 0;
+#pragma omp for schedule(static) nowait
+    for (int k = 0; k < n2; ++k)
+      for (int j = 0; j < n1; ++j)
+        for (int i = 0; i < n0; ++i) {
+          const std::size_t p = out.index(i, j, k);
+          const double v = node_volume(out, i, j, k), r = v / jinv0_[p];
+          lv = std::min(lv, v);
+          if (r < lr || (r == lr && p < lp)) { lr = r; lp = p; }
+        }
+#pragma omp critical
+    {
+      bestv = std::min(bestv, lv);
+      if (lr < best || (lr == best && lp < best_p)) { best = lr; best_p = lp; }
+    }
+  }
+  chk.min_jinv = bestv;
+  chk.min_jinv_ratio = best;
+  chk.at = {static_cast<int>(best_p % static_cast<std::size_t>(n0)), static_cast<int>((best_p / static_cast<std::size_t>(n0)) % static_cast<std::size_t>(n1)),
+            static_cast<int>(best_p / (static_cast<std::size_t>(n0) * static_cast<std::size_t>(n1)))};
+  if (!(best > 0.0)) {
+    const auto [i, j, k] = chk.at;
+    const double* x = out.xyz.data() + 3 * best_p;
+    const double* d = dplane_.data() + 3 * static_cast<std::size_t>(i + n0 * j);
+    const double w = wz_[best_p];
+    std::ostringstream m;
+    m << "grid motion: the deformation folds the grid at node (" << i << "," << j << "," << k << "), x = (" << x[0]
+      << "," << x[1] << "," << x[2] << ") [root chords]: volume ratio " << best << " (1/J = " << bestv
+      << "), node displacement = (" << w * d[0] * cr_ << "," << w * d[1] * cr_ << "," << w * d[2] * cr_
+      << ") m, largest wing-surface displacement " << chk.max_surface_displacement * cr_
+      << " m; reduce the displacement or use a finer grid";
+    throw GridFoldError(m.str());
+  }
+  return chk;
+}
+
+}  // namespace aero::fluid

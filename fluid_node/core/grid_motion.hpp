@@ -1,0 +1,97 @@
+#pragma once
+// Algebraic deformation of the H-H wing grid after Melville, Morton & Rizzetta (AIAA 97-2039,
+// 1997), as used by the paper (section 2.2): the wing-surface displacement is spread over the
+// wing plane and then blended to zero toward the outer boundaries along the grid lines.
+//
+//  1. Wing plane (the slot planes k_lower and k_lower + 1, which move together so the slot and
+//     the wake cut stay closed): on the planform [i0, i1] x [j0, j1] the displacement is the
+//     surface displacement. Off it, along the i lines (upstream of the leading edge, into the
+//     wake) and then along the j lines (beyond the tip, all i), it is the cubic Hermite blend
+//        d(s) = h00(s) d_e + h10(s) L (dd/ds)_e,   h00 = 1 - 3s^2 + 2s^3,  h10 = s (1 - s)^2,
+//     of the edge value d_e and its outward arc-length slope (one-sided, from the last two edge
+//     nodes), s in [0, 1] the arc length from the edge over the length L of the line to the
+//     boundary in the reference grid. The extension is C1 across the planform edges and vanishes
+//     with zero slope at the inflow, outflow and span boundaries.
+//  2. Off the wing plane, along each zeta line: x = x_ref + h00(s) d_plane, s the arc length from
+//     the wing plane over the length of the line to the lower (upper) boundary. h00 has zero
+//     slope at s = 0, so the cells next to the wall translate almost rigidly and keep their
+//     spacing (clustering) to O(s^2); the outer boundaries do not move.
+//  The root plane j = 0 (symmetry) gets no y displacement, so its nodes stay in the plane.
+//
+// Displacements arrive in metres at the wing-surface points (ordered j-major like
+// geometry::wing_surface_points: point (i - i0) + n_chord (j - j0)) and are divided by the root
+// chord here. Every deformation is checked: the smallest node volume 1/J (central differences,
+// one-sided at faces and across the slot, as in metrics.cpp) is returned, and a non-positive one
+// throws GridFoldError naming the node, its position and the displacement that caused it.
+#include <array>
+#include <stdexcept>
+#include <vector>
+
+#include "grid.hpp"
+
+namespace aero::fluid {
+
+/// Thrown when a deformation folds the grid; what() names the node, x, and the displacement.
+class GridFoldError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The wing plane: the slot rectangle [i0, i1] x [j0, j1] between k_lower and k_lower + 1 (the
+/// grid's Slot; a grid without wing can name the same rectangle to be deformed like one).
+using WingPlane = Slot;
+
+/// Result of one deformation check.
+struct DeformationCheck {
+  double min_jinv = 0.0;            ///< smallest node volume 1/J of the deformed grid [root chord^3]
+  double min_jinv_ratio = 0.0;      ///< smallest ratio of deformed to reference 1/J [-]
+  std::array<int, 3> at{0, 0, 0};   ///< node of the smallest ratio
+  double max_surface_displacement = 0.0;  ///< largest |d| on the wing surface [root chords]
+};
+
+/// Smallest node volume 1/J of `g` and its node (no allocation; OpenMP over k).
+double min_node_volume(const StructuredGrid& g, std::array<int, 3>& at);
+/// Node volume 1/J at (i, j, k) with the differences of metrics.cpp.
+double node_volume(const StructuredGrid& g, int i, int j, int k);
+
+class AlgebraicGridMotion {
+ public:
+  /// `reference`: the undeformed grid (coordinates in root chords); `plane`: the wing plane;
+  /// `root_chord_m`: the length scale [m] of the incoming displacements.
+  AlgebraicGridMotion(const StructuredGrid& reference, WingPlane plane, double root_chord_m);
+
+  [[nodiscard]] int surface_points() const { return nc_ * ns_; }
+  [[nodiscard]] int n_chord() const { return nc_; }
+  [[nodiscard]] int n_span() const { return ns_; }
+  [[nodiscard]] const WingPlane& plane() const { return plane_; }
+  [[nodiscard]] const std::vector<double>& reference_coordinates() const { return x0_; }
+  [[nodiscard]] double root_chord_m() const { return cr_; }
+
+  /// Sets out.xyz = reference + blended displacement of `surface_displacement_m` (3 per surface
+  /// point [m]) and checks the result. Throws std::invalid_argument on a wrong size and
+  /// GridFoldError on a non-positive volume (out.xyz then holds the folded grid).
+  /// Allocation-free after the first call.
+  DeformationCheck deform(const std::vector<double>& surface_displacement_m, StructuredGrid& out);
+
+  /// Displacement of the wing plane after the last deform() (3 per plane node (i, j), i fastest)
+  /// [root chords].
+  [[nodiscard]] const std::vector<double>& plane_displacement() const { return dplane_; }
+
+ private:
+  struct Extension {   ///< d(node) = a d(edge) + b (d(edge) - d(inner))
+    int node = 0, edge = 0, inner = 0;  // plane indices i + n0 j
+    double a = 0.0, b = 0.0;
+  };
+  std::array<int, 3> n_{0, 0, 0};
+  WingPlane plane_;
+  double cr_ = 1.0;
+  int nc_ = 0, ns_ = 0;
+  std::vector<double> x0_;      ///< reference coordinates, 3 per node
+  std::vector<double> jinv0_;   ///< reference node volumes
+  std::vector<double> wz_;      ///< zeta blending weight h00(s) per node
+  std::vector<Extension> ext_i_, ext_j_;
+  std::vector<double> dplane_;  ///< 3 per plane node
+  bool symmetry_root_ = false;
+};
+
+}  // namespace aero::fluid
