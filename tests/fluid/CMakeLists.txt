@@ -8,6 +8,11 @@ add_executable(fluid_verification_tests test_free_stream.cpp test_vortex.cpp tes
 target_link_libraries(fluid_verification_tests PRIVATE fluid_core GTest::gtest_main)
 gtest_discover_tests(fluid_verification_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
 
+# Deforming grid: geometric conservation, moving wall, repeatable subiterations, checkpoints.
+add_executable(fluid_motion_tests test_deforming_flow.cpp)
+target_link_libraries(fluid_motion_tests PRIVATE fluid_core fluid_io GTest::gtest_main)
+gtest_discover_tests(fluid_motion_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+
 add_executable(fluid_long_tests test_long.cpp)
 target_link_libraries(fluid_long_tests PRIVATE fluid_core GTest::gtest_main)
 gtest_discover_tests(fluid_long_tests PROPERTIES LABELS "long" ENVIRONMENT "OMP_NUM_THREADS=2" DISCOVERY_TIMEOUT 60)
