@@ -14,6 +14,7 @@
 #include "mesh_quality.hpp"
 #include "modal_analysis.hpp"
 #include "msh_reader.hpp"
+#include "newton_statics.hpp"
 #include "vtu_writer.hpp"
 
 namespace aero::structure {
@@ -142,21 +143,59 @@ int run_modal(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   return 0;
 }
 
+NewtonOptions newton_options(const config::StructureSection& s) {
+  NewtonOptions o;
+  o.force_tol = s.newton_force_tolerance;
+  o.energy_tol = s.newton_energy_tolerance;
+  o.max_iterations = s.newton_max_iterations;
+  o.tangent = s.follower_load_stiffness ? TangentKind::consistent : TangentKind::symmetric;
+  return o;
+}
+
 int run_static(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   const std::string model_kind = model_name(args, cfg);
-  if (model_kind != "linear")
-    throw cli::UsageError("--static-pressure with the " + model_kind +
-                          " model is not available yet (the geometrically nonlinear models are issue 4): use "
-                          "--model linear");
-  const std::vector<double> p = args.doubles("static-pressure");
+  std::vector<double> p = args.doubles("static-pressure");
   const std::string run_dir = args.ensure_run_dir(cfg);
   const LinearShellModel model = build_model(cfg, run_dir);
   const int tip = tip_trailing_edge_node(model.mesh(), cfg.case_.planform);
   const Eigen::Vector3d xt = model.mesh().nodes_m[tip];
   log::info("trailing-edge tip node ", tip, " at (", xt.x(), ", ", xt.y(), ", ", xt.z(), ") m");
-  Eigen::MatrixXd f(model.dofs().n_free(), static_cast<Eigen::Index>(p.size()));
-  for (std::size_t k = 0; k < p.size(); ++k) f.col(k) = model.pressure_load(p[k]);
-  const Eigen::MatrixXd u = solve_linear_static(model, f);
+  Eigen::MatrixXd u(6 * model.mesh().n_nodes(), static_cast<Eigen::Index>(p.size()));
+  const auto t0 = std::chrono::steady_clock::now();
+  if (model_kind == "linear") {
+    Eigen::MatrixXd f(model.dofs().n_free(), static_cast<Eigen::Index>(p.size()));
+    for (std::size_t k = 0; k < p.size(); ++k) f.col(k) = model.pressure_load(p[k]);
+    u = solve_linear_static(model, f);
+  } else {
+    // One load path from zero through the requested pressures in increasing |p| (the pressure
+    // follows the deformed surface), load factors relative to the largest.
+    const NonlinearShellModel nl(model, model_kind_from_name(model_kind));
+    double pmax = 0.0;
+    for (double v : p) pmax = std::max(pmax, std::abs(v));
+    for (std::size_t k = 1; k < p.size(); ++k)
+      if (std::abs(p[k]) < std::abs(p[k - 1]) || (p[k] > 0) != (p[0] > 0))
+        throw cli::UsageError("--static-pressure with a nonlinear model: give the pressures of one sign in "
+                              "increasing magnitude (they are points on one load path)");
+    if (pmax == 0.0) throw cli::UsageError("--static-pressure: give at least one nonzero pressure");
+    LoadCase load;
+    load.pressure_pa = p.back() > 0 ? pmax : -pmax;
+    std::vector<double> lf;
+    for (double v : p) lf.push_back(std::abs(v) / pmax);
+    LoadStepping stepping;
+    stepping.max_increment = cfg.structure.static_load_increment;
+    std::vector<StaticStep> steps;
+    try {
+      steps = solve_static_path(nl, load, lf, newton_options(cfg.structure), stepping);
+    } catch (const StaticFailure& e) {
+      throw std::runtime_error(std::string(e.what()) + " (pressure " + num(e.last_converged * load.pressure_pa) +
+                               " Pa); try a smaller [structure] static_load_increment");
+    }
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      u.col(static_cast<Eigen::Index>(k)) = steps[k].state.q;
+      log::info(model_kind, ", p = ", p[k], " Pa: converged, ", steps[k].iterations, " Newton iterations in total");
+    }
+  }
+  log::info("static solution in ", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), " s");
   std::ostringstream json;
   json << "{\"load_steps\": [";
   std::vector<io::VtuField> fields;
@@ -164,7 +203,8 @@ int run_static(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     const Eigen::Vector3d d = u.col(k).segment<3>(6 * tip);
     json << (k ? ", " : "") << "{\"pressure_pa\": " << num(p[k]) << ", \"tip_te_displacement_m\": [" << num(d.x())
          << ", " << num(d.y()) << ", " << num(d.z()) << "]}";
-    log::info("linear, p = ", p[k], " Pa: tip trailing-edge displacement (", d.x(), ", ", d.y(), ", ", d.z(), ") m");
+    log::info(model_kind, ", p = ", p[k], " Pa: tip trailing-edge displacement (", d.x(), ", ", d.y(), ", ", d.z(),
+              ") m");
     const auto f2 = io::displacement_fields("load_" + std::to_string(k + 1) + "_", u.col(k));
     fields.insert(fields.end(), f2.begin(), f2.end());
   }
@@ -180,7 +220,7 @@ int run_static(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
 const std::vector<cli::FlagSpec>& standalone_flags() {
   static const std::vector<cli::FlagSpec> flags = {
       {"modal", true, "N: compute the N lowest vibration modes (standalone, no DDS)"},
-      {"static-pressure", true, "P1,P2,...: linear static response to uniform pressure jumps [Pa] (+z)"},
+      {"static-pressure", true, "P1,P2,...: static response to uniform pressure jumps [Pa] (+z; following the surface for the nonlinear models)"},
       {"model", true, "linear | corotational | von-karman: overrides [structure] model"},
       {"json", true, "FILE: write the standalone results as JSON (atomically)"},
   };

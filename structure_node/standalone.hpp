@@ -6,8 +6,10 @@
 //   --static-pressure P1,P2,... [--json FILE]   uniform pressure jumps [Pa] pushing the wing in +z:
 //        {"load_steps": [{"pressure_pa": P, "tip_te_displacement_m": [ux, uy, uz]}, ...]},
 //        displacement fields to RUN_DIR/structure_static.vtu
-//   --model linear|corotational|von-karman      overrides [structure] model (part 1: linear statics;
-//        the modes are those of the undeformed structure, the same for every model)
+//        (nonlinear models: one load path through the pressures, of one sign and increasing
+//        magnitude, the pressure following the deformed surface)
+//   --model linear|corotational|von-karman      overrides [structure] model (the modes are those of
+//        the undeformed structure, the same for every model)
 // Both also write RUN_DIR/structure_mesh.vtu with the element quality as cell data (and, for
 // mesh = "gmsh", the mesh as RUN_DIR/structure_mesh.msh).
 #include <vector>

@@ -15,6 +15,24 @@ StructureSection read_structure_section(SectionReader& r) {
   s.mesh = r.get_choice("mesh", s.mesh, {"matched", "gmsh", "file"});
   s.mesh_target_elements = static_cast<int>(r.get_int("mesh_target_elements", s.mesh_target_elements, Range::closed(4, 1e6)));
   s.mesh_file = r.get_string("mesh_file", s.mesh_file);
+  s.follower_load_stiffness = r.get_bool("follower_load_stiffness", s.follower_load_stiffness);
+  s.newton_force_tolerance = r.get_double("newton_force_tolerance", s.newton_force_tolerance, Range::positive());
+  s.newton_energy_tolerance = r.get_double("newton_energy_tolerance", s.newton_energy_tolerance, Range::positive());
+  s.newton_max_iterations = static_cast<int>(r.get_int("newton_max_iterations", s.newton_max_iterations, Range::closed(1, 1000)));
+  s.static_load_increment = r.get_double("static_load_increment", s.static_load_increment, Range{0.0, 1.0, true, false});
+  s.rayleigh_alpha_per_s = r.get_double("rayleigh_alpha_per_s", s.rayleigh_alpha_per_s, Range::closed(0.0, 1e9));
+  s.rayleigh_beta_s = r.get_double("rayleigh_beta_s", s.rayleigh_beta_s, Range::closed(0.0, 1e9));
+  if (r.has("damping_ratios") || r.has("damping_frequencies_hz")) {
+    if (!r.has("damping_ratios") || !r.has("damping_frequencies_hz"))
+      throw ConfigError(r.where("damping_ratios") +
+                        ": give both damping_ratios = [zeta1, zeta2] and damping_frequencies_hz = [f1, f2], or neither");
+    s.damping_ratios = r.get_double_array("damping_ratios", {}, Range::closed(0.0, 1.0), 2);
+    s.damping_frequencies_hz = r.get_double_array("damping_frequencies_hz", {}, Range::positive(), 2);
+    if (s.damping_frequencies_hz[0] == s.damping_frequencies_hz[1])
+      throw ConfigError(r.where("damping_frequencies_hz") + ": give two different frequencies [Hz]");
+  }
+  s.initial_condition = r.get_choice("initial_condition", s.initial_condition, {"rest", "first_bending_mode"});
+  s.initial_velocity_m_s = r.get_double("initial_velocity_m_s", s.initial_velocity_m_s, Range::closed(0.0, 1e6));
   if (s.mesh == "file" && s.mesh_file.empty())
     throw ConfigError(r.where("mesh_file") + ": mesh = \"file\" needs mesh_file = \"PATH.msh\" (a Gmsh MSH 4.1 ASCII file)");
   return s;

@@ -1,5 +1,6 @@
 #pragma once
 #include <string>
+#include <vector>
 
 #include "config/config_reader.hpp"
 #include "units.hpp"
@@ -31,6 +32,33 @@ struct StructureSection {
   /// Gmsh MSH 4.1 ASCII file of quads in z = 0, root on y = 0 (mesh = "file"); a relative path is
   /// taken relative to the case file's folder.
   std::string mesh_file;
+
+  // --- Nonlinear solution (issue 4) ---
+  /// Follower pressure: include the (unsymmetric) load stiffness in the Newton tangent; the
+  /// solves then use UMFPACK instead of CHOLMOD.
+  bool follower_load_stiffness = false;
+  /// Newton: relative force-residual tolerance |r| / |f_ext| [-].
+  double newton_force_tolerance = 1.0e-8;
+  /// Newton: relative energy-norm tolerance |dq.r| / |dq_0.r_0| [-].
+  double newton_energy_tolerance = 1.0e-14;
+  /// Newton: iterations before the step is cut (statics) or the step fails (dynamics) [-].
+  int newton_max_iterations = 25;
+  /// Statics: largest load-factor increment of a load step, as a fraction of the largest load [-].
+  double static_load_increment = 0.1;
+
+  // --- Dynamics (Newmark average acceleration) ---
+  /// Rayleigh damping C = alpha M + beta K: alpha [1/s], beta [s] (used when damping_ratios is
+  /// not given).
+  double rayleigh_alpha_per_s = 0.0;
+  double rayleigh_beta_s = 0.0;
+  /// Two damping ratios [-] at the two frequencies damping_frequencies_hz [Hz]: alpha and beta
+  /// from zeta_i = alpha / (2 omega_i) + beta omega_i / 2 (overrides rayleigh_*).
+  std::vector<double> damping_ratios;
+  std::vector<double> damping_frequencies_hz;
+  /// Initial condition: rest | first_bending_mode (velocity in the shape of the first mode).
+  std::string initial_condition = "rest";
+  /// first_bending_mode: the largest nodal transverse velocity of the initial field [m/s].
+  double initial_velocity_m_s = 0.0;
 };
 
 StructureSection read_structure_section(SectionReader& r);
