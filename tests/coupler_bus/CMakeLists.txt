@@ -1,0 +1,20 @@
+# Tests of the coupler's loop and outputs (coupler_node/loop, coupler_node/postprocess), without
+# DDS: the time-step loop with analytic solver callbacks, history/summary writing and reading,
+# the response analysis on synthetic histories (label unit); the postprocess executable and
+# scripts/postprocess.sh as processes (label integration).
+if(TARGET coupler_loop)
+  add_executable(test_coupler_loop
+    test_coupling_loop.cpp
+    test_run_outputs.cpp
+    test_response_report.cpp)
+  target_link_libraries(test_coupler_loop PRIVATE coupler_loop GTest::gtest_main)
+  gtest_discover_tests(test_coupler_loop PROPERTIES LABELS unit)
+
+  add_executable(test_postprocess_cli test_postprocess_cli.cpp)
+  target_link_libraries(test_postprocess_cli PRIVATE coupler_loop GTest::gtest_main)
+  target_compile_definitions(test_postprocess_cli PRIVATE
+    AERO_POSTPROCESS="$<TARGET_FILE:postprocess>"
+    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_postprocess_cli postprocess)
+  gtest_discover_tests(test_postprocess_cli PROPERTIES LABELS integration TIMEOUT 60)
+endif()

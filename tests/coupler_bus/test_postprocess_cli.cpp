@@ -1,0 +1,106 @@
+// The postprocess executable and scripts/postprocess.sh as processes: a synthetic run folder
+// (history.csv of y = A cos(2 pi f t) with a known A and f, and a summary.json of the coupler)
+// is analysed; the figures are merged into summary.json with the coupler's members kept; a
+// missing or malformed history.csv is a clear error with exit status 2 and nothing written.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "coupler_node/loop/json_object.hpp"
+
+using namespace aero::coupler;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path fresh_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::temp_directory_path() / ("aero_postprocess_" + std::to_string(::getpid()) + "_" + info->name());
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// Runs `command`, returns (exit status, stdout + stderr).
+std::pair<int, std::string> run(const std::string& command) {
+  std::string out;
+  FILE* p = ::popen((command + " 2>&1").c_str(), "r");
+  char buf[512];
+  while (std::fgets(buf, sizeof buf, p)) out += buf;
+  const int st = ::pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+void write_cosine_history(const fs::path& dir, double amp, double f, double dt, int n) {
+  std::ofstream o(dir / "history.csv");
+  o << "step,time_s,tip_ux_m,tip_uy_m,tip_uz_m,subiterations,converged,residual_abs_m,residual_rel,fluid_residual,"
+       "newton_iterations\n";
+  char line[256];
+  for (int k = 1; k <= n; ++k) {
+    const double t = k * dt;
+    std::snprintf(line, sizeof line, "%d,%.17g,0,0,%.17g,3,1,1e-10,1e-6,1e-5,6\n", k, t,
+                  amp * std::cos(2.0 * std::acos(-1.0) * f * t));
+    o << line;
+  }
+}
+
+}  // namespace
+
+TEST(PostprocessCli, MergesTheFiguresIntoSummaryJson) {
+  const fs::path d = fresh_dir();
+  write_cosine_history(d, 4e-3, 25.0, 5e-4, 4000);  // 80 samples a cycle, 50 cycles
+  std::ofstream(d / "summary.json") << "{\"case\": \"synthetic\", \"steps_done\": 4000}\n";
+  const auto [rc, out] = run(std::string(AERO_POSTPROCESS) + " " + d.string());
+  ASSERT_EQ(rc, 0) << out;
+  const JsonObject j = JsonObject::read((d / "summary.json").string());
+  EXPECT_EQ(*j.find("case"), "\"synthetic\"");
+  EXPECT_EQ(*j.find("steps_done"), "4000");
+  ASSERT_NE(j.find("postprocess"), nullptr);
+  const JsonObject p = JsonObject::parse(*j.find("postprocess"), "postprocess");
+  EXPECT_NEAR(std::stod(*p.find("frequency_Hz")), 25.0, 1e-6);
+  EXPECT_NEAR(std::stod(*p.find("growth_rate_per_s")), 0.0, 1e-6);
+  const JsonObject lco = JsonObject::parse(*p.find("lco"), "lco");
+  EXPECT_NEAR(std::stod(*lco.find("amplitude")), 4e-3, 1e-4 * 4e-3);  // parabolic peaks, 80 samples a cycle
+  EXPECT_NEAR(std::stod(*lco.find("frequency_Hz")), 25.0, 1e-4 * 25.0);
+  EXPECT_TRUE(fs::exists(d / "envelope.csv"));
+  // Run again: the member is replaced, not duplicated.
+  ASSERT_EQ(run(std::string(AERO_POSTPROCESS) + " " + d.string()).first, 0);
+  EXPECT_EQ(JsonObject::read((d / "summary.json").string()).members().size(), 3u);
+  fs::remove_all(d);
+}
+
+TEST(PostprocessCli, MissingOrMalformedHistoryIsAClearErrorAndWritesNothing) {
+  const fs::path d = fresh_dir();
+  auto [rc, out] = run(std::string(AERO_POSTPROCESS) + " " + d.string());
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("history.csv: cannot be read"), std::string::npos) << out;
+  std::ofstream(d / "history.csv") << "step,time_s,tip_uz_m\n1,0.1,0.2\n2,0.2\n";
+  std::tie(rc, out) = run(std::string(AERO_POSTPROCESS) + " " + d.string());
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("history.csv:3: 2 fields where the header has 3"), std::string::npos) << out;
+  EXPECT_FALSE(fs::exists(d / "summary.json"));
+  EXPECT_FALSE(fs::exists(d / "envelope.csv"));
+  std::tie(rc, out) = run(std::string(AERO_POSTPROCESS) + " " + d.string() + " --cycles");
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("--cycles needs 1 value"), std::string::npos) << out;
+  fs::remove_all(d);
+}
+
+TEST(PostprocessCli, ScriptWritesThePlots) {
+  if (std::system("command -v gnuplot > /dev/null 2>&1") != 0) GTEST_SKIP() << "gnuplot not installed (scripts/setup.sh)";
+  const fs::path d = fresh_dir();
+  write_cosine_history(d, 4e-3, 25.0, 5e-4, 2000);
+  const auto [rc, out] = run("AEROELASTIC_POSTPROCESS=" + std::string(AERO_POSTPROCESS) + " " +
+                             std::string(AERO_SOURCE_DIR) + "/scripts/postprocess.sh " + d.string());
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_GT(fs::file_size(d / "history.png"), 1000u) << out;
+  EXPECT_GT(fs::file_size(d / "subiterations.png"), 1000u) << out;
+  fs::remove_all(d);
+}

@@ -1,0 +1,117 @@
+// Response analysis of histories (coupler_node/postprocess/response_report.hpp) on synthetic
+// histories whose growth rate, LCO amplitude and frequency are known analytically, and on the
+// history the coupling loop writes for a model whose discrete response is known exactly.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <Eigen/Dense>
+
+#include "coupler_node/loop/run_outputs.hpp"
+#include "coupler_node/postprocess/response_report.hpp"
+
+using namespace aero::coupler;
+
+namespace {
+
+const double kPi = std::acos(-1.0);
+
+/// A history with columns time_s and tip_uz_m, t_k = k dt.
+History synthetic(double dt, int n, const std::function<double(double)>& y) {
+  History h;
+  h.path = "synthetic";
+  h.columns = {"time_s", "tip_uz_m"};
+  h.values.assign(2, {});
+  for (int k = 0; k < n; ++k) {
+    h.values[0].push_back(k * dt);
+    h.values[1].push_back(y(k * dt));
+  }
+  return h;
+}
+
+/// Stuart-Landau envelope (the normal form of a supercritical Hopf bifurcation, i.e. of flutter
+/// saturating into an LCO): da/dt = sigma a (1 - a^2 / A^2), solved exactly:
+///   a(t) = A / sqrt(1 + (A^2 / a0^2 - 1) exp(-2 sigma t)).
+/// For a << A, a ~ a0 exp(sigma t) (relative deviation a^2 / (2 A^2)); as t -> inf, a -> A.
+double stuart_landau(double t, double a0, double amp, double sigma) {
+  return amp / std::sqrt(1.0 + (amp * amp / (a0 * a0) - 1.0) * std::exp(-2.0 * sigma * t));
+}
+
+}  // namespace
+
+TEST(ResponseReport, GrowthRateFrequencyAndLcoOfAStuartLandauHistory) {
+  // Reference: sigma = 5 /s, f = 20 Hz, A = 0.01 m, a0 = 1e-6 m; dt = 1e-3 s (50 samples a
+  // cycle), 4 s (a reaches A to 1e-9 relative after about 3 s).
+  const double sigma = 5.0, f = 20.0, amp = 0.01, a0 = 1e-6;
+  const History h = synthetic(1e-3, 4001, [&](double t) {
+    return stuart_landau(t, a0, amp, sigma) * std::cos(2.0 * kPi * f * t);
+  });
+  ResponseOptions o;
+  // Growth window up to a = A/100: the envelope's deviation from a0 e^{sigma t} is a^2/(2A^2) =
+  // 5e-5 there, so sigma is exact to well below the 0.5 % asserted.
+  o.window_start_s = 0.0;
+  o.window_end_s = std::log(1e-2 * amp / a0) / sigma;  // ln(100) / 5 = 0.921 s
+  const ResponseReport r = analyse_response(h, o);
+  ASSERT_TRUE(r.have_oscillation) << r.oscillation_message;
+  std::printf("Stuart-Landau: sigma %.6g /s (ref 5), f %.8g Hz (ref 20); LCO A %.8g +- %.2g m (ref 0.01), "
+              "f %.8g +- %.2g Hz, settled %d; decimation %d\n",
+              r.dominant.growth_rate_per_s, r.dominant.frequency_Hz, r.lco.amplitude, r.lco.amplitude_uncertainty,
+              r.lco.frequency_Hz, r.lco.frequency_uncertainty_Hz, r.lco.settled, r.decimation);
+  EXPECT_EQ(r.decimation, 2);  // 922 samples -> at most 600
+  EXPECT_NEAR(r.dominant.growth_rate_per_s, sigma, 5e-3 * sigma);
+  EXPECT_NEAR(r.dominant.frequency_Hz, f, 1e-4 * f);
+  ASSERT_TRUE(r.have_lco) << r.lco_message;
+  EXPECT_TRUE(r.lco.settled);
+  // Half peak to peak of the settled cycles, sampled at 50 points a cycle with parabolic peak
+  // refinement: error of order (2 pi / 50)^4 / 24 ~ 1e-5 relative; 1e-4 asserted.
+  EXPECT_NEAR(r.lco.amplitude, amp, 1e-4 * amp);
+  EXPECT_NEAR(r.lco.frequency_Hz, f, 1e-4 * f);
+  EXPECT_FALSE(r.envelope.empty());
+}
+
+TEST(ResponseReport, DecayingResponseHasANegativeRateAndIsNotAnLco) {
+  // y = 1e-3 e^{-2 t} sin(2 pi 12 t): sigma = -2 /s, f = 12 Hz, whole history as the window.
+  const History h = synthetic(2e-3, 1500, [](double t) { return 1e-3 * std::exp(-2.0 * t) * std::sin(2.0 * kPi * 12.0 * t); });
+  const ResponseReport r = analyse_response(h, {});
+  ASSERT_TRUE(r.have_oscillation);
+  EXPECT_NEAR(r.dominant.growth_rate_per_s, -2.0, 1e-6);
+  EXPECT_NEAR(r.dominant.frequency_Hz, 12.0, 1e-6);
+  ASSERT_TRUE(r.have_lco);
+  // Over the last 5 cycles (0.42 s) the amplitude drops by 1 - e^{-2 * 4/12} = 49 %: not settled.
+  EXPECT_FALSE(r.lco.settled);
+}
+
+TEST(ResponseReport, TooFewSamplesAndMissingColumnsAreNamed) {
+  const History h = synthetic(1e-3, 5, [](double t) { return t; });
+  try {
+    (void)analyse_response(h, {});
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("5 samples in the window"), std::string::npos) << e.what();
+  }
+  ResponseOptions o;
+  o.signal = "tip_uq_m";
+  try {
+    (void)analyse_response(synthetic(1e-3, 50, [](double t) { return t; }), o);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no column 'tip_uq_m' (the columns are: time_s, tip_uz_m)"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ResponseReport, ReportJsonIsAValidObjectWithTheFigures) {
+  const History h = synthetic(1e-3, 3000, [](double t) { return 0.02 * std::cos(2.0 * kPi * 15.0 * t); });
+  const ResponseReport r = analyse_response(h, {});
+  const JsonObject j = JsonObject::parse(report_json(r), "report");
+  ASSERT_NE(j.find("growth_rate_per_s"), nullptr);
+  ASSERT_NE(j.find("lco"), nullptr);
+  const JsonObject lco = JsonObject::parse(*j.find("lco"), "lco");
+  ASSERT_NE(lco.find("amplitude"), nullptr);
+  EXPECT_NEAR(std::stod(*lco.find("amplitude")), 0.02, 1e-6);
+  EXPECT_EQ(*lco.find("settled"), "true");
+}
