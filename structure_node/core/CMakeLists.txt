@@ -26,6 +26,7 @@ add_library(structure_core
   follower_pressure.cpp
   nonlinear_shell_model.cpp
   newton_statics.cpp
+  newmark.cpp
   linear_shell_model.cpp
   modal_analysis.cpp
   linear_statics.cpp)

@@ -10,7 +10,7 @@ namespace aero::structure {
 NewtonSolver::NewtonSolver(const NonlinearShellModel& model, NewtonOptions options)
     : model_(model), opt_(options), K_(model.base().make_matrix()) {}
 
-NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual) {
+NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual, Eigen::VectorXd* accumulated) {
   NewtonReport rep;
   Eigen::VectorXd r(model_.n_free()), dq;
   double e0 = 0.0, e_last = 0.0;
@@ -70,6 +70,7 @@ NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual) {
     if (it == 0) e0 = e;
     e_last = e;
     model_.apply_increment(s, dq);
+    if (accumulated) *accumulated += dq;
   }
 }
 

@@ -49,8 +49,9 @@ class NewtonSolver {
   using Residual = std::function<Scale(const ShellState&, Eigen::VectorXd& r, SparseMatrix* K)>;
 
   NewtonSolver(const NonlinearShellModel& model, NewtonOptions options);
-  /// Iterates from `s` (updated in place, also when it fails).
-  NewtonReport solve(ShellState& s, const Residual& residual);
+  /// Iterates from `s` (updated in place, also when it fails). When `accumulated` != nullptr,
+  /// every increment is also added to it (Newmark's step increment; read by the residual).
+  NewtonReport solve(ShellState& s, const Residual& residual, Eigen::VectorXd* accumulated = nullptr);
   [[nodiscard]] const NewtonOptions& options() const { return opt_; }
 
  private:

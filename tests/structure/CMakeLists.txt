@@ -26,3 +26,7 @@ if(TARGET structure_node)
   add_dependencies(structure_cli_tests structure_node)
   gtest_discover_tests(structure_cli_tests PROPERTIES LABELS integration)
 endif()
+
+add_executable(structure_dynamics_tests test_dynamics.cpp)
+target_link_libraries(structure_dynamics_tests PRIVATE structure_core GTest::gtest_main)
+gtest_discover_tests(structure_dynamics_tests PROPERTIES LABELS verification)

@@ -135,3 +135,46 @@ TEST(CorotationalElement, ProjectorFiltersRigidMotionAndUndeformedIsStressFree) 
     EXPECT_LT((B * r).norm(), 1e-12 * B.norm()) << "rigid mode " << k;
   }
 }
+
+#include "nonlinear_shell_model.hpp"
+
+TEST(NonlinearShellModel, AssembledTangentsWithFollowerPressureMatchCentralDifference) {
+  // A skewed 3 x 3 plate clamped on one edge, at a finite deformed state, under a follower
+  // pressure of 1 kPa: the assembled consistent tangent of f_int - f_ext (with the load
+  // stiffness) against central differences, for the co-rotational and von Karman models.
+  ShellMesh mesh = rectangle_mesh(1.0, 1.0, 3, 3);
+  for (auto& x : mesh.nodes_m) x.x() += 0.4 * x.y() + 0.1 * x.x() * x.y();
+  mesh.clamped_nodes = {0, 1, 2, 3};
+  const LinearShellModel lm = LinearShellModel::clamped(mesh, ShellMaterial{2e11, 0.25, 1e-3, 7800}, {});
+  for (ModelKind k : {ModelKind::corotational, ModelKind::von_karman}) {
+    const NonlinearShellModel m(lm, k);
+    ShellState s = m.initial_state();
+    Eigen::VectorXd dq(m.n_free());
+    for (int i = 0; i < dq.size(); ++i) dq(i) = 0.05 * std::sin(1.3 * i);
+    m.apply_increment(s, dq);
+    SparseMatrix K = lm.make_matrix();
+    Eigen::VectorXd f, fp;
+    m.internal_force(s, f, &K, TangentKind::consistent);
+    m.pressure_force(s, 1000.0, fp, &K);
+    const Eigen::MatrixXd Kd(K);
+    Eigen::MatrixXd Kfd(Kd.rows(), Kd.cols());
+    const double h = 1e-7;
+    for (int j = 0; j < Kd.cols(); ++j) {
+      Eigen::VectorXd d = Eigen::VectorXd::Zero(Kd.cols());
+      d(j) = h;
+      ShellState a = s, b = s;
+      m.apply_increment(a, d);
+      m.apply_increment(b, -d);
+      Eigen::VectorXd fa, fb, pa, pb;
+      m.internal_force(a, fa, nullptr);
+      m.internal_force(b, fb, nullptr);
+      m.pressure_force(a, 1000.0, pa, nullptr);
+      m.pressure_force(b, 1000.0, pb, nullptr);
+      Kfd.col(j) = ((fa - pa) - (fb - pb)) / (2 * h);
+    }
+    const double rel = (Kd - Kfd).norm() / Kfd.norm();
+    std::printf("%s: assembled |K - K_fd| / |K_fd| = %.3e, |K - K^T| / |K| = %.3e\n", model_kind_name(k), rel,
+                (Kd - Kd.transpose()).norm() / Kd.norm());
+    EXPECT_LT(rel, 1e-6) << model_kind_name(k);
+  }
+}

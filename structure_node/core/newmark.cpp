@@ -1,0 +1,146 @@
+#include "newmark.hpp"
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace aero::structure {
+
+void rayleigh_from_ratios(double zeta1, double omega1, double zeta2, double omega2, double& alpha, double& beta) {
+  // [1/(2 w1), w1/2; 1/(2 w2), w2/2] [alpha; beta] = [zeta1; zeta2].
+  const double det = 0.25 * (omega2 / omega1 - omega1 / omega2);
+  alpha = (zeta1 * 0.5 * omega2 - zeta2 * 0.5 * omega1) / det;
+  beta = (zeta2 / (2.0 * omega1) - zeta1 / (2.0 * omega2)) / det;
+}
+
+NewmarkIntegrator::NewmarkIntegrator(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
+                                     double rayleigh_beta, NewtonOptions newton)
+    : model_(model), M_(M), K0_(model.base().make_matrix()), alpha_(rayleigh_alpha), beta_(rayleigh_beta),
+      newton_(model, newton) {
+  model.base().assemble_stiffness(K0_);
+}
+
+DynamicState NewmarkIntegrator::initial(const Eigen::VectorXd* v0) const {
+  DynamicState d;
+  d.s = model_.initial_state();
+  d.v = v0 ? *v0 : Eigen::VectorXd::Zero(model_.n_free());
+  d.a = Eigen::VectorXd::Zero(model_.n_free());  // at rest, unloaded, undeformed: M a = -C v
+  if (v0 && (alpha_ != 0.0 || beta_ != 0.0)) {
+    UnsymmetricSolver m;  // LU: M is badly conditioned by the small rotary inertia
+    m.compute(M_);
+    if (m.info() != Eigen::Success) throw std::runtime_error("Newmark: the mass matrix is singular");
+    const Eigen::VectorXd cv = alpha_ * (M_ * d.v) + beta_ * (K0_ * d.v);
+    d.a = -m.solve(cv);
+  }
+  return d;
+}
+
+NewtonReport NewmarkIntegrator::step(const DynamicState& c, double dt, const ExternalForce& external,
+                                     DynamicState& next) {
+  const double c1 = 4.0 / (dt * dt), c2 = 2.0 / dt;
+  next = c;
+  Eigen::VectorXd D = Eigen::VectorXd::Zero(model_.n_free()), fi(model_.n_free()), fe, acc, vel;
+  const int nnz = static_cast<int>(M_.nonZeros());
+  const NewtonOptions& opt = newton_.options();
+  auto residual = [&](const ShellState& s, Eigen::VectorXd& r, SparseMatrix* K) {
+    double magnitude = 0.0;
+    model_.internal_force(s, fi, K, opt.tangent, &magnitude);
+    acc = c1 * (D - dt * c.v) - c.a;
+    vel = c.v + 0.5 * dt * (c.a + acc);
+    r = fi;
+    r.noalias() += M_ * acc;
+    if (alpha_ != 0.0) r.noalias() += alpha_ * (M_ * vel);
+    if (beta_ != 0.0) r.noalias() += beta_ * (K0_ * vel);
+    double ext = 0.0;
+    if (external) {
+      external(s, fe, opt.tangent == TangentKind::consistent ? K : nullptr);
+      r -= fe;
+      ext = fe.norm();
+    }
+    if (K) {  // K_t + c1 M + c2 (alpha M + beta K0): the same pattern, add the value arrays
+      double* k = K->valuePtr();
+      const double* m = M_.valuePtr();
+      const double* k0 = K0_.valuePtr();
+      const double cm = c1 + c2 * alpha_, ck = c2 * beta_;
+      for (int i = 0; i < nnz; ++i) k[i] += cm * m[i] + ck * k0[i];
+    }
+    // Scale of the force test: the external and inertial forces.
+    return NewtonSolver::Scale{std::max(ext, (M_ * acc).norm()), magnitude};
+  };
+  ShellState s = c.s;
+  const NewtonReport rep = newton_.solve(s, residual, &D);  // D accumulates Newton's increments
+  next.s = std::move(s);
+  next.a = c1 * (D - dt * c.v) - c.a;
+  next.v = c.v + 0.5 * dt * (c.a + next.a);
+  next.step = c.step + 1;
+  next.time_s = c.time_s + dt;
+  return rep;
+}
+
+double NewmarkIntegrator::kinetic_energy(const DynamicState& d) const { return 0.5 * d.v.dot(M_ * d.v); }
+
+double NewmarkIntegrator::strain_energy(const DynamicState& d) const {
+  Eigen::VectorXd f(model_.n_free());
+  return model_.internal_force(d.s, f, nullptr);
+}
+
+namespace {
+constexpr std::uint64_t kMagic = 0x31504B4348535452ULL;  // "RTSHCKP1"
+}
+
+void write_checkpoint(const std::string& path, const DynamicState& d) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp, std::ios::binary);
+    if (!f) throw std::runtime_error("cannot write the checkpoint " + tmp);
+    auto put = [&](const void* p, std::size_t n) { f.write(static_cast<const char*>(p), static_cast<std::streamsize>(n)); };
+    const std::int64_t nq = d.s.q.size(), nr = static_cast<std::int64_t>(d.s.R.size()), nv = d.v.size();
+    put(&kMagic, 8);
+    put(&nq, 8);
+    put(&nr, 8);
+    put(&nv, 8);
+    put(&d.step, sizeof d.step);
+    put(&d.time_s, 8);
+    put(d.s.q.data(), 8 * nq);
+    for (const auto& R : d.s.R) put(R.data(), 72);
+    put(d.v.data(), 8 * nv);
+    put(d.a.data(), 8 * nv);
+    if (!f) throw std::runtime_error("error writing the checkpoint " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+DynamicState read_checkpoint(const std::string& path, int n_nodes, int n_free) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot read the checkpoint " + path + ": no such file or not readable");
+  auto get = [&](void* p, std::size_t n) {
+    f.read(static_cast<char*>(p), static_cast<std::streamsize>(n));
+    if (!f) throw std::runtime_error("the checkpoint " + path + " is truncated");
+  };
+  std::uint64_t magic;
+  std::int64_t nq, nr, nv;
+  get(&magic, 8);
+  if (magic != kMagic) throw std::runtime_error(path + " is not a structure checkpoint");
+  get(&nq, 8);
+  get(&nr, 8);
+  get(&nv, 8);
+  if (nq != 6 * n_nodes || nr != n_nodes || nv != n_free)
+    throw std::runtime_error("the checkpoint " + path + " is of a model with " + std::to_string(nr) + " nodes and " +
+                             std::to_string(nv) + " free DOFs, this one has " + std::to_string(n_nodes) + " and " +
+                             std::to_string(n_free));
+  DynamicState d;
+  get(&d.step, sizeof d.step);
+  get(&d.time_s, 8);
+  d.s.q.resize(nq);
+  get(d.s.q.data(), 8 * nq);
+  d.s.R.resize(nr);
+  for (auto& R : d.s.R) get(R.data(), 72);
+  d.v.resize(nv);
+  d.a.resize(nv);
+  get(d.v.data(), 8 * nv);
+  get(d.a.data(), 8 * nv);
+  return d;
+}
+
+}  // namespace aero::structure

@@ -1,0 +1,68 @@
+#pragma once
+// Implicit dynamics: average-acceleration Newmark (beta = 1/4, gamma = 1/2; Newmark, J. Eng.
+// Mech. Div. ASCE 85, 1959), unconditionally stable and, for linear undamped systems, energy
+// conserving, with a Newton solve of each step on
+//   r = M a_{n+1} + C v_{n+1} + f_int(s_{n+1}) - f_ext = 0,
+//   a_{n+1} = 4/dt^2 (D - dt v_n) - a_n,   v_{n+1} = v_n + dt/2 (a_n + a_{n+1}),
+// D the step's increment over the free DOFs. Finite rotations: D's rotational entries are the
+// sums of the step's spatial rotation increments, the nodal rotation matrices are updated
+// multiplicatively with each Newton increment (R <- exp(dphi) R), and v, a are spatial angular
+// velocities and accelerations with the constant rotary inertia of M (the gyroscopic terms of
+// the plate's very small rotary inertia, rho t^3/12, are neglected).
+// Tangent: K_t + 4/dt^2 M + 2/dt C. Rayleigh damping C = alpha M + beta K_0 (K_0 the stiffness
+// of the undeformed structure).
+//
+// Subiterations: step() never changes the committed state; solving the same step again from it
+// with the same loads gives bit-identical results (the coupler relies on it).
+#include <functional>
+#include <string>
+
+#include "newton_statics.hpp"
+
+namespace aero::structure {
+
+struct DynamicState {
+  ShellState s;
+  Eigen::VectorXd v;  ///< velocities, free DOFs [m/s, rad/s]
+  Eigen::VectorXd a;  ///< accelerations, free DOFs [m/s^2, rad/s^2]
+  long step = 0;
+  double time_s = 0.0;
+};
+
+/// Rayleigh coefficients from two damping ratios zeta_i at two circular frequencies omega_i
+/// [rad/s]: zeta = alpha / (2 omega) + beta omega / 2 (Chopra, "Dynamics of Structures", Eq. 11.4.9).
+void rayleigh_from_ratios(double zeta1, double omega1, double zeta2, double omega2, double& alpha, double& beta);
+
+class NewmarkIntegrator {
+ public:
+  /// External force of the step end: f (free DOFs) [N] and, when dK != nullptr, subtract its
+  /// load stiffness from *dK. May be empty (free vibration).
+  using ExternalForce = std::function<void(const ShellState&, Eigen::VectorXd& f, SparseMatrix* dK)>;
+
+  NewmarkIntegrator(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
+                    double rayleigh_beta, NewtonOptions newton);
+
+  /// A state at rest in the undeformed configuration, or with velocity v0 (free DOFs).
+  [[nodiscard]] DynamicState initial(const Eigen::VectorXd* v0 = nullptr) const;
+  /// Solves step n -> n+1 of size dt [s] from `committed` into `next`. Returns Newton's report.
+  NewtonReport step(const DynamicState& committed, double dt, const ExternalForce& external, DynamicState& next);
+
+  /// Kinetic energy 1/2 v^T M v [J] and strain energy [J] of a state.
+  [[nodiscard]] double kinetic_energy(const DynamicState& d) const;
+  [[nodiscard]] double strain_energy(const DynamicState& d) const;
+
+ private:
+  const NonlinearShellModel& model_;
+  const SparseMatrix& M_;
+  SparseMatrix K0_;
+  double alpha_, beta_;
+  NewtonSolver newton_;
+};
+
+/// Checkpoint: writes the state exactly (binary doubles; rotation matrices included) to `path`
+/// (through PATH.tmp and a rename); read_checkpoint throws std::runtime_error naming the file when
+/// it is missing, truncated or of another model size.
+void write_checkpoint(const std::string& path, const DynamicState& d);
+DynamicState read_checkpoint(const std::string& path, int n_nodes, int n_free);
+
+}  // namespace aero::structure
