@@ -7,6 +7,9 @@
 #include "linear_shell_model.hpp"
 #include "linear_solver.hpp"
 #include "modal_analysis.hpp"
+#include "newton_statics.hpp"
+#include "corotational_element.hpp"
+#include "rotation.hpp"
 
 using namespace aero::structure;
 
@@ -77,6 +80,54 @@ void BM_TenModes(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_TenModes)->Unit(benchmark::kMillisecond);
+
+// An equilibrium state of the wing for the Newton-iteration benchmark: the co-rotational static
+// solution under 0.1 psi (689.5 Pa), where the tangent is positive definite.
+ShellState deformed_wing(const NonlinearShellModel& nl) {
+  LoadCase load;
+  load.pressure_pa = 689.4757;
+  return solve_static_path(nl, load, {1.0}, {}, {}).back().state;
+}
+
+// One co-rotational element: internal force and consistent tangent (issue 4).
+void BM_CorotationalElement(benchmark::State& state) {
+  const LinearShellModel& m = baseline_wing();
+  const ElementFrame& f0 = m.frames()[17];
+  const Mat24 Kl = shell_local_stiffness(f0, m.material(), m.options());
+  CorotationalNodes n;
+  n.x = m.mesh().element_nodes(17);
+  for (int a = 0; a < 4; ++a) {
+    n.x(a, 2) += 0.001 * a;
+    n.R[a] = rotation_exp(Eigen::Vector3d(0.01 * a, -0.02, 0.003));
+  }
+  Vec24 f;
+  Mat24 K;
+  for (auto _ : state) {
+    corotational_element(f0, Kl, n, f, &K);
+    benchmark::DoNotOptimize(K.data());
+  }
+}
+BENCHMARK(BM_CorotationalElement)->Unit(benchmark::kMicrosecond);
+
+// One Newton iteration of the co-rotational model on the 3600-element wing: assembly of the
+// internal force and tangent, CHOLMOD factorization, solve (issue 4 target: < 30 ms, one core).
+void BM_CorotationalNewtonIteration(benchmark::State& state) {
+  const LinearShellModel& m = baseline_wing();
+  const NonlinearShellModel nl(m, ModelKind::corotational);
+  const ShellState s = deformed_wing(nl);
+  SparseMatrix K = m.make_matrix();
+  Eigen::VectorXd f(nl.n_free()), dq;
+  nl.internal_force(s, f, &K);
+  SpdSolver solver;
+  solver.analyze(K);
+  for (auto _ : state) {
+    nl.internal_force(s, f, &K);
+    solver.factorize(K);
+    dq = solver.solve(f);
+    benchmark::DoNotOptimize(dq.data());
+  }
+}
+BENCHMARK(BM_CorotationalNewtonIteration)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 
