@@ -139,3 +139,35 @@ TEST(StructureNodeCli, GmshMeshSavedAndReadBackGivesTheSameModes) {
   ASSERT_EQ(ff.size(), 4u);
   for (int k = 0; k < 4; ++k) EXPECT_NEAR(ff[k], fg[k], 1e-8 * fg[k]) << "mode " << k + 1;
 }
+
+TEST(StructureNodeCli, CorotationalStaticPressureAgreesAtSmallLoadAndStiffensAtLarge) {
+  // Coarse wing: at 10 Pa (tip deflection ~0.2 mm = 0.2 t) the co-rotational model matches the
+  // linear one within 0.5%; at 1 psi (w ~ 120 t) membrane action makes it stiffer than linear.
+  const fs::path d = scratch();
+  std::vector<double> uz[2];
+  const char* models[2] = {"linear", "corotational"};
+  for (int m = 0; m < 2; ++m) {
+    std::string log;
+    const fs::path js = d / (std::string(models[m]) + ".json");
+    ASSERT_EQ(run("--config " + kConfigs + "/delta_wing_coarse.toml --model " + models[m] +
+                      " --static-pressure 10,6894.757 --json " + js.string() + " --run-dir " + (d / "run").string(),
+                  &log),
+              0)
+        << log;
+    const std::string j = slurp(js);
+    const std::regex step("\"tip_te_displacement_m\": \\[([^\\]]*)\\]");
+    for (auto it = std::sregex_iterator(j.begin(), j.end(), step); it != std::sregex_iterator(); ++it) {
+      std::stringstream s((*it)[1].str());
+      std::string item;
+      std::vector<double> u;
+      while (std::getline(s, item, ',')) u.push_back(std::stod(item));
+      uz[m].push_back(u.at(2));
+    }
+    ASSERT_EQ(uz[m].size(), 2u) << j;
+  }
+  std::printf("coarse wing tip u_z: 10 Pa linear %.6e, co-rotational %.6e; 1 psi %.5f vs %.5f\n", uz[0][0], uz[1][0],
+              uz[0][1], uz[1][1]);
+  EXPECT_NEAR(uz[1][0], uz[0][0], 0.005 * uz[0][0]);
+  EXPECT_LT(uz[1][1], 0.95 * uz[0][1]);
+  EXPECT_GT(uz[1][1], 0.0);
+}
