@@ -45,9 +45,11 @@ void write_summary(const std::string& path, const config::CaseConfig& cfg, const
                    const std::string& message, const CouplingLoop* loop, const std::string& mapping, double wall_s,
                    Eigen::Index nf, Eigen::Index ns, Eigen::Index tip) {
   JsonObject j;
-  try {
-    j = JsonObject::read(path);  // keep members written by others (postprocess)
-  } catch (const std::exception&) {
+  if (status != "running") {  // a fresh file at the start; later keep members written by others
+    try {
+      j = JsonObject::read(path);
+    } catch (const std::exception&) {
+    }
   }
   j.set_string("case", cfg.case_.name);
   j.set_string("config_hash", cfg.hash_hex());

@@ -18,3 +18,18 @@ if(TARGET coupler_loop)
   add_dependencies(test_postprocess_cli postprocess)
   gtest_discover_tests(test_postprocess_cli PROPERTIES LABELS integration TIMEOUT 60)
 endif()
+
+# The coupler's "coupled" bus mode against analytic stand-ins of the two physics nodes (a test
+# of the coupler's DDS side, not physics), as processes over loopback DDS (label integration).
+if(TARGET coupler_loop AND TARGET aero_transport)
+  add_executable(coupler_bus_standin standin_node.cpp)
+  target_link_libraries(coupler_bus_standin PRIVATE aero_common aero_transport)
+  add_executable(test_coupled_mode test_coupled_mode.cpp)
+  target_link_libraries(test_coupled_mode PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+  target_compile_definitions(test_coupled_mode PRIVATE
+    AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+    AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
+    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_coupled_mode coupler_node coupler_bus_standin)
+  gtest_discover_tests(test_coupled_mode PROPERTIES LABELS integration TIMEOUT 120)
+endif()

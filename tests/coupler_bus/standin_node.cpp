@@ -1,0 +1,125 @@
+// coupler_bus_standin: an ANALYTIC STAND-IN for fluid_node and structure_node in the "coupled"
+// bus mode, for testing the coupler's DDS side (coupler_node/coupled_bus.cpp) before the physics
+// nodes run that mode. NOT a solver and not physics: a pointwise linear model with a closed-form
+// coupled solution, chosen so that plain (omega = 1) iteration diverges.
+//   --role structure:  u_z = c p_s at every structure node      (c = 1e-6 m/Pa, "flexibility")
+//   --role fluid:      p = q0 sin(2 pi f t) - k_f u_z at every fluid point
+//                      (q0 = 1000 Pa, f = 50 Hz, k_f = 1.5e6 Pa/m; c k_f = 1.5 > 1)
+// Coupled solution of step n+1 (t = (n+1) dt), uniform over the wing:
+//   u_z = c q0 sin(2 pi f t) / (1 + c k_f).
+// The structure node publishes the shared wing-surface points (transport check's structure mesh);
+// the fluid node publishes the transport check's placeholder plane (not coincident: TPS mapping)
+// or, with --coincident, the structure's points in reverse order (identity mapping).
+#include <cmath>
+
+#include "cli/node_main.hpp"
+#include "log/log.hpp"
+#include "support/bus_setup.hpp"
+#include "support/transport_check.hpp"
+#include "transport/coupling.hpp"
+
+namespace {
+
+constexpr double kC = 1e-6, kQ0 = 1000.0, kF = 50.0, kKf = 1.5e6;
+
+int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
+  using namespace aero;
+  using namespace aero::transport;
+  const std::string role = args.value("role");
+  if (role != "fluid" && role != "structure") throw cli::UsageError("--role must be fluid or structure");
+  const bool fluid = role == "fluid";
+  const std::string me = fluid ? kFluidNode : kStructureNode;
+  const bus::BusSetup setup = bus::bus_setup(args, cfg, me, "coupled");
+  Session session(setup.session);
+  NodeLink link(session, setup.timeout_s);
+  auto& mesh_out =
+      session.writer<InterfaceMesh>(fluid ? topics::kFluidMesh : topics::kStructureMesh, QosKind::latched, {{kCouplerNode}});
+  Reader<Displacement>* d_in = nullptr;
+  Writer<SurfacePressure>* p_out = nullptr;
+  Reader<StructuralLoads>* l_in = nullptr;
+  Writer<Displacement>* d_out = nullptr;
+  if (fluid) {
+    d_in = &session.reader<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kCouplerNode}});
+    p_out = &session.writer<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kCouplerNode}});
+  } else {
+    l_in = &session.reader<StructuralLoads>(topics::kStructureLoads, QosKind::bulk, {{kCouplerNode}});
+    d_out = &session.writer<Displacement>(topics::kStructureDisplacement, QosKind::bulk, {{kCouplerNode}});
+  }
+  try {
+    link.join();
+    InterfaceMesh mesh = bus::check::structure_mesh(cfg);
+    if (fluid) {
+      if (args.has("coincident")) {
+        InterfaceMesh r = mesh;  // the same points, numbered backwards
+        const std::size_t n = mesh.n_points();
+        for (std::size_t i = 0; i < n; ++i)
+          for (int c = 0; c < 3; ++c) r.coordinates_m[3 * i + c] = mesh.coordinates_m[3 * (n - 1 - i) + c];
+        r.quads.clear();
+        mesh = r;
+      } else {
+        mesh = bus::check::fluid_mesh(cfg);
+      }
+    }
+    mesh.header = session.header(0, 0, 0.0);
+    mesh_out.write(mesh);
+    const std::size_t n = mesh.n_points();
+    log::info("analytic stand-in (NOT a solver) for ", me, ": ", n, " interface points");
+    int checkpoints = 0;
+    for (;;) {
+      const Command c = link.next_command();
+      const std::int32_t step = c.header.step, sub = c.header.subiteration;
+      switch (c.kind) {
+        case CommandKind::init: link.report(c, NodeState::ready); break;
+        case CommandKind::subiterate: {
+          if (fluid) {
+            const Displacement d = session.await(*d_in, {step, sub, kCouplerNode}, setup.timeout_s, "displacement");
+            if (d.translation_m.size() != 3 * n) throw std::runtime_error("displacement of the wrong size");
+            SurfacePressure p;
+            p.pressure_jump_pa.resize(n);
+            const double forcing = kQ0 * std::sin(2.0 * std::acos(-1.0) * kF * c.header.time_s);
+            for (std::size_t i = 0; i < n; ++i) p.pressure_jump_pa[i] = forcing - kKf * d.translation_m[3 * i + 2];
+            p.header = session.header(step, sub, c.header.time_s);
+            p_out->write(p);
+            link.report(c, NodeState::subiterated, "", 0.0, 1);
+          } else {
+            const StructuralLoads l = session.await(*l_in, {step, sub, kCouplerNode}, setup.timeout_s, "loads");
+            if (l.pressure_jump_pa.size() != n) throw std::runtime_error("loads of the wrong size");
+            Displacement d;
+            d.translation_m.assign(3 * n, 0.0);
+            for (std::size_t i = 0; i < n; ++i) d.translation_m[3 * i + 2] = kC * l.pressure_jump_pa[i];
+            d.header = session.header(step, sub, c.header.time_s);
+            d_out->write(d);
+            link.report(c, NodeState::subiterated, "", 0.0, 1);
+          }
+          break;
+        }
+        case CommandKind::commit: link.report(c, NodeState::committed); break;
+        case CommandKind::checkpoint:
+          ++checkpoints;
+          link.report(c, NodeState::checkpointed);
+          break;
+        case CommandKind::stop:
+          link.report(c, NodeState::stopped);
+          link.flush(setup.timeout_s);
+          log::info("stand-in stopping; ", checkpoints, " checkpoints");
+          return 0;
+        default: throw std::runtime_error(std::string("the stand-in does not implement ") + to_string(c.kind));
+      }
+    }
+  } catch (const RunAborted&) {
+    throw;
+  } catch (const PeerLost&) {
+    throw;
+  } catch (const std::exception& e) {
+    link.report_failure(e.what());
+    throw;
+  }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return aero::cli::node_main("coupler_bus_standin", argc, argv,
+                              {{"role", true, "fluid | structure"}, {"coincident", false, "fluid: publish the structure's points"}},
+                              run);
+}
