@@ -27,6 +27,7 @@ add_library(structure_core
   nonlinear_shell_model.cpp
   newton_statics.cpp
   newmark.cpp
+  structural_stepper.cpp
   linear_shell_model.cpp
   modal_analysis.cpp
   linear_statics.cpp)

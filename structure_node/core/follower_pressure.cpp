@@ -7,6 +7,10 @@
 namespace aero::structure {
 
 void follower_pressure(const QuadXYZ& x, double p_pa, Vec24& f, Mat24* dfdx) {
+  follower_pressure(x, Eigen::Vector4d::Constant(p_pa), f, dfdx);
+}
+
+void follower_pressure(const QuadXYZ& x, const Eigen::Vector4d& p_nodes_pa, Vec24& f, Mat24* dfdx) {
   f.setZero();
   if (dfdx) dfdx->setZero();
   for (int gi = 0; gi < 2; ++gi)
@@ -20,6 +24,7 @@ void follower_pressure(const QuadXYZ& x, double p_pa, Vec24& f, Mat24* dfdx) {
       }
       const Eigen::Vector3d x_xi = x.transpose() * Nxi, x_eta = x.transpose() * Neta;
       const Eigen::Vector3d n = x_xi.cross(x_eta);
+      const double p_pa = N.dot(p_nodes_pa);
       for (int a = 0; a < 4; ++a) f.segment<3>(6 * a) += p_pa * N(a) * n;
       if (!dfdx) continue;
       const Eigen::Matrix3d Sxi = skew(x_xi), Seta = skew(x_eta);

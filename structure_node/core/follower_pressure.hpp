@@ -14,5 +14,8 @@ namespace aero::structure {
 /// Nodal forces (translations of the 24-vector; rotation entries zero) [N] and, when dfdx !=
 /// nullptr, df/dx on the translation rows/columns (rotation rows/columns zero) [N/m].
 void follower_pressure(const QuadXYZ& x, double p_pa, Vec24& f, Mat24* dfdx);
+/// The same with a pressure field interpolated bilinearly from nodal values p_a [Pa]
+/// (p(xi, eta) = sum_b N_b p_b: the coupler's pressure jump at the interface nodes).
+void follower_pressure(const QuadXYZ& x, const Eigen::Vector4d& p_nodes_pa, Vec24& f, Mat24* dfdx);
 
 }  // namespace aero::structure

@@ -119,6 +119,28 @@ void NonlinearShellModel::pressure_force(const ShellState& s, double p_pa, Eigen
   }
 }
 
+void NonlinearShellModel::pressure_field_force(const ShellState& s, const Eigen::VectorXd& p_nodes_pa,
+                                               Eigen::VectorXd& f, SparseMatrix* dK) const {
+  const auto& mesh = base_.mesh();
+  if (p_nodes_pa.size() != mesh.n_nodes())
+    throw std::invalid_argument("pressure field: " + std::to_string(p_nodes_pa.size()) + " values for " +
+                                std::to_string(mesh.n_nodes()) + " nodes");
+  f.setZero(n_free());
+  Vec24 fe;
+  Mat24 dfdx;
+  for (int e = 0; e < mesh.n_elements(); ++e) {
+    QuadXYZ x;
+    Eigen::Vector4d pe;
+    for (int a = 0; a < 4; ++a) {
+      x.row(a) = position(s, mesh.quads[e][a]).transpose();
+      pe(a) = p_nodes_pa(mesh.quads[e][a]);
+    }
+    follower_pressure(x, pe, fe, dK ? &dfdx : nullptr);
+    base_.assembler().add(f, e, fe);
+    if (dK) base_.assembler().add(*dK, e, Mat24(-dfdx));
+  }
+}
+
 void NonlinearShellModel::apply_increment(ShellState& s, const Eigen::VectorXd& dq) const {
   const auto& dofs = base_.dofs();
   for (int v = 0; v < base_.mesh().n_nodes(); ++v) {

@@ -45,6 +45,11 @@ class NonlinearShellModel {
   /// reference normal for the linear model), free DOFs [N]. When dK != nullptr, subtracts the
   /// load stiffness df_ext/dq from *dK (so that *dK stays the tangent of f_int - f_ext).
   void pressure_force(const ShellState& s, double p_pa, Eigen::VectorXd& f, SparseMatrix* dK) const;
+  /// The same for a pressure jump given at the nodes (one value a mesh node [Pa], interpolated
+  /// bilinearly), always following the current surface (also for the linear model, whose
+  /// displacements are then small).
+  void pressure_field_force(const ShellState& s, const Eigen::VectorXd& p_nodes_pa, Eigen::VectorXd& f,
+                            SparseMatrix* dK) const;
   /// s <- s (+) dq (free-DOF increment [m, rad]; co-rotational rotations: R <- exp(dphi) R).
   void apply_increment(ShellState& s, const Eigen::VectorXd& dq) const;
   /// Current position of node v [m].

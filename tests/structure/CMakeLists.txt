@@ -27,6 +27,6 @@ if(TARGET structure_node)
   gtest_discover_tests(structure_cli_tests PROPERTIES LABELS integration)
 endif()
 
-add_executable(structure_dynamics_tests test_dynamics.cpp)
+add_executable(structure_dynamics_tests test_dynamics.cpp test_stepper.cpp)
 target_link_libraries(structure_dynamics_tests PRIVATE structure_core GTest::gtest_main)
 gtest_discover_tests(structure_dynamics_tests PROPERTIES LABELS verification)

@@ -1,0 +1,51 @@
+#include "structural_stepper.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace aero::structure {
+
+StructuralStepper::StructuralStepper(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
+                                     double rayleigh_beta, NewtonOptions newton, const Eigen::VectorXd* v0)
+    : model_(model),
+      newmark_(model, M, rayleigh_alpha, rayleigh_beta, newton),
+      follower_stiffness_(newton.tangent == TangentKind::consistent) {
+  committed_ = newmark_.initial(v0);
+  trial_ = committed_;
+}
+
+StepStatus StructuralStepper::subiterate(double dt_s, const Eigen::VectorXd& p) {
+  if (!(dt_s > 0.0)) throw std::invalid_argument("structure step: the time step must be > 0 s");
+  if (!p.allFinite()) throw std::runtime_error("structure step: the pressure jump has non-finite values");
+  const auto external = [&](const ShellState& s, Eigen::VectorXd& f, SparseMatrix* dK) {
+    model_.pressure_field_force(s, p, f, follower_stiffness_ ? dK : nullptr);
+  };
+  const NewtonReport rep = newmark_.step(committed_, dt_s, external, trial_);
+  if (!rep.converged || !trial_.s.q.allFinite()) {
+    std::ostringstream o;
+    o << "structure step " << committed_.step + 1 << " (t = " << committed_.time_s + dt_s << " s): Newton failed: "
+      << (rep.converged ? "non-finite displacements" : rep.failure) << " after " << rep.iterations << " iterations";
+    throw std::runtime_error(o.str());
+  }
+  return {rep.iterations, rep.residual_n};
+}
+
+void StructuralStepper::commit() { committed_ = trial_; }
+
+void StructuralStepper::restart(const std::string& path) {
+  committed_ = read_checkpoint(path, model_.base().mesh().n_nodes(), model_.n_free());
+  trial_ = committed_;
+}
+
+void StructuralStepper::nodal_motion(Eigen::VectorXd& translation_m, Eigen::VectorXd& rotation_rad) const {
+  const int n = model_.base().mesh().n_nodes();
+  translation_m.resize(3 * n);
+  rotation_rad.resize(3 * n);
+  for (int v = 0; v < n; ++v) {
+    translation_m.segment<3>(3 * v) = trial_.s.q.segment<3>(6 * v);
+    rotation_rad.segment<3>(3 * v) = trial_.s.q.segment<3>(6 * v + 3);
+  }
+}
+
+}  // namespace aero::structure

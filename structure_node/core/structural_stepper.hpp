@@ -1,0 +1,47 @@
+#pragma once
+// The structure's side of a partitioned coupling, free of any transport: what the bus node does
+// on the coupler's commands (docs/protocol.md), so that it can be tested alone.
+//   subiterate(dt, p)  solve step n+1 from the committed state n under the pressure jump p at the
+//                      mesh nodes [Pa] (following the surface); any number of times per step,
+//                      identical answers for identical loads
+//   commit()           the last subiteration's state becomes the committed state
+//   checkpoint/restart the committed state to/from a file, exactly
+// Throws std::runtime_error when Newton fails or the solution is not finite (the bus node then
+// reports the failure and the coupler aborts).
+#include <string>
+
+#include "newmark.hpp"
+
+namespace aero::structure {
+
+struct StepStatus {
+  int newton_iterations = 0;
+  double residual_n = 0.0;  ///< final force residual [N]
+};
+
+class StructuralStepper {
+ public:
+  /// `M`: the assembled mass matrix (pattern of the model). v0: initial velocity (free DOFs) or
+  /// nullptr for rest.
+  StructuralStepper(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
+                    double rayleigh_beta, NewtonOptions newton, const Eigen::VectorXd* v0 = nullptr);
+
+  StepStatus subiterate(double dt_s, const Eigen::VectorXd& pressure_jump_pa);
+  void commit();
+  void checkpoint(const std::string& path) const { write_checkpoint(path, committed_); }
+  void restart(const std::string& path);
+
+  /// Node displacements (3 a node, global) [m] and rotation vectors (3 a node) [rad] of the last
+  /// subiteration (or of the committed state before any).
+  void nodal_motion(Eigen::VectorXd& translation_m, Eigen::VectorXd& rotation_rad) const;
+  [[nodiscard]] const DynamicState& committed() const { return committed_; }
+  [[nodiscard]] const DynamicState& trial() const { return trial_; }
+
+ private:
+  const NonlinearShellModel& model_;
+  NewmarkIntegrator newmark_;
+  DynamicState committed_, trial_;
+  bool follower_stiffness_;
+};
+
+}  // namespace aero::structure
