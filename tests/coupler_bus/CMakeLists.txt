@@ -6,7 +6,8 @@ if(TARGET coupler_loop)
   add_executable(test_coupler_loop
     test_coupling_loop.cpp
     test_run_outputs.cpp
-    test_response_report.cpp)
+    test_response_report.cpp
+    test_loop_config.cpp)
   target_link_libraries(test_coupler_loop PRIVATE coupler_loop GTest::gtest_main)
   gtest_discover_tests(test_coupler_loop PROPERTIES LABELS unit)
 

@@ -1,0 +1,87 @@
+// [coupler] keys of the coupling scheme (common/config/coupler_section.cpp) and their mapping to
+// the loop's options (coupler_node/loop/loop_config.cpp): values reach the loop, bad values are
+// refused naming the key and the allowed values.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "config/case_config.hpp"
+#include "coupler_node/loop/loop_config.hpp"
+
+using namespace aero;
+
+namespace {
+
+const std::string kCase = R"([case]
+name = "t"
+dynamic_pressure_psi = 2.0
+
+[coupler]
+mode = "coupled"
+acceleration = "aitken"
+relaxation = 0.25
+relative_tolerance = 1e-6
+absolute_tolerance_m = 0.0
+on_max_subiterations = "stop"
+min_subiterations = 2
+max_subiterations = 7
+predictor_order = 2
+checkpoint_interval = 5
+mapping = "tps"
+)";
+
+std::string write_case(const std::string& text) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const auto p = std::filesystem::temp_directory_path() /
+                 ("aero_loopcfg_" + std::to_string(::getpid()) + "_" + info->name() + ".toml");
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+std::string error_of(const std::vector<std::string>& overrides) {
+  try {
+    (void)config::load_case_config(write_case(kCase), overrides);
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(CouplerConfig, SchemeKeysReachTheLoopOptions) {
+  const config::CaseConfig cfg = config::load_case_config(write_case(kCase), {});
+  EXPECT_EQ(cfg.coupler.mode, "coupled");
+  const coupler::LoopOptions o = coupler::loop_options(cfg.coupler);
+  EXPECT_EQ(o.acceleration, coupler::AccelerationKind::kAitken);
+  EXPECT_EQ(o.relaxation, 0.25);
+  EXPECT_EQ(o.criterion.relative_tolerance, 1e-6);
+  EXPECT_EQ(o.criterion.absolute_tolerance_m, 0.0);
+  EXPECT_EQ(o.criterion.min_subiterations, 2);
+  EXPECT_EQ(o.criterion.max_subiterations, 7);
+  EXPECT_EQ(o.on_max, coupler::OnMaxSubiterations::kStop);
+  EXPECT_EQ(o.predictor_order, 2);
+  EXPECT_EQ(o.checkpoint_interval, 5);
+  EXPECT_EQ(coupler::mapping_options(cfg.coupler).method, coupler::MappingMethod::kThinPlateSpline);
+  EXPECT_NO_THROW(o.criterion.validate());
+}
+
+TEST(CouplerConfig, DefaultModeIsTheTransportCheck) {
+  const config::CaseConfig cfg = config::load_case_config(write_case("[case]\nname = \"t\"\ndynamic_pressure_psi = 2.0\n"), {});
+  EXPECT_EQ(cfg.coupler.mode, "transport-check");
+  EXPECT_EQ(cfg.coupler.acceleration, "iqn-ils");
+}
+
+TEST(CouplerConfig, BadValuesAreRefusedNamingTheKey) {
+  const std::string acc = error_of({"coupler.acceleration=\"iqn\""});
+  EXPECT_NE(acc.find("[coupler] acceleration"), std::string::npos) << acc;
+  EXPECT_NE(acc.find("iqn-ils"), std::string::npos) << acc;
+  const std::string tol = error_of({"coupler.relative_tolerance=0.0"});
+  EXPECT_NE(tol.find("both 0"), std::string::npos) << tol;
+  EXPECT_NE(error_of({"coupler.on_max_subiterations=\"warn\""}).find("on_max_subiterations"), std::string::npos);
+  EXPECT_NE(error_of({"coupler.relaxation=0.0"}).find("out of range"), std::string::npos);
+  EXPECT_NE(error_of({"coupler.predictor_order=3"}).find("out of range"), std::string::npos);
+  EXPECT_NE(error_of({"coupler.mode=\"coupling\""}).find("transport-check"), std::string::npos);
+}
