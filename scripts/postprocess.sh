@@ -55,8 +55,8 @@ set title "$run_dir: trailing-edge tip displacement ($signal) and envelope"
 set xlabel "time t [s]"
 set ylabel "$signal [m]"
 plot "$run_dir/history.csv" using "time_s":"$signal" with lines lw 1 lc rgb "#1f77b4" title "$signal", \
-     "$run_dir/envelope.csv" using 1:(\$3 == 1 ? \$2 : 1/0) with lines lw 2 lc rgb "#d62728" title "upper envelope", \
-     "$run_dir/envelope.csv" using 1:(\$3 == 0 ? \$2 : 1/0) with lines lw 2 lc rgb "#2ca02c" title "lower envelope"
+     "< awk -F, 'NR == 1 || \$3 == 1' '$run_dir/envelope.csv'" using 1:2 with lines lw 2 lc rgb "#d62728" title "upper envelope (local maxima)", \
+     "< awk -F, 'NR == 1 || \$3 == 0' '$run_dir/envelope.csv'" using 1:2 with lines lw 2 lc rgb "#2ca02c" title "lower envelope (local minima)"
 set output "$run_dir/subiterations.png"
 set title "$run_dir: coupling subiterations per step and interface residual"
 set ylabel "subiterations [-]"
