@@ -8,6 +8,7 @@ add_library(fluid_core
   boundary_conditions.cpp
   forces.cpp
   grid_motion.cpp
-  deforming_flow.cpp)
+  deforming_flow.cpp
+  forced_motion.cpp)
 target_include_directories(fluid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fluid_core PUBLIC aero_geometry OpenMP::OpenMP_CXX)
