@@ -28,7 +28,7 @@ NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual, Eigen:
     }
     const bool force_ok = rn <= scale;
     // At the round-off floor nothing more can be gained (the energy norm is then round-off too).
-    if (force_ok && (it == 0 || e_last <= opt_.energy_tol * e0 || rn <= floor)) {
+    if (force_ok && (it == 0 || e_last <= opt_.energy_tol * std::max(e0, e_scale_) || rn <= floor)) {
       rep.converged = true;
       return rep;
     }
@@ -67,7 +67,10 @@ NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual, Eigen:
       dq = -lu_->solve(r);
     }
     const double e = std::abs(dq.dot(r));
-    if (it == 0) e0 = e;
+    if (it == 0) {
+      e0 = e;
+      e_scale_ = std::max(e_scale_, e);
+    }
     e_last = e;
     model_.apply_increment(s, dq);
     if (accumulated) *accumulated += dq;

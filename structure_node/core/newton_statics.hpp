@@ -6,7 +6,9 @@
 // Convergence (both required): force residual |r| <= force_tol * |f_ext| + roundoff_factor * eps *
 // sum_e |f_e| (the second term is the round-off floor of the assembled internal force) and energy
 // norm |dq . r| <= energy_tol * |dq_0 . r_0| of the last increment (Bathe, "Finite Element
-// Procedures", 1996, Sec. 8.4.3).
+// Procedures", 1996, Sec. 8.4.3), |dq_0 . r_0| being the largest first-iteration energy this solver
+// has seen (so that cut, small load steps are not held to a tighter standard than large ones,
+// whose first energy scales with the square of the step).
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -60,6 +62,7 @@ class NewtonSolver {
   SparseMatrix K_;
   std::unique_ptr<SpdSolver> spd_;  // dropped after a failed factorization (CHOLMOD keeps its state)
   std::unique_ptr<UnsymmetricSolver> lu_;
+  double e_scale_ = 0.0;  // largest first-iteration energy norm so far [J]
 };
 
 /// Reference load: f_ext(lambda, s) = lambda (nodal + pressure(p_ref, s)).
