@@ -9,7 +9,11 @@
 #include <numbers>
 #include <sstream>
 
+#include "checkpoint.hpp"
 #include "config/config_error.hpp"
+#include "deforming_flow.hpp"
+#include "forced_motion.hpp"
+#include <fstream>
 #include "forces.hpp"
 #include "grid_generation.hpp"
 #include "json_writer.hpp"
@@ -26,11 +30,12 @@ const std::vector<cli::FlagSpec>& standalone_flags() {
       {"alpha-deg", true, "angle of attack [deg] (default: [case] alpha_deg)"},
       {"mach", true, "free-stream Mach number (default: [case] mach)"},
       {"json", true, "write {cl, cd, cm, iterations, residual_drop_orders} to this file"},
+      {"forced-motion", false, "steady start, then the prescribed wing motion of [fluid] forced_*; force history in the run folder"},
   };
   return flags;
 }
 
-bool wants_standalone(const cli::NodeArgs& args) { return args.has("steady"); }
+bool wants_standalone(const cli::NodeArgs& args) { return args.has("steady") || args.has("forced-motion"); }
 
 namespace {
 
@@ -170,11 +175,115 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   return 0;
 }
 
+
+/// Mode shape from CSV rows i_chord,j_span,dx_m,dy_m,dz_m (header line first), 3 per point.
+std::vector<double> read_mode_shape(const config::CaseConfig& cfg) {
+  const auto& path = cfg.fluid.forced_mode_file;
+  const int nc = cfg.case_.surface.n_chord, ns = cfg.case_.surface.n_span;
+  if (path.empty()) throw config::ConfigError(cfg.file + ": [fluid] forced_motion = \"mode\" needs [fluid] forced_mode_file");
+  std::ifstream in(path);
+  if (!in) throw config::ConfigError(cfg.file + ": [fluid] forced_mode_file '" + path + "' cannot be opened");
+  std::vector<double> phi(3 * static_cast<std::size_t>(nc * ns), 0.0);
+  std::vector<char> seen(static_cast<std::size_t>(nc * ns), 0);
+  std::string line;
+  std::getline(in, line);
+  int row = 1;
+  while (std::getline(in, line)) {
+    ++row;
+    if (line.empty()) continue;
+    std::istringstream ls(line);
+    int i = -1, j = -1;
+    double d[3];
+    char c;
+    if (!(ls >> i >> c >> j >> c >> d[0] >> c >> d[1] >> c >> d[2]) || i < 0 || i >= nc || j < 0 || j >= ns)
+      throw config::ConfigError(path + ": line " + std::to_string(row) + " is not 'i_chord,j_span,dx_m,dy_m,dz_m' with 0 <= i < " +
+                                std::to_string(nc) + ", 0 <= j < " + std::to_string(ns));
+    const std::size_t p = static_cast<std::size_t>(i + nc * j);
+    for (int k = 0; k < 3; ++k) phi[3 * p + static_cast<std::size_t>(k)] = d[k];
+    seen[p] = 1;
+  }
+  for (std::size_t p = 0; p < seen.size(); ++p)
+    if (!seen[p])
+      throw config::ConfigError(path + ": no row for wing-surface point i_chord = " + std::to_string(p % static_cast<std::size_t>(nc)) +
+                                ", j_span = " + std::to_string(p / static_cast<std::size_t>(nc)) + " (all " + std::to_string(nc * ns) + " needed)");
+  return phi;
+}
+
+int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  const auto& f = cfg.fluid;
+  const auto& c = cfg.case_;
+  if (f.threads > 0) omp_set_num_threads(f.threads);
+  ForcedMotion fm;
+  fm.kind = f.forced_motion == "pitch" ? ForcedKind::pitch : (f.forced_motion == "mode" ? ForcedKind::mode : ForcedKind::plunge);
+  fm.history = f.forced_history == "smooth_start" ? TimeHistory::smooth_start : TimeHistory::sine;
+  fm.amplitude = fm.kind == ForcedKind::pitch ? f.forced_amplitude * std::numbers::pi / 180.0 : f.forced_amplitude;
+  fm.axis_x_c = f.forced_pitch_axis_c;
+  if (fm.kind == ForcedKind::mode) fm.mode_shape = read_mode_shape(cfg);
+  const std::string run_dir = args.ensure_run_dir(cfg);
+  config::write_resolved_config(cfg, run_dir + "/fluid_resolved.toml");
+
+  const double cr = c.planform.root_chord_m, u_inf = c.velocity_m_s();
+  const double t_scale = cr / u_inf;  // [s] per unit non-dimensional time
+  fm.omega = 2.0 * std::numbers::pi * f.forced_frequency_hz * t_scale;
+  const double dt = 2.0 * std::numbers::pi / fm.omega / f.forced_steps_per_period;
+  const int steps = static_cast<int>(std::lround(f.forced_periods * f.forced_steps_per_period));
+
+  EulerSolver solver(make_case_grid(cfg), make_scheme_parameters(cfg), FreeStream{c.mach, c.alpha_deg * std::numbers::pi / 180.0});
+  const StructuredGrid g0 = solver.grid();
+  if (!g0.slot) throw std::runtime_error("fluid: forced motion needs the wing slot in the grid");
+  ForceReference ref;
+  ref.area = slot_planform_area(g0);
+  ref.moment_point = {0.25, 0.0, 0.0};
+  // Steady start at the case's angle of attack (paper section 3).
+  solver.apply_boundary_conditions();
+  double r0 = 0.0, drop = 0.0;
+  int it = 0;
+  for (it = 1; it <= f.steady_max_iterations; ++it) {
+    const double r = solver.steady_iteration(f.steady_cfl);
+    if (it == 1) r0 = r;
+    drop = r > 0.0 && r0 > 0.0 ? std::log10(r0 / r) : 0.0;
+    if (drop >= f.steady_residual_drop_orders || r == 0.0) break;
+  }
+  log::info("fluid: steady start ", std::min(it, f.steady_max_iterations), " iterations, residual drop ", drop, " orders, CL ",
+            integrate_forces(solver, ref).cl);
+  solver.set_time_levels_from_state();
+  log::info("fluid: forced ", f.forced_motion, " amplitude ", f.forced_amplitude, " at ", f.forced_frequency_hz, " Hz (k = ",
+            0.5 * fm.omega, " on the root chord), ", steps, " steps of ", dt * t_scale, " s, ", f.subiterations, " subiterations");
+  DeformingGridFlow flow(std::move(solver), AlgebraicGridMotion(g0, *g0.slot, cr), dt);
+  const auto pts = geometry::wing_surface_points(c.planform, c.surface);
+  std::vector<double> d;
+  std::ostringstream hist;
+  hist << "step,time_s,q,cl,cd,cm,subiteration_residual,min_volume_ratio\n" << std::setprecision(10);
+  for (int n = 0; n < steps; ++n) {
+    const double t = (n + 1) * dt;
+    flow.begin_step();
+    fm.displacement(t, pts, cr, d);
+    const auto chk = flow.move_grid(d);
+    double res = 0.0;
+    for (int p = 0; p < f.subiterations; ++p) res = flow.subiteration(dt * f.dt_subiteration_ratio);
+    flow.commit();
+    const auto fc = integrate_forces(flow.solver(), ref);
+    hist << n + 1 << ',' << t * t_scale << ',' << fm.q(t) << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << ',' << res << ','
+         << chk.min_jinv_ratio << '\n';
+    if ((n + 1) % 50 == 0) log::info("fluid: step ", n + 1, " t = ", t * t_scale, " s, CL ", fc.cl, ", residual ", res);
+  }
+  io::write_atomically(run_dir + "/force_history.csv", [&](std::ostream& o) { o << hist.str(); });
+  io::write_checkpoint(run_dir + "/fluid_checkpoint.bin", g0.n, flow.committed());
+  if (args.has("json")) {
+    const auto fc = integrate_forces(flow.solver(), ref);
+    io::write_json_numbers(args.value("json"), {{"cl", fc.cl}, {"cd", fc.cd}, {"cm", fc.cm}, {"steps", steps},
+                                               {"dt_s", dt * t_scale}, {"reduced_frequency", 0.5 * fm.omega}});
+  }
+  log::info("fluid: force history in ", run_dir, "/force_history.csv");
+  return 0;
+}
+
 }  // namespace
 
 int run_standalone(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  if (args.has("forced-motion")) return run_forced_motion(args, cfg);
   if (args.has("steady")) return run_steady(args, cfg);
-  throw cli::UsageError("fluid_node: no standalone mode asked for (use --steady)");
+  throw cli::UsageError("fluid_node: no standalone mode asked for (use --steady or --forced-motion)");
 }
 
 }  // namespace aero::fluid

@@ -25,6 +25,14 @@ FluidSection read_fluid_section(SectionReader& r) {
   f.steady_residual_drop_orders = r.get_double("steady_residual_drop_orders", f.steady_residual_drop_orders, {0.0, 16.0, true, false});
   f.threads = static_cast<int>(r.get_int("threads", f.threads, Range::closed(0, 1024)));
   f.write_vtk = r.get_bool("write_vtk", f.write_vtk);
+  f.forced_motion = r.get_choice("forced_motion", f.forced_motion, {"plunge", "pitch", "mode"});
+  f.forced_history = r.get_choice("forced_history", f.forced_history, {"sine", "smooth_start"});
+  f.forced_amplitude = r.get_double("forced_amplitude", f.forced_amplitude, Range::closed(-1e3, 1e3));
+  f.forced_frequency_hz = r.get_double("forced_frequency_hz", f.forced_frequency_hz, {0.0, 1e5, true, false});
+  f.forced_pitch_axis_c = r.get_double("forced_pitch_axis_c", f.forced_pitch_axis_c, Range::closed(-10.0, 10.0));
+  f.forced_mode_file = r.get_string("forced_mode_file", f.forced_mode_file);
+  f.forced_periods = r.get_double("forced_periods", f.forced_periods, {0.0, 1000.0, true, false});
+  f.forced_steps_per_period = static_cast<int>(r.get_int("forced_steps_per_period", f.forced_steps_per_period, Range::closed(4, 100000)));
   return f;
 }
 

@@ -28,6 +28,15 @@ struct FluidSection {
   double steady_residual_drop_orders = 8.0;  ///< steady runs stop after this residual drop [orders], (0, 16]
   int threads = 0;                  ///< OpenMP threads, 0 = OMP default [-], [0, 1024]
   bool write_vtk = true;            ///< write flow.vts and the surface files to the run folder
+  // Forced motion (fluid_node --forced-motion): prescribed wing-surface motion after a steady start.
+  std::string forced_motion = "plunge";  ///< plunge | pitch | mode
+  std::string forced_history = "sine";   ///< sine: A sin(w t) | smooth_start: A (1 - cos w t)^2 / 4
+  double forced_amplitude = 0.0;    ///< plunge [m], pitch [deg], mode [modal amplitude, -], [-1e3, 1e3]
+  double forced_frequency_hz = 10.0;  ///< motion frequency [Hz], (0, 1e5]
+  double forced_pitch_axis_c = 0.25;  ///< pitch axis x position [root chords], [-10, 10]
+  std::string forced_mode_file;     ///< mode: CSV i_chord,j_span,dx_m,dy_m,dz_m per wing-surface point [m per unit modal amplitude]
+  double forced_periods = 3.0;      ///< simulated periods [-], (0, 1000]
+  int forced_steps_per_period = 64; ///< physical time steps per period [-], [4, 100000]
 };
 
 FluidSection read_fluid_section(SectionReader& r);

@@ -26,3 +26,9 @@ add_executable(fluid_bench bench_fluid.cpp)
 target_link_libraries(fluid_bench PRIVATE fluid_core benchmark::benchmark)
 add_executable(fluid_explore_naca explore_naca.cpp)
 target_link_libraries(fluid_explore_naca PRIVATE fluid_core)
+
+# fluid_node --forced-motion command line (tiny grid, a few steps) and its bad-input message.
+add_test(NAME fluid_cli_forced_motion
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/forced_motion.sh $<TARGET_FILE:fluid_node>
+                 ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_forced_motion)
+set_tests_properties(fluid_cli_forced_motion PROPERTIES LABELS "unit" TIMEOUT 120)
