@@ -44,6 +44,23 @@ inline void tangent(const StructuredGrid& g, int d, int i, int j, int k, double*
 
 }  // namespace
 
+namespace {
+/// node_volume() with direct strides away from faces and the slot (the common case).
+inline double interior_volume(const StructuredGrid& g, int i, int j, int k) {
+  const bool inner = i > 0 && i < g.n[0] - 1 && j > 0 && j < g.n[1] - 1 && k > 0 && k < g.n[2] - 1 &&
+                     !(g.slot && (k == g.slot->k_lower || k == g.slot->k_lower + 1) && g.cut(i, j));
+  if (!inner) return node_volume(g, i, j, k);
+  const double* x = g.xyz.data() + 3 * g.index(i, j, k);
+  const std::ptrdiff_t s[3] = {3, 3 * static_cast<std::ptrdiff_t>(g.n[0]),
+                               3 * static_cast<std::ptrdiff_t>(g.n[0]) * static_cast<std::ptrdiff_t>(g.n[1])};
+  double t[3][3];
+  for (int d = 0; d < 3; ++d)
+    for (int c = 0; c < 3; ++c) t[d][c] = 0.5 * (x[s[d] + c] - x[-s[d] + c]);
+  return t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1]) - t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0]) +
+         t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
+}
+}  // namespace
+
 double node_volume(const StructuredGrid& g, int i, int j, int k) {
   double t[3][3];
   for (int d = 0; d < 3; ++d) tangent(g, d, i, j, k, t[d]);
@@ -194,7 +211,7 @@ DeformationCheck AlgebraicGridMotion::deform(const std::vector<double>& dm, Stru
       for (int j = 0; j < n1; ++j)
         for (int i = 0; i < n0; ++i) {
           const std::size_t p = out.index(i, j, k);
-          const double v = node_volume(out, i, j, k), r = v / jinv0_[p];
+          const double v = interior_volume(out, i, j, k), r = v / jinv0_[p];
           lv = std::min(lv, v);
           if (r < lr || (r == lr && p < lp)) { lr = r; lp = p; }
         }

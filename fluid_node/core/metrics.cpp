@@ -74,96 +74,129 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
   fill_ghosts(g, x, ws.ext);
 
   const int kl = g.slot ? g.slot->k_lower : -100;
-  // Central difference of f along d at (i,j,k); with `cut`, one-sided on the faces of the wing slot.
-  // The area vectors use the uncut operator everywhere: an operator that changed between cut and
-  // uncut columns would not commute with the xi and eta differences and would break the
-  // free-stream identity at the nodes next to the planform edges. Only 1/J is one-sided (the
-  // nodes on the slot faces are wall nodes, whose own flux balance is never used).
-  auto diff = [&](const double* f, std::size_t stride_f, std::size_t comp, int d, int i, int j, int k, bool cut = false) {
-    std::array<int, 3> q{i, j, k};
-    auto val = [&](int s) {
-      std::array<int, 3> r = q;
-      r[static_cast<std::size_t>(d)] = s;
-      return f[stride_f * x.idx(r[0], r[1], r[2]) + comp];
-    };
-    const int s = q[static_cast<std::size_t>(d)];
-    if (cut && d == 2 && g.cut(i, j)) {
-      if (k == kl) return val(s) - val(s - 1);
-      if (k == kl + 1) return val(s + 1) - val(s);
-    }
-    return 0.5 * (val(s + 1) - val(s - 1));
-  };
+  // Strides of the extended arrays; central difference 0.5 (f[q + s] - f[q - s]) everywhere (the
+  // area vectors use the uncut operator: an operator that changed between cut and uncut columns
+  // would not commute with the xi and eta differences and would break the free-stream identity at
+  // the nodes next to the planform edges). Only 1/J is one-sided on the faces of the wing slot
+  // (those nodes are wall nodes, whose own flux balance is never used).
+  const std::array<std::ptrdiff_t, 3> st{1, x.e[0], static_cast<std::ptrdiff_t>(x.e[0]) * x.e[1]};
+  const double* X = ws.ext.data();
+  double* P1 = ws.p1.data();
+  double* P2 = ws.p2.data();
+  const int n0 = g.n[0], n1 = g.n[1], n2 = g.n[2];
 
   // Thomas & Lombard: metric of direction d, component c:
   //   xi^d_hat_c = delta_f((x_c1)_e x_c2) - delta_e((x_c1)_f x_c2),  (d,e,f), (c,c1,c2) cyclic.
   for (int d = 0; d < 3; ++d) {
     const int e = (d + 1) % 3, f = (d + 2) % 3;
+    const std::ptrdiff_t se = st[static_cast<std::size_t>(e)], sf = st[static_cast<std::size_t>(f)];
     for (int c = 0; c < 3; ++c) {
       const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
       // Products on the range extended by one layer.
-      for (int k = -1; k <= g.n[2]; ++k)
-        for (int j = -1; j <= g.n[1]; ++j)
-          for (int i = -1; i <= g.n[0]; ++i) {
-            const double xc2 = ws.ext[3 * x.idx(i, j, k) + static_cast<std::size_t>(c2)];
-            ws.p1[x.idx(i, j, k)] = diff(ws.ext.data(), 3, static_cast<std::size_t>(c1), e, i, j, k) * xc2;
-            ws.p2[x.idx(i, j, k)] = diff(ws.ext.data(), 3, static_cast<std::size_t>(c1), f, i, j, k) * xc2;
+#pragma omp parallel for schedule(static)
+      for (int k = -1; k <= n2; ++k)
+        for (int j = -1; j <= n1; ++j) {
+          const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(-1, j, k));
+          for (int i = -1; i <= n0; ++i) {
+            const std::ptrdiff_t q = q0 + (i + 1);
+            const double xc2 = X[3 * q + c2];
+            P1[q] = 0.5 * (X[3 * (q + se) + c1] - X[3 * (q - se) + c1]) * xc2;
+            P2[q] = 0.5 * (X[3 * (q + sf) + c1] - X[3 * (q - sf) + c1]) * xc2;
           }
-      for (int k = 0; k < g.n[2]; ++k)
-        for (int j = 0; j < g.n[1]; ++j)
-          for (int i = 0; i < g.n[0]; ++i)
-            out.m[kNumMetric * g.index(i, j, k) + static_cast<std::size_t>(3 * d + c)] =
-                diff(ws.p1.data(), 1, 0, f, i, j, k) - diff(ws.p2.data(), 1, 0, e, i, j, k);
+        }
+#pragma omp parallel for schedule(static)
+      for (int k = 0; k < n2; ++k)
+        for (int j = 0; j < n1; ++j) {
+          const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
+          double* mo = out.m.data() + kNumMetric * g.index(0, j, k) + (3 * d + c);
+          for (int i = 0; i < n0; ++i) {
+            const std::ptrdiff_t q = q0 + i;
+            mo[kNumMetric * i] = 0.5 * (P1[q + sf] - P1[q - sf]) - 0.5 * (P2[q + se] - P2[q - se]);
+          }
+        }
     }
   }
-  // 1/J = x_xi . (x_eta x x_zeta) with the same central differences.
-  for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
-      for (int i = 0; i < g.n[0]; ++i) {
+  // 1/J = x_xi . (x_eta x x_zeta) with the same central differences (one-sided across the slot).
+  std::size_t bad = g.points();
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (int k = 0; k < n2; ++k)
+    for (int j = 0; j < n1; ++j) {
+      for (int i = 0; i < n0; ++i) {
+        const std::ptrdiff_t q = static_cast<std::ptrdiff_t>(x.idx(i, j, k));
         double t[3][3];
-        for (int d = 0; d < 3; ++d)
-          for (int c = 0; c < 3; ++c) t[d][c] = diff(ws.ext.data(), 3, static_cast<std::size_t>(c), d, i, j, k, true);
+        for (int d = 0; d < 3; ++d) {
+          const std::ptrdiff_t sd = st[static_cast<std::size_t>(d)];
+          std::ptrdiff_t hi = q + sd, lo = q - sd;
+          double fac = 0.5;
+          if (d == 2 && (k == kl || k == kl + 1) && g.cut(i, j)) {
+            if (k == kl) hi = q; else lo = q;
+            fac = 1.0;
+          }
+          for (int c = 0; c < 3; ++c) t[d][c] = fac == 1.0 ? X[3 * hi + c] - X[3 * lo + c] : 0.5 * (X[3 * hi + c] - X[3 * lo + c]);
+        }
         const double jinv = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1]) -
                             t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0]) +
                             t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
-        if (!(jinv > 0.0)) {
-          std::ostringstream m;
-          m << "metrics: non-positive cell volume 1/J = " << jinv << " at node (" << i << "," << j << "," << k
-            << "), x = (" << g.xyz[3 * g.index(i, j, k)] << "," << g.xyz[3 * g.index(i, j, k) + 1] << ","
-            << g.xyz[3 * g.index(i, j, k) + 2] << "): the grid is folded or left-handed there";
-          throw std::runtime_error(m.str());
-        }
-        out.m[kNumMetric * g.index(i, j, k) + kJinv] = jinv;
+        const std::size_t p = g.index(i, j, k);
+        out.m[kNumMetric * p + kJinv] = jinv;
+        if (!(jinv > 0.0)) bad = std::min(bad, p);
       }
+    }
+  if (bad != g.points()) {
+    const int i = static_cast<int>(bad % static_cast<std::size_t>(n0));
+    const int j = static_cast<int>((bad / static_cast<std::size_t>(n0)) % static_cast<std::size_t>(n1));
+    const int k = static_cast<int>(bad / (static_cast<std::size_t>(n0) * static_cast<std::size_t>(n1)));
+    std::ostringstream m;
+    m << "metrics: non-positive cell volume 1/J = " << out.m[kNumMetric * bad + kJinv] << " at node (" << i << "," << j << "," << k
+      << "), x = (" << g.xyz[3 * bad] << "," << g.xyz[3 * bad + 1] << "," << g.xyz[3 * bad + 2]
+      << "): the grid is folded or left-handed there";
+    throw std::runtime_error(m.str());
+  }
   // Time metrics xi^d_t/J = -x_t . xi^d_hat, and the GCL term with the flux difference operators.
   if (!gv.empty()) {
-    for (std::size_t p = 0; p < g.points(); ++p) {
+    const std::size_t np = g.points();
+#pragma omp parallel for schedule(static)
+    for (std::size_t p = 0; p < np; ++p) {
       double* m = out.m.data() + kNumMetric * p;
       for (int d = 0; d < 3; ++d)
         m[kXiT + d] = -(gv[3 * p] * m[3 * d] + gv[3 * p + 1] * m[3 * d + 1] + gv[3 * p + 2] * m[3 * d + 2]);
     }
     for (int d = 0; d < 3; ++d) {
-      // Copy xi^d_t/J into p1 with ghost values (periodic wrap or linear extrapolation).
-      for (int k = 0; k < g.n[2]; ++k)
-        for (int j = 0; j < g.n[1]; ++j)
-          for (int i = 0; i < g.n[0]; ++i) ws.p1[x.idx(i, j, k)] = out.m[kNumMetric * g.index(i, j, k) + static_cast<std::size_t>(kXiT + d)];
-      const int nd = g.n[static_cast<std::size_t>(d)];
-      for (int k = 0; k < g.n[2]; ++k)
-        for (int j = 0; j < g.n[1]; ++j)
-          for (int i = 0; i < g.n[0]; ++i) {
-            std::array<int, 3> q{i, j, k};
-            if (q[static_cast<std::size_t>(d)] != 0) continue;
-            auto at = [&](int s) { std::array<int, 3> r = q; r[static_cast<std::size_t>(d)] = s; return x.idx(r[0], r[1], r[2]); };
-            if (g.periodic[static_cast<std::size_t>(d)]) {
-              ws.p1[at(-1)] = ws.p1[at(nd - 1)];
-              ws.p1[at(nd)] = ws.p1[at(0)];
+      const std::size_t du = static_cast<std::size_t>(d);
+      const std::ptrdiff_t sd = st[du];
+      const int nd = g.n[du];
+      const bool per = g.periodic[du];
+      // Copy xi^d_t/J into p1 with one ghost layer (periodic wrap or linear extrapolation).
+#pragma omp parallel for schedule(static)
+      for (int k = 0; k < n2; ++k)
+        for (int j = 0; j < n1; ++j) {
+          const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
+          const double* mi = out.m.data() + kNumMetric * g.index(0, j, k) + (kXiT + d);
+          for (int i = 0; i < n0; ++i) P1[q0 + i] = mi[kNumMetric * i];
+        }
+#pragma omp parallel for schedule(static)
+      for (int k = 0; k < n2; ++k)
+        for (int j = 0; j < n1; ++j)
+          for (int i = 0; i < n0; ++i) {
+            const std::array<int, 3> qv{i, j, k};
+            if (qv[du] != 0) continue;
+            const std::ptrdiff_t q = static_cast<std::ptrdiff_t>(x.idx(i, j, k));  // node 0 along d
+            const std::ptrdiff_t last = q + sd * (nd - 1);
+            if (per) {
+              P1[q - sd] = P1[last];
+              P1[last + sd] = P1[q];
             } else {
-              ws.p1[at(-1)] = 2 * ws.p1[at(0)] - ws.p1[at(1)];
-              ws.p1[at(nd)] = 2 * ws.p1[at(nd - 1)] - ws.p1[at(nd - 2)];
+              P1[q - sd] = 2 * P1[q] - P1[q + sd];
+              P1[last + sd] = 2 * P1[last] - P1[last - sd];
             }
           }
-      for (int k = 0; k < g.n[2]; ++k)
-        for (int j = 0; j < g.n[1]; ++j)
-          for (int i = 0; i < g.n[0]; ++i) out.m[kNumMetric * g.index(i, j, k) + kGcl] += diff(ws.p1.data(), 1, 0, d, i, j, k);
+#pragma omp parallel for schedule(static)
+      for (int k = 0; k < n2; ++k)
+        for (int j = 0; j < n1; ++j) {
+          const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
+          double* mo = out.m.data() + kNumMetric * g.index(0, j, k) + kGcl;
+          for (int i = 0; i < n0; ++i) mo[kNumMetric * i] += 0.5 * (P1[q0 + i + sd] - P1[q0 + i - sd]);
+        }
     }
   }
 }

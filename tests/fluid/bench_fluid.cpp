@@ -12,6 +12,7 @@
 #include <cmath>
 #include <memory>
 
+#include "deforming_flow.hpp"
 #include "euler_solver.hpp"
 #include "grid_generation.hpp"
 
@@ -102,6 +103,39 @@ void BM_UpdateAndBoundaryConditions(benchmark::State& st) {
   set_counters(st, s, t);
 }
 
+// Grid motion of one subiteration of a coupled step: algebraic deformation with its Jacobian
+// check, grid velocities, and the metric update (spatial, time metrics, GCL term). Compare with
+// BM_Subiteration (target: below 20% of it).
+DeformingGridFlow& medium_flow() {
+  static std::unique_ptr<DeformingGridFlow> f;
+  if (!f) {
+    const auto& s = medium_solver();
+    f = std::make_unique<DeformingGridFlow>(s, AlgebraicGridMotion(s.grid(), *s.grid().slot, 1.0), 0.01);
+    f->begin_step();
+  }
+  return *f;
+}
+
+void BM_GridMotionAndMetrics(benchmark::State& st) {
+  omp_set_num_threads(static_cast<int>(st.range(0)));
+  auto& f = medium_flow();
+  std::vector<double> d(3 * static_cast<std::size_t>(f.motion().surface_points()), 0.0);
+  for (std::size_t p = 2; p < d.size(); p += 3) d[p] = 0.01;
+  PerPoint t;
+  for (auto _ : st) benchmark::DoNotOptimize(f.move_grid(d).min_jinv);
+  set_counters(st, f.solver(), t);
+}
+
+void BM_MetricsOnly(benchmark::State& st) {
+  omp_set_num_threads(static_cast<int>(st.range(0)));
+  auto& f = medium_flow();
+  PerPoint t;
+  for (auto _ : st) f.solver().update_metrics(f.grid_velocity());
+  set_counters(st, f.solver(), t);
+}
+
+BENCHMARK(BM_GridMotionAndMetrics)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_MetricsOnly)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Subiteration)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Residual)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Sweep)->ArgsProduct({{1, 2}, {0, 1, 2}})->Unit(benchmark::kMillisecond)->UseRealTime();
