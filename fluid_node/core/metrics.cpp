@@ -66,11 +66,18 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
   ws.ext.resize(3 * ne);
   ws.p1.resize(ne);
   ws.p2.resize(ne);
-  out.m.assign(static_cast<std::size_t>(kNumMetric) * g.points(), 0.0);
+  // Every spatial metric and 1/J is overwritten below; only the time terms need zeroing.
+  out.m.resize(static_cast<std::size_t>(kNumMetric) * g.points());
+#pragma omp parallel for schedule(static)
   for (int k = 0; k < g.n[2]; ++k)
-    for (int j = 0; j < g.n[1]; ++j)
+    for (int j = 0; j < g.n[1]; ++j) {
+      double* e = ws.ext.data() + 3 * x.idx(0, j, k);
+      const double* src = g.xyz.data() + 3 * g.index(0, j, k);
+      for (int q = 0; q < 3 * g.n[0]; ++q) e[q] = src[q];
+      double* m = out.m.data() + kNumMetric * g.index(0, j, k);
       for (int i = 0; i < g.n[0]; ++i)
-        for (int c = 0; c < 3; ++c) ws.ext[3 * x.idx(i, j, k) + static_cast<std::size_t>(c)] = g.xyz[3 * g.index(i, j, k) + static_cast<std::size_t>(c)];
+        for (int c = kXiT; c < kNumMetric; ++c) m[kNumMetric * i + c] = 0.0;
+    }
   fill_ghosts(g, x, ws.ext);
 
   const int kl = g.slot ? g.slot->k_lower : -100;
