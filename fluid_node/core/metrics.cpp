@@ -64,8 +64,8 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
   const Ext x{g.n, {g.n[0] + 2 * G, g.n[1] + 2 * G, g.n[2] + 2 * G}};
   const std::size_t ne = static_cast<std::size_t>(x.e[0]) * static_cast<std::size_t>(x.e[1]) * static_cast<std::size_t>(x.e[2]);
   ws.ext.resize(3 * ne);
-  ws.p1.resize(ne);
-  ws.p2.resize(ne);
+  ws.p1.clear();  // no product scratch: the passes form the products on the fly
+  ws.p2.clear();
   // Every spatial metric and 1/J is overwritten below; only the time terms need zeroing.
   out.m.resize(static_cast<std::size_t>(kNumMetric) * g.points());
 #pragma omp parallel for schedule(static)
@@ -88,41 +88,32 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
   // (those nodes are wall nodes, whose own flux balance is never used).
   const std::array<std::ptrdiff_t, 3> st{1, x.e[0], static_cast<std::ptrdiff_t>(x.e[0]) * x.e[1]};
   const double* X = ws.ext.data();
-  double* P1 = ws.p1.data();
-  double* P2 = ws.p2.data();
   const int n0 = g.n[0], n1 = g.n[1], n2 = g.n[2];
 
   // Thomas & Lombard: metric of direction d, component c:
   //   xi^d_hat_c = delta_f((x_c1)_e x_c2) - delta_e((x_c1)_f x_c2),  (d,e,f), (c,c1,c2) cyclic.
-  for (int d = 0; d < 3; ++d) {
-    const int e = (d + 1) % 3, f = (d + 2) % 3;
-    const std::ptrdiff_t se = st[static_cast<std::size_t>(e)], sf = st[static_cast<std::size_t>(f)];
-    for (int c = 0; c < 3; ++c) {
-      const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-      // Products on the range extended by one layer.
+  // The products are formed on the fly at the four neighbours that the outer difference needs
+  // (the same arithmetic as storing them first, so bitwise the same values, but only the
+  // coordinates are read and only the metrics written: the pass is no longer bandwidth-bound).
 #pragma omp parallel for schedule(static)
-      for (int k = -1; k <= n2; ++k)
-        for (int j = -1; j <= n1; ++j) {
-          const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(-1, j, k));
-          for (int i = -1; i <= n0; ++i) {
-            const std::ptrdiff_t q = q0 + (i + 1);
-            const double xc2 = X[3 * q + c2];
-            P1[q] = 0.5 * (X[3 * (q + se) + c1] - X[3 * (q - se) + c1]) * xc2;
-            P2[q] = 0.5 * (X[3 * (q + sf) + c1] - X[3 * (q - sf) + c1]) * xc2;
+  for (int k = 0; k < n2; ++k)
+    for (int j = 0; j < n1; ++j) {
+      const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
+      double* mo = out.m.data() + kNumMetric * g.index(0, j, k);
+      for (int i = 0; i < n0; ++i) {
+        const std::ptrdiff_t q = q0 + i;
+        for (int d = 0; d < 3; ++d) {
+          const std::ptrdiff_t se = st[static_cast<std::size_t>((d + 1) % 3)], sf = st[static_cast<std::size_t>((d + 2) % 3)];
+          for (int c = 0; c < 3; ++c) {
+            const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
+            // p1(r) = (x_c1)_e x_c2 at r, p2(r) = (x_c1)_f x_c2 at r.
+            auto p1 = [&](std::ptrdiff_t r) { return 0.5 * (X[3 * (r + se) + c1] - X[3 * (r - se) + c1]) * X[3 * r + c2]; };
+            auto p2 = [&](std::ptrdiff_t r) { return 0.5 * (X[3 * (r + sf) + c1] - X[3 * (r - sf) + c1]) * X[3 * r + c2]; };
+            mo[kNumMetric * i + 3 * d + c] = 0.5 * (p1(q + sf) - p1(q - sf)) - 0.5 * (p2(q + se) - p2(q - se));
           }
         }
-#pragma omp parallel for schedule(static)
-      for (int k = 0; k < n2; ++k)
-        for (int j = 0; j < n1; ++j) {
-          const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
-          double* mo = out.m.data() + kNumMetric * g.index(0, j, k) + (3 * d + c);
-          for (int i = 0; i < n0; ++i) {
-            const std::ptrdiff_t q = q0 + i;
-            mo[kNumMetric * i] = 0.5 * (P1[q + sf] - P1[q - sf]) - 0.5 * (P2[q + se] - P2[q - se]);
-          }
-        }
+      }
     }
-  }
   // 1/J = x_xi . (x_eta x x_zeta) with the same central differences (one-sided across the slot).
   std::size_t bad = g.points();
 #pragma omp parallel for schedule(static) reduction(min : bad)
@@ -168,43 +159,39 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
       for (int d = 0; d < 3; ++d)
         m[kXiT + d] = -(gv[3 * p] * m[3 * d] + gv[3 * p + 1] * m[3 * d + 1] + gv[3 * p + 2] * m[3 * d + 2]);
     }
-    for (int d = 0; d < 3; ++d) {
-      const std::size_t du = static_cast<std::size_t>(d);
-      const std::ptrdiff_t sd = st[du];
-      const int nd = g.n[du];
-      const bool per = g.periodic[du];
-      // Copy xi^d_t/J into p1 with one ghost layer (periodic wrap or linear extrapolation).
+    // GCL term: central differences of xi^d_t/J along d; beyond a face the value is extrapolated
+    // linearly (2 f_0 - f_1), in a periodic direction wrapped.
+    const std::array<std::size_t, 3> sn{1, static_cast<std::size_t>(n0), static_cast<std::size_t>(n0) * static_cast<std::size_t>(n1)};
 #pragma omp parallel for schedule(static)
-      for (int k = 0; k < n2; ++k)
-        for (int j = 0; j < n1; ++j) {
-          const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
-          const double* mi = out.m.data() + kNumMetric * g.index(0, j, k) + (kXiT + d);
-          for (int i = 0; i < n0; ++i) P1[q0 + i] = mi[kNumMetric * i];
-        }
-#pragma omp parallel for schedule(static)
-      for (int k = 0; k < n2; ++k)
-        for (int j = 0; j < n1; ++j)
-          for (int i = 0; i < n0; ++i) {
-            const std::array<int, 3> qv{i, j, k};
-            if (qv[du] != 0) continue;
-            const std::ptrdiff_t q = static_cast<std::ptrdiff_t>(x.idx(i, j, k));  // node 0 along d
-            const std::ptrdiff_t last = q + sd * (nd - 1);
-            if (per) {
-              P1[q - sd] = P1[last];
-              P1[last + sd] = P1[q];
+    for (int k = 0; k < n2; ++k)
+      for (int j = 0; j < n1; ++j)
+        for (int i = 0; i < n0; ++i) {
+          const std::array<int, 3> qv{i, j, k};
+          const std::size_t p = g.index(i, j, k);
+          double gcl = 0.0;
+          for (int d = 0; d < 3; ++d) {
+            const std::size_t du = static_cast<std::size_t>(d);
+            const int s = qv[du], nd = g.n[du];
+            const std::size_t mc = static_cast<std::size_t>(kXiT + d), sd = kNumMetric * sn[du];
+            const double* m = out.m.data() + kNumMetric * p + mc;
+            double hi, lo;
+            if (s > 0 && s < nd - 1) {
+              hi = m[sd];
+              lo = *(m - sd);
+            } else if (g.periodic[du]) {
+              hi = s < nd - 1 ? m[sd] : *(m - sd * static_cast<std::size_t>(nd - 1));
+              lo = s > 0 ? *(m - sd) : m[sd * static_cast<std::size_t>(nd - 1)];
+            } else if (s == 0) {
+              hi = m[sd];
+              lo = 2 * m[0] - m[sd];
             } else {
-              P1[q - sd] = 2 * P1[q] - P1[q + sd];
-              P1[last + sd] = 2 * P1[last] - P1[last - sd];
+              hi = 2 * m[0] - *(m - sd);
+              lo = *(m - sd);
             }
+            gcl += 0.5 * (hi - lo);
           }
-#pragma omp parallel for schedule(static)
-      for (int k = 0; k < n2; ++k)
-        for (int j = 0; j < n1; ++j) {
-          const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
-          double* mo = out.m.data() + kNumMetric * g.index(0, j, k) + kGcl;
-          for (int i = 0; i < n0; ++i) mo[kNumMetric * i] += 0.5 * (P1[q0 + i + sd] - P1[q0 + i - sd]);
+          out.m[kNumMetric * p + kGcl] = gcl;
         }
-    }
   }
 }
 

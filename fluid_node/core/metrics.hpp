@@ -44,7 +44,7 @@ struct Metrics {
 /// Scratch buffers of the metric computation, allocated once per grid size.
 struct MetricWorkspace {
   std::vector<double> ext;   ///< coordinates with 2 ghost layers, 3 per node
-  std::vector<double> p1, p2;
+  std::vector<double> p1, p2;  ///< unused since the products are formed on the fly (kept empty)
 };
 
 /// Computes the metrics of `grid`. `grid_velocity` (3 per node, [root chords per unit time]) may
