@@ -23,20 +23,40 @@ void DeformingGridFlow::begin_step() {
 
 DeformationCheck DeformingGridFlow::move_grid(const std::vector<double>& d) {
   StructuredGrid& g = solver_.mutable_grid();
-  DeformationCheck chk;
-  try {
-    chk = motion_.deform(d, g);
-  } catch (...) {
-    std::copy(xn_.begin(), xn_.end(), g.xyz.begin());
-    throw;
-  }
+  DeformationCheck chk = motion_.deform_unchecked(d, g);
   // x_t^{n+1} with the phi of Eq. 3 (backward Euler on the first step after a start).
   const double phi = solver_.has_previous_level() ? solver_.parameters().phi : 0.0;
   const double a = (1.0 + phi) / dt_, b = -(1.0 + 2.0 * phi) / dt_, c = phi / dt_;
   const std::size_t n = gv_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t q = 0; q < n; ++q) gv_[q] = a * g.xyz[q] + b * xn_[q] + c * xnm1_[q];
-  solver_.update_metrics(gv_);
+  try {
+    solver_.update_metrics(gv_);
+  } catch (const std::runtime_error&) {
+    // A non-positive 1/J: the deformation check names the node and the displacement.
+    try {
+      motion_.check(g);
+    } catch (...) {
+      std::copy(xn_.begin(), xn_.end(), g.xyz.begin());
+      throw;
+    }
+    std::copy(xn_.begin(), xn_.end(), g.xyz.begin());
+    throw;
+  }
+  // Smallest volume and volume ratio from the metric update's 1/J (the same differences).
+  const auto& v0 = motion_.reference_volumes();
+  const std::size_t np = v0.size();
+  double vmin = 1e300, rmin = 1e300;
+  std::size_t at = 0;
+  for (std::size_t p = 0; p < np; ++p) {
+    const double v = solver_.metrics().m[kNumMetric * p + kJinv], r = v / v0[p];
+    vmin = std::min(vmin, v);
+    if (r < rmin) { rmin = r; at = p; }
+  }
+  chk.min_jinv = vmin;
+  chk.min_jinv_ratio = rmin;
+  chk.at = {static_cast<int>(at % static_cast<std::size_t>(g.n[0])), static_cast<int>((at / static_cast<std::size_t>(g.n[0])) % static_cast<std::size_t>(g.n[1])),
+            static_cast<int>(at / (static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1])))};
   moved_ = true;
   return chk;
 }

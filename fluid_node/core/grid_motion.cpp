@@ -158,6 +158,13 @@ AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane pl
 }
 
 DeformationCheck AlgebraicGridMotion::deform(const std::vector<double>& dm, StructuredGrid& out) {
+  const DeformationCheck d = deform_unchecked(dm, out);
+  DeformationCheck c = check(out);
+  c.max_surface_displacement = d.max_surface_displacement;
+  return c;
+}
+
+DeformationCheck AlgebraicGridMotion::deform_unchecked(const std::vector<double>& dm, StructuredGrid& out) {
   if (dm.size() != 3 * static_cast<std::size_t>(surface_points())) {
     std::ostringstream m;
     m << "grid motion: " << dm.size() << " displacement values for " << surface_points()
@@ -199,7 +206,19 @@ DeformationCheck AlgebraicGridMotion::deform(const std::vector<double>& dm, Stru
         const double* d = dplane_.data() + 3 * static_cast<std::size_t>(i + n0 * j);
         for (int c = 0; c < 3; ++c) out.xyz[3 * p + static_cast<std::size_t>(c)] = x0_[3 * p + static_cast<std::size_t>(c)] + w * d[c];
       }
-  // 3. Check: smallest volume and volume ratio.
+  return chk;
+}
+
+DeformationCheck AlgebraicGridMotion::check(const StructuredGrid& out) const {
+  const int n0 = n_[0], n1 = n_[1], n2 = n_[2];
+  DeformationCheck chk;
+  for (std::size_t p = 0; p < dplane_.size() / 3; ++p) {
+    const int i = static_cast<int>(p % static_cast<std::size_t>(n0)), j = static_cast<int>(p / static_cast<std::size_t>(n0));
+    if (!plane_.covers(i, j)) continue;
+    const double* d = dplane_.data() + 3 * p;
+    chk.max_surface_displacement = std::max(chk.max_surface_displacement, std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]));
+  }
+  // Smallest volume and volume ratio.
   double best = 1e300, bestv = 1e300;
   std::size_t best_p = 0;
 #pragma omp parallel

@@ -72,6 +72,13 @@ class AlgebraicGridMotion {
   /// GridFoldError on a non-positive volume (out.xyz then holds the folded grid).
   /// Allocation-free after the first call.
   DeformationCheck deform(const std::vector<double>& surface_displacement_m, StructuredGrid& out);
+  /// deform() without the volume pass (for a caller that gets 1/J from the metric update anyway
+  /// and calls check() only when that fails); min_jinv and min_jinv_ratio are left at 0.
+  DeformationCheck deform_unchecked(const std::vector<double>& surface_displacement_m, StructuredGrid& out);
+  /// The volume check of deform() on `g` (deformed by the last deform call); throws GridFoldError.
+  DeformationCheck check(const StructuredGrid& g) const;
+  /// Reference node volumes 1/J (per node).
+  [[nodiscard]] const std::vector<double>& reference_volumes() const { return jinv0_; }
 
   /// Displacement of the wing plane after the last deform() (3 per plane node (i, j), i fastest)
   /// [root chords].

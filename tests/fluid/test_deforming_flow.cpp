@@ -178,6 +178,20 @@ TEST(DeformingGrid, SubiterationsRepeatBitwiseFromTheCommittedState) {
   }
 }
 
+TEST(DeformingGrid, FoldingMoveThrowsAndRestoresTheGrid) {
+  const auto sp = spec(true);
+  const auto g = make_delta_wing_grid(sp);
+  DeformingGridFlow flow(EulerSolver(g, SchemeParameters{}, FreeStream{0.5, 0.0}), AlgebraicGridMotion(g, *g.slot, kRootChordM), 0.05);
+  flow.begin_step();
+  const auto ok = flow.move_grid(plunge(flow.motion().surface_points(), 0.01));
+  EXPECT_GT(ok.min_jinv_ratio, 0.5);
+  EXPECT_GT(ok.min_jinv, 0.0);
+  std::vector<double> d(3 * static_cast<std::size_t>(flow.motion().surface_points()), 0.0);
+  d[3 * static_cast<std::size_t>(5 + sp.surface.n_chord * 4) + 2] = -3.0 * kRootChordM;
+  EXPECT_THROW(flow.move_grid(d), GridFoldError);
+  EXPECT_EQ(flow.solver().grid().xyz, flow.coordinates_n()) << "the folded grid was left in place";
+}
+
 TEST(DeformingGrid, CheckpointRestartIsExact) {
   const auto sp = spec(true);
   const auto g = make_delta_wing_grid(sp);

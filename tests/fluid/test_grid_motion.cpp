@@ -48,9 +48,15 @@ TEST(GridMotion, RigidPlungeMovesTheWingExactlyAndKeepsBoundariesFixed) {
         const std::size_t p = 3 * g.index(i, j, k);
         const double dz = out.xyz[p + 2] - g.xyz[p + 2];
         const bool boundary = i == 0 || i == g.n[0] - 1 || j == g.n[1] - 1 || k == 0 || k == g.n[2] - 1;
-        if (boundary) EXPECT_EQ(dz, 0.0) << "outer boundary node moved at " << i << "," << j << "," << k;
-        if ((k == s.k_lower || k == s.k_lower + 1) && s.covers(i, j)) EXPECT_NEAR(dz, h, 1e-15);
-        if (j == 0) EXPECT_EQ(out.xyz[p + 1], g.xyz[p + 1]) << "root node left the symmetry plane";
+        if (boundary) {
+          EXPECT_EQ(dz, 0.0) << "outer boundary node moved at " << i << "," << j << "," << k;
+        }
+        if ((k == s.k_lower || k == s.k_lower + 1) && s.covers(i, j)) {
+          EXPECT_NEAR(dz, h, 1e-15);
+        }
+        if (j == 0) {
+          EXPECT_EQ(out.xyz[p + 1], g.xyz[p + 1]) << "root node left the symmetry plane";
+        }
       }
   // The two slot planes stay together everywhere (on and off the planform, into the wake).
   for (int j = 0; j < g.n[1]; ++j)
