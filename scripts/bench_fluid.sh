@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fluid core benchmark: us per grid point per subiteration on the medium delta wing grid with 1
-# and 2 threads, the pieces (right-hand side, each sweep, update + BCs), and bytes per point.
+# and 2 threads, the pieces (right-hand side, each sweep, update + BCs), bytes per point, and the
+# grid motion + metric update of a deforming-grid subiteration (BM_GridMotionAndMetrics, BM_MetricsOnly).
 # Usage: scripts/bench_fluid.sh [build-dir]     (default: build)
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
