@@ -165,23 +165,29 @@ void EulerSolver::compute_residual(double dt) {
       R_[q] = r;
     }
   }
+  for (int d = 0; d < 3; ++d)
+    for_each_line_segment(d, [this, d](Scratch& s, std::size_t base, std::size_t stride, const Segment& seg) {
+      flux_line(s, d, base, stride, seg);
+    });
+}
+
+template <class LineKernel>
+void EulerSolver::for_each_line_segment(int d, LineKernel&& kernel) {
   ensure_scratch();
-  for (int d = 0; d < 3; ++d) {
-    int ta, tb;
-    transverse(d, ta, tb);
-    const int na = grid_.n[static_cast<std::size_t>(ta)], nb = grid_.n[static_cast<std::size_t>(tb)];
-    const std::size_t stride = d == 0 ? 1 : (d == 1 ? static_cast<std::size_t>(grid_.n[0])
-                                                    : static_cast<std::size_t>(grid_.n[0]) * static_cast<std::size_t>(grid_.n[1]));
+  int ta, tb;
+  transverse(d, ta, tb);
+  const int na = grid_.n[static_cast<std::size_t>(ta)], nb = grid_.n[static_cast<std::size_t>(tb)];
+  const std::size_t stride = d == 0 ? 1 : (d == 1 ? static_cast<std::size_t>(grid_.n[0])
+                                                  : static_cast<std::size_t>(grid_.n[0]) * static_cast<std::size_t>(grid_.n[1]));
 #pragma omp parallel for schedule(static)
-    for (int line = 0; line < na * nb; ++line) {
-      const int a = line % na, b = line / na;
-      Scratch& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-      std::array<Segment, 2> seg;
-      const int nseg = grid_.segments(d, a, b, seg);
-      const auto q0 = line_node(d, 0, a, b);
-      const std::size_t base = grid_.index(q0[0], q0[1], q0[2]);
-      for (int g = 0; g < nseg; ++g) flux_line(s, d, base, stride, seg[static_cast<std::size_t>(g)]);
-    }
+  for (int line = 0; line < na * nb; ++line) {
+    const int a = line % na, b = line / na;
+    Scratch& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
+    std::array<Segment, 2> seg;
+    const int nseg = grid_.segments(d, a, b, seg);
+    const auto q0 = line_node(d, 0, a, b);
+    const std::size_t base = grid_.index(q0[0], q0[1], q0[2]);
+    for (int g = 0; g < nseg; ++g) kernel(s, base, stride, seg[static_cast<std::size_t>(g)]);
   }
 }
 
@@ -296,22 +302,9 @@ double EulerSolver::scale_residual(double cfl, double dt_s) {
 // pentadiagonal systems per line (one with five right-hand sides), identical to the five of T^-1.
 
 void EulerSolver::implicit_sweep(int d) {
-  ensure_scratch();
-  int ta, tb;
-  transverse(d, ta, tb);
-  const int na = grid_.n[static_cast<std::size_t>(ta)], nb = grid_.n[static_cast<std::size_t>(tb)];
-  const std::size_t stride = d == 0 ? 1 : (d == 1 ? static_cast<std::size_t>(grid_.n[0])
-                                                  : static_cast<std::size_t>(grid_.n[0]) * static_cast<std::size_t>(grid_.n[1]));
-#pragma omp parallel for schedule(static)
-  for (int line = 0; line < na * nb; ++line) {
-    const int a = line % na, b = line / na;
-    Scratch& s = scratch_[static_cast<std::size_t>(omp_get_thread_num())];
-    std::array<Segment, 2> seg;
-    const int nseg = grid_.segments(d, a, b, seg);
-    const auto q0 = line_node(d, 0, a, b);
-    const std::size_t base = grid_.index(q0[0], q0[1], q0[2]);
-    for (int g = 0; g < nseg; ++g) sweep_line(s, d, base, stride, seg[static_cast<std::size_t>(g)]);
-  }
+  for_each_line_segment(d, [this, d](Scratch& s, std::size_t base, std::size_t stride, const Segment& seg) {
+    sweep_line(s, d, base, stride, seg);
+  });
 }
 
 void EulerSolver::sweep_line(Scratch& s, int d, std::size_t base, std::size_t stride, const Segment& seg) {

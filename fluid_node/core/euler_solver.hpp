@@ -114,6 +114,10 @@ class EulerSolver {
   };
   void ensure_scratch();
   void flux_line(Scratch& s, int d, std::size_t base, std::size_t stride, const Segment& seg);
+  /// Calls kernel(scratch, base, stride, segment) for every differenced segment of every grid line
+  /// in direction d (OpenMP across lines; each thread uses its own scratch).
+  template <class LineKernel>
+  void for_each_line_segment(int d, LineKernel&& kernel);
   void sweep_line(Scratch& s, int d, std::size_t base, std::size_t stride, const Segment& seg);
 
   StructuredGrid grid_;
