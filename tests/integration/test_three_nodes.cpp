@@ -1,84 +1,21 @@
 // The three real executables as separate processes over loopback DDS, in the "transport check"
 // mode (scaffolding: synthetic fields, every value checked exactly by its receiver).
 //
-// Each test has its own domain id and run id (partition), so ctest -j runs them side by side.
+// Each test has its own domain id and run id (partition), so ctest -j runs them side by side
+// (node_run.hpp).
 #include <chrono>
-#include <filesystem>
-#include <memory>
 #include <thread>
-#include <unistd.h>
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "process.hpp"
+#include "node_run.hpp"
 
 namespace aero::test {
 namespace {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
-
-const char* const kCase = AERO_SOURCE_DIR "/configs/delta_wing_coarse.toml";
-
-/// One run: its folder, domain and run id, and the three nodes.
-class NodeRun {
- public:
-  explicit NodeRun(int index) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    run_id_ = std::string("it-") + info->name() + "-" + std::to_string(getpid());
-    domain_ = 150 + index;  // one domain a test (150..155): never shared within a ctest run
-    dir_ = std::filesystem::temp_directory_path() / ("aero_" + run_id_);
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  ~NodeRun() {
-    nodes_.clear();  // kills and reaps what is still running
-    if (!::testing::Test::HasFailure()) std::filesystem::remove_all(dir_);
-  }
-
-  /// Starts `node` with the common flags and `extra` (e.g. --set overrides).
-  Process& start(const std::string& node, const std::vector<std::string>& extra) {
-    const std::string exe = node == "fluid_node" ? AERO_FLUID_NODE
-                            : node == "structure_node" ? AERO_STRUCTURE_NODE
-                                                       : AERO_COUPLER_NODE;
-    std::vector<std::string> args = {"--config", kCase, "--domain", std::to_string(domain_), "--run-id", run_id_,
-                                     "--run-dir", dir_.string()};
-    args.insert(args.end(), extra.begin(), extra.end());
-    nodes_[node] = std::make_unique<Process>(exe, args, (dir_ / (node + ".log")).string());
-    return *nodes_[node];
-  }
-
-  Process& operator[](const std::string& node) { return *nodes_.at(node); }
-  [[nodiscard]] int domain() const { return domain_; }
-
-  /// Waits until `node`'s log contains `text`; false after `timeout_s`.
-  bool wait_for_log(const std::string& node, const std::string& text, double timeout_s) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
-    while (std::chrono::steady_clock::now() < deadline) {
-      if ((*this)[node].log().find(text) != std::string::npos) return true;
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    }
-    return false;
-  }
-
- private:
-  std::string run_id_;
-  int domain_ = 0;
-  std::filesystem::path dir_;
-  std::map<std::string, std::unique_ptr<Process>> nodes_;
-};
-
-std::vector<std::string> sets(std::initializer_list<std::string> kv) {
-  std::vector<std::string> out;
-  for (const auto& s : kv) {
-    out.push_back("--set");
-    out.push_back(s);
-  }
-  return out;
-}
-
-const std::vector<std::string> kNodes = {"fluid_node", "structure_node", "coupler_node"};
 
 TEST(IntegrationThreeNodes, ThousandExchangesOfBaselineSizeFieldsEveryValueChecked) {
   // 250 steps x 4 subiterations = 1000 exchanges; fluid interface 141 x 109 points (baseline).
