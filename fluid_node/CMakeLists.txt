@@ -2,14 +2,20 @@
 # VTK, JSON) and the executable.
 #   main.cpp        argument parsing and dispatch (common/cli/node_main.hpp)
 #   standalone.cpp  standalone modes (no DDS): see run_standalone() in standalone.hpp
-#   bus.cpp         the node on the DDS bus: see run_bus() in bus.hpp
+#   bus.cpp         the node on the DDS bus: see run_bus() in bus.hpp (transport check; dispatch)
+#   coupled_bus.cpp the "coupled" bus mode: see run_coupled() in coupled_bus.hpp
+#   case_setup.cpp  library fluid_case: grid, scheme, scales, steady start from the case file
+#                   (shared by the modes and the tests)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
   add_subdirectory(core)
 endif()
 add_subdirectory(io)
-add_executable(fluid_node main.cpp standalone.cpp bus.cpp)
+add_library(fluid_case case_setup.cpp)
+target_include_directories(fluid_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(fluid_case PUBLIC aero_common fluid_core fluid_io)
+add_executable(fluid_node main.cpp standalone.cpp bus.cpp coupled_bus.cpp)
 target_include_directories(fluid_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(fluid_node PRIVATE aero_common fluid_io)
+target_link_libraries(fluid_node PRIVATE aero_common fluid_io fluid_case)
 if(TARGET fluid_core)
   target_link_libraries(fluid_node PRIVATE fluid_core)
 endif()

@@ -1,11 +1,12 @@
-// fluid_node on the DDS bus.
-//
-// Today this is the "transport check" mode (idl/support/transport_check.hpp): honest
-// scaffolding, NOT a flow solver. It runs the real protocol at full size (handshake, its
+// fluid_node on the DDS bus: dispatches on [coupler] mode.
+//   "coupled":          the flow solver under the coupler (coupled_bus.cpp).
+//   "transport-check":  below (idl/support/transport_check.hpp): honest scaffolding, NOT a flow
+// solver. It runs the real protocol at full size (handshake, its
 // interface mesh, every command, a Displacement in and a SurfacePressure out per subiteration)
-// with synthetic values that the coupler checks exactly, and checks the coupler's in turn. The
-// fluid issue replaces the marked body of the SUBITERATE / COMMIT cases by solver calls.
+// with synthetic values that the coupler checks exactly, and checks the coupler's in turn.
 #include "bus.hpp"
+
+#include "coupled_bus.hpp"
 
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
@@ -15,6 +16,7 @@
 namespace aero::fluid {
 
 int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  if (cfg.coupler.mode == kCoupledMode) return run_coupled(args, cfg);
   using namespace transport;
   namespace check = bus::check;
   const bus::BusSetup setup = bus::bus_setup(args, cfg, kFluidNode, check::kMode);

@@ -1,5 +1,7 @@
 #include "standalone.hpp"
 
+#include "case_setup.hpp"
+
 #include <omp.h>
 
 #include <chrono>
@@ -36,56 +38,6 @@ const std::vector<cli::FlagSpec>& standalone_flags() {
 }
 
 bool wants_standalone(const cli::NodeArgs& args) { return args.has("steady") || args.has("forced-motion"); }
-
-namespace {
-
-DeltaWingGridSpec delta_spec(const config::CaseConfig& cfg) {
-  DeltaWingGridSpec s;
-  s.n = cfg.fluid.grid_points;
-  s.planform = cfg.case_.planform;
-  s.surface = cfg.case_.surface;
-  s.upstream = cfg.fluid.upstream_c;
-  s.downstream = cfg.fluid.downstream_c;
-  s.normal = cfg.fluid.normal_extent_c;
-  s.beyond_tip = cfg.fluid.beyond_tip_semispans;
-  s.slot_thickness = cfg.fluid.slot_thickness_c;
-  s.wall_spacing = cfg.fluid.wall_spacing_c;
-  return s;
-}
-
-}  // namespace
-
-StructuredGrid make_case_grid(const config::CaseConfig& cfg) {
-  const auto spec = delta_spec(cfg);
-  StructuredGrid g;
-  try {
-    g = make_delta_wing_grid(spec);
-  } catch (const std::invalid_argument& e) {
-    throw config::ConfigError(cfg.file + ": [fluid] grid_points = [" + std::to_string(spec.n[0]) + ", " +
-                              std::to_string(spec.n[1]) + ", " + std::to_string(spec.n[2]) + "] with [case] surface_points_chord = " +
-                              std::to_string(spec.surface.n_chord) + ", surface_points_span = " + std::to_string(spec.surface.n_span) +
-                              ": " + e.what());
-  }
-  if (!cfg.fluid.grid_file.empty()) {
-    const auto p3 = io::read_plot3d(cfg.fluid.grid_file);
-    if (p3.n != g.n)
-      throw config::ConfigError(cfg.file + ": [fluid] grid_file '" + cfg.fluid.grid_file + "' has " + std::to_string(p3.n[0]) +
-                                " x " + std::to_string(p3.n[1]) + " x " + std::to_string(p3.n[2]) +
-                                " nodes but [fluid] grid_points says otherwise: make them agree (the file must have the H-H topology)");
-    g.xyz = p3.xyz;
-  }
-  return g;
-}
-
-SchemeParameters make_scheme_parameters(const config::CaseConfig& cfg) {
-  SchemeParameters p;
-  p.gamma = cfg.case_.gamma;
-  p.k2 = cfg.fluid.dissipation_k2;
-  p.k4 = cfg.fluid.dissipation_k4;
-  p.implicit_dissipation = cfg.fluid.implicit_dissipation;
-  p.phi = cfg.fluid.phi;
-  return p;
-}
 
 namespace {
 
@@ -136,9 +88,7 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   io::write_atomically(run_dir + "/residual_history.csv", [&](std::ostream& o) { o << hist.str(); });
 
   // Dimensional output at the boundary of the node: p [Pa] = p_nd rho_inf U_inf^2.
-  const double rho_inf = c.density_kg_m3(), u_inf = c.velocity_m_s(), cr = c.planform.root_chord_m;
-  const double p_scale = rho_inf * u_inf * u_inf;
-  const double q_pa = 0.5 * p_scale;
+  const double q_pa = flow_scales(cfg).dynamic_pressure_pa();
   if (g.slot) {
     const auto sp = slot_surface_pressure(solver);
     const auto pts = geometry::wing_surface_points(c.planform, c.surface);
@@ -149,25 +99,7 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
           << sp.cp_upper[q] << ',' << (sp.cp_lower[q] - sp.cp_upper[q]) * q_pa << '\n';
     });
   }
-  if (f.write_vtk) {
-    const std::size_t np = g.points();
-    std::vector<double> xyz(g.xyz.size());
-    for (std::size_t q = 0; q < xyz.size(); ++q) xyz[q] = g.xyz[q] * cr;
-    io::VtsField rho{"density_kg_m3", 1, std::vector<double>(np)}, vel{"velocity_m_s", 3, std::vector<double>(3 * np)},
-        pr{"pressure_pa", 1, std::vector<double>(np)}, cp{"cp", 1, std::vector<double>(np)}, ma{"mach", 1, std::vector<double>(np)};
-    const double pinf = solver.free_stream_state().state(c.gamma).p;
-    for (std::size_t q = 0; q < np; ++q) {
-      const auto w = to_primitive(solver.state().data() + kNumCons * q, c.gamma);
-      rho.data[q] = w.rho * rho_inf;
-      vel.data[3 * q] = w.u * u_inf;
-      vel.data[3 * q + 1] = w.v * u_inf;
-      vel.data[3 * q + 2] = w.w * u_inf;
-      pr.data[q] = w.p * p_scale;
-      cp.data[q] = (w.p - pinf) / 0.5;
-      ma.data[q] = std::sqrt((w.u * w.u + w.v * w.v + w.w * w.w) * w.rho / (c.gamma * w.p));
-    }
-    io::write_vts(run_dir + "/flow.vts", g.n, xyz, {rho, vel, pr, cp, ma});
-  }
+  if (f.write_vtk) write_flow_vts(run_dir + "/flow.vts", solver, cfg);
   if (args.has("json"))
     io::write_json_numbers(args.value("json"), {{"cl", fc.cl}, {"cd", fc.cd}, {"cm", fc.cm}, {"iterations", it},
                                                {"residual_drop_orders", drop}, {"mach", mach}, {"alpha_deg", alpha_deg}});
@@ -222,8 +154,8 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
   const std::string run_dir = args.ensure_run_dir(cfg);
   config::write_resolved_config(cfg, run_dir + "/fluid_resolved.toml");
 
-  const double cr = c.planform.root_chord_m, u_inf = c.velocity_m_s();
-  const double t_scale = cr / u_inf;  // [s] per unit non-dimensional time
+  const FlowScales sc = flow_scales(cfg);
+  const double cr = sc.length_m, t_scale = sc.time_s;  // [m], [s] per unit non-dimensional time
   fm.omega = 2.0 * std::numbers::pi * f.forced_frequency_hz * t_scale;
   const double dt = 2.0 * std::numbers::pi / fm.omega / f.forced_steps_per_period;
   const int steps = static_cast<int>(std::lround(f.forced_periods * f.forced_steps_per_period));
@@ -235,16 +167,8 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
   ref.area = slot_planform_area(g0);
   ref.moment_point = {0.25, 0.0, 0.0};
   // Steady start at the case's angle of attack (paper section 3).
-  solver.apply_boundary_conditions();
-  double r0 = 0.0, drop = 0.0;
-  int it = 0;
-  for (it = 1; it <= f.steady_max_iterations; ++it) {
-    const double r = solver.steady_iteration(f.steady_cfl);
-    if (it == 1) r0 = r;
-    drop = r > 0.0 && r0 > 0.0 ? std::log10(r0 / r) : 0.0;
-    if (drop >= f.steady_residual_drop_orders || r == 0.0) break;
-  }
-  log::info("fluid: steady start ", std::min(it, f.steady_max_iterations), " iterations, residual drop ", drop, " orders, CL ",
+  const SteadyStartResult st = converge_steady(solver, f, true);
+  log::info("fluid: steady start ", st.iterations, " iterations, residual drop ", st.drop_orders, " orders, CL ",
             integrate_forces(solver, ref).cl);
   solver.set_time_levels_from_state();
   log::info("fluid: forced ", f.forced_motion, " amplitude ", f.forced_amplitude, " at ", f.forced_frequency_hz, " Hz (k = ",

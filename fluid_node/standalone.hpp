@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "cli/node_main.hpp"
-#include "euler_solver.hpp"
+#include "case_setup.hpp"
 
 namespace aero::fluid {
 /// The node-specific flags of the standalone modes (no DDS).
@@ -18,9 +18,4 @@ bool wants_standalone(const cli::NodeArgs& args);
 /// Runs the standalone mode asked for. Returns the exit code.
 int run_standalone(const cli::NodeArgs& args, const config::CaseConfig& cfg);
 
-/// The fluid grid of the case: the H-H delta wing grid from [case] and [fluid], or the PLOT3D file
-/// [fluid] grid_file with the same topology (patches and wing slot from the surface distribution).
-StructuredGrid make_case_grid(const config::CaseConfig& cfg);
-/// Scheme coefficients from [case] and [fluid].
-SchemeParameters make_scheme_parameters(const config::CaseConfig& cfg);
 }  // namespace aero::fluid

@@ -25,6 +25,10 @@ FluidSection read_fluid_section(SectionReader& r) {
   f.steady_residual_drop_orders = r.get_double("steady_residual_drop_orders", f.steady_residual_drop_orders, {0.0, 16.0, true, false});
   f.threads = static_cast<int>(r.get_int("threads", f.threads, Range::closed(0, 1024)));
   f.write_vtk = r.get_bool("write_vtk", f.write_vtk);
+  f.subiterations_per_exchange =
+      static_cast<int>(r.get_int("subiterations_per_exchange", f.subiterations_per_exchange, Range::closed(1, 100)));
+  f.steady_start_file = r.get_string("steady_start_file", f.steady_start_file);
+  f.vtk_interval = static_cast<int>(r.get_int("vtk_interval", f.vtk_interval, Range::closed(0, 1000000)));
   f.forced_motion = r.get_choice("forced_motion", f.forced_motion, {"plunge", "pitch", "mode"});
   f.forced_history = r.get_choice("forced_history", f.forced_history, {"sine", "smooth_start"});
   f.forced_amplitude = r.get_double("forced_amplitude", f.forced_amplitude, Range::closed(-1e3, 1e3));

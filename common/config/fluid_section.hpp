@@ -28,6 +28,10 @@ struct FluidSection {
   double steady_residual_drop_orders = 8.0;  ///< steady runs stop after this residual drop [orders], (0, 16]
   int threads = 0;                  ///< OpenMP threads, 0 = OMP default [-], [0, 1024]
   bool write_vtk = true;            ///< write flow.vts and the surface files to the run folder
+  // Coupled bus mode ([coupler] mode = "coupled", fluid_node/coupled_bus.cpp).
+  int subiterations_per_exchange = 1;  ///< fluid Newton-like subiterations per global subiteration [-], [1, 100]
+  std::string steady_start_file;    ///< steady flow written by an earlier run (steady_flow.bin); "" = compute it
+  int vtk_interval = 0;             ///< flow .vts every this many committed steps, 0 = never [-], [0, 1000000]
   // Forced motion (fluid_node --forced-motion): prescribed wing-surface motion after a steady start.
   std::string forced_motion = "plunge";  ///< plunge | pitch | mode
   std::string forced_history = "sine";   ///< sine: A sin(w t) | smooth_start: A (1 - cos w t)^2 / 4

@@ -32,3 +32,15 @@ add_test(NAME fluid_cli_forced_motion
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/forced_motion.sh $<TARGET_FILE:fluid_node>
                  ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_forced_motion)
 set_tests_properties(fluid_cli_forced_motion PROPERTIES LABELS "unit" TIMEOUT 120)
+
+# fluid_node in the "coupled" bus mode as a process over loopback DDS, driven by a scripted
+# coupler (CouplerLink) in the test; pressures compared with the in-process flow (label integration).
+if(TARGET aero_transport)
+  add_executable(test_fluid_bus test_fluid_bus.cpp)
+  target_link_libraries(test_fluid_bus PRIVATE fluid_case aero_transport GTest::gtest_main Threads::Threads)
+  target_compile_definitions(test_fluid_bus PRIVATE AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
+                                                    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_fluid_bus fluid_node)
+  gtest_discover_tests(test_fluid_bus PROPERTIES LABELS integration ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 60
+                       DISCOVERY_TIMEOUT 60)
+endif()

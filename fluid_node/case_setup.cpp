@@ -1,0 +1,183 @@
+#include "case_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+#include <stdexcept>
+
+#include "config/config_error.hpp"
+#include "grid_generation.hpp"
+#include "log/log.hpp"
+#include "plot3d.hpp"
+#include "vtk_writer.hpp"
+
+namespace aero::fluid {
+
+namespace {
+
+DeltaWingGridSpec delta_spec(const config::CaseConfig& cfg) {
+  DeltaWingGridSpec s;
+  s.n = cfg.fluid.grid_points;
+  s.planform = cfg.case_.planform;
+  s.surface = cfg.case_.surface;
+  s.upstream = cfg.fluid.upstream_c;
+  s.downstream = cfg.fluid.downstream_c;
+  s.normal = cfg.fluid.normal_extent_c;
+  s.beyond_tip = cfg.fluid.beyond_tip_semispans;
+  s.slot_thickness = cfg.fluid.slot_thickness_c;
+  s.wall_spacing = cfg.fluid.wall_spacing_c;
+  return s;
+}
+
+/// FNV-1a of the resolved "key = value" lines of cfg, skipping (section, key) pairs for which
+/// `skip` is true and sections not in `sections`.
+template <class Skip>
+std::string hash_of_resolved(const config::CaseConfig& cfg, const std::vector<std::string>& sections, Skip skip) {
+  std::istringstream in(cfg.resolved_toml);
+  std::string line, section, kept;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    if (std::find(sections.begin(), sections.end(), section) == sections.end()) continue;
+    const std::string key = line.substr(0, line.find(' '));
+    if (skip(section, key)) continue;
+    kept += section + "." + line + "\n";
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(config::fnv1a64(kept)));
+  return buf;
+}
+
+bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+
+}  // namespace
+
+StructuredGrid make_case_grid(const config::CaseConfig& cfg) {
+  const auto spec = delta_spec(cfg);
+  StructuredGrid g;
+  try {
+    g = make_delta_wing_grid(spec);
+  } catch (const std::invalid_argument& e) {
+    throw config::ConfigError(cfg.file + ": [fluid] grid_points = [" + std::to_string(spec.n[0]) + ", " +
+                              std::to_string(spec.n[1]) + ", " + std::to_string(spec.n[2]) + "] with [case] surface_points_chord = " +
+                              std::to_string(spec.surface.n_chord) + ", surface_points_span = " + std::to_string(spec.surface.n_span) +
+                              ": " + e.what());
+  }
+  if (!cfg.fluid.grid_file.empty()) {
+    const auto p3 = io::read_plot3d(cfg.fluid.grid_file);
+    if (p3.n != g.n)
+      throw config::ConfigError(cfg.file + ": [fluid] grid_file '" + cfg.fluid.grid_file + "' has " + std::to_string(p3.n[0]) +
+                                " x " + std::to_string(p3.n[1]) + " x " + std::to_string(p3.n[2]) +
+                                " nodes but [fluid] grid_points says otherwise: make them agree (the file must have the H-H topology)");
+    g.xyz = p3.xyz;
+  }
+  return g;
+}
+
+SchemeParameters make_scheme_parameters(const config::CaseConfig& cfg) {
+  SchemeParameters p;
+  p.gamma = cfg.case_.gamma;
+  p.k2 = cfg.fluid.dissipation_k2;
+  p.k4 = cfg.fluid.dissipation_k4;
+  p.implicit_dissipation = cfg.fluid.implicit_dissipation;
+  p.phi = cfg.fluid.phi;
+  return p;
+}
+
+FreeStream case_free_stream(const config::CaseConfig& cfg) {
+  return FreeStream{cfg.case_.mach, cfg.case_.alpha_deg * std::numbers::pi / 180.0};
+}
+
+FlowScales flow_scales(const config::CaseConfig& cfg) {
+  FlowScales s;
+  s.length_m = cfg.case_.planform.root_chord_m;
+  s.velocity_m_s = cfg.case_.velocity_m_s();
+  s.density_kg_m3 = cfg.case_.density_kg_m3();
+  s.time_s = s.length_m / s.velocity_m_s;
+  s.pressure_pa = s.density_kg_m3 * s.velocity_m_s * s.velocity_m_s;
+  return s;
+}
+
+ForceReference wing_force_reference(const StructuredGrid& g) {
+  ForceReference ref;
+  ref.area = slot_planform_area(g);
+  ref.length = 1.0;
+  ref.moment_point = {0.25, 0.0, 0.0};
+  return ref;
+}
+
+SteadyStartResult converge_steady(EulerSolver& solver, const config::FluidSection& f, bool progress) {
+  solver.apply_boundary_conditions();
+  SteadyStartResult r;
+  double r0 = 0.0;
+  for (int it = 1; it <= f.steady_max_iterations; ++it) {
+    const double res = solver.steady_iteration(f.steady_cfl);
+    if (!std::isfinite(res))
+      throw std::runtime_error("fluid: the steady residual is not finite at iteration " + std::to_string(it) +
+                               ": lower [fluid] steady_cfl");
+    if (it == 1) r0 = res;
+    r.iterations = it;
+    r.residual = res;
+    r.drop_orders = res > 0.0 && r0 > 0.0 ? std::log10(r0 / res) : 0.0;
+    if (progress && it % 100 == 0)
+      log::info("fluid: steady start iteration ", it, " residual ", res, " drop ", r.drop_orders, " orders");
+    if (r.drop_orders >= f.steady_residual_drop_orders || res == 0.0) break;
+  }
+  return r;
+}
+
+void surface_pressure_jump_pa(const EulerSolver& solver, const FlowScales& s, std::vector<double>& out) {
+  const auto sp = slot_surface_pressure(solver);
+  const double q = s.dynamic_pressure_pa();
+  out.resize(sp.cp_lower.size());
+  for (std::size_t p = 0; p < out.size(); ++p) out[p] = (sp.cp_lower[p] - sp.cp_upper[p]) * q;
+}
+
+void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg) {
+  const auto& g = solver.grid();
+  const double gamma = cfg.case_.gamma;
+  const FlowScales s = flow_scales(cfg);
+  const std::size_t np = g.points();
+  std::vector<double> xyz(g.xyz.size());
+  for (std::size_t q = 0; q < xyz.size(); ++q) xyz[q] = g.xyz[q] * s.length_m;
+  io::VtsField rho{"density_kg_m3", 1, std::vector<double>(np)}, vel{"velocity_m_s", 3, std::vector<double>(3 * np)},
+      pr{"pressure_pa", 1, std::vector<double>(np)}, cp{"cp", 1, std::vector<double>(np)}, ma{"mach", 1, std::vector<double>(np)};
+  const double pinf = solver.free_stream_state().state(gamma).p;
+  for (std::size_t q = 0; q < np; ++q) {
+    const auto w = to_primitive(solver.state().data() + kNumCons * q, gamma);
+    rho.data[q] = w.rho * s.density_kg_m3;
+    vel.data[3 * q] = w.u * s.velocity_m_s;
+    vel.data[3 * q + 1] = w.v * s.velocity_m_s;
+    vel.data[3 * q + 2] = w.w * s.velocity_m_s;
+    pr.data[q] = w.p * s.pressure_pa;
+    cp.data[q] = (w.p - pinf) / 0.5;
+    ma.data[q] = std::sqrt((w.u * w.u + w.v * w.v + w.w * w.w) * w.rho / (gamma * w.p));
+  }
+  io::write_vts(path, g.n, xyz, {rho, vel, pr, cp, ma});
+}
+
+std::string steady_flow_hash(const config::CaseConfig& cfg) {
+  return hash_of_resolved(cfg, {"case", "fluid"}, [](const std::string& sec, const std::string& key) {
+    if (sec == "case")
+      return key == "name" || key == "static_temperature_k" || starts_with(key, "dynamic_pressure") ||
+             key == "gas_constant" || key == "dds_domain";
+    return key == "phi" || key == "subiterations" || key == "subiterations_per_exchange" ||
+           key == "dt_subiteration_ratio" || key == "threads" || key == "write_vtk" || key == "vtk_interval" ||
+           key == "steady_start_file" || starts_with(key, "forced_");
+  });
+}
+
+std::string restart_hash(const config::CaseConfig& cfg) {
+  return hash_of_resolved(cfg, {"case", "fluid", "structure", "coupler"}, [](const std::string& sec, const std::string& key) {
+    if (sec == "coupler") return key == "steps" || key == "restart_step" || key == "checkpoint_interval";
+    if (sec == "fluid") return key == "vtk_interval" || key == "steady_start_file";
+    return false;
+  });
+}
+
+}  // namespace aero::fluid

@@ -1,0 +1,70 @@
+#pragma once
+// The fluid node's case setup, shared by the standalone modes (standalone.cpp) and the coupled
+// bus mode (coupled_bus.cpp): the grid, scheme and free stream from the case file, the scales
+// between the solver's non-dimensional variables and SI, the steady start, the surface pressure
+// jump in Pa, the flow .vts file, and the hashes that say whether a saved flow fits the case.
+//
+// Non-dimensionalisation (docs/fluid.md): lengths by the root chord c_r, velocities by U_inf,
+// density by rho_inf, so time by t_scale = c_r / U_inf and pressure by rho_inf U_inf^2:
+//   t [s] = t_nd c_r / U_inf,   p [Pa] = p_nd rho_inf U_inf^2,   q_inf = rho_inf U_inf^2 / 2.
+#include <string>
+#include <vector>
+
+#include "config/case_config.hpp"
+#include "euler_solver.hpp"
+#include "forces.hpp"
+
+namespace aero::fluid {
+
+/// The fluid grid of the case: the H-H delta wing grid from [case] and [fluid], or the PLOT3D file
+/// [fluid] grid_file with the same topology (patches and wing slot from the surface distribution).
+StructuredGrid make_case_grid(const config::CaseConfig& cfg);
+/// Scheme coefficients from [case] and [fluid].
+SchemeParameters make_scheme_parameters(const config::CaseConfig& cfg);
+/// The free stream of [case] (Mach, alpha in radians).
+FreeStream case_free_stream(const config::CaseConfig& cfg);
+
+/// Scales from the solver's non-dimensional variables to SI.
+struct FlowScales {
+  double length_m = 1.0;      ///< c_r [m]
+  double velocity_m_s = 1.0;  ///< U_inf [m/s]
+  double density_kg_m3 = 1.0; ///< rho_inf [kg/m^3]
+  double time_s = 1.0;        ///< c_r / U_inf [s]
+  double pressure_pa = 1.0;   ///< rho_inf U_inf^2 [Pa]
+  [[nodiscard]] double dynamic_pressure_pa() const { return 0.5 * pressure_pa; }
+};
+FlowScales flow_scales(const config::CaseConfig& cfg);
+
+/// Force reference of the wing: its slot planform area, moment about x = c_r / 4.
+ForceReference wing_force_reference(const StructuredGrid& g);
+
+struct SteadyStartResult {
+  int iterations = 0;
+  double residual = 0.0;     ///< last density residual
+  double drop_orders = 0.0;  ///< log10(first / last residual)
+};
+/// Converges `solver` from its current state with local time stepping ([fluid] steady_cfl) until
+/// the residual fell [fluid] steady_residual_drop_orders or after steady_max_iterations; a
+/// progress line every 100 iterations when `progress` is set. Throws std::runtime_error on a
+/// non-finite residual (naming the iteration).
+SteadyStartResult converge_steady(EulerSolver& solver, const config::FluidSection& f, bool progress);
+
+/// Pressure jump p_lower - p_upper [Pa] at each wing-surface point (wing_surface_points order),
+/// (Cp_lower - Cp_upper) q_inf.
+void surface_pressure_jump_pa(const EulerSolver& solver, const FlowScales& s, std::vector<double>& out);
+
+/// The flow in SI (density, velocity, pressure, Cp, Mach) on the grid [m], as VTK .vts (atomic).
+void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg);
+
+/// 16 hex digits identifying the settings that define the non-dimensional steady flow: the
+/// resolved [case] and [fluid] keys except those that cannot change it (the dimensional free
+/// stream: static temperature, dynamic pressure, gas constant; the unsteady scheme; outputs;
+/// threads; forced motion; the steady-start file itself). Two cases with the same hash have the
+/// same non-dimensional steady flow, whatever their dynamic pressure or structure.
+std::string steady_flow_hash(const config::CaseConfig& cfg);
+/// 16 hex digits of the resolved configuration without the keys a continuation run may change
+/// ([coupler] steps, restart_step, checkpoint_interval; [fluid] vtk_interval, steady_start_file):
+/// the hash a checkpoint carries and a RESTART checks.
+std::string restart_hash(const config::CaseConfig& cfg);
+
+}  // namespace aero::fluid

@@ -1,0 +1,462 @@
+// fluid_node, bus mode "coupled" (the node half of docs/protocol.md's coupled contract; the
+// coupler half is coupler_node/coupled_bus.cpp):
+//
+//   join -> InterfaceMesh (the wing-surface points, i_chord + n_chord j_span order, z = 0 [m])
+//   INIT       steady start at the case's alpha (local time stepping), or [fluid] steady_start_file;
+//              writes <run_dir>/steady_flow.bin when computed; then the deforming-grid flow with
+//              dt = [coupler] dt_s / t_scale, t_scale = c_r / U_inf             -> READY
+//   RESTART k  the committed state of step k from checkpoints/fluid_node_step_<k>.bin -> READY
+//   SUBITERATE (n+1, p)  Displacement(n+1, p) [m] -> p == 1: begin_step(); move_grid(d);
+//              [fluid] subiterations_per_exchange Newton-like subiterations with
+//              dt_s = dt [fluid] dt_subiteration_ratio (paper Eq. 3) -> SurfacePressure(n+1, p)
+//              p_lower - p_upper [Pa] -> SUBITERATED (residual: last density residual)
+//              Repeating p starts again from the iterate after p - 1 (p = 1: from U^n), so
+//              identical displacements give bitwise identical pressures.
+//   COMMIT     working state -> committed; fluid_history.csv row; VTK every [fluid] vtk_interval
+//   CHECKPOINT n  checkpoints/fluid_node_step_<n>.bin (atomic), with the restart hash
+//   STOP       STOPPED with a summary
+// Failures (non-finite residual or state, folded grid, bad input) are reported as FAILED naming
+// fluid_node, the step, the subiteration and, for a non-finite state, the node (i, j, k) and its
+// position (x, y, z) [m].
+#include "coupled_bus.hpp"
+
+#include <omp.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+
+#include "case_setup.hpp"
+#include "checkpoint.hpp"
+#include "deforming_flow.hpp"
+#include "grid_motion.hpp"
+#include "log/log.hpp"
+#include "support/bus_setup.hpp"
+#include "support/transport_check.hpp"
+#include "transport/coupling.hpp"
+
+namespace aero::fluid {
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace transport;
+
+/// Thrown for a failure at a known step and subiteration; what() is the whole message.
+class StepFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+std::string where(std::int32_t step, std::int32_t sub) {
+  return std::string(kFluidNode) + ": step " + std::to_string(step) + " subiteration " + std::to_string(sub) + ": ";
+}
+
+std::string xyz_text(const double* x, double scale) {
+  std::ostringstream o;
+  o << std::setprecision(6) << "(" << x[0] * scale << ", " << x[1] * scale << ", " << x[2] * scale << ") m";
+  return o.str();
+}
+
+/// fluid_history.csv: one row per committed step, flushed every `flush_every` rows.
+class History {
+ public:
+  static constexpr int kFlushEvery = 10;
+  /// A fresh file, or (restart_step > 0) the file's rows up to restart_step kept.
+  History(const std::string& path, std::int64_t restart_step) : path_(path) {
+    std::string kept = "step,time_s,cl,cd,cm,subiteration_residual,min_volume_ratio\n";
+    if (restart_step > 0) {
+      std::ifstream in(path);
+      std::string line;
+      std::getline(in, line);
+      while (std::getline(in, line))
+        if (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= restart_step) kept += line + "\n";
+    }
+    out_.open(path, std::ios::trunc);
+    if (!out_) throw std::runtime_error("cannot write '" + path + "': check that the run folder is writable");
+    out_ << kept << std::setprecision(12);
+  }
+  void row(std::int64_t step, double time_s, const ForceCoefficients& fc, double residual, double min_ratio) {
+    out_ << step << ',' << time_s << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << ',' << residual << ',' << min_ratio
+         << '\n';
+    if (++rows_ % kFlushEvery == 0) flush();
+  }
+  void flush() {
+    out_.flush();
+    if (!out_) throw std::runtime_error("writing '" + path_ + "' failed (disk full?)");
+  }
+
+ private:
+  std::string path_;
+  std::ofstream out_;
+  long rows_ = 0;
+};
+
+/// The fluid node's coupled-mode state and one handler per command.
+class CoupledFluid {
+ public:
+  CoupledFluid(const config::CaseConfig& cfg, std::string run_dir)
+      : cfg_(cfg),
+        run_dir_(std::move(run_dir)),
+        sc_(flow_scales(cfg)),
+        dt_(cfg.coupler.dt_s / sc_.time_s),
+        dt_s_(dt_ * cfg.fluid.dt_subiteration_ratio),
+        solver_(make_case_grid(cfg), make_scheme_parameters(cfg), case_free_stream(cfg)),
+        g0_(solver_.grid()),
+        points_(geometry::wing_surface_points(cfg.case_.planform, cfg.case_.surface)),
+        ref_(wing_force_reference(g0_)) {
+    if (!g0_.slot) throw std::runtime_error("fluid_node: the coupled mode needs the wing slot in the grid");
+    const Slot& s = *g0_.slot;
+    const std::size_t slot_points = static_cast<std::size_t>(s.i1 - s.i0 + 1) * static_cast<std::size_t>(s.j1 - s.j0 + 1);
+    if (slot_points != points_.size())
+      throw std::runtime_error("fluid_node: the grid's wing slot has " + std::to_string(slot_points) +
+                               " nodes but [case] has " + std::to_string(points_.size()) + " wing-surface points");
+  }
+
+  [[nodiscard]] InterfaceMesh interface_mesh() const {
+    std::vector<double> xyz;
+    xyz.reserve(3 * points_.size());
+    for (const auto& p : points_) xyz.insert(xyz.end(), {p.x_m, p.y_m, 0.0});
+    return bus::check::structured_mesh(cfg_.case_.surface.n_chord, cfg_.case_.surface.n_span, std::move(xyz));
+  }
+  [[nodiscard]] std::size_t n_points() const { return points_.size(); }
+  [[nodiscard]] std::int64_t committed_step() const { return flow_ ? flow_->step() : 0; }
+  [[nodiscard]] long subiterations_done() const { return subiterations_done_; }
+
+  void check_dt(const Command& c) const {
+    if (c.dt_s != cfg_.coupler.dt_s)
+      throw StepFailure(where(c.header.step, c.header.subiteration) + "the coupler's dt_s = " + std::to_string(c.dt_s) +
+                        " s differs from [coupler] dt_s = " + std::to_string(cfg_.coupler.dt_s) +
+                        " s of " + cfg_.file + ": run every node with the same case file");
+  }
+
+  void init() {
+    if (flow_) throw StepFailure(where(0, 0) + "a second INIT/RESTART: the state is built already");
+    const auto& f = cfg_.fluid;
+    if (!f.steady_start_file.empty()) {
+      read_steady_start(f.steady_start_file);
+    } else {
+      log::info("fluid: steady start at M = ", cfg_.case_.mach, ", alpha = ", cfg_.case_.alpha_deg, " deg on ", g0_.n[0],
+                " x ", g0_.n[1], " x ", g0_.n[2], " nodes (", omp_get_max_threads(), " threads)");
+      const SteadyStartResult st = converge_steady(solver_, f, true);
+      log::info("fluid: steady start ", st.iterations, " iterations, residual drop ", st.drop_orders, " orders, CL ",
+                integrate_forces(solver_, ref_).cl);
+      if (st.drop_orders < f.steady_residual_drop_orders)
+        log::warn("fluid: the steady residual fell only ", st.drop_orders, " orders (asked for ",
+                  f.steady_residual_drop_orders, "): raise [fluid] steady_max_iterations");
+      solver_.set_time_levels_from_state();
+      const CommittedState s{solver_.level_n(), solver_.level_nm1(), g0_.xyz, g0_.xyz, false, 0, 0.0, 0.0};
+      const std::string path = run_dir_ + "/steady_flow.bin";
+      io::write_checkpoint(path, g0_.n, s, info());
+      log::info("fluid: steady flow saved to ", path, " (reusable as [fluid] steady_start_file for any dynamic pressure)");
+    }
+    start_flow(0);
+  }
+
+  void restart(std::int32_t k) {
+    if (flow_) throw StepFailure(where(k, 0) + "a second INIT/RESTART: the state is built already");
+    const std::string path = checkpoint_path(k);
+    io::CheckpointInfo ci;
+    CommittedState s;
+    try {
+      s = io::read_checkpoint(path, g0_.n, &ci);
+    } catch (const std::exception& e) {
+      throw StepFailure(where(k, 0) + "RESTART: " + e.what() + " (write it with CHECKPOINT at step " + std::to_string(k) +
+                        " of a run with this case and --run-dir " + run_dir_ + ")");
+    }
+    const std::string h = restart_hash(cfg_);
+    if (!ci.present || ci.config_hash != h)
+      throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written for a case with restart hash '" +
+                        ci.config_hash + "', this case has '" + h +
+                        "': restart with the case file of that run (only [coupler] steps, restart_step, "
+                        "checkpoint_interval and [fluid] vtk_interval, steady_start_file may change)");
+    if (s.step != k)
+      throw StepFailure(where(k, 0) + "RESTART: '" + path + "' holds step " + std::to_string(s.step) + ", not " +
+                        std::to_string(k));
+    if (s.dt != dt_)
+      throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written with another time step");
+    start_flow(k);
+    flow_->restore(s);
+    log::info("fluid: restarted from ", path, " (step ", k, ", t = ", flow_->time() * sc_.time_s, " s)");
+  }
+
+  /// One global subiteration; fills `pressure` [Pa]. Returns the last density residual.
+  double subiterate(const Command& c, const Displacement& d, std::vector<double>& pressure) {
+    const std::int32_t step = c.header.step, sub = c.header.subiteration;
+    if (!flow_) throw StepFailure(where(step, sub) + "SUBITERATE before INIT/RESTART");
+    if (step != flow_->step() + 1)
+      throw StepFailure(where(step, sub) + "SUBITERATE for step " + std::to_string(step) + " but step " +
+                        std::to_string(flow_->step()) + " is the last committed one (expected step " +
+                        std::to_string(flow_->step() + 1) + ")");
+    check_displacement(d, step, sub);
+    auto& u = flow_->solver().state();
+    if (sub == 1) {
+      flow_->begin_step();  // U^p = U^n
+    } else if (step == step_ && sub == sub_ + 1) {
+      std::copy(u.begin(), u.end(), u_before_.begin());  // the iterate after p - 1, kept for repeats
+    } else if (step == step_ && sub == sub_) {
+      std::copy(u_before_.begin(), u_before_.end(), u.begin());  // repeat p from the same iterate
+    } else {
+      throw StepFailure(where(step, sub) + "SUBITERATE out of order (the last one was step " + std::to_string(step_) +
+                        " subiteration " + std::to_string(sub_) + ")");
+    }
+    step_ = step;
+    sub_ = sub;
+    sub_valid_ = false;
+    DeformationCheck chk;
+    try {
+      chk = flow_->move_grid(d.translation_m);
+    } catch (const GridFoldError& e) {
+      throw StepFailure(where(step, sub) + "the displacement folds the fluid grid: " + e.what() +
+                        " (a smaller [coupler] dt_s or stronger relaxation keeps the subiterates smaller)");
+    }
+    double res = 0.0;
+    for (int q = 1; q <= cfg_.fluid.subiterations_per_exchange; ++q) {
+      try {
+        res = flow_->subiteration(dt_s_);
+      } catch (const PositivityError& e) {
+        throw StepFailure(where(step, sub) + "fluid subiteration " + std::to_string(q) + ": " + e.what() +
+                          " (lower [coupler] dt_s or [fluid] dt_subiteration_ratio)");
+      }
+      ++subiterations_done_;
+      check_finite(res, step, sub, q);
+    }
+    surface_pressure_jump_pa(flow_->solver(), sc_, pressure);
+    residual_ = res;
+    min_ratio_ = chk.min_jinv_ratio;
+    sub_valid_ = true;
+    return res;
+  }
+
+  void commit(std::int32_t step) {
+    if (!flow_ || step != flow_->step() + 1 || step != step_ || !sub_valid_)
+      throw StepFailure(where(step, 0) + "COMMIT of step " + std::to_string(step) + " without a completed SUBITERATE of it");
+    flow_->commit();
+    sub_valid_ = false;
+    const ForceCoefficients fc = integrate_forces(flow_->solver(), ref_);
+    history_->row(flow_->step(), flow_->time() * sc_.time_s, fc, residual_, min_ratio_);
+    const int vi = cfg_.fluid.vtk_interval;
+    if (vi > 0 && flow_->step() % vi == 0) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/flow_step_%06lld.vts", static_cast<long long>(flow_->step()));
+      write_flow_vts(run_dir_ + name, flow_->solver(), cfg_);
+    }
+    if (flow_->step() % 10 == 0)
+      log::info("fluid: step ", flow_->step(), " t = ", flow_->time() * sc_.time_s, " s, CL ", fc.cl, ", residual ",
+                residual_, ", min volume ratio ", min_ratio_);
+  }
+
+  void checkpoint(std::int32_t step) {
+    if (!flow_ || step != flow_->step())
+      throw StepFailure(where(step, 0) + "CHECKPOINT of step " + std::to_string(step) + " but step " +
+                        std::to_string(committed_step()) + " is the last committed one");
+    fs::create_directories(run_dir_ + "/checkpoints");
+    const std::string path = checkpoint_path(step);
+    io::write_checkpoint(path, g0_.n, flow_->committed(), info());
+    history_->flush();
+    log::info("fluid: checkpoint of step ", step, " in ", path);
+  }
+
+  void flush() {
+    if (history_) history_->flush();
+  }
+
+ private:
+  [[nodiscard]] std::string checkpoint_path(std::int64_t step) const {
+    char name[64];
+    std::snprintf(name, sizeof name, "/checkpoints/%s_step_%06lld.bin", kFluidNode, static_cast<long long>(step));
+    return run_dir_ + name;
+  }
+
+  [[nodiscard]] io::CheckpointInfo info() const {
+    io::CheckpointInfo ci;
+    ci.mach = cfg_.case_.mach;
+    ci.alpha_deg = cfg_.case_.alpha_deg;
+    ci.config_hash = restart_hash(cfg_);
+    ci.steady_flow_hash = steady_flow_hash(cfg_);
+    ci.present = true;
+    return ci;
+  }
+
+  void read_steady_start(const std::string& path) {
+    const std::string key = cfg_.file + ": [fluid] steady_start_file '" + path + "': ";
+    io::CheckpointInfo ci;
+    CommittedState s;
+    try {
+      s = io::read_checkpoint(path, g0_.n, &ci);
+    } catch (const std::exception& e) {
+      throw StepFailure(where(0, 0) + key + e.what() + " (give the steady_flow.bin of an earlier run of this grid)");
+    }
+    if (!ci.present)
+      throw StepFailure(where(0, 0) + key + "an old checkpoint without the case data: compute the steady flow again");
+    if (ci.mach != cfg_.case_.mach || ci.alpha_deg != cfg_.case_.alpha_deg) {
+      std::ostringstream o;
+      o << where(0, 0) << key << "computed at M = " << ci.mach << ", alpha = " << ci.alpha_deg
+        << " deg, the case has M = " << cfg_.case_.mach << ", alpha = " << cfg_.case_.alpha_deg
+        << " deg: the steady flow depends on both (leave steady_start_file empty to compute it)";
+      throw StepFailure(o.str());
+    }
+    if (ci.steady_flow_hash != steady_flow_hash(cfg_))
+      throw StepFailure(where(0, 0) + key + "computed with other grid, geometry or scheme settings (steady-flow hash '" +
+                        ci.steady_flow_hash + "', this case '" + steady_flow_hash(cfg_) +
+                        "'): compute it again (leave steady_start_file empty)");
+    if (s.step != 0) throw StepFailure(where(0, 0) + key + "a checkpoint of step " + std::to_string(s.step) + ", not a steady flow");
+    solver_.state() = s.un;
+    solver_.set_time_levels_from_state();
+    log::info("fluid: steady flow read from ", path, ", CL ", integrate_forces(solver_, ref_).cl);
+  }
+
+  void start_flow(std::int64_t restart_step) {
+    flow_.emplace(std::move(solver_), AlgebraicGridMotion(g0_, *g0_.slot, sc_.length_m), dt_);
+    u_before_.assign(flow_->solver().state().size(), 0.0);
+    history_.emplace(run_dir_ + "/fluid_history.csv", restart_step);
+    log::info("fluid: time stepping with dt = ", cfg_.coupler.dt_s, " s (", dt_, " c_r/U_inf), dt_s/dt = ",
+              cfg_.fluid.dt_subiteration_ratio, ", ", cfg_.fluid.subiterations_per_exchange,
+              " fluid subiteration(s) per exchange, phi = ", cfg_.fluid.phi);
+  }
+
+  void check_displacement(const Displacement& d, std::int32_t step, std::int32_t sub) const {
+    if (d.translation_m.size() != 3 * points_.size())
+      throw StepFailure(where(step, sub) + "the displacement has " + std::to_string(d.translation_m.size()) +
+                        " values, expected 3 per fluid point (" + std::to_string(3 * points_.size()) + ")");
+    for (std::size_t q = 0; q < d.translation_m.size(); ++q)
+      if (!std::isfinite(d.translation_m[q])) {
+        const auto& p = points_[q / 3];
+        std::ostringstream o;
+        o << where(step, sub) << "non-finite displacement " << d.translation_m[q] << " (component " << "xyz"[q % 3]
+          << ") at wing-surface point " << q / 3 << " (i_chord " << p.i_chord << ", j_span " << p.j_span << ") at (" << p.x_m
+          << ", " << p.y_m << ", 0) m: the structure or the coupler diverged";
+        throw StepFailure(o.str());
+      }
+  }
+
+  void check_finite(double res, std::int32_t step, std::int32_t sub, int q) const {
+    const auto& u = flow_->solver().state();
+    const auto& g = flow_->solver().grid();
+    std::size_t bad = u.size();
+    for (std::size_t k = 0; k < u.size(); ++k)
+      if (!std::isfinite(u[k])) {
+        bad = k;
+        break;
+      }
+    if (bad == u.size() && std::isfinite(res)) return;
+    std::ostringstream o;
+    o << where(step, sub) << "fluid subiteration " << q << ": ";
+    if (bad < u.size()) {
+      const std::size_t p = bad / kNumCons, ni = static_cast<std::size_t>(g.n[0]), nj = static_cast<std::size_t>(g.n[1]);
+      o << "the flow is not finite (conserved variable " << bad % kNumCons << " = " << u[bad] << ") at grid node (i, j, k) = ("
+        << p % ni << ", " << (p / ni) % nj << ", " << p / (ni * nj) << ") at " << xyz_text(g.xyz.data() + 3 * p, sc_.length_m);
+    } else {
+      o << "the density residual is not finite (" << res << ")";
+    }
+    o << "; residual " << res << ": lower [coupler] dt_s or [fluid] dt_subiteration_ratio";
+    throw StepFailure(o.str());
+  }
+
+  const config::CaseConfig& cfg_;
+  std::string run_dir_;
+  FlowScales sc_;
+  double dt_, dt_s_;  // non-dimensional physical and subiteration steps
+  EulerSolver solver_;  // until INIT/RESTART moves it into flow_
+  StructuredGrid g0_;   // the undeformed (reference) grid
+  std::vector<geometry::SurfacePoint> points_;
+  ForceReference ref_;
+  std::optional<DeformingGridFlow> flow_;
+  std::optional<History> history_;
+  std::vector<double> u_before_;  // the iterate before the current global subiteration (p > 1)
+  std::int32_t step_ = 0, sub_ = 0;
+  bool sub_valid_ = false;
+  double residual_ = 0.0, min_ratio_ = 0.0;
+  long subiterations_done_ = 0;
+};
+
+}  // namespace
+
+int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  const bus::BusSetup setup = bus::bus_setup(args, cfg, kFluidNode, kCoupledMode);
+  if (cfg.fluid.threads > 0) omp_set_num_threads(cfg.fluid.threads);
+
+  Session session(setup.session);
+  NodeLink link(session, setup.timeout_s);
+  auto& mesh_out = session.writer<InterfaceMesh>(topics::kFluidMesh, QosKind::latched, {{kCouplerNode}});
+  auto& displacement_in = session.reader<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kCouplerNode}});
+  auto& pressure_out = session.writer<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kCouplerNode}});
+
+  std::optional<CoupledFluid> node;
+  try {
+    node.emplace(cfg, setup.run_dir);
+    link.join();
+    InterfaceMesh mesh = node->interface_mesh();
+    mesh.header = session.header(0, 0, 0.0);
+    mesh_out.write(mesh);
+    log::info("fluid: coupled mode: joined the run; interface mesh of ", mesh.n_points(), " wing-surface points");
+
+    SurfacePressure pressure;
+    pressure.pressure_jump_pa.resize(node->n_points());
+    for (;;) {
+      const Command c = link.next_command();
+      const std::int32_t step = c.header.step, sub = c.header.subiteration;
+      switch (c.kind) {
+        case CommandKind::init:
+          node->check_dt(c);
+          node->init();
+          link.report(c, NodeState::ready);
+          break;
+        case CommandKind::restart:
+          node->check_dt(c);
+          node->restart(step);
+          link.report(c, NodeState::ready);
+          break;
+        case CommandKind::subiterate: {
+          node->check_dt(c);
+          const Displacement d = session.await(displacement_in, {step, sub, kCouplerNode}, setup.timeout_s,
+                                               "the displacement of the fluid points");
+          const double res = node->subiterate(c, d, pressure.pressure_jump_pa);
+          pressure.header = session.header(step, sub, c.header.time_s);
+          pressure_out.write(pressure);
+          link.report(c, NodeState::subiterated, "", res, cfg.fluid.subiterations_per_exchange);
+          break;
+        }
+        case CommandKind::commit:
+          node->commit(step);
+          link.report(c, NodeState::committed);
+          break;
+        case CommandKind::checkpoint:
+          node->checkpoint(step);
+          link.report(c, NodeState::checkpointed);
+          break;
+        case CommandKind::stop: {
+          node->flush();
+          const std::string msg = "fluid: " + std::to_string(node->committed_step()) + " steps committed, " +
+                                  std::to_string(node->subiterations_done()) + " fluid subiterations";
+          link.report(c, NodeState::stopped, msg);
+          link.flush(setup.timeout_s);
+          log::info(msg, "; stopping (", c.reason, ")");
+          return 0;
+        }
+        default:
+          throw std::runtime_error(std::string(kFluidNode) + ": unexpected command " + to_string(c.kind));
+      }
+    }
+  } catch (const RunAborted&) {
+    if (node) node->flush();
+    throw;  // the coupler knows
+  } catch (const PeerLost&) {
+    if (node) node->flush();
+    throw;  // nobody to tell
+  } catch (const std::exception& e) {
+    try {
+      if (node) node->flush();
+    } catch (...) {
+    }
+    const std::string msg = e.what();
+    link.report_failure(msg.rfind(kFluidNode, 0) == 0 ? msg : std::string(kFluidNode) + ": " + msg);
+    throw;
+  }
+}
+
+}  // namespace aero::fluid

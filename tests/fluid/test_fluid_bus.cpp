@@ -1,0 +1,449 @@
+// fluid_node in the "coupled" bus mode (fluid_node/coupled_bus.cpp) as a real process over
+// loopback DDS, driven by a scripted coupler in this test (transport::CouplerLink; no
+// structure node). Small grid (27 x 19 x 21 nodes, 11 x 9 on the wing), OMP_NUM_THREADS=1.
+//
+// Reference for the pressures: the same flow computed in this process from the core classes
+// (EulerSolver steady start with local time stepping, then DeformingGridFlow with
+// dt = dt_s U_inf / c_r, paper Eq. 3), and p [Pa] = (Cp_lower - Cp_upper) q_inf. The node and the
+// reference run the same arithmetic in the same order on one thread, and DDS carries doubles
+// unchanged, so the comparison is bitwise (EXPECT_EQ on doubles), except where the dynamic
+// pressure differs (test SteadyStartFileIsReusedAtAnotherDynamicPressure: relative 1e-12, the
+// rounding of q_inf = rho U^2 / 2 formed from another rho).
+// Domain ids 190..199 (the other DDS tests use 100..139, 150..155, 170..172, 200..229).
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <memory>
+#include <numbers>
+
+#include "../integration/process.hpp"
+#include "case_setup.hpp"
+#include "config/case_config.hpp"
+#include "deforming_flow.hpp"
+#include "forces.hpp"
+#include "geometry/wing_planform.hpp"
+#include "transport/coupling.hpp"
+#include "transport/error.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace aero;
+using namespace aero::transport;
+using aero::test::Process;
+
+const char* const kCase = AERO_SOURCE_DIR "/configs/delta_wing_coarse.toml";
+
+std::vector<std::string> small_case(std::vector<std::string> extra = {}) {
+  std::vector<std::string> s = {"coupler.mode=\"coupled\"",       "case.surface_points_chord=11",
+                                "case.surface_points_span=9",      "fluid.grid_points=[27,19,21]",
+                                "fluid.wall_spacing_c=0.03",       "fluid.steady_max_iterations=30",
+                                "fluid.subiterations_per_exchange=2", "coupler.dt_s=1.0e-4",
+                                "coupler.node_timeout_s=20.0"};
+  s.insert(s.end(), extra.begin(), extra.end());
+  return s;
+}
+
+/// The prescribed wing-surface displacement of step n, subiteration p [m]: a bending shape
+/// u_z = a (y/b)^2 plus a little chordwise and spanwise motion.
+std::vector<double> displacement(const config::CaseConfig& cfg, int n, int p) {
+  const auto pts = geometry::wing_surface_points(cfg.case_.planform, cfg.case_.surface);
+  const double b = cfg.case_.planform.semispan_m, a = 2e-4 * n + 1e-5 * p;
+  std::vector<double> d;
+  for (const auto& q : pts) {
+    const double eta = q.y_m / b;
+    d.insert(d.end(), {0.05 * a * eta, 0.02 * a * eta, a * eta * eta});
+  }
+  return d;
+}
+
+/// The same flow in this process (the reference).
+class ReferenceFlow {
+ public:
+  explicit ReferenceFlow(const config::CaseConfig& cfg) : cfg_(cfg) {
+    const auto& c = cfg.case_;
+    fluid::EulerSolver s(fluid::make_case_grid(cfg), fluid::make_scheme_parameters(cfg),
+                         fluid::FreeStream{c.mach, c.alpha_deg * std::numbers::pi / 180.0});
+    const fluid::StructuredGrid g0 = s.grid();
+    // Steady start: local time stepping until the residual fell steady_residual_drop_orders or
+    // steady_max_iterations were done.
+    s.apply_boundary_conditions();
+    double r0 = 0.0;
+    for (int it = 1; it <= cfg.fluid.steady_max_iterations; ++it) {
+      const double r = s.steady_iteration(cfg.fluid.steady_cfl);
+      if (it == 1) r0 = r;
+      if (std::log10(r0 / r) >= cfg.fluid.steady_residual_drop_orders || r == 0.0) break;
+    }
+    s.set_time_levels_from_state();
+    const double cr = c.planform.root_chord_m, u = c.velocity_m_s();
+    q_pa_ = 0.5 * c.density_kg_m3() * u * u;
+    dt_ = cfg.coupler.dt_s * u / cr;
+    flow_ = std::make_unique<fluid::DeformingGridFlow>(std::move(s), fluid::AlgebraicGridMotion(g0, *g0.slot, cr), dt_);
+  }
+  /// One global subiteration p of the current step (p = 1 starts the step).
+  std::vector<double> subiterate(int p, const std::vector<double>& d) {
+    if (p == 1) flow_->begin_step();
+    flow_->move_grid(d);
+    for (int q = 0; q < cfg_.fluid.subiterations_per_exchange; ++q)
+      residual_ = flow_->subiteration(dt_ * cfg_.fluid.dt_subiteration_ratio);
+    const auto sp = fluid::slot_surface_pressure(flow_->solver());
+    std::vector<double> jump(sp.cp_lower.size());
+    for (std::size_t k = 0; k < jump.size(); ++k) jump[k] = (sp.cp_lower[k] - sp.cp_upper[k]) * q_pa_;
+    return jump;
+  }
+  void commit() { flow_->commit(); }
+  [[nodiscard]] double residual() const { return residual_; }
+
+ private:
+  const config::CaseConfig& cfg_;
+  double q_pa_ = 0.0, dt_ = 0.0, residual_ = 0.0;
+  std::unique_ptr<fluid::DeformingGridFlow> flow_;
+};
+
+/// A scripted coupler in this process and one fluid_node process.
+class FluidRun {
+ public:
+  FluidRun(int domain, const fs::path& dir, const std::vector<std::string>& sets, const std::string& tag = "")
+      : cfg_(config::load_case_config(kCase, sets)), dir_(dir) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    run_id_ = std::string("fb-") + info->name() + tag + "-" + std::to_string(::getpid());
+    fs::create_directories(dir_);
+    SessionOptions o;
+    o.node = kCouplerNode;
+    o.run_id = run_id_;
+    o.domain = domain;
+    o.config_hash = cfg_.hash_hex();
+    o.mode = "coupled";
+    o.lease_s = cfg_.coupler.liveliness_lease_s;
+    session_ = std::make_unique<Session>(o);
+    link_ = std::make_unique<CouplerLink>(*session_, std::vector<std::string>{kFluidNode}, cfg_.coupler.node_timeout_s);
+    mesh_in_ = &session_->reader<InterfaceMesh>(topics::kFluidMesh, QosKind::latched, {{kFluidNode}});
+    to_fluid_ = &session_->writer<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kFluidNode}});
+    from_fluid_ = &session_->reader<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kFluidNode}});
+    std::vector<std::string> a = {"--config", kCase, "--domain", std::to_string(domain), "--run-id", run_id_,
+                                  "--run-dir", dir_.string()};
+    for (const auto& s : sets) a.insert(a.end(), {"--set", s});
+    log_ = (dir_ / ("fluid_node" + tag + ".log")).string();
+    proc_ = std::make_unique<Process>(AERO_FLUID_NODE, a, log_);
+    link_->join();
+    mesh_ = session_->await(*mesh_in_, {0, 0, kFluidNode}, 20.0, "the fluid interface mesh");
+  }
+  ~FluidRun() { proc_.reset(); }
+
+  [[nodiscard]] const config::CaseConfig& cfg() const { return cfg_; }
+  [[nodiscard]] const InterfaceMesh& mesh() const { return mesh_; }
+  [[nodiscard]] std::string log() const { return proc_->log(); }
+  int wait() { return proc_->wait(20.0); }
+
+  void init() {
+    link_->command(CommandKind::init, "", 0, 0, 0.0, cfg_.coupler.dt_s);
+    link_->await_status(kFluidNode, 0, 0, NodeState::ready);
+  }
+  void restart(int k) {
+    link_->command(CommandKind::restart, "", k, 0, k * cfg_.coupler.dt_s, cfg_.coupler.dt_s);
+    link_->await_status(kFluidNode, k, 0, NodeState::ready);
+  }
+  /// SUBITERATE(n, p) with displacement d; returns the published pressure jump [Pa].
+  std::vector<double> subiterate(int n, int p, const std::vector<double>& d, Status* status = nullptr) {
+    const double t = n * cfg_.coupler.dt_s;
+    Displacement m;
+    m.header = session_->header(n, p, t);
+    m.translation_m = d;
+    to_fluid_->write(m);
+    link_->command(CommandKind::subiterate, kFluidNode, n, p, t, cfg_.coupler.dt_s);
+    const Status st = link_->await_status(kFluidNode, n, p, NodeState::subiterated);
+    if (status) *status = st;
+    return session_->await(*from_fluid_, {n, p, kFluidNode}, 20.0, "the pressure").pressure_jump_pa;
+  }
+  void commit(int n) {
+    link_->command(CommandKind::commit, "", n, 0, n * cfg_.coupler.dt_s, cfg_.coupler.dt_s);
+    link_->await_status(kFluidNode, n, 0, NodeState::committed);
+  }
+  void checkpoint(int n) {
+    link_->command(CommandKind::checkpoint, "", n, 0, n * cfg_.coupler.dt_s, cfg_.coupler.dt_s);
+    link_->await_status(kFluidNode, n, 0, NodeState::checkpointed);
+  }
+  void stop(int n) { link_->stop(n, n * cfg_.coupler.dt_s, "test done"); }
+
+ private:
+  config::CaseConfig cfg_;
+  fs::path dir_;
+  std::string run_id_, log_;
+  std::unique_ptr<Session> session_;
+  std::unique_ptr<CouplerLink> link_;
+  Reader<InterfaceMesh>* mesh_in_ = nullptr;
+  Writer<Displacement>* to_fluid_ = nullptr;
+  Reader<SurfacePressure>* from_fluid_ = nullptr;
+  InterfaceMesh mesh_;
+  std::unique_ptr<Process> proc_;
+};
+
+fs::path test_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path d = fs::temp_directory_path() / ("aero_fluid_bus_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+/// Index of the first differing entry, or -1.
+long first_difference(const std::vector<double>& a, const std::vector<double>& b) {
+  if (a.size() != b.size()) return 0;
+  for (std::size_t k = 0; k < a.size(); ++k)
+    if (!(a[k] == b[k])) return static_cast<long>(k);
+  return -1;
+}
+
+int count_lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::string l;
+  int n = 0;
+  while (std::getline(in, l)) ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST(FluidNodeCoupledMode, PressureEqualsTheInProcessDeformingGridFlow) {
+  const fs::path dir = test_dir();
+  FluidRun run(190, dir, small_case({"fluid.vtk_interval=2"}));
+  const auto& cfg = run.cfg();
+  // The interface mesh: the wing-surface points, i_chord + n_chord j_span, z = 0.
+  const auto pts = geometry::wing_surface_points(cfg.case_.planform, cfg.case_.surface);
+  ASSERT_EQ(run.mesh().n_points(), pts.size());
+  for (std::size_t k = 0; k < pts.size(); ++k) {
+    EXPECT_EQ(run.mesh().coordinates_m[3 * k], pts[k].x_m);
+    EXPECT_EQ(run.mesh().coordinates_m[3 * k + 1], pts[k].y_m);
+    EXPECT_EQ(run.mesh().coordinates_m[3 * k + 2], 0.0);
+  }
+  run.init();
+  ReferenceFlow ref(cfg);
+  double largest = 0.0;
+  for (int n = 1; n <= 3; ++n) {
+    for (int p = 1; p <= 2; ++p) {
+      const auto d = displacement(cfg, n, p);
+      Status st;
+      const auto got = run.subiterate(n, p, d, &st);
+      const auto want = ref.subiterate(p, d);
+      ASSERT_EQ(got.size(), pts.size());
+      const long k = first_difference(got, want);
+      EXPECT_EQ(k, -1) << "step " << n << " p " << p << ": point " << k << " got " << got[std::max(k, 0L)] << " Pa, want "
+                       << want[std::max(k, 0L)] << " Pa";
+      EXPECT_EQ(st.residual, ref.residual());
+      EXPECT_EQ(st.iterations, 2);
+      for (double v : got) largest = std::max(largest, std::abs(v));
+    }
+    run.commit(n);
+    ref.commit();
+  }
+  EXPECT_GT(largest, 1.0) << "the pressure jump should not be trivially zero";
+  run.stop(3);
+  EXPECT_EQ(run.wait(), 0) << run.log();
+  EXPECT_TRUE(fs::exists(dir / "steady_flow.bin"));
+  EXPECT_EQ(count_lines(dir / "fluid_history.csv"), 4);  // header + 3 steps
+  EXPECT_TRUE(fs::exists(dir / "flow_step_000002.vts"));
+  EXPECT_FALSE(fs::exists(dir / "flow_step_000001.vts"));
+  std::printf("coupled fluid_node over DDS: 3 steps x 2 subiterations bitwise equal to the in-process flow, |dp| up to %.4g Pa\n",
+              largest);
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+TEST(FluidNodeCoupledMode, RepeatedSubiterationGivesIdenticalPressure) {
+  const fs::path dir = test_dir();
+  FluidRun run(191, dir, small_case());
+  const auto& cfg = run.cfg();
+  run.init();
+  const auto d1 = displacement(cfg, 1, 1), d2 = displacement(cfg, 1, 2);
+  const auto a1 = run.subiterate(1, 1, d1);
+  const auto a2 = run.subiterate(1, 2, d2);
+  const auto b2 = run.subiterate(1, 2, d2);  // p = 2 again: from the iterate after p = 1
+  const auto c1 = run.subiterate(1, 1, d1);  // the step again from the committed state
+  const auto c2 = run.subiterate(1, 2, d2);
+  EXPECT_EQ(first_difference(a2, b2), -1);
+  EXPECT_EQ(first_difference(a1, c1), -1);
+  EXPECT_EQ(first_difference(a2, c2), -1);
+  EXPECT_NE(first_difference(a1, a2), -1) << "p = 2 should differ from p = 1";
+  run.commit(1);
+  run.stop(1);
+  EXPECT_EQ(run.wait(), 0) << run.log();
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+TEST(FluidNodeCoupledMode, CheckpointRestartContinuesIdentically) {
+  const fs::path dir = test_dir();
+  std::vector<std::vector<double>> first;
+  {
+    FluidRun run(192, dir, small_case());
+    run.init();
+    for (int n = 1; n <= 4; ++n) {
+      for (int p = 1; p <= 2; ++p) {
+        auto got = run.subiterate(n, p, displacement(run.cfg(), n, p));
+        if (n > 2) first.push_back(std::move(got));
+      }
+      run.commit(n);
+      if (n == 2) run.checkpoint(2);
+    }
+    run.stop(4);
+    ASSERT_EQ(run.wait(), 0) << run.log();
+  }
+  ASSERT_TRUE(fs::exists(dir / "checkpoints" / "fluid_node_step_000002.bin"));
+  {
+    FluidRun run(192, dir, small_case(), "-restart");
+    run.restart(2);
+    std::size_t r = 0;
+    for (int n = 3; n <= 4; ++n) {
+      for (int p = 1; p <= 2; ++p)
+        EXPECT_EQ(first_difference(run.subiterate(n, p, displacement(run.cfg(), n, p)), first[r++]), -1)
+            << "step " << n << " p " << p;
+      run.commit(n);
+    }
+    run.stop(4);
+    EXPECT_EQ(run.wait(), 0) << run.log();
+  }
+  EXPECT_EQ(count_lines(dir / "fluid_history.csv"), 5);  // header + steps 1..4 (1, 2 kept from the first run)
+  // Another case (here a different dissipation coefficient) refuses the checkpoint, naming it.
+  {
+    FluidRun run(192, dir, small_case({"fluid.dissipation_k4=0.03"}), "-other");
+    try {
+      run.restart(2);
+      ADD_FAILURE() << "a checkpoint of another case was accepted";
+    } catch (const TransportError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("fluid_node"), std::string::npos) << m;
+      EXPECT_NE(m.find("fluid_node_step_000002.bin"), std::string::npos) << m;
+      EXPECT_NE(m.find("hash"), std::string::npos) << m;
+    }
+    EXPECT_NE(run.wait(), 0);
+  }
+  // A missing checkpoint: FAILED naming the path.
+  {
+    FluidRun run(192, dir, small_case(), "-missing");
+    try {
+      run.restart(7);
+      ADD_FAILURE() << "a missing checkpoint was accepted";
+    } catch (const TransportError& e) {
+      EXPECT_NE(std::string(e.what()).find("fluid_node_step_000007.bin"), std::string::npos) << e.what();
+    }
+    EXPECT_NE(run.wait(), 0);
+  }
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+namespace {
+
+/// Runs INIT and SUBITERATE(1, 1) with `d`; expects FAILED with all of `words` and a non-zero exit.
+void expect_failure(int domain, const std::string& tag, const std::vector<double>& d, const std::vector<std::string>& words) {
+  const fs::path dir = test_dir() / tag;
+  FluidRun run(domain, dir, small_case(), tag);
+  run.init();
+  try {
+    run.subiterate(1, 1, d);
+    ADD_FAILURE() << tag << ": no failure reported";
+  } catch (const TransportError& e) {
+    const std::string m = e.what();
+    for (const auto& w : words) EXPECT_NE(m.find(w), std::string::npos) << tag << ": '" << w << "' not in: " << m;
+    std::printf("%s: %s\n", tag.c_str(), m.c_str());
+  }
+  EXPECT_NE(run.wait(), 0) << run.log();
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir.parent_path());
+}
+
+}  // namespace
+
+TEST(FluidNodeCoupledMode, NanDisplacementFailsNamingNodeAndPoint) {
+  const auto cfg = config::load_case_config(kCase, small_case());
+  auto d = displacement(cfg, 1, 1);
+  d[3 * 40 + 2] = std::numeric_limits<double>::quiet_NaN();
+  expect_failure(193, "nan", d, {"fluid_node", "step 1 subiteration 1", "non-finite displacement", "wing-surface point 40"});
+}
+
+TEST(FluidNodeCoupledMode, FoldingDisplacementFailsNamingNodeAndStep) {
+  const auto cfg = config::load_case_config(kCase, small_case());
+  auto d = displacement(cfg, 1, 1);
+  d[3 * 40] = 0.2;  // one interior wing point 0.2 m downstream: past its chordwise neighbours
+  expect_failure(194, "fold", d, {"fluid_node", "step 1 subiteration 1", "folds the fluid grid"});
+}
+
+TEST(FluidNodeCoupledMode, SteadyStartFileGivesTheSameFirstStep) {
+  const fs::path dir = test_dir();
+  std::vector<double> computed;
+  const auto d = displacement(config::load_case_config(kCase, small_case()), 1, 1);
+  {
+    FluidRun run(195, dir / "a", small_case());
+    run.init();
+    computed = run.subiterate(1, 1, d);
+    run.commit(1);
+    run.stop(1);
+    ASSERT_EQ(run.wait(), 0) << run.log();
+  }
+  const std::string file = "fluid.steady_start_file=\"" + (dir / "a" / "steady_flow.bin").string() + "\"";
+  {
+    FluidRun run(195, dir / "b", small_case({file}));
+    run.init();
+    EXPECT_EQ(first_difference(run.subiterate(1, 1, d), computed), -1);
+    run.stop(0);
+    EXPECT_EQ(run.wait(), 0) << run.log();
+    EXPECT_NE(run.log().find("steady flow read from"), std::string::npos) << run.log();
+  }
+  // The non-dimensional steady flow depends on Mach and alpha only: the same file serves another
+  // dynamic pressure, and the pressures scale with q_inf.
+  {
+    FluidRun run(195, dir / "c", small_case({file, "case.dynamic_pressure_psi=4.0"}));
+    run.init();
+    const auto got = run.subiterate(1, 1, d);
+    run.stop(0);
+    EXPECT_EQ(run.wait(), 0) << run.log();
+    // Same Mach and temperature, so the same U_inf and non-dimensional dt and displacement: the
+    // same non-dimensional flow; p = (Cp_l - Cp_u) q_inf scales with q_inf. Tolerance: the
+    // rounding of q_inf = rho U^2 / 2 from the other rho and of the scaling (a few ulps).
+    const double ratio = fluid::flow_scales(run.cfg()).dynamic_pressure_pa() /
+                         fluid::flow_scales(config::load_case_config(kCase, small_case())).dynamic_pressure_pa();
+    EXPECT_NEAR(ratio, 4.0 / 5.46, 1e-12);
+    ASSERT_EQ(got.size(), computed.size());
+    double err = 0.0, big = 0.0;
+    for (std::size_t k = 0; k < got.size(); ++k) {
+      err = std::max(err, std::abs(got[k] - ratio * computed[k]));
+      big = std::max(big, std::abs(ratio * computed[k]));
+    }
+    EXPECT_GT(big, 1.0);
+    EXPECT_LE(err, 1e-12 * big) << "max |p - p_ref q'/q| = " << err << " Pa of " << big << " Pa";
+  }
+  // Another Mach number: refused, naming the key and the file.
+  {
+    FluidRun run(195, dir / "d", small_case({file, "case.mach=0.8"}));
+    try {
+      run.init();
+      ADD_FAILURE() << "a steady flow of another Mach number was accepted";
+    } catch (const TransportError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("steady_start_file"), std::string::npos) << m;
+      EXPECT_NE(m.find("steady_flow.bin"), std::string::npos) << m;
+      EXPECT_NE(m.find("M = 0.87"), std::string::npos) << m;
+    }
+    EXPECT_NE(run.wait(), 0);
+  }
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+TEST(FluidNodeCoupledMode, HashesSayWhichSettingsDefineTheFlow) {
+  const auto base = config::load_case_config(kCase, small_case());
+  auto with = [](const std::string& s) { return config::load_case_config(kCase, small_case({s})); };
+  // The non-dimensional steady flow: not the dynamic pressure, temperature or time step ...
+  EXPECT_EQ(fluid::steady_flow_hash(base), fluid::steady_flow_hash(with("case.dynamic_pressure_psi=4.0")));
+  EXPECT_EQ(fluid::steady_flow_hash(base), fluid::steady_flow_hash(with("case.static_temperature_k=250.0")));
+  EXPECT_EQ(fluid::steady_flow_hash(base), fluid::steady_flow_hash(with("coupler.dt_s=2.0e-4")));
+  EXPECT_EQ(fluid::steady_flow_hash(base), fluid::steady_flow_hash(with("structure.thickness_m=1.0e-3")));
+  // ... but Mach, alpha, the grid and the dissipation.
+  EXPECT_NE(fluid::steady_flow_hash(base), fluid::steady_flow_hash(with("case.mach=0.8")));
+  EXPECT_NE(fluid::steady_flow_hash(base), fluid::steady_flow_hash(with("case.alpha_deg=1.0")));
+  EXPECT_NE(fluid::steady_flow_hash(base), fluid::steady_flow_hash(with("fluid.wall_spacing_c=0.02")));
+  EXPECT_NE(fluid::steady_flow_hash(base), fluid::steady_flow_hash(with("fluid.dissipation_k4=0.03")));
+  // Restart: a continuation may change the number of steps and outputs, nothing else.
+  EXPECT_EQ(fluid::restart_hash(base), fluid::restart_hash(with("coupler.steps=99")));
+  EXPECT_EQ(fluid::restart_hash(base), fluid::restart_hash(with("fluid.vtk_interval=5")));
+  EXPECT_NE(fluid::restart_hash(base), fluid::restart_hash(with("case.dynamic_pressure_psi=4.0")));
+  EXPECT_NE(fluid::restart_hash(base), fluid::restart_hash(with("coupler.dt_s=2.0e-4")));
+}
