@@ -31,28 +31,6 @@ DeltaWingGridSpec delta_spec(const config::CaseConfig& cfg) {
   return s;
 }
 
-/// FNV-1a of the resolved "key = value" lines of cfg, skipping (section, key) pairs for which
-/// `skip` is true and sections not in `sections`.
-template <class Skip>
-std::string hash_of_resolved(const config::CaseConfig& cfg, const std::vector<std::string>& sections, Skip skip) {
-  std::istringstream in(cfg.resolved_toml);
-  std::string line, section, kept;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (line[0] == '[') {
-      section = line.substr(1, line.find(']') - 1);
-      continue;
-    }
-    if (std::find(sections.begin(), sections.end(), section) == sections.end()) continue;
-    const std::string key = line.substr(0, line.find(' '));
-    if (skip(section, key)) continue;
-    kept += section + "." + line + "\n";
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(config::fnv1a64(kept)));
-  return buf;
-}
-
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
 }  // namespace
@@ -161,23 +139,44 @@ void write_flow_vts(const std::string& path, const EulerSolver& solver, const co
   io::write_vts(path, g.n, xyz, {rho, vel, pr, cp, ma});
 }
 
+std::string config_hash_without(const config::CaseConfig& cfg, const std::vector<std::string>& skipped) {
+  auto skip = [&](const std::string& name) {
+    for (const auto& pattern : skipped) {
+      if (!pattern.empty() && pattern.back() == '*') {
+        if (starts_with(name, pattern.substr(0, pattern.size() - 1).c_str())) return true;
+      } else if (name == pattern) {
+        return true;
+      }
+    }
+    return false;
+  };
+  std::istringstream in(cfg.resolved_toml);
+  std::string line, section, kept;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    if (line[0] == '[') {
+      section = line.substr(1, line.find(']') - 1);
+      continue;
+    }
+    const std::string name = section + "." + line.substr(0, line.find(' '));
+    if (!skip(name)) kept += section + "." + line + "\n";
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(config::fnv1a64(kept)));
+  return buf;
+}
+
 std::string steady_flow_hash(const config::CaseConfig& cfg) {
-  return hash_of_resolved(cfg, {"case", "fluid"}, [](const std::string& sec, const std::string& key) {
-    if (sec == "case")
-      return key == "name" || key == "static_temperature_k" || starts_with(key, "dynamic_pressure") ||
-             key == "gas_constant" || key == "dds_domain";
-    return key == "phi" || key == "subiterations" || key == "subiterations_per_exchange" ||
-           key == "dt_subiteration_ratio" || key == "threads" || key == "write_vtk" || key == "vtk_interval" ||
-           key == "steady_start_file" || starts_with(key, "forced_");
-  });
+  return config_hash_without(
+      cfg, {"case.name", "case.static_temperature_k", "case.dynamic_pressure*", "case.gas_constant", "case.dds_domain",
+            "fluid.phi", "fluid.subiterations", "fluid.subiterations_per_exchange", "fluid.dt_subiteration_ratio",
+            "fluid.threads", "fluid.write_vtk", "fluid.vtk_interval", "fluid.steady_start_file", "fluid.forced_*",
+            "structure.*", "coupler.*"});
 }
 
 std::string restart_hash(const config::CaseConfig& cfg) {
-  return hash_of_resolved(cfg, {"case", "fluid", "structure", "coupler"}, [](const std::string& sec, const std::string& key) {
-    if (sec == "coupler") return key == "steps" || key == "restart_step" || key == "checkpoint_interval";
-    if (sec == "fluid") return key == "vtk_interval" || key == "steady_start_file";
-    return false;
-  });
+  return config_hash_without(cfg, {"coupler.steps", "coupler.restart_step", "coupler.checkpoint_interval",
+                                   "fluid.vtk_interval", "fluid.steady_start_file"});
 }
 
 }  // namespace aero::fluid

@@ -56,6 +56,9 @@ void surface_pressure_jump_pa(const EulerSolver& solver, const FlowScales& s, st
 /// The flow in SI (density, velocity, pressure, Cp, Mach) on the grid [m], as VTK .vts (atomic).
 void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg);
 
+/// 16 hex digits: FNV-1a of the resolved configuration's "section.key = value" lines without
+/// those named in `skipped` ("section.key", "section.prefix*" or "section.*").
+std::string config_hash_without(const config::CaseConfig& cfg, const std::vector<std::string>& skipped);
 /// 16 hex digits identifying the settings that define the non-dimensional steady flow: the
 /// resolved [case] and [fluid] keys except those that cannot change it (the dimensional free
 /// stream: static temperature, dynamic pressure, gas constant; the unsteady scheme; outputs;

@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <numbers>
+#include <optional>
 #include <sstream>
 
 #include "checkpoint.hpp"
@@ -33,11 +34,14 @@ const std::vector<cli::FlagSpec>& standalone_flags() {
       {"mach", true, "free-stream Mach number (default: [case] mach)"},
       {"json", true, "write {cl, cd, cm, iterations, residual_drop_orders} to this file"},
       {"forced-motion", false, "steady start, then the prescribed wing motion of [fluid] forced_*; force history in the run folder"},
+      {"restart", true, "--forced-motion: continue from this fluid_checkpoint.bin of an earlier run of the case (raise forced_periods)"},
   };
   return flags;
 }
 
-bool wants_standalone(const cli::NodeArgs& args) { return args.has("steady") || args.has("forced-motion"); }
+bool wants_standalone(const cli::NodeArgs& args) {
+  return args.has("steady") || args.has("forced-motion") || args.has("restart");
+}
 
 namespace {
 
@@ -166,19 +170,49 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
   ForceReference ref;
   ref.area = slot_planform_area(g0);
   ref.moment_point = {0.25, 0.0, 0.0};
-  // Steady start at the case's angle of attack (paper section 3).
-  const SteadyStartResult st = converge_steady(solver, f, true);
-  log::info("fluid: steady start ", st.iterations, " iterations, residual drop ", st.drop_orders, " orders, CL ",
-            integrate_forces(solver, ref).cl);
-  solver.set_time_levels_from_state();
+  // A forced-motion checkpoint fits a case with the same keys except the simulated length.
+  const std::string forced_hash =
+      config_hash_without(cfg, {"case.name", "case.dds_domain", "fluid.forced_periods", "fluid.threads", "fluid.write_vtk",
+                                "fluid.vtk_interval", "fluid.steady_start_file", "structure.*", "coupler.*"});
+  std::optional<CommittedState> restart;
+  if (args.has("restart")) {
+    const std::string path = args.value("restart");
+    io::CheckpointInfo ci;
+    restart = io::read_checkpoint(path, g0.n, &ci);  // throws naming the file
+    if (!ci.present || ci.config_hash != forced_hash)
+      throw std::runtime_error("fluid: --restart '" + path + "': written by a run of another case (hash '" + ci.config_hash +
+                               "', this case '" + forced_hash + "'): use the case file of that run; only [fluid] "
+                               "forced_periods may change");
+    if (restart->dt != dt)
+      throw std::runtime_error("fluid: --restart '" + path + "': written with another time step");
+    if (restart->step >= steps)
+      throw std::runtime_error("fluid: --restart '" + path + "' holds step " + std::to_string(restart->step) +
+                               ", forced_periods x forced_steps_per_period = " + std::to_string(steps) +
+                               " steps: raise [fluid] forced_periods to continue");
+  } else {
+    // Steady start at the case's angle of attack (paper section 3).
+    const SteadyStartResult st = converge_steady(solver, f, true);
+    log::info("fluid: steady start ", st.iterations, " iterations, residual drop ", st.drop_orders, " orders, CL ",
+              integrate_forces(solver, ref).cl);
+    solver.set_time_levels_from_state();
+  }
   log::info("fluid: forced ", f.forced_motion, " amplitude ", f.forced_amplitude, " at ", f.forced_frequency_hz, " Hz (k = ",
             0.5 * fm.omega, " on the root chord), ", steps, " steps of ", dt * t_scale, " s, ", f.subiterations, " subiterations");
   DeformingGridFlow flow(std::move(solver), AlgebraicGridMotion(g0, *g0.slot, cr), dt);
+  const int first = restart ? static_cast<int>(restart->step) : 0;
+  if (restart) {
+    flow.restore(*restart);
+    log::info("fluid: restarted from ", args.value("restart"), " at step ", first, " (t = ", flow.time() * t_scale, " s)");
+  }
   const auto pts = geometry::wing_surface_points(c.planform, c.surface);
   std::vector<double> d;
   std::ostringstream hist;
-  hist << "step,time_s,q,cl,cd,cm,subiteration_residual,min_volume_ratio\n" << std::setprecision(10);
-  for (int n = 0; n < steps; ++n) {
+  // Mode motion: the generalized aerodynamic force of the mode (forces.hpp) [N m per unit modal amplitude].
+  const bool gaf = fm.kind == ForcedKind::mode;
+  const double gaf_scale = c.density_kg_m3() * u_inf * u_inf * cr * cr;  // non-dimensional force -> N
+  hist << "step,time_s,q,cl,cd,cm,subiteration_residual,min_volume_ratio" << (gaf ? ",generalized_force_nm" : "") << '\n'
+       << std::setprecision(10);
+  for (int n = first; n < steps; ++n) {
     const double t = (n + 1) * dt;
     flow.begin_step();
     fm.displacement(t, pts, cr, d);
@@ -188,11 +222,18 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
     flow.commit();
     const auto fc = integrate_forces(flow.solver(), ref);
     hist << n + 1 << ',' << t * t_scale << ',' << fm.q(t) << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << ',' << res << ','
-         << chk.min_jinv_ratio << '\n';
+         << chk.min_jinv_ratio;
+    if (gaf) hist << ',' << generalized_force(flow.solver(), fm.mode_shape) * gaf_scale;
+    hist << '\n';
     if ((n + 1) % 50 == 0) log::info("fluid: step ", n + 1, " t = ", t * t_scale, " s, CL ", fc.cl, ", residual ", res);
   }
   io::write_atomically(run_dir + "/force_history.csv", [&](std::ostream& o) { o << hist.str(); });
-  io::write_checkpoint(run_dir + "/fluid_checkpoint.bin", g0.n, flow.committed());
+  io::CheckpointInfo info;
+  info.mach = c.mach;
+  info.alpha_deg = c.alpha_deg;
+  info.config_hash = forced_hash;
+  info.steady_flow_hash = steady_flow_hash(cfg);
+  io::write_checkpoint(run_dir + "/fluid_checkpoint.bin", g0.n, flow.committed(), info);
   if (args.has("json")) {
     const auto fc = integrate_forces(flow.solver(), ref);
     io::write_json_numbers(args.value("json"), {{"cl", fc.cl}, {"cd", fc.cd}, {"cm", fc.cm}, {"steps", steps},
@@ -205,6 +246,9 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
 }  // namespace
 
 int run_standalone(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  if (args.has("restart") && !args.has("forced-motion"))
+    throw cli::UsageError("--restart FILE continues a --forced-motion run: give --forced-motion too (the bus mode restarts "
+                          "through the coupler's RESTART)");
   if (args.has("forced-motion")) return run_forced_motion(args, cfg);
   if (args.has("steady")) return run_steady(args, cfg);
   throw cli::UsageError("fluid_node: no standalone mode asked for (use --steady or --forced-motion)");

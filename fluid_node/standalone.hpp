@@ -5,6 +5,11 @@
 //       "residual_drop_orders"} atomically, and to the run folder: residual_history.csv,
 //       surface_pressure.csv (Cp on both faces and the pressure jump [Pa] on the wing-surface
 //       points), flow.vts (ParaView) and the resolved configuration.
+//   --forced-motion [--restart FILE] [--json FILE]
+//       steady start (or, with --restart, the committed state of an earlier run's
+//       fluid_checkpoint.bin, same case but for [fluid] forced_periods), then the prescribed motion
+//       of [fluid] forced_* up to forced_periods periods; force_history.csv (the steps run),
+//       fluid_checkpoint.bin (the last committed state) in the run folder.
 #include <vector>
 
 #include "cli/node_main.hpp"

@@ -44,3 +44,9 @@ if(TARGET aero_transport)
   gtest_discover_tests(test_fluid_bus PROPERTIES LABELS integration ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 60
                        DISCOVERY_TIMEOUT 60)
 endif()
+
+# fluid_node --forced-motion --restart: continuing from a checkpoint equals the uninterrupted run.
+add_test(NAME fluid_cli_forced_restart
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/forced_restart.sh $<TARGET_FILE:fluid_node>
+                 ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_forced_restart)
+set_tests_properties(fluid_cli_forced_restart PROPERTIES LABELS "unit" TIMEOUT 120)
