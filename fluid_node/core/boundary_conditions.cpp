@@ -91,11 +91,14 @@ void EulerSolver::apply_boundary_conditions() {
             for (int c = 0; c < kNumCons; ++c) u0[c] = u1[c];
             break;
           case BcType::symmetry: {
-            // Zero normal gradient to second order, (4 f1 - f2) / 3, then no normal velocity.
+            // Zero normal gradient to second order, (4 f1 - f2) / 3, then no normal velocity. With
+            // three nodes across (nd = 3: a quasi-2D block), f2 would be the opposite face's
+            // boundary value of the previous pass, which makes the two faces differ while the
+            // iterate changes; there f1 alone (zero gradient) keeps the planes identical.
             const Primitive q1 = to_primitive(u1, gamma), q2 = to_primitive(U_.data() + kNumCons * p2, gamma);
             Primitive q{(4 * q1.rho - q2.rho) / 3, (4 * q1.u - q2.u) / 3, (4 * q1.v - q2.v) / 3,
                         (4 * q1.w - q2.w) / 3, (4 * q1.p - q2.p) / 3};
-            if (!(q.rho > 0.0) || !(q.p > 0.0)) q = q1;
+            if (nd <= 3 || !(q.rho > 0.0) || !(q.p > 0.0)) q = q1;
             tangential(q, nrm);
             to_conserved(q, gamma, u0);
             break;

@@ -108,6 +108,46 @@ SlotSurfacePressure slot_surface_pressure(const EulerSolver& s) {
   return out;
 }
 
+double generalized_force(const EulerSolver& s, const std::vector<double>& phi) {
+  const auto& g = s.grid();
+  if (!g.slot) throw std::invalid_argument("generalized_force: the grid has no wing slot");
+  const Slot& sl = *g.slot;
+  const int nc = sl.i1 - sl.i0 + 1, ns = sl.j1 - sl.j0 + 1;
+  if (phi.size() != 3 * static_cast<std::size_t>(nc * ns))
+    throw std::invalid_argument("generalized_force: " + std::to_string(phi.size()) + " shape values for " +
+                                std::to_string(nc * ns) + " wing-surface points (3 per point expected)");
+  const double gamma = s.parameters().gamma;
+  const double pinf = s.free_stream_state().state(gamma).p;
+  const auto& U = s.state();
+  double Q = 0.0;
+  for (int side = 0; side < 2; ++side) {
+    const int k = side == 0 ? sl.k_lower : sl.k_lower + 1;
+    const double sign = side == 0 ? 1.0 : -1.0;  // into the body: +zeta below the slot, -zeta above
+    for (int b = 0; b + 1 < ns; ++b)
+      for (int a = 0; a + 1 < nc; ++a) {
+        const int ca[4] = {a, a + 1, a + 1, a}, cb[4] = {b, b, b + 1, b + 1};
+        std::size_t p[4];
+        for (int c = 0; c < 4; ++c) p[c] = g.index(sl.i0 + ca[c], sl.j0 + cb[c], k);
+        const double* x00 = g.xyz.data() + 3 * p[0];
+        const double* x10 = g.xyz.data() + 3 * p[1];
+        const double* x11 = g.xyz.data() + 3 * p[2];
+        const double* x01 = g.xyz.data() + 3 * p[3];
+        Vec A = cross(sub(x11, x00), sub(x01, x10));
+        A = {0.5 * A.x, 0.5 * A.y, 0.5 * A.z};
+        const double* m = s.metrics().at(p[0]);
+        if (sign * (A.x * m[6] + A.y * m[7] + A.z * m[8]) < 0.0) A = {-A.x, -A.y, -A.z};
+        double pbar = -pinf, ph[3] = {0.0, 0.0, 0.0};
+        for (int c = 0; c < 4; ++c) {
+          pbar += 0.25 * pressure(U.data() + kNumCons * p[c], gamma);
+          const std::size_t q = 3 * static_cast<std::size_t>(ca[c] + nc * cb[c]);
+          for (int e = 0; e < 3; ++e) ph[e] += 0.25 * phi[q + static_cast<std::size_t>(e)];
+        }
+        Q += pbar * (A.x * ph[0] + A.y * ph[1] + A.z * ph[2]);
+      }
+  }
+  return Q;
+}
+
 double slot_planform_area(const StructuredGrid& g) {
   if (!g.slot) return 0.0;
   const Slot& sl = *g.slot;

@@ -34,6 +34,16 @@ struct SlotSurfacePressure {
 };
 SlotSurfacePressure slot_surface_pressure(const EulerSolver& s);
 
+/// Generalized aerodynamic force of a wing-surface shape phi (a structural mode, 3 values per
+/// wing-surface point in the j-major order of wing_surface_points, in any unit):
+///   Q = sum over both slot faces and their quads of f_quad . phi_quad,
+/// f_quad = (p - p_inf) A_quad the pressure force on the body (non-dimensional: p / (rho U^2),
+/// A / c_r^2, as integrate_forces), phi_quad the mean of phi at the quad's four corners. Equals the
+/// integral of the pressure jump (lower minus upper) times phi_z over the planform for a flat wing.
+/// Multiply by rho_inf U_inf^2 c_r^2 for [N x unit of phi]. Throws std::invalid_argument without a
+/// slot or with a wrong size.
+double generalized_force(const EulerSolver& s, const std::vector<double>& phi);
+
 /// Reference area of the wing slot planform (sum of the lower-plane face areas) [c_r^2].
 double slot_planform_area(const StructuredGrid& g);
 

@@ -34,9 +34,22 @@ void StructuredGrid::validate() const {
   if (slot) {
     const auto& s = *slot;
     if (s.k_lower < 2 || s.k_lower + 3 > n[2] - 1 || s.i0 < 1 || s.i1 > n[0] - 2 || s.i0 > s.i1 || s.j0 < 0 ||
-        s.j1 > n[1] - 2 || s.j0 > s.j1)
+        s.j1 > n[1] - 1 || s.j0 > s.j1)
       msg << "grid: slot k=" << s.k_lower << " i=[" << s.i0 << "," << s.i1 << "] j=[" << s.j0 << "," << s.j1
-          << "] does not fit strictly inside the block " << n[0] << "x" << n[1] << "x" << n[2] << "; ";
+          << "] does not fit inside the block " << n[0] << "x" << n[1] << "x" << n[2] << "; ";
+    // A slot that touches a spanwise face (the root, or both faces for a full-span quasi-2D plate)
+    // needs a symmetry plane there: the wall nodes on that face then satisfy both conditions (the
+    // wall normal lies in the plane), and the flow can be two-dimensional.
+    for (int side = 0; side < 2 && !periodic[1]; ++side) {
+      if ((side == 0 ? s.j0 : s.j1) != (side == 0 ? 0 : n[1] - 1)) continue;
+      if (side == 0 && s.j1 < n[1] - 1) continue;  // wing root on the y = 0 face: the delta wing's case
+      bool sym = false;
+      for (const auto& p : patches)
+        if (p.dir == 1 && p.side == side && p.type == BcType::symmetry) sym = true;
+      if (!sym)
+        msg << "grid: the slot reaches the spanwise face j = " << (side == 0 ? 0 : n[1] - 1)
+            << ": that face needs a symmetry patch (full-span slot, quasi-2D); ";
+    }
   }
   if (!msg.str().empty()) throw std::invalid_argument(msg.str());
   // Every node of a non-periodic face must be covered by a patch.

@@ -164,6 +164,56 @@ StructuredGrid make_naca0012_ogrid(const AirfoilOGridSpec& s) {
   return g;
 }
 
+StructuredGrid make_plate_slot_grid(const PlateSlotGridSpec& s) {
+  if (s.n_upstream < 3 || s.n_downstream < 3 || s.n_chord < 5 || s.n_span < 3 || s.n_normal < 10 || s.n_normal % 2 != 0)
+    throw std::invalid_argument("plate grid: need n_upstream, n_downstream >= 3, n_chord >= 5, n_span >= 3 and an even n_normal >= 10");
+  if (!(s.upstream > 0 && s.downstream > 0 && s.normal > 0 && s.span_width > 0 && s.slot_thickness > 0 && s.wall_spacing > 0))
+    throw std::invalid_argument("plate grid: extents, slot thickness and wall spacing must be positive");
+  const int nc = s.n_chord, i_le = s.n_upstream, i_te = i_le + nc - 1;
+  StructuredGrid g;
+  g.n = {s.n_upstream + nc + s.n_downstream, s.n_span, s.n_normal};
+  // x: plate nodes blend uniform and cosine spacing (as the wing's chord_clustering).
+  std::vector<double> px(static_cast<std::size_t>(g.n[0]));
+  for (int m = 0; m < nc; ++m) {
+    const double t = static_cast<double>(m) / (nc - 1);
+    px[static_cast<std::size_t>(i_le + m)] = s.chord_clustering * 0.5 * (1.0 - std::cos(std::numbers::pi * t)) + (1.0 - s.chord_clustering) * t;
+  }
+  const double h_le = px[static_cast<std::size_t>(i_le + 1)], h_te = 1.0 - px[static_cast<std::size_t>(i_te - 1)];
+  const auto tu = stretch_one_sided(s.n_upstream, h_le / s.upstream);
+  for (int m = 1; m <= s.n_upstream; ++m) px[static_cast<std::size_t>(i_le - m)] = -s.upstream * tu[static_cast<std::size_t>(m)];
+  const auto td = stretch_one_sided(s.n_downstream, h_te / s.downstream);
+  for (int m = 1; m <= s.n_downstream; ++m) px[static_cast<std::size_t>(i_te + m)] = 1.0 + s.downstream * td[static_cast<std::size_t>(m)];
+  // z: as the delta wing grid, the slot between k_lower and k_lower + 1.
+  const int kl = s.n_normal / 2 - 1;
+  std::vector<double> pz(static_cast<std::size_t>(s.n_normal));
+  const double h = 0.5 * s.slot_thickness;
+  const auto tz = stretch_one_sided(kl, s.wall_spacing / s.normal);
+  for (int m = 0; m <= kl; ++m) {
+    pz[static_cast<std::size_t>(kl - m)] = -h - s.normal * tz[static_cast<std::size_t>(m)];
+    pz[static_cast<std::size_t>(kl + 1 + m)] = h + s.normal * tz[static_cast<std::size_t>(m)];
+  }
+  g.xyz.assign(3 * g.points(), 0.0);
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = 0; j < g.n[1]; ++j)
+      for (int i = 0; i < g.n[0]; ++i) {
+        double* p = g.xyz.data() + 3 * g.index(i, j, k);
+        p[0] = px[static_cast<std::size_t>(i)];
+        p[1] = s.span_width * j / (g.n[1] - 1);
+        p[2] = pz[static_cast<std::size_t>(k)];
+      }
+  g.patches = {
+      {BcType::farfield, 0, 0, {0, 0}, {-1, -1}},       // inflow
+      {BcType::extrapolation, 0, 1, {0, 0}, {-1, -1}},  // outflow
+      {BcType::symmetry, 1, 0, {0, 0}, {-1, -1}},       // spanwise faces: quasi-2D
+      {BcType::symmetry, 1, 1, {0, 0}, {-1, -1}},
+      {BcType::farfield, 2, 0, {0, 0}, {-1, -1}},       // below
+      {BcType::farfield, 2, 1, {0, 0}, {-1, -1}},       // above
+  };
+  g.slot = Slot{kl, i_le, i_te, 0, g.n[1] - 1};
+  g.validate();
+  return g;
+}
+
 StructuredGrid make_periodic_box(std::array<int, 3> n, std::array<double, 3> length, double perturbation) {
   StructuredGrid g;
   g.n = n;

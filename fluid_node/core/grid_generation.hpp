@@ -52,6 +52,31 @@ struct AirfoilOGridSpec {
 /// Patches: slip wall at k = 0, farfield at k = n-1, symmetry on both j faces.
 StructuredGrid make_naca0012_ogrid(const AirfoilOGridSpec& s);
 
+/// Quasi-2D thin flat plate with the wing's slot topology (for unsteady 2D references such as
+/// Theodorsen's plunging plate): a zero-thickness plate of unit chord from x = 0 to x = 1 in the
+/// plane z = 0, spanning the whole block in y, i.e. the Slot covers [i_le, i_te] x [0, n_span - 1].
+/// Both spanwise faces are symmetry planes, so a flow that is uniform in y stays two-dimensional.
+struct PlateSlotGridSpec {
+  int n_upstream = 20;          ///< nodes ahead of the leading edge (i)
+  int n_chord = 41;             ///< nodes on the plate, LE and TE included (i)
+  int n_downstream = 40;        ///< nodes behind the trailing edge (i)
+  int n_span = 3;               ///< spanwise planes (j), >= 3
+  int n_normal = 48;            ///< nodes in z, both blocks together (even; >= 10)
+  double chord_clustering = 0.5;  ///< 0 uniform, 1 full cosine clustering at LE and TE
+  double upstream = 10.0;       ///< inflow boundary distance ahead of the LE [chords]
+  double downstream = 20.0;     ///< outflow boundary distance behind the TE [chords]
+  double normal = 10.0;         ///< upper and lower boundary distance from the plate [chords]
+  double span_width = 2.0;      ///< spanwise extent [chords] (any: the flow is uniform in y)
+  double slot_thickness = 5e-5; ///< slot thickness [chords] (as the wing)
+  double wall_spacing = 5e-3;   ///< first normal spacing at the plate [chords]
+};
+
+/// H-H plate grid: i streamwise (sinh-stretched away from the plate edges from the edge spacing),
+/// j spanwise (uniform), k normal (lower block 0..n/2-1, upper block n/2..n-1). Patches: far field
+/// at inflow, top and bottom; extrapolation at outflow; symmetry on both spanwise faces; the Slot.
+/// Throws std::invalid_argument on counts that cannot hold the layout.
+StructuredGrid make_plate_slot_grid(const PlateSlotGridSpec& s);
+
 /// Periodic box [0, L]^3-like: n nodes per direction, spacing L/n, all directions periodic.
 /// `perturbation` > 0 moves the nodes by a smooth periodic field of that amplitude (a fraction of
 /// the spacing times n) to make a strongly curvilinear grid.

@@ -95,13 +95,13 @@ AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane pl
     : n_(ref.n), plane_(plane), cr_(root_chord_m), x0_(ref.xyz) {
   if (!(root_chord_m > 0.0)) throw std::invalid_argument("grid motion: root chord must be positive [m]");
   const int n0 = n_[0], n1 = n_[1], n2 = n_[2], kl = plane.k_lower;
-  if (plane.i0 < 1 || plane.i1 > n0 - 2 || plane.i1 - plane.i0 < 1 || plane.j0 < 0 || plane.j1 > n1 - 2 ||
+  if (plane.i0 < 1 || plane.i1 > n0 - 2 || plane.i1 - plane.i0 < 1 || plane.j0 < 0 || plane.j1 > n1 - 1 ||
       plane.j1 - plane.j0 < 1 || kl < 1 || kl + 2 > n2 - 1)
     throw std::invalid_argument("grid motion: the wing plane does not fit strictly inside the grid");
   nc_ = plane.i1 - plane.i0 + 1;
   ns_ = plane.j1 - plane.j0 + 1;
   for (const auto& p : ref.patches)
-    if (p.type == BcType::symmetry && p.dir == 1 && p.side == 0) symmetry_root_ = true;
+    if (p.type == BcType::symmetry && p.dir == 1) (p.side == 0 ? symmetry_root_ : symmetry_side_) = true;
   auto X = [&](int i, int j, int k) { return x0_.data() + 3 * ref.index(i, j, k); };
   auto P = [&](int i, int j) { return i + n0 * j; };
   // Wing-plane extensions along i (for j on the planform), then along j (all i).
@@ -131,7 +131,8 @@ AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane pl
   }
   for (int i = 0; i < n0; ++i) {
     auto on_j = [&](int s) { return std::array<int, 2>{i, s}; };
-    add_line(ext_j_, on_j, plane.j1, plane.j1 - 1, n1 - 1);
+    // A full-span plane (quasi-2D plate, j1 = n1 - 1) has nothing beyond the tip.
+    if (plane.j1 < n1 - 1) add_line(ext_j_, on_j, plane.j1, plane.j1 - 1, n1 - 1);
     if (plane.j0 > 0) add_line(ext_j_, on_j, plane.j0, plane.j0 + 1, 0);
   }
   // Zeta blending weights along each column.
@@ -196,6 +197,8 @@ DeformationCheck AlgebraicGridMotion::deform_unchecked(const std::vector<double>
   apply(ext_j_);
   if (symmetry_root_)
     for (int i = 0; i < n0; ++i) dplane_[3 * static_cast<std::size_t>(i) + 1] = 0.0;
+  if (symmetry_side_)  // the far spanwise face is a symmetry plane too (quasi-2D): nodes stay in it
+    for (int i = 0; i < n0; ++i) dplane_[3 * static_cast<std::size_t>(i + n0 * (n1 - 1)) + 1] = 0.0;
   // 2. Blend along the zeta lines.
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < n2; ++k)

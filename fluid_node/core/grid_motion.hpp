@@ -16,7 +16,9 @@
 //     the wing plane over the length of the line to the lower (upper) boundary. h00 has zero
 //     slope at s = 0, so the cells next to the wall translate almost rigidly and keep their
 //     spacing (clustering) to O(s^2); the outer boundaries do not move.
-//  The root plane j = 0 (symmetry) gets no y displacement, so its nodes stay in the plane.
+//  The root plane j = 0 (symmetry) gets no y displacement, so its nodes stay in the plane; the
+//  same for the far spanwise face when it is a symmetry plane (full-span plate, quasi-2D, where
+//  the wing plane reaches j = n1 - 1 and there is no extension beyond the tip).
 //
 // Displacements arrive in metres at the wing-surface points (ordered j-major like
 // geometry::wing_surface_points: point (i - i0) + n_chord (j - j0)) and are divided by the root
@@ -98,7 +100,8 @@ class AlgebraicGridMotion {
   std::vector<double> wz_;      ///< zeta blending weight h00(s) per node
   std::vector<Extension> ext_i_, ext_j_;
   std::vector<double> dplane_;  ///< 3 per plane node
-  bool symmetry_root_ = false;
+  bool symmetry_root_ = false;  ///< symmetry plane at j = 0: no y displacement there
+  bool symmetry_side_ = false;  ///< symmetry plane at j = n1 - 1 (quasi-2D plate)
 };
 
 }  // namespace aero::fluid

@@ -1,6 +1,6 @@
 # Fluid core tests. Labels: unit (fast), verification (physics, default run), long (excluded from
 # the default run: ctest -L long).
-add_executable(fluid_unit_tests test_grid.cpp test_io.cpp test_grid_motion.cpp)
+add_executable(fluid_unit_tests test_grid.cpp test_io.cpp test_grid_motion.cpp test_theodorsen_unit.cpp)
 target_link_libraries(fluid_unit_tests PRIVATE fluid_core fluid_io GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
@@ -33,6 +33,11 @@ add_test(NAME fluid_cli_forced_motion
                  ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_forced_motion)
 set_tests_properties(fluid_cli_forced_motion PROPERTIES LABELS "unit" TIMEOUT 120)
 
+# Quasi-2D plunging flat plate against Theodorsen (test_theodorsen.cpp) and its exploration driver
+# (docs/fluid.md tables).
+add_executable(fluid_explore_plate explore_plate.cpp)
+target_link_libraries(fluid_explore_plate PRIVATE fluid_core)
+
 # fluid_node in the "coupled" bus mode as a process over loopback DDS, driven by a scripted
 # coupler (CouplerLink) in the test; pressures compared with the in-process flow (label integration).
 if(TARGET aero_transport)
@@ -50,3 +55,7 @@ add_test(NAME fluid_cli_forced_restart
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/forced_restart.sh $<TARGET_FILE:fluid_node>
                  ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_forced_restart)
 set_tests_properties(fluid_cli_forced_restart PROPERTIES LABELS "unit" TIMEOUT 120)
+add_executable(fluid_theodorsen_tests test_theodorsen.cpp)
+target_link_libraries(fluid_theodorsen_tests PRIVATE fluid_core GTest::gtest_main)
+# The plunge cases take ~20-40 s each on one core: label verification (not unit).
+gtest_discover_tests(fluid_theodorsen_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
