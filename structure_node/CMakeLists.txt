@@ -2,21 +2,30 @@
 # structure_io library (io/: VTK, Gmsh) and the executable.
 #   main.cpp        argument parsing and dispatch (common/cli/node_main.hpp)
 #   standalone.cpp  standalone modes (no DDS): see run_standalone() in standalone.hpp
-#   bus.cpp         the node on the DDS bus: see run_bus() in bus.hpp
+#   free_vibration.cpp  standalone --free-vibration (Newmark from the command line)
+#   bus.cpp         the node on the DDS bus: see run_bus() in bus.hpp; coupled_bus.cpp its
+#                   "coupled" mode
+# structure_setup (library, also used by the tests): the model, damping and initial condition
+# from the case file (model_setup, initial_condition) and the node's checkpoint file.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/CMakeLists.txt)
   add_subdirectory(core)
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)
   add_subdirectory(io)
 endif()
-add_executable(structure_node main.cpp standalone.cpp bus.cpp)
+if(TARGET structure_io)
+  add_library(structure_setup model_setup.cpp initial_condition.cpp node_checkpoint.cpp)
+  target_include_directories(structure_setup PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(structure_setup PUBLIC aero_common structure_core structure_io)
+endif()
+add_executable(structure_node main.cpp standalone.cpp free_vibration.cpp bus.cpp coupled_bus.cpp)
 target_include_directories(structure_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(structure_node PRIVATE aero_common)
 if(TARGET structure_core)
   target_link_libraries(structure_node PRIVATE structure_core)
 endif()
 if(TARGET structure_io)
-  target_link_libraries(structure_node PRIVATE structure_io)
+  target_link_libraries(structure_node PRIVATE structure_io structure_setup)
 endif()
 if(TARGET aero_transport)
   target_link_libraries(structure_node PRIVATE aero_transport)

@@ -1,12 +1,16 @@
-// structure_node on the DDS bus.
+// structure_node on the DDS bus. Two bus modes, chosen by [coupler] mode (the same for all
+// three nodes; part of the configuration hash):
+//   "coupled"          the Newmark structure under the coupler's commands: coupled_bus.cpp;
+//   "transport-check"  the scaffolding below.
 //
-// Today this is the "transport check" mode (idl/support/transport_check.hpp): honest
+// The "transport check" mode (idl/support/transport_check.hpp): honest
 // scaffolding, NOT a structural solver. It runs the real protocol at full size (handshake, its
 // interface mesh of the shared wing-surface points, every command, StructuralLoads in and a
 // Displacement out per subiteration) with synthetic values that the coupler checks exactly, and
-// checks the coupler's in turn. The structure issue replaces the marked body of the SUBITERATE /
-// COMMIT cases by the Newmark step.
+// checks the coupler's in turn.
 #include "bus.hpp"
+
+#include "coupled_bus.hpp"
 
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
@@ -16,6 +20,7 @@
 namespace aero::structure {
 
 int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  if (cfg.coupler.mode == "coupled") return run_coupled(args, cfg);
   using namespace transport;
   namespace check = bus::check;
   const bus::BusSetup setup = bus::bus_setup(args, cfg, kStructureNode, check::kMode);
@@ -52,7 +57,7 @@ int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
         case CommandKind::subiterate: {
           const StructuralLoads loads =
               session.await(loads_in, {step, sub, kCouplerNode}, setup.timeout_s, "the loads on the structure nodes");
-          // --- transport check: verify what came, send synthetic displacements (the solver goes here)
+          // --- transport check: verify what came, send synthetic displacements
           check::verify(check::Field::loads, step, sub, loads.pressure_jump_pa, n, "structural loads");
           check::fill(check::Field::structure_translation, step, sub, displacement.translation_m);
           check::fill(check::Field::structure_rotation, step, sub, displacement.rotation_rad);

@@ -7,13 +7,12 @@
 #include <string>
 
 #include "atomic_file.hpp"
-#include "gmsh_wing_mesher.hpp"
+#include "free_vibration.hpp"
 #include "linear_shell_model.hpp"
 #include "linear_statics.hpp"
 #include "log/log.hpp"
-#include "mesh_quality.hpp"
 #include "modal_analysis.hpp"
-#include "msh_reader.hpp"
+#include "model_setup.hpp"
 #include "newton_statics.hpp"
 #include "vtu_writer.hpp"
 
@@ -27,94 +26,19 @@ std::string num(double v) {
   return b;
 }
 
-/// The structural mesh the case file asks for ([structure] mesh).
-/// Gmsh meshes are also saved as RUN_DIR/structure_mesh.msh (MSH 4.1), to inspect or reuse with
-/// mesh = "file".
-ShellMesh build_mesh(const config::CaseConfig& cfg, const std::string& run_dir) {
-  const auto& s = cfg.structure;
-  const auto& pf = cfg.case_.planform;
-  if (s.mesh == "matched") {
-    ShellMesh m = matched_wing_mesh(pf, cfg.case_.surface);
-    log::info("structural mesh: matched to the wing-surface points, ", m.n_chord, " x ", m.n_span, " nodes, ",
-              m.n_elements(), " quads");
-    return m;
-  }
-  if (s.mesh == "gmsh") {
-    io::GmshMeshReport r;
-    ShellMesh m = io::gmsh_wing_mesh(pf, s.mesh_target_elements, &r);
-    log::info("structural mesh: Gmsh unstructured quads, ", r.elements, " elements (requested ", r.requested,
-              ", size ", r.size_m, " m after ", r.attempts, " tries), ", m.n_nodes(), " nodes");
-    io::write_msh(run_dir + "/structure_mesh.msh", m);
-    log::info("Gmsh mesh saved as ", run_dir, "/structure_mesh.msh");
-    return m;
-  }
-  std::filesystem::path p(s.mesh_file);
-  if (p.is_relative()) p = std::filesystem::path(cfg.file).parent_path() / p;
-  ShellMesh m = io::read_msh(p.string());
-  m.clamped_nodes = nodes_on_root(m, 1e-9 * pf.root_chord_m);
-  if (m.clamped_nodes.empty())
-    throw std::runtime_error("mesh file " + p.string() + " has no nodes on the root y = 0, so nothing is clamped");
-  log::info("structural mesh: ", p.string(), ", ", m.n_elements(), " quads, ", m.n_nodes(), " nodes, ",
-            m.clamped_nodes.size(), " clamped on the root");
-  return m;
-}
-
-void log_quality(const ShellMesh& m) {
-  const MeshQuality q = mesh_quality(m);
-  auto line = [](const char* name, const QualityStat& s) {
-    log::info("  ", name, ": min ", s.min, ", mean ", s.mean, ", max ", s.max, " (worst element ", s.worst, ")");
-  };
-  log::info("element quality of ", m.n_elements(), " quads:");
-  line("aspect ratio [-]      ", q.aspect_ratio);
-  line("skew [deg]            ", q.skew_deg);
-  line("warping [-]           ", q.warping);
-  line("Jacobian ratio [-]    ", q.jacobian_ratio);
-}
-
-std::vector<io::VtuField> quality_fields(const ShellMesh& m) {
-  io::VtuField ar{"aspect_ratio", 1, {}}, sk{"skew_deg", 1, {}}, wp{"warping", 1, {}}, jr{"jacobian_ratio", 1, {}};
-  for (int e = 0; e < m.n_elements(); ++e) {
-    const ElementQuality q = element_quality(m.element_nodes(e));
-    ar.values.push_back(q.aspect_ratio);
-    sk.values.push_back(q.skew_deg);
-    wp.values.push_back(q.warping);
-    jr.values.push_back(q.jacobian_ratio);
-  }
-  return {ar, sk, wp, jr};
-}
-
-LinearShellModel build_model(const config::CaseConfig& cfg, const std::string& run_dir) {
-  const auto& s = cfg.structure;
+/// The model of the case, with the resolved configuration written to the run folder.
+LinearShellModel build_standalone_model(const config::CaseConfig& cfg, const std::string& run_dir) {
   config::write_resolved_config(cfg, run_dir + "/structure_resolved.toml");
   log::info("resolved configuration of ", cfg.file, " (hash ", cfg.hash_hex(), ") written to ", run_dir,
             "/structure_resolved.toml");
-  ShellMesh mesh = build_mesh(cfg, run_dir);
-  log_quality(mesh);
-  io::write_vtu(run_dir + "/structure_mesh.vtu", mesh, {}, quality_fields(mesh));
-  const ShellMaterial mat{s.youngs_modulus_pa, s.poisson_ratio, s.thickness_m, s.density_kg_m3};
-  ShellElementOptions opt;
-  opt.drilling_factor = s.drilling_stiffness_factor;
-  opt.mass = s.mass_matrix == "lumped" ? MassKind::lumped : MassKind::consistent;
-  LinearShellModel model = LinearShellModel::clamped(std::move(mesh), mat, opt);
-  log::info("shell model: E = ", mat.youngs_modulus_pa, " Pa, nu = ", mat.poisson_ratio, ", t = ", mat.thickness_m,
-            " m, rho = ", mat.density_kg_m3, " kg/m^3, drilling factor ", opt.drilling_factor, ", ", s.mass_matrix,
-            " mass; ", model.dofs().n_free(), " free DOFs, total mass ", model.total_mass_kg(), " kg");
-  return model;
-}
-
-std::string model_name(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
-  if (!args.has("model")) return cfg.structure.model;
-  const std::string m = args.value("model");
-  if (m != "linear" && m != "corotational" && m != "von-karman")
-    throw cli::UsageError("--model " + m + ": give linear, corotational or von-karman");
-  return m;
+  return build_model(cfg, run_dir);
 }
 
 int run_modal(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   const int n = args.integer("modal");
   if (n < 1) throw cli::UsageError("--modal " + std::to_string(n) + ": give the number of modes, at least 1");
   const std::string run_dir = args.ensure_run_dir(cfg);
-  const LinearShellModel model = build_model(cfg, run_dir);
+  const LinearShellModel model = build_standalone_model(cfg, run_dir);
   const auto t0 = std::chrono::steady_clock::now();
   SparseMatrix K = model.make_matrix(), M = model.make_matrix();
   model.assemble_stiffness(K);
@@ -143,20 +67,11 @@ int run_modal(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   return 0;
 }
 
-NewtonOptions newton_options(const config::StructureSection& s) {
-  NewtonOptions o;
-  o.force_tol = s.newton_force_tolerance;
-  o.energy_tol = s.newton_energy_tolerance;
-  o.max_iterations = s.newton_max_iterations;
-  o.tangent = s.follower_load_stiffness ? TangentKind::consistent : TangentKind::symmetric;
-  return o;
-}
-
 int run_static(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   const std::string model_kind = model_name(args, cfg);
   std::vector<double> p = args.doubles("static-pressure");
   const std::string run_dir = args.ensure_run_dir(cfg);
-  const LinearShellModel model = build_model(cfg, run_dir);
+  const LinearShellModel model = build_standalone_model(cfg, run_dir);
   const int tip = tip_trailing_edge_node(model.mesh(), cfg.case_.planform);
   const Eigen::Vector3d xt = model.mesh().nodes_m[tip];
   log::info("trailing-edge tip node ", tip, " at (", xt.x(), ", ", xt.y(), ", ", xt.z(), ") m");
@@ -222,16 +137,24 @@ const std::vector<cli::FlagSpec>& standalone_flags() {
       {"modal", true, "N: compute the N lowest vibration modes (standalone, no DDS)"},
       {"static-pressure", true, "P1,P2,...: static response to uniform pressure jumps [Pa] (+z; following the surface for the nonlinear models)"},
       {"model", true, "linear | corotational | von-karman: overrides [structure] model"},
+      {"free-vibration", false, "Newmark free vibration from [structure] initial_condition: RUN_DIR/free_vibration.csv (standalone, no DDS)"},
+      {"steps", true, "N: --free-vibration steps (default [coupler] steps)"},
+      {"dt", true, "S: --free-vibration time step [s] (default [coupler] dt_s)"},
       {"json", true, "FILE: write the standalone results as JSON (atomically)"},
   };
   return flags;
 }
 
-bool wants_standalone(const cli::NodeArgs& args) { return args.has("modal") || args.has("static-pressure"); }
+bool wants_standalone(const cli::NodeArgs& args) {
+  return args.has("modal") || args.has("static-pressure") || args.has("free-vibration");
+}
 
 int run_standalone(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
-  if (args.has("modal") && args.has("static-pressure"))
-    throw cli::UsageError("give either --modal or --static-pressure, not both");
+  if (args.has("modal") + args.has("static-pressure") + args.has("free-vibration") > 1)
+    throw cli::UsageError("give one of --modal, --static-pressure, --free-vibration");
+  if ((args.has("steps") || args.has("dt")) && !args.has("free-vibration"))
+    throw cli::UsageError("--steps and --dt belong to --free-vibration");
+  if (args.has("free-vibration")) return run_free_vibration(args, cfg);
   return args.has("modal") ? run_modal(args, cfg) : run_static(args, cfg);
 }
 

@@ -8,6 +8,8 @@
 //        displacement fields to RUN_DIR/structure_static.vtu
 //        (nonlinear models: one load path through the pressures, of one sign and increasing
 //        magnitude, the pressure following the deformed surface)
+//   --free-vibration [--steps N] [--dt S] [--json FILE]   Newmark free vibration from
+//        [structure] initial_condition: RUN_DIR/free_vibration.csv (free_vibration.hpp)
 //   --model linear|corotational|von-karman      overrides [structure] model (the modes are those of
 //        the undeformed structure, the same for every model)
 // Both also write RUN_DIR/structure_mesh.vtu with the element quality as cell data (and, for

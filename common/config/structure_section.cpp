@@ -33,6 +33,7 @@ StructureSection read_structure_section(SectionReader& r) {
   }
   s.initial_condition = r.get_choice("initial_condition", s.initial_condition, {"rest", "first_bending_mode"});
   s.initial_velocity_m_s = r.get_double("initial_velocity_m_s", s.initial_velocity_m_s, Range::closed(0.0, 1e6));
+  s.vtk_interval = static_cast<int>(r.get_int("vtk_interval", s.vtk_interval, Range::closed(0, 1000000)));
   if (s.mesh == "file" && s.mesh_file.empty())
     throw ConfigError(r.where("mesh_file") + ": mesh = \"file\" needs mesh_file = \"PATH.msh\" (a Gmsh MSH 4.1 ASCII file)");
   return s;

@@ -59,6 +59,11 @@ struct StructureSection {
   std::string initial_condition = "rest";
   /// first_bending_mode: the largest nodal transverse velocity of the initial field [m/s].
   double initial_velocity_m_s = 0.0;
+
+  // --- Output ---
+  /// Coupled mode: write the deformed wing RUN_DIR/structure_step_<n>.vtu every this many
+  /// committed steps [steps] (0: never).
+  int vtk_interval = 0;
 };
 
 StructureSection read_structure_section(SectionReader& r);

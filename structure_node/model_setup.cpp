@@ -1,0 +1,123 @@
+#include "model_setup.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "gmsh_wing_mesher.hpp"
+#include "log/log.hpp"
+#include "mesh_quality.hpp"
+#include "msh_reader.hpp"
+#include "newmark.hpp"
+#include "vtu_writer.hpp"
+
+namespace aero::structure {
+
+namespace {
+
+void log_quality(const ShellMesh& m) {
+  const MeshQuality q = mesh_quality(m);
+  auto line = [](const char* name, const QualityStat& s) {
+    log::info("  ", name, ": min ", s.min, ", mean ", s.mean, ", max ", s.max, " (worst element ", s.worst, ")");
+  };
+  log::info("element quality of ", m.n_elements(), " quads:");
+  line("aspect ratio [-]      ", q.aspect_ratio);
+  line("skew [deg]            ", q.skew_deg);
+  line("warping [-]           ", q.warping);
+  line("Jacobian ratio [-]    ", q.jacobian_ratio);
+}
+
+std::vector<io::VtuField> quality_fields(const ShellMesh& m) {
+  io::VtuField ar{"aspect_ratio", 1, {}}, sk{"skew_deg", 1, {}}, wp{"warping", 1, {}}, jr{"jacobian_ratio", 1, {}};
+  for (int e = 0; e < m.n_elements(); ++e) {
+    const ElementQuality q = element_quality(m.element_nodes(e));
+    ar.values.push_back(q.aspect_ratio);
+    sk.values.push_back(q.skew_deg);
+    wp.values.push_back(q.warping);
+    jr.values.push_back(q.jacobian_ratio);
+  }
+  return {ar, sk, wp, jr};
+}
+
+}  // namespace
+
+ShellMesh build_mesh(const config::CaseConfig& cfg, const std::string& run_dir) {
+  const auto& s = cfg.structure;
+  const auto& pf = cfg.case_.planform;
+  if (s.mesh == "matched") {
+    ShellMesh m = matched_wing_mesh(pf, cfg.case_.surface);
+    log::info("structural mesh: matched to the wing-surface points, ", m.n_chord, " x ", m.n_span, " nodes, ",
+              m.n_elements(), " quads");
+    return m;
+  }
+  if (s.mesh == "gmsh") {
+    io::GmshMeshReport r;
+    ShellMesh m = io::gmsh_wing_mesh(pf, s.mesh_target_elements, &r);
+    log::info("structural mesh: Gmsh unstructured quads, ", r.elements, " elements (requested ", r.requested,
+              ", size ", r.size_m, " m after ", r.attempts, " tries), ", m.n_nodes(), " nodes");
+    io::write_msh(run_dir + "/structure_mesh.msh", m);
+    log::info("Gmsh mesh saved as ", run_dir, "/structure_mesh.msh");
+    return m;
+  }
+  std::filesystem::path p(s.mesh_file);
+  if (p.is_relative()) p = std::filesystem::path(cfg.file).parent_path() / p;
+  ShellMesh m = io::read_msh(p.string());
+  m.clamped_nodes = nodes_on_root(m, 1e-9 * pf.root_chord_m);
+  if (m.clamped_nodes.empty())
+    throw std::runtime_error("mesh file " + p.string() + " has no nodes on the root y = 0, so nothing is clamped");
+  log::info("structural mesh: ", p.string(), ", ", m.n_elements(), " quads, ", m.n_nodes(), " nodes, ",
+            m.clamped_nodes.size(), " clamped on the root");
+  return m;
+}
+
+LinearShellModel build_model(const config::CaseConfig& cfg, const std::string& run_dir) {
+  const auto& s = cfg.structure;
+  ShellMesh mesh = build_mesh(cfg, run_dir);
+  log_quality(mesh);
+  io::write_vtu(run_dir + "/structure_mesh.vtu", mesh, {}, quality_fields(mesh));
+  const ShellMaterial mat{s.youngs_modulus_pa, s.poisson_ratio, s.thickness_m, s.density_kg_m3};
+  ShellElementOptions opt;
+  opt.drilling_factor = s.drilling_stiffness_factor;
+  opt.mass = s.mass_matrix == "lumped" ? MassKind::lumped : MassKind::consistent;
+  LinearShellModel model = LinearShellModel::clamped(std::move(mesh), mat, opt);
+  log::info("shell model: E = ", mat.youngs_modulus_pa, " Pa, nu = ", mat.poisson_ratio, ", t = ", mat.thickness_m,
+            " m, rho = ", mat.density_kg_m3, " kg/m^3, drilling factor ", opt.drilling_factor, ", ", s.mass_matrix,
+            " mass; ", model.dofs().n_free(), " free DOFs, total mass ", model.total_mass_kg(), " kg");
+  return model;
+}
+
+std::string model_name(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
+  if (!args.has("model")) return cfg.structure.model;
+  const std::string m = args.value("model");
+  if (m != "linear" && m != "corotational" && m != "von-karman")
+    throw cli::UsageError("--model " + m + ": give linear, corotational or von-karman");
+  return m;
+}
+
+NewtonOptions newton_options(const config::StructureSection& s) {
+  NewtonOptions o;
+  o.force_tol = s.newton_force_tolerance;
+  o.energy_tol = s.newton_energy_tolerance;
+  o.max_iterations = s.newton_max_iterations;
+  o.tangent = s.follower_load_stiffness ? TangentKind::consistent : TangentKind::symmetric;
+  return o;
+}
+
+RayleighDamping rayleigh(const config::StructureSection& s) {
+  RayleighDamping d;
+  if (s.damping_ratios.size() == 2 && s.damping_frequencies_hz.size() == 2) {
+    const double two_pi = 2.0 * std::acos(-1.0);
+    rayleigh_from_ratios(s.damping_ratios[0], two_pi * s.damping_frequencies_hz[0], s.damping_ratios[1],
+                         two_pi * s.damping_frequencies_hz[1], d.alpha_per_s, d.beta_s);
+    log::info("Rayleigh damping: ratios ", s.damping_ratios[0], ", ", s.damping_ratios[1], " at ",
+              s.damping_frequencies_hz[0], ", ", s.damping_frequencies_hz[1], " Hz -> alpha = ", d.alpha_per_s,
+              " 1/s, beta = ", d.beta_s, " s");
+  } else {
+    d.alpha_per_s = s.rayleigh_alpha_per_s;
+    d.beta_s = s.rayleigh_beta_s;
+    log::info("Rayleigh damping: alpha = ", d.alpha_per_s, " 1/s, beta = ", d.beta_s, " s",
+              d.alpha_per_s == 0.0 && d.beta_s == 0.0 ? " (undamped)" : "");
+  }
+  return d;
+}
+
+}  // namespace aero::structure
