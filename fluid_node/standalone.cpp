@@ -209,7 +209,7 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
   std::ostringstream hist;
   // Mode motion: the generalized aerodynamic force of the mode (forces.hpp) [N m per unit modal amplitude].
   const bool gaf = fm.kind == ForcedKind::mode;
-  const double gaf_scale = c.density_kg_m3() * u_inf * u_inf * cr * cr;  // non-dimensional force -> N
+  const double gaf_scale = sc.pressure_pa * cr * cr;  // non-dimensional force -> N (rho U^2 c_r^2)
   hist << "step,time_s,q,cl,cd,cm,subiteration_residual,min_volume_ratio" << (gaf ? ",generalized_force_nm" : "") << '\n'
        << std::setprecision(10);
   for (int n = first; n < steps; ++n) {
