@@ -90,7 +90,7 @@ void restore_node_checkpoint(const std::string& path, StructuralStepper& stepper
     if (!f) throw std::runtime_error("cannot read the checkpoint " + path);
   }
   if (std::memcmp(b.data(), kMagic, 8) != 0)
-    throw std::runtime_error(path + " is not a structure_node checkpoint (no case trailer)");
+    throw std::runtime_error("the checkpoint " + path + " is truncated or not a structure_node checkpoint (no case trailer at its end)");
   Trailer t;
   const char* p = b.data() + 8;
   t.hash = padded(p, kHashBytes);

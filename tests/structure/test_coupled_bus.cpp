@@ -21,6 +21,7 @@
 #include "initial_condition.hpp"
 #include "model_setup.hpp"
 #include "modal_analysis.hpp"
+#include "node_checkpoint.hpp"
 #include "structural_stepper.hpp"
 #include "transport/coupling.hpp"
 
@@ -208,7 +209,7 @@ TEST(StructureNodeCoupledBus, MatchesInProcessStepperRepeatsExactlyAndRestartsFr
   const fs::path dir = test_dir();
   fs::remove_all(dir);
   fs::create_directories(dir);
-  const auto sets = case_sets();
+  const auto sets = case_sets({"structure.vtk_interval=2"});
   std::vector<Answer> tail;  // steps 4 and 5 of the first run
   {
     ScriptedCoupler c(190, dir, sets, "first");
@@ -245,6 +246,10 @@ TEST(StructureNodeCoupledBus, MatchesInProcessStepperRepeatsExactlyAndRestartsFr
     c.stop(5);
     EXPECT_EQ(c.wait(), 0) << c.log();
     EXPECT_NE(c.log().find("5 steps committed, 11 subiterations"), std::string::npos) << c.log();
+    // vtk_interval = 2: the deformed wing after steps 2 and 4 only.
+    EXPECT_TRUE(fs::exists(dir / "structure_step_000002.vtu"));
+    EXPECT_TRUE(fs::exists(dir / "structure_step_000004.vtu"));
+    EXPECT_FALSE(fs::exists(dir / "structure_step_000003.vtu"));
   }
   {
     ScriptedCoupler c(191, dir, sets, "restart");
@@ -347,5 +352,53 @@ TEST(StructureNodeCoupledBus, FirstBendingModeInitialVelocity) {
   EXPECT_EQ(c.wait(), 0) << c.log();
   EXPECT_NE(c.log().find("initial condition: velocity in the lowest mode of the linear model, 19.09"),
             std::string::npos) << c.log();
+  fs::remove_all(dir);
+}
+
+// The checkpoint file's checks, in process (no DDS): the trailer's hash, model and step, a
+// missing or truncated file, and the exact restore.
+TEST(StructureNodeCheckpointFile, ChecksTheCaseAndRestoresExactly) {
+  const fs::path dir = test_dir();
+  fs::remove_all(dir);
+  const config::CaseConfig cfg = config::load_case_config(kCase, case_sets());
+  Reference ref(cfg, dir / "ref");
+  const auto p = uniform(357, 300.0);
+  ref.subiterate(p);
+  ref.stepper->commit();
+  const std::string path = structure::checkpoint_path(dir.string(), 1);
+  EXPECT_EQ(path, (dir / "checkpoints" / "structure_node_step_000001.bin").string());
+  const structure::CheckpointTag tag{cfg.hash_hex(), cfg.structure.model, 1};
+  structure::write_node_checkpoint(path, *ref.stepper, tag);
+  EXPECT_FALSE(fs::exists(path + ".part"));
+  auto error_of = [&](const std::string& file, structure::CheckpointTag want) {
+    structure::StructuralStepper st(ref.model, ref.M, 0.0, 0.0, structure::newton_options(cfg.structure));
+    try {
+      structure::restore_node_checkpoint(file, st, want);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_EQ(error_of(path, tag), "");
+  auto other = tag;
+  other.config_hash = "0123456789abcdef";
+  EXPECT_NE(error_of(path, other).find("written with case configuration hash " + tag.config_hash), std::string::npos);
+  other = tag;
+  other.model = "von-karman";
+  EXPECT_NE(error_of(path, other).find("is of the corotational model, this run uses von-karman"), std::string::npos);
+  other = tag;
+  other.step = 2;
+  EXPECT_NE(error_of(structure::checkpoint_path(dir.string(), 2), other).find("no checkpoint "), std::string::npos);
+  EXPECT_NE(error_of(path, other).find("holds step 1, not 2"), std::string::npos);
+  const fs::path cut = dir / "cut.bin";
+  fs::copy_file(path, cut);
+  fs::resize_file(cut, fs::file_size(path) - 9);
+  EXPECT_NE(error_of(cut.string(), tag).find("is truncated or not a structure_node checkpoint"), std::string::npos);
+  // Exact restore: the next step from the restored state equals the next step of the original.
+  structure::StructuralStepper st(ref.model, ref.M, 0.0, 0.0, structure::newton_options(cfg.structure));
+  structure::restore_node_checkpoint(path, st, tag);
+  EXPECT_EQ(st.committed().step, 1);
+  EXPECT_TRUE(st.committed().s.q == ref.stepper->committed().s.q && st.committed().v == ref.stepper->committed().v &&
+              st.committed().a == ref.stepper->committed().a);
   fs::remove_all(dir);
 }

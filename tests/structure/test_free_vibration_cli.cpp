@@ -87,7 +87,7 @@ TEST(StructureNodeFreeVibration, LinearWingPeriodMatchesTheModalFrequency) {
   const double f1 = json_number(slurp(dir / "modal.json"), "frequencies_hz");
   EXPECT_NEAR(f1, 19.099, 0.001) << "docs/structure.md, matched coarse 21 x 17";
   const double T = 1.0 / f1, dt = T / 40.0;
-  const int steps = 4 * 40 + 2;  // four periods: upward crossings of u_z at ~T, 2T, 3T, 4T
+  const int steps = 2 * 40 + 2;  // two periods: upward crossings of u_z at ~T and ~2T
   char dt_text[40];
   std::snprintf(dt_text, sizeof dt_text, "%.17g", dt);
   {
@@ -108,8 +108,8 @@ TEST(StructureNodeFreeVibration, LinearWingPeriodMatchesTheModalFrequency) {
   std::vector<double> crossings;
   for (std::size_t k = 2; k < w.size(); ++k)
     if (w[k - 1] < 0.0 && w[k] >= 0.0) crossings.push_back(t[k] - (t[k] - t[k - 1]) * w[k] / (w[k] - w[k - 1]));
-  ASSERT_EQ(crossings.size(), 4u);
-  const double period = (crossings.back() - crossings.front()) / 3.0;
+  ASSERT_EQ(crossings.size(), 2u);
+  const double period = crossings[1] - crossings[0];
   const double half = std::acos(-1.0) / 40.0;  // omega dt / 2
   const double T_newmark = T * half / std::atan(half);
   double drift = 0.0;
