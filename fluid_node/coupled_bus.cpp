@@ -62,7 +62,7 @@ std::string xyz_text(const double* x, double scale) {
   return o.str();
 }
 
-/// fluid_history.csv: one row per committed step, flushed every `flush_every` rows.
+/// fluid_history.csv: one row per committed step, flushed every kFlushEvery rows.
 class History {
  public:
   static constexpr int kFlushEvery = 10;
@@ -73,8 +73,10 @@ class History {
       std::ifstream in(path);
       std::string line;
       std::getline(in, line);
-      while (std::getline(in, line))
-        if (!line.empty() && std::stoll(line.substr(0, line.find(','))) <= restart_step) kept += line + "\n";
+      while (std::getline(in, line)) {
+        long long step = 0;
+        if (std::sscanf(line.c_str(), "%lld,", &step) == 1 && step <= restart_step) kept += line + "\n";
+      }
     }
     out_.open(path, std::ios::trunc);
     if (!out_) throw std::runtime_error("cannot write '" + path + "': check that the run folder is writable");
