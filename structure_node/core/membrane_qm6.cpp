@@ -6,6 +6,58 @@
 
 namespace aero::structure {
 
+namespace {
+
+// Compatible (bilinear) and incompatible-mode strain operators at (xi, eta).
+struct Qm6Point {
+  Eigen::Matrix<double, 3, 8> Bc;
+  Eigen::Matrix<double, 3, 4> Bi;
+  BilinearPoint p;
+};
+
+Qm6Point qm6_point(const QuadXY& xy, const BilinearPoint& centre, const Eigen::Matrix2d& J0inv, double xi, double eta) {
+  Qm6Point q;
+  q.p = bilinear_point(xy, xi, eta);
+  q.Bc.setZero();
+  for (int a = 0; a < 4; ++a) {
+    q.Bc(0, 2 * a) = q.p.dN(0, a);
+    q.Bc(1, 2 * a + 1) = q.p.dN(1, a);
+    q.Bc(2, 2 * a) = q.p.dN(1, a);
+    q.Bc(2, 2 * a + 1) = q.p.dN(0, a);
+  }
+  // Incompatible modes P1 = 1 - xi^2, P2 = 1 - eta^2: natural derivatives (-2 xi, 0), (0, -2 eta),
+  // mapped with J0 and scaled by det J0 / det J (Taylor, Beresford & Wilson 1976, eq. 14).
+  const double s = centre.detJ / q.p.detJ;
+  const Eigen::Vector2d dP1 = s * J0inv * Eigen::Vector2d(-2.0 * xi, 0.0);
+  const Eigen::Vector2d dP2 = s * J0inv * Eigen::Vector2d(0.0, -2.0 * eta);
+  q.Bi << dP1(0), dP2(0), 0.0, 0.0,  //
+      0.0, 0.0, dP1(1), dP2(1),       //
+      dP1(1), dP2(1), dP1(0), dP2(0);
+  return q;
+}
+
+}  // namespace
+
+std::array<Eigen::Matrix<double, 3, 8>, 4> qm6_condensed_strain(const QuadXY& xy, const Eigen::Matrix3d& C,
+                                                                 Eigen::Vector4d& detJ) {
+  const BilinearPoint centre = bilinear_point(xy, 0.0, 0.0);
+  const Eigen::Matrix2d J0inv = centre.J.inverse();
+  std::array<Qm6Point, 4> pts;
+  Eigen::Matrix<double, 4, 8> Kic = Eigen::Matrix<double, 4, 8>::Zero();
+  Eigen::Matrix4d Kii = Eigen::Matrix4d::Zero();
+  for (int g = 0; g < 4; ++g) {
+    pts[g] = qm6_point(xy, centre, J0inv, (g / 2) ? kGauss2 : -kGauss2, (g % 2) ? kGauss2 : -kGauss2);
+    const Eigen::Matrix<double, 3, 4> CBi = C * pts[g].Bi;
+    Kic.noalias() += pts[g].p.detJ * CBi.transpose() * pts[g].Bc;
+    Kii.noalias() += pts[g].p.detJ * pts[g].Bi.transpose() * CBi;
+    detJ(g) = pts[g].p.detJ;
+  }
+  const Eigen::Matrix<double, 4, 8> G = -Kii.llt().solve(Kic);  // alpha = G u
+  std::array<Eigen::Matrix<double, 3, 8>, 4> B;
+  for (int g = 0; g < 4; ++g) B[g] = pts[g].Bc + pts[g].Bi * G;
+  return B;
+}
+
 Mat12 qm6_drilling_membrane_stiffness(const QuadXY& xy, const Eigen::Matrix3d& C, double t, double G,
                                       double drilling_factor) {
   using Mat8 = Eigen::Matrix<double, 8, 8>;
@@ -22,25 +74,11 @@ Mat12 qm6_drilling_membrane_stiffness(const QuadXY& xy, const Eigen::Matrix3d& C
     for (int gj = 0; gj < 2; ++gj) {
       const double xi = (gi == 0 ? -kGauss2 : kGauss2);
       const double eta = (gj == 0 ? -kGauss2 : kGauss2);
-      const BilinearPoint p = bilinear_point(xy, xi, eta);
+      const Qm6Point q = qm6_point(xy, centre, J0inv, xi, eta);
+      const BilinearPoint& p = q.p;
+      const Eigen::Matrix<double, 3, 8>& Bc = q.Bc;
+      const Eigen::Matrix<double, 3, 4>& Bi = q.Bi;
       const double dA = p.detJ;  // unit Gauss weights
-
-      Eigen::Matrix<double, 3, 8> Bc = Eigen::Matrix<double, 3, 8>::Zero();
-      for (int a = 0; a < 4; ++a) {
-        Bc(0, 2 * a) = p.dN(0, a);
-        Bc(1, 2 * a + 1) = p.dN(1, a);
-        Bc(2, 2 * a) = p.dN(1, a);
-        Bc(2, 2 * a + 1) = p.dN(0, a);
-      }
-      // Incompatible modes P1 = 1 - xi^2, P2 = 1 - eta^2: natural derivatives (-2 xi, 0), (0, -2 eta),
-      // mapped with J0 and scaled by det J0 / det J (Taylor, Beresford & Wilson 1976, eq. 14).
-      const double s = centre.detJ / p.detJ;
-      const Eigen::Vector2d dP1 = s * J0inv * Eigen::Vector2d(-2.0 * xi, 0.0);
-      const Eigen::Vector2d dP2 = s * J0inv * Eigen::Vector2d(0.0, -2.0 * eta);
-      Eigen::Matrix<double, 3, 4> Bi;
-      Bi << dP1(0), dP2(0), 0.0, 0.0,  //
-          0.0, 0.0, dP1(1), dP2(1),     //
-          dP1(1), dP2(1), dP1(0), dP2(0);
 
       const Eigen::Matrix<double, 3, 8> CBc = C * Bc;
       Kcc.noalias() += (t * dA) * Bc.transpose() * CBc;

@@ -6,7 +6,11 @@
 #include <cmath>
 #include <cstdio>
 
+#include <Eigen/QR>
+
+#include "geometry/wing_planform.hpp"
 #include "newton_statics.hpp"
+#include "shell_element.hpp"
 #include "von_karman_element.hpp"
 
 using namespace aero::structure;
@@ -89,30 +93,77 @@ TEST(SzeLiuLo, RollUpByEndMomentWithinOnePercentOfLength) {
 }
 
 TEST(VonKarmanElement, TangentMatchesCentralDifference) {
-  // A strongly deformed state of a distorted flat element (w up to 0.2 of its size).
+  // A strongly deformed state of a distorted element (w up to 0.2 of its size), flat and warped
+  // (the warping links enter the membrane strain).
+  for (const double warp : {0.0, 0.03}) {
+    QuadXYZ X;
+    X << 0.0, 0.0, warp, 1.1, -0.1, -warp, 1.2, 0.9, warp, -0.1, 1.0, -warp;
+    const ElementFrame f0 = flat_element_frame(X);
+    const ShellMaterial mat{2.0e11, 0.3, 0.01, 7800.0};
+    const Mat24 Kl = shell_local_stiffness(f0, mat, {});
+    Vec24 q;
+    for (int i = 0; i < 24; ++i) q(i) = 0.05 * std::sin(1.7 * i + 0.3);
+    for (int a = 0; a < 4; ++a) q(6 * a + 2) = 0.2 * std::cos(2.1 * a);
+    Vec24 f, fp, fm;
+    Mat24 K, Kfd;
+    von_karman_element(f0, Kl, mat, q, f, &K);
+    const double h = 1e-6;
+    for (int j = 0; j < 24; ++j) {
+      Vec24 dq = Vec24::Zero();
+      dq(j) = h;
+      von_karman_element(f0, Kl, mat, q + dq, fp, nullptr);
+      von_karman_element(f0, Kl, mat, q - dq, fm, nullptr);
+      Kfd.col(j) = (fp - fm) / (2 * h);
+    }
+    const double rel = (K - Kfd).norm() / Kfd.norm();
+    std::printf("warp %.2f: von Karman |K - K_fd| / |K_fd| = %.3e, |K - K_linear| / |K| = %.3e\n", warp, rel,
+                (K - Kl).norm() / K.norm());
+    EXPECT_LT(rel, 1e-6);
+    EXPECT_GT((K - Kl).norm() / K.norm(), 1e-2);  // the nonlinear terms are active
+  }
+}
+
+TEST(VonKarmanElement, MembraneEnergyIsASumOfSquares) {
+  // The von Karman membrane energy 1/2 int t (eps_L + eps_N)^T C (eps_L + eps_N) dA is a sum of
+  // squares: minimised over the in-plane displacements (u, v, theta_z) for given w it stays >= 0,
+  // so the plate can only stiffen under transverse load (no limit point). The element must keep
+  // that: the membrane strain that multiplies eps_N has to be the same (QM6, incompatible modes
+  // condensed) strain whose energy is K_l's membrane part; with the compatible bilinear strain
+  // there instead, this energy is 1/2 |eps_L + eps_N|^2 - 1/2 |eps_I|^2 and turns negative
+  // (it made the delta wing stop converging below 0.1 psi). Distorted flat quad, w a twist-like
+  // pattern with zero rotations, increasing amplitude (the quartic term decides the sign).
   QuadXYZ X;
-  X << 0.0, 0.0, 0.0, 1.1, -0.1, 0.0, 1.2, 0.9, 0.0, -0.1, 1.0, 0.0;
+  X << 0.0, 0.0, 0.0, 1.1, -0.1, 0.0, 1.6, 0.9, 0.0, -0.3, 1.0, 0.0;
   const ElementFrame f0 = flat_element_frame(X);
   const ShellMaterial mat{2.0e11, 0.3, 0.01, 7800.0};
   const Mat24 Kl = shell_local_stiffness(f0, mat, {});
-  Vec24 q;
-  for (int i = 0; i < 24; ++i) q(i) = 0.05 * std::sin(1.7 * i + 0.3);
-  for (int a = 0; a < 4; ++a) q(6 * a + 2) = 0.2 * std::cos(2.1 * a);
-  Vec24 f, fp, fm;
-  Mat24 K, Kfd;
-  von_karman_element(f0, Kl, mat, q, f, &K);
-  const double h = 1e-6;
-  for (int j = 0; j < 24; ++j) {
-    Vec24 dq = Vec24::Zero();
-    dq(j) = h;
-    von_karman_element(f0, Kl, mat, q + dq, fp, nullptr);
-    von_karman_element(f0, Kl, mat, q - dq, fm, nullptr);
-    Kfd.col(j) = (fp - fm) / (2 * h);
-  }
-  const double rel = (K - Kfd).norm() / Kfd.norm();
-  std::printf("von Karman |K - K_fd| / |K_fd| = %.3e, |K - K_linear| / |K| = %.3e\n", rel, (K - Kl).norm() / K.norm());
-  EXPECT_LT(rel, 1e-6);
-  EXPECT_GT((K - Kl).norm() / K.norm(), 1e-2);  // the nonlinear terms are active
+  const int inplane[12] = {0, 1, 5, 6, 7, 11, 12, 13, 17, 18, 19, 23};
+  Eigen::Matrix<double, 12, 12> Km;
+  for (int i = 0; i < 12; ++i)
+    for (int j = 0; j < 12; ++j) Km(i, j) = Kl(inplane[i], inplane[j]);
+  const Eigen::MatrixXd Km_dyn = Km;
+  const Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> pinv(Km_dyn);  // 3 rigid in-plane modes
+  const double w_pattern[4][4] = {{0.0, 1.0, 0.0, 1.0}, {0.0, 0.0, 1.0, 0.0}, {0.3, -0.5, 0.8, 0.1}, {1.0, 0.0, 0.0, 0.0}};
+  for (const auto& wp : w_pattern)
+    for (const double amp : {0.01, 0.1, 0.5}) {
+      Vec24 q = Vec24::Zero(), f;
+      for (int a = 0; a < 4; ++a) q(6 * a + 2) = amp * wp[a];
+      const double bending = 0.5 * q.dot(Kl * q);
+      von_karman_element(f0, Kl, mat, q, f, nullptr);
+      // The energy is quadratic in the in-plane DOFs for fixed w: one Newton step minimises it.
+      Eigen::VectorXd g(12);
+      for (int i = 0; i < 12; ++i) g(i) = f(inplane[i]);
+      const Eigen::VectorXd du = -pinv.solve(g);
+      for (int i = 0; i < 12; ++i) q(inplane[i]) = du(i);
+      const double membrane = von_karman_element(f0, Kl, mat, q, f, nullptr) - bending;
+      // At the minimiser the in-plane force vanishes.
+      double g_after = 0.0;
+      for (int i = 0; i < 12; ++i) g_after = std::max(g_after, std::abs(f(inplane[i])));
+      std::printf("w pattern (%.1f %.1f %.1f %.1f) x %.2f: min over u of the membrane energy %.6e J (bending %.3e J)\n",
+                  wp[0], wp[1], wp[2], wp[3], amp, membrane, bending);
+      EXPECT_GE(membrane, -1e-9 * bending) << "amplitude " << amp;
+      EXPECT_LT(g_after, 1e-6 * g.norm() + 1e-9);
+    }
 }
 
 TEST(VonKarmanVsCorotational, AgreeAtSmallLoadDepartAtLarge) {
@@ -149,4 +200,47 @@ TEST(VonKarmanVsCorotational, VonKarmanCannotRollUp) {
   std::printf("von Karman at M_max/2: -u %.4f, w %.4f (linear %.4f; elastica -u 12, w 7.639)\n", u, w, w_lin);
   EXPECT_NEAR(w, w_lin, 0.01 * w_lin);
   EXPECT_GT(std::abs(w - 7.639), 0.5 * L);
+}
+
+TEST(VonKarmanDeltaWing, CoarseWingConvergesToOnePsiAndStiffens) {
+  // The delta wing of the case (coarse matched mesh 21 x 17, steel plate, clamped root) under a
+  // uniform pressure jump of 0.1 ... 1 psi. Before the membrane-strain fix of the von Karman
+  // element (MembraneEnergyIsASumOfSquares) this stopped converging at 0.095 psi (its energy had a
+  // spurious limit point). Under a fixed-direction (dead) pressure the von Karman plate can only
+  // stiffen: the secant stiffness p / w_tip grows with p and w_tip stays below the linear value.
+  // With the follower pressure of the command line it must converge over the whole range too.
+  aero::geometry::CroppedDeltaPlanform pf;
+  const ShellMaterial steel{2.0684271e11, 0.25, 8.89e-4, 7833.49};
+  const LinearShellModel m = LinearShellModel::clamped(matched_wing_mesh(pf, {21, 17, 0.5, 0.5}), steel, {});
+  const NonlinearShellModel vk(m, ModelKind::von_karman);
+  int tip = 0;  // trailing-edge tip: the last node of the tip chord
+  for (int v = 0; v < m.mesh().n_nodes(); ++v) {
+    const Eigen::Vector3d X = m.mesh().nodes_m[v], T = m.mesh().nodes_m[tip];
+    if (X.y() > T.y() + 1e-12 || (std::abs(X.y() - T.y()) <= 1e-12 && X.x() > T.x())) tip = v;
+  }
+  const double psi = 6894.757;
+  std::vector<double> lf;
+  for (int k = 1; k <= 10; ++k) lf.push_back(0.1 * k);
+  const Eigen::VectorXd f1 = m.pressure_load(psi);
+  LoadCase dead;
+  dead.nodal = f1;
+  LoadCase follower;
+  follower.pressure_pa = psi;
+  std::vector<StaticStep> a, b;
+  ASSERT_NO_THROW(a = solve_static_path(vk, dead, lf, {}, {}));
+  ASSERT_NO_THROW(b = solve_static_path(vk, follower, lf, {}, {}));
+  // Linear tip deflection per psi.
+  const NonlinearShellModel lin(m, ModelKind::linear);
+  const double w_lin = solve_static_path(lin, dead, {1.0}, {}, {})[0].state.q(6 * tip + 2);
+  double last_secant = 0.0;
+  for (int k = 0; k < 10; ++k) {
+    const double wd = a[k].state.q(6 * tip + 2), wf = b[k].state.q(6 * tip + 2);
+    std::printf("p = %.1f psi: von Karman tip w, dead pressure %.5f m, follower %.5f m, linear %.5f m\n", lf[k], wd,
+                wf, lf[k] * w_lin);
+    const double secant = lf[k] / wd;
+    EXPECT_GT(secant, last_secant) << "p = " << lf[k] << " psi";
+    EXPECT_LT(wd, lf[k] * w_lin);
+    EXPECT_GT(wf, 0.0);
+    last_secant = secant;
+  }
 }
