@@ -9,7 +9,8 @@
 // unchanged, so the comparison is bitwise (EXPECT_EQ on doubles), except where the dynamic
 // pressure differs (test SteadyStartFileIsReusedAtAnotherDynamicPressure: relative 1e-12, the
 // rounding of q_inf = rho U^2 / 2 formed from another rho).
-// Domain ids 190..199 (the other DDS tests use 100..139, 150..155, 170..172, 200..229).
+// Domain ids 180..185 (the other DDS tests: 100..139 transport, 150..155 integration, 170..178
+// coupler_bus, 190..195 structure, 200..229 the transport benchmark).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -209,7 +210,7 @@ int count_lines(const fs::path& p) {
 
 TEST(FluidNodeCoupledMode, PressureEqualsTheInProcessDeformingGridFlow) {
   const fs::path dir = test_dir();
-  FluidRun run(190, dir, small_case({"fluid.vtk_interval=2"}));
+  FluidRun run(180, dir, small_case({"fluid.vtk_interval=2"}));
   const auto& cfg = run.cfg();
   // The interface mesh: the wing-surface points, i_chord + n_chord j_span, z = 0.
   const auto pts = geometry::wing_surface_points(cfg.case_.planform, cfg.case_.surface);
@@ -253,7 +254,7 @@ TEST(FluidNodeCoupledMode, PressureEqualsTheInProcessDeformingGridFlow) {
 
 TEST(FluidNodeCoupledMode, RepeatedSubiterationGivesIdenticalPressure) {
   const fs::path dir = test_dir();
-  FluidRun run(191, dir, small_case());
+  FluidRun run(181, dir, small_case());
   const auto& cfg = run.cfg();
   run.init();
   const auto d1 = displacement(cfg, 1, 1), d2 = displacement(cfg, 1, 2);
@@ -276,7 +277,7 @@ TEST(FluidNodeCoupledMode, CheckpointRestartContinuesIdentically) {
   const fs::path dir = test_dir();
   std::vector<std::vector<double>> first;
   {
-    FluidRun run(192, dir, small_case());
+    FluidRun run(182, dir, small_case());
     run.init();
     for (int n = 1; n <= 4; ++n) {
       for (int p = 1; p <= 2; ++p) {
@@ -291,7 +292,7 @@ TEST(FluidNodeCoupledMode, CheckpointRestartContinuesIdentically) {
   }
   ASSERT_TRUE(fs::exists(dir / "checkpoints" / "fluid_node_step_000002.bin"));
   {
-    FluidRun run(192, dir, small_case(), "-restart");
+    FluidRun run(182, dir, small_case(), "-restart");
     run.restart(2);
     std::size_t r = 0;
     for (int n = 3; n <= 4; ++n) {
@@ -306,7 +307,7 @@ TEST(FluidNodeCoupledMode, CheckpointRestartContinuesIdentically) {
   EXPECT_EQ(count_lines(dir / "fluid_history.csv"), 5);  // header + steps 1..4 (1, 2 kept from the first run)
   // Another case (here a different dissipation coefficient) refuses the checkpoint, naming it.
   {
-    FluidRun run(192, dir, small_case({"fluid.dissipation_k4=0.03"}), "-other");
+    FluidRun run(182, dir, small_case({"fluid.dissipation_k4=0.03"}), "-other");
     try {
       run.restart(2);
       ADD_FAILURE() << "a checkpoint of another case was accepted";
@@ -320,7 +321,7 @@ TEST(FluidNodeCoupledMode, CheckpointRestartContinuesIdentically) {
   }
   // A missing checkpoint: FAILED naming the path.
   {
-    FluidRun run(192, dir, small_case(), "-missing");
+    FluidRun run(182, dir, small_case(), "-missing");
     try {
       run.restart(7);
       ADD_FAILURE() << "a missing checkpoint was accepted";
@@ -357,14 +358,14 @@ TEST(FluidNodeCoupledMode, NanDisplacementFailsNamingNodeAndPoint) {
   const auto cfg = config::load_case_config(kCase, small_case());
   auto d = displacement(cfg, 1, 1);
   d[3 * 40 + 2] = std::numeric_limits<double>::quiet_NaN();
-  expect_failure(193, "nan", d, {"fluid_node", "step 1 subiteration 1", "non-finite displacement", "wing-surface point 40"});
+  expect_failure(183, "nan", d, {"fluid_node", "step 1 subiteration 1", "non-finite displacement", "wing-surface point 40"});
 }
 
 TEST(FluidNodeCoupledMode, FoldingDisplacementFailsNamingNodeAndStep) {
   const auto cfg = config::load_case_config(kCase, small_case());
   auto d = displacement(cfg, 1, 1);
   d[3 * 40] = 0.2;  // one interior wing point 0.2 m downstream: past its chordwise neighbours
-  expect_failure(194, "fold", d, {"fluid_node", "step 1 subiteration 1", "folds the fluid grid"});
+  expect_failure(184, "fold", d, {"fluid_node", "step 1 subiteration 1", "folds the fluid grid"});
 }
 
 TEST(FluidNodeCoupledMode, SteadyStartFileGivesTheSameFirstStep) {
@@ -372,7 +373,7 @@ TEST(FluidNodeCoupledMode, SteadyStartFileGivesTheSameFirstStep) {
   std::vector<double> computed;
   const auto d = displacement(config::load_case_config(kCase, small_case()), 1, 1);
   {
-    FluidRun run(195, dir / "a", small_case());
+    FluidRun run(185, dir / "a", small_case());
     run.init();
     computed = run.subiterate(1, 1, d);
     run.commit(1);
@@ -381,7 +382,7 @@ TEST(FluidNodeCoupledMode, SteadyStartFileGivesTheSameFirstStep) {
   }
   const std::string file = "fluid.steady_start_file=\"" + (dir / "a" / "steady_flow.bin").string() + "\"";
   {
-    FluidRun run(195, dir / "b", small_case({file}));
+    FluidRun run(185, dir / "b", small_case({file}));
     run.init();
     EXPECT_EQ(first_difference(run.subiterate(1, 1, d), computed), -1);
     run.stop(0);
@@ -391,7 +392,7 @@ TEST(FluidNodeCoupledMode, SteadyStartFileGivesTheSameFirstStep) {
   // The non-dimensional steady flow depends on Mach and alpha only: the same file serves another
   // dynamic pressure, and the pressures scale with q_inf.
   {
-    FluidRun run(195, dir / "c", small_case({file, "case.dynamic_pressure_psi=4.0"}));
+    FluidRun run(185, dir / "c", small_case({file, "case.dynamic_pressure_psi=4.0"}));
     run.init();
     const auto got = run.subiterate(1, 1, d);
     run.stop(0);
@@ -413,7 +414,7 @@ TEST(FluidNodeCoupledMode, SteadyStartFileGivesTheSameFirstStep) {
   }
   // Another Mach number: refused, naming the key and the file.
   {
-    FluidRun run(195, dir / "d", small_case({file, "case.mach=0.8"}));
+    FluidRun run(185, dir / "d", small_case({file, "case.mach=0.8"}));
     try {
       run.init();
       ADD_FAILURE() << "a steady flow of another Mach number was accepted";
@@ -422,6 +423,19 @@ TEST(FluidNodeCoupledMode, SteadyStartFileGivesTheSameFirstStep) {
       EXPECT_NE(m.find("steady_start_file"), std::string::npos) << m;
       EXPECT_NE(m.find("steady_flow.bin"), std::string::npos) << m;
       EXPECT_NE(m.find("M = 0.87"), std::string::npos) << m;
+    }
+    EXPECT_NE(run.wait(), 0);
+  }
+  // Another grid: refused, naming the file and both sizes.
+  {
+    FluidRun run(185, dir / "e", small_case({file, "fluid.grid_points=[27,19,23]"}));
+    try {
+      run.init();
+      ADD_FAILURE() << "a steady flow of another grid was accepted";
+    } catch (const TransportError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find("steady_start_file"), std::string::npos) << m;
+      EXPECT_NE(m.find("27 x 19 x 21"), std::string::npos) << m;
     }
     EXPECT_NE(run.wait(), 0);
   }
