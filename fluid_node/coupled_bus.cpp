@@ -221,8 +221,8 @@ class CoupledFluid {
       try {
         res = flow_->subiteration(dt_s_);
       } catch (const PositivityError& e) {
-        throw StepFailure(where(step, sub) + "fluid subiteration " + std::to_string(q) + ": " + e.what() +
-                          " (lower [coupler] dt_s or [fluid] dt_subiteration_ratio)");
+        throw StepFailure(where(step, sub) + "fluid subiteration " + std::to_string(q) + ": " + first_bad_node() + " (" +
+                          e.what() + "); lower [coupler] dt_s or [fluid] dt_subiteration_ratio");
       }
       ++subiterations_done_;
       check_finite(res, step, sub, q);
@@ -336,26 +336,48 @@ class CoupledFluid {
       }
   }
 
-  void check_finite(double res, std::int32_t step, std::int32_t sub, int q) const {
+  /// "the flow is not finite / not positive ... at grid node (i, j, k) = (..) at (x, y, z) m" for
+  /// the first node with a non-finite value, else the first with rho <= 0 or p <= 0; "" if none.
+  [[nodiscard]] std::string first_bad_node() const {
     const auto& u = flow_->solver().state();
     const auto& g = flow_->solver().grid();
-    std::size_t bad = u.size();
+    const double gamma = flow_->solver().parameters().gamma;
+    const std::size_t np = g.points();
+    std::size_t bad = np;
+    bool finite = true;
     for (std::size_t k = 0; k < u.size(); ++k)
       if (!std::isfinite(u[k])) {
-        bad = k;
+        bad = k / kNumCons;
+        finite = false;
         break;
       }
-    if (bad == u.size() && std::isfinite(res)) return;
+    if (finite)
+      for (std::size_t p = 0; p < np; ++p) {
+        const auto w = to_primitive(u.data() + kNumCons * p, gamma);
+        if (!(w.rho > 0.0) || !(w.p > 0.0)) {
+          bad = p;
+          break;
+        }
+      }
+    if (bad == np) return "";
+    const std::size_t ni = static_cast<std::size_t>(g.n[0]), nj = static_cast<std::size_t>(g.n[1]);
+    std::ostringstream o;
+    o << (finite ? "the density or pressure is not positive" : "the flow is not finite") << " at grid node (i, j, k) = ("
+      << bad % ni << ", " << (bad / ni) % nj << ", " << bad / (ni * nj) << ") at "
+      << xyz_text(g.xyz.data() + 3 * bad, sc_.length_m);
+    return o.str();
+  }
+
+  void check_finite(double res, std::int32_t step, std::int32_t sub, int q) const {
+    const auto& u = flow_->solver().state();
+    bool ok = std::isfinite(res);
+    for (std::size_t k = 0; ok && k < u.size(); ++k) ok = std::isfinite(u[k]);
+    if (ok) return;
     std::ostringstream o;
     o << where(step, sub) << "fluid subiteration " << q << ": ";
-    if (bad < u.size()) {
-      const std::size_t p = bad / kNumCons, ni = static_cast<std::size_t>(g.n[0]), nj = static_cast<std::size_t>(g.n[1]);
-      o << "the flow is not finite (conserved variable " << bad % kNumCons << " = " << u[bad] << ") at grid node (i, j, k) = ("
-        << p % ni << ", " << (p / ni) % nj << ", " << p / (ni * nj) << ") at " << xyz_text(g.xyz.data() + 3 * p, sc_.length_m);
-    } else {
-      o << "the density residual is not finite (" << res << ")";
-    }
-    o << "; residual " << res << ": lower [coupler] dt_s or [fluid] dt_subiteration_ratio";
+    const std::string at = first_bad_node();
+    o << (at.empty() ? "the density residual is not finite" : at) << "; residual " << res
+      << ": lower [coupler] dt_s or [fluid] dt_subiteration_ratio";
     throw StepFailure(o.str());
   }
 

@@ -9,7 +9,7 @@
 // unchanged, so the comparison is bitwise (EXPECT_EQ on doubles), except where the dynamic
 // pressure differs (test SteadyStartFileIsReusedAtAnotherDynamicPressure: relative 1e-12, the
 // rounding of q_inf = rho U^2 / 2 formed from another rho).
-// Domain ids 180..185 (the other DDS tests: 100..139 transport, 150..155 integration, 170..178
+// Domain ids 180..186 (the other DDS tests: 100..139 transport, 150..155 integration, 170..178
 // coupler_bus, 190..195 structure, 200..229 the transport benchmark).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -460,4 +460,34 @@ TEST(FluidNodeCoupledMode, HashesSayWhichSettingsDefineTheFlow) {
   EXPECT_EQ(fluid::restart_hash(base), fluid::restart_hash(with("fluid.vtk_interval=5")));
   EXPECT_NE(fluid::restart_hash(base), fluid::restart_hash(with("case.dynamic_pressure_psi=4.0")));
   EXPECT_NE(fluid::restart_hash(base), fluid::restart_hash(with("coupler.dt_s=2.0e-4")));
+}
+
+TEST(FluidNodeCoupledMode, BlownUpFlowFailsNamingTheGridNodeAndPosition) {
+  // The whole wing jumping between z = +-3 cm every step of 1e-4 s (600 m/s, twice U_inf) with a
+  // huge subiteration step (dt_s = 100 dt): the flow loses positivity or finiteness within a few
+  // steps, and the node names the grid node and its position in metres.
+  const auto cfg = config::load_case_config(kCase, small_case());
+  const auto pts = geometry::wing_surface_points(cfg.case_.planform, cfg.case_.surface);
+  const fs::path dir = test_dir();
+  FluidRun run(186, dir, small_case({"fluid.dt_subiteration_ratio=100.0"}));
+  run.init();
+  std::string m;
+  int n = 1;
+  try {
+    for (; n <= 10; ++n) {
+      std::vector<double> d(3 * pts.size(), 0.0);
+      for (std::size_t k = 0; k < pts.size(); ++k) d[3 * k + 2] = n % 2 ? 0.03 : -0.03;
+      run.subiterate(n, 1, d);
+      run.commit(n);
+    }
+  } catch (const TransportError& e) {
+    m = e.what();
+  }
+  ASSERT_FALSE(m.empty()) << "no failure in 10 steps";
+  for (const std::string w : {std::string("fluid_node"), "step " + std::to_string(n) + " subiteration 1",
+                              std::string("at grid node (i, j, k) = ("), std::string(") m")})
+    EXPECT_NE(m.find(w), std::string::npos) << "'" << w << "' not in: " << m;
+  std::printf("blown-up flow: %s\n", m.c_str());
+  EXPECT_NE(run.wait(), 0) << run.log();
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
