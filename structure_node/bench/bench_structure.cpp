@@ -109,6 +109,41 @@ void BM_CorotationalElement(benchmark::State& state) {
 }
 BENCHMARK(BM_CorotationalElement)->Unit(benchmark::kMicrosecond);
 
+// The same element differentiated by 12- and 15-variable jets (the implementation before the
+// chain-rule kinematics; the tests' oracle).
+void BM_CorotationalElementJets(benchmark::State& state) {
+  const LinearShellModel& m = baseline_wing();
+  const ElementFrame& f0 = m.frames()[17];
+  const Mat24 Kl = shell_local_stiffness(f0, m.material(), m.options());
+  CorotationalNodes n;
+  n.x = m.mesh().element_nodes(17);
+  for (int a = 0; a < 4; ++a) {
+    n.x(a, 2) += 0.001 * a;
+    n.R[a] = rotation_exp(Eigen::Vector3d(0.01 * a, -0.02, 0.003));
+  }
+  Vec24 f;
+  Mat24 K;
+  for (auto _ : state) {
+    corotational_element_jets(f0, Kl, n, f, &K);
+    benchmark::DoNotOptimize(K.data());
+  }
+}
+BENCHMARK(BM_CorotationalElementJets)->Unit(benchmark::kMicrosecond);
+
+// Assembly alone: internal force and symmetric tangent of the 3600-element co-rotational wing.
+void BM_CorotationalAssembly(benchmark::State& state) {
+  const LinearShellModel& m = baseline_wing();
+  const NonlinearShellModel nl(m, ModelKind::corotational);
+  const ShellState s = deformed_wing(nl);
+  SparseMatrix K = m.make_matrix();
+  Eigen::VectorXd f(nl.n_free());
+  for (auto _ : state) {
+    nl.internal_force(s, f, &K);
+    benchmark::DoNotOptimize(K.valuePtr());
+  }
+}
+BENCHMARK(BM_CorotationalAssembly)->Unit(benchmark::kMillisecond);
+
 // One Newton iteration of the co-rotational model on the 3600-element wing: assembly of the
 // internal force and tangent, CHOLMOD factorization, solve (issue 4 target: < 30 ms, one core).
 void BM_CorotationalNewtonIteration(benchmark::State& state) {

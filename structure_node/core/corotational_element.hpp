@@ -27,9 +27,10 @@
 //    moment at node a, global); it is what makes K the exact derivative of f along R <- exp(dphi) R
 //    (the central-difference test) and vanishes from the assembled tangent at equilibrium without
 //    applied moments.
-// The first and second derivatives of d are exact, from second-order forward differentiation of
-// the kinematics (jet.hpp) over the 12 translations (the frame) and, node by node, the 12
-// translations and 3 rotations that theta_d,a depends on.
+// The first and second derivatives of d are exact (to round-off): the chain rule through the frame
+// spin psi (a 9-variable jet of the frame construction) and, node by node, the rotation log
+// (a 3-variable jet), see corotational_element.cpp; corotational_element_jets differentiates the
+// whole kinematics with 12- and 15-variable jets (jet.hpp) instead and is the tests' oracle.
 #include <array>
 
 #include "element_frame.hpp"
@@ -55,5 +56,10 @@ Vec24 corotational_deformation(const ElementFrame& frame0, const CorotationalNod
 /// consistent tangent (for the CHOLMOD solves; exact at equilibrium without applied moments).
 double corotational_element(const ElementFrame& frame0, const Mat24& K_local, const CorotationalNodes& nodes,
                             Vec24& f, Mat24* K, Mat24* B = nullptr, bool spin_correction = true);
+
+/// The same element with every derivative from second-order jets over all 12 + 3 variables
+/// (the straightforward implementation, about ten times slower): the oracle of the tests.
+double corotational_element_jets(const ElementFrame& frame0, const Mat24& K_local, const CorotationalNodes& nodes,
+                                 Vec24& f, Mat24* K, Mat24* B = nullptr, bool spin_correction = true);
 
 }  // namespace aero::structure

@@ -79,6 +79,41 @@ TEST(CorotationalElement, TangentMatchesCentralDifferenceAtStronglyDeformedState
   EXPECT_GT((Km - Kfd).norm() / Kfd.norm(), 1e-3);
 }
 
+TEST(CorotationalElement, FastKinematicsMatchJets) {
+  // The production element (chain rule through the frame spin and the rotation log, with small
+  // jets) against the straightforward 12/15-variable jets of the whole kinematics: force, B and
+  // both tangents agree to round-off, at the strongly deformed state, at the undeformed state
+  // and at a rigidly rotated deformed state.
+  const QuadXYZ X = test_quad();
+  const ElementFrame f0 = flat_element_frame(X);
+  const Mat24 Kl = shell_local_stiffness(f0, kMat, {});
+  CorotationalNodes rotated = deformed(X);
+  const Eigen::Matrix3d Q = rotation_exp(Eigen::Vector3d(1.2, 0.4, -2.0));
+  for (int a = 0; a < 4; ++a) {
+    rotated.x.row(a) = (Q * rotated.x.row(a).transpose()).transpose();
+    rotated.R[a] = Q * rotated.R[a];
+  }
+  const CorotationalNodes states[3] = {
+      deformed(X), {X, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(),
+                        Eigen::Matrix3d::Identity()}}, rotated};
+  for (const auto& n : states)
+    for (const bool spin : {true, false}) {
+      Vec24 f, fj;
+      Mat24 K, Kj, B, Bj;
+      const double E = corotational_element(f0, Kl, n, f, &K, &B, spin);
+      const double Ej = corotational_element_jets(f0, Kl, n, fj, &Kj, &Bj, spin);
+      const double ef = (f - fj).norm() / std::max(fj.norm(), 1e-300), eK = (K - Kj).norm() / Kj.norm(),
+                   eB = (B - Bj).norm() / Bj.norm();
+      std::printf("spin %d: |f - f_jets| / |f| = %.2e, |K - K_jets| / |K| = %.2e, |B - B_jets| / |B| = %.2e\n", spin, ef,
+                  eK, eB);
+      EXPECT_LT((f - fj).norm(), 1e-12 * Kl.norm() * X.norm());
+      EXPECT_LT(eK, 1e-12);
+      EXPECT_LT(eB, 1e-13);
+      // Energy: relative, plus the round-off of d (1e-14 of the element size) at the undeformed state.
+      EXPECT_NEAR(E, Ej, 1e-12 * std::abs(Ej) + Kl.norm() * 1e-28 * X.squaredNorm());
+    }
+}
+
 TEST(CorotationalElement, FiniteRigidRotationRotatesInternalForces) {
   // A 90-degree rigid rotation about an in-plane axis (x) of the deformed element: forces and
   // moments rotate with it, their magnitudes unchanged (to round-off).
