@@ -47,8 +47,11 @@ def main():
     nfit = int(sys.argv[3]) if len(sys.argv) == 4 else 1
     if "generalized_force_nm" not in rows[0]:
         sys.exit("gaf_fit: %s has no generalized_force_nm column (forced_motion must be \"mode\")" % sys.argv[1])
+    if len(rows) < nfit * spp:
+        sys.exit("gaf_fit: %d steps, fewer than %d periods of %d steps" % (len(rows), nfit, spp))
     if len(rows) < (nfit + 1) * spp:
-        sys.exit("gaf_fit: %d steps, need more than %d periods of %d steps" % (len(rows), nfit, spp))
+        print("note: no whole period before the fit window in this file (a --restart continuation?): "
+              "make sure the start-up transient lies in the earlier run")
     t = [float(r["time_s"]) for r in rows]
     q = [float(r["q"]) for r in rows]
     dt = t[1] - t[0]
