@@ -10,12 +10,17 @@
 //   structure callback:  StructuralLoads(step, k) + SUBITERATE -> structure_node;
 //                        Displacement(step, k) + Status{SUBITERATED, residual, Newton iterations}
 //   commit:              COMMIT(step) -> all, Status{COMMITTED} from each
-//   checkpoint:          CHECKPOINT(step) -> all, Status{CHECKPOINTED} from each
+//   checkpoint:          CHECKPOINT(step) -> all, Status{CHECKPOINTED} from each, then the
+//                        coupler's own state -> checkpoints/coupler_node_step_<step>.bin
+//   restart ([coupler] restart_step = k > 0): the coupler's checkpoint of step k is read first,
+//   RESTART(k) -> all instead of INIT, Status{READY, step k} from each; history.csv and
+//   iterations.log cut back to steps 1..k; the loop restored and run over steps k+1..steps.
 #include "coupled_bus.hpp"
 
 #include <chrono>
 #include <sstream>
 
+#include "coupler_node/loop/coupler_checkpoint.hpp"
 #include "coupler_node/loop/coupling_loop.hpp"
 #include "coupler_node/loop/json_object.hpp"
 #include "coupler_node/loop/loop_config.hpp"
@@ -64,6 +69,7 @@ void write_summary(const std::string& path, const config::CaseConfig& cfg, const
   j.set("fluid_points", static_cast<long>(nf));
   j.set("structure_nodes", static_cast<long>(ns));
   j.set("te_tip_node", static_cast<long>(tip));
+  j.set("restart_step", cfg.coupler.restart_step);
   if (loop) {
     const int n = loop->steps_done();
     j.set("steps_done", n);
@@ -123,8 +129,19 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
               ") at (", ps(tip, 0), ", ", ps(tip, 1), ", ", ps(tip, 2), ") m");
 
     const double dt = cfg.coupler.dt_s;
-    link.command(CommandKind::init, "", 0, 0, 0.0, dt);
-    for (const auto& node : link.nodes()) link.await_status(node, 0, 0, NodeState::ready);
+    const int restart = cfg.coupler.restart_step;
+    CouplingLoopState restored;
+    if (restart > 0) {
+      // Our own state first: a missing or foreign checkpoint stops the run before the nodes load theirs.
+      const std::string path = checkpoint_path(setup.run_dir, kCouplerNode, restart);
+      restored = read_coupler_checkpoint(path, cfg.hash_hex(), restart, 3 * ns);
+      log::info("restart from step ", restart, " (t = ", restart * dt, " s): ", path, "; RESTART to both nodes");
+      link.command(CommandKind::restart, "", restart, 0, restart * dt, dt);
+      for (const auto& node : link.nodes()) link.await_status(node, restart, 0, NodeState::ready);
+    } else {
+      link.command(CommandKind::init, "", 0, 0, 0.0, dt);
+      for (const auto& node : link.nodes()) link.await_status(node, 0, 0, NodeState::ready);
+    }
 
     Displacement d_fluid;
     d_fluid.translation_m.resize(static_cast<std::size_t>(3 * nf));
@@ -138,8 +155,9 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       d_fluid.header = session.header(step, k, t);
       to_fluid.write(d_fluid);
       link.command(CommandKind::subiterate, kFluidNode, step, k, t, dt);
-      const SurfacePressure p = session.await(from_fluid, {step, k, kFluidNode}, timeout, "the pressure from fluid_node");
+      // The Status first: a node that fails answers FAILED (with its reason) and sends no data.
       const Status st = link.await_status(kFluidNode, step, k, NodeState::subiterated);
+      const SurfacePressure p = session.await(from_fluid, {step, k, kFluidNode}, timeout, "the pressure from fluid_node");
       FluidAnswer a;
       a.pressure_jump_pa = Eigen::Map<const Eigen::VectorXd>(p.pressure_jump_pa.data(),
                                                              static_cast<Eigen::Index>(p.pressure_jump_pa.size()));
@@ -152,9 +170,9 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       loads.header = session.header(step, k, t);
       to_structure.write(loads);
       link.command(CommandKind::subiterate, kStructureNode, step, k, t, dt);
+      const Status st = link.await_status(kStructureNode, step, k, NodeState::subiterated);
       const Displacement d =
           session.await(from_structure, {step, k, kStructureNode}, timeout, "the displacement from structure_node");
-      const Status st = link.await_status(kStructureNode, step, k, NodeState::subiterated);
       StructureAnswer a;
       a.translation_m =
           Eigen::Map<const Eigen::VectorXd>(d.translation_m.data(), static_cast<Eigen::Index>(d.translation_m.size()));
@@ -167,25 +185,31 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       for (const auto& node : link.nodes()) link.await_status(node, step, 0, NodeState::committed);
     };
     solvers.checkpoint = [&](int step, double t) {
+      outputs->flush();  // history.csv holds step `step` before any checkpoint of it exists
       link.command(CommandKind::checkpoint, "", step, 0, t, dt);
       for (const auto& node : link.nodes()) link.await_status(node, step, 0, NodeState::checkpointed);
+      // Last, so that the coupler's file of a step means that both nodes' files are complete.
+      write_coupler_checkpoint(checkpoint_path(setup.run_dir, kCouplerNode, step), cfg.hash_hex(), loop->state());
     };
 
     outputs = std::make_unique<RunOutputs>(setup.run_dir, cfg.coupler.iterations_log, cfg.coupler.history_flush_interval,
-                                           cfg.coupler.progress_interval);
+                                           cfg.coupler.progress_interval, restart);
     loop = std::make_unique<CouplingLoop>(loop_options(cfg.coupler), s2f, f2s, tip, Eigen::VectorXd::Zero(3 * ns),
                                           std::move(solvers), outputs.get());
+    if (restart > 0) loop->restore(restored);
     log::info("coupled run: ", cfg.coupler.steps, " steps of ", dt, " s, acceleration ", loop->acceleration().name(),
               ", subiterations ", cfg.coupler.min_subiterations, "..", cfg.coupler.max_subiterations,
               ", tolerances relative ", cfg.coupler.relative_tolerance, ", absolute ", cfg.coupler.absolute_tolerance_m,
               " m; history in ", outputs->history_path());
     write_summary(summary_path, cfg, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
-    loop->run(1, cfg.coupler.steps);
+    loop->run(restart + 1, cfg.coupler.steps);
     outputs->flush();
     const int steps = cfg.coupler.steps;
     link.stop(steps, steps * dt, "coupled run complete");
     std::ostringstream msg;
-    msg << steps << " steps, mean subiterations "
+    msg << steps << " steps";
+    if (restart > 0) msg << " (" << steps - restart << " after the restart from step " << restart << ")";
+    msg << ", mean subiterations "
         << (steps > 0 ? static_cast<double>(loop->total_subiterations()) / steps : 0.0) << ", "
         << loop->unconverged_steps() << " steps not converged";
     write_summary(summary_path, cfg, "completed", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip);

@@ -107,8 +107,14 @@ CaseConfig load_case_config(const std::string& path, const std::vector<std::stri
     for (const auto& [k, v] : r->resolved()) o << k << " = " << v << "\n";
   }
   cfg.resolved_toml = o.str();
-  // Hash only the key = value lines, so that the file's name does not change the hash.
-  cfg.hash = fnv1a64(cfg.resolved_toml.substr(cfg.resolved_toml.find('\n') + 1));
+  // Hash only the key = value lines, so that the file's name does not change the hash; without
+  // [coupler] restart_step, so that a restarted run has the hash of the run it continues (whose
+  // checkpoints carry that hash).
+  std::string hashed = cfg.resolved_toml.substr(cfg.resolved_toml.find('\n') + 1);
+  const std::string restart_line = "restart_step = " + std::to_string(cfg.coupler.restart_step) + "\n";
+  if (const auto at = hashed.find("\n" + restart_line, hashed.find("[coupler]")); at != std::string::npos)
+    hashed.erase(at + 1, restart_line.size());
+  cfg.hash = fnv1a64(hashed);
   return cfg;
 }
 

@@ -30,6 +30,11 @@ CouplerSection read_coupler_section(SectionReader& r) {
   c.coincidence_tolerance_m = r.get_double("coincidence_tolerance_m", c.coincidence_tolerance_m, Range::positive());
   c.checkpoint_interval =
       static_cast<int>(r.get_int("checkpoint_interval", c.checkpoint_interval, Range::closed(0, 100000000)));
+  c.restart_step = static_cast<int>(r.get_int("restart_step", c.restart_step, Range::closed(0, 100000000)));
+  if (c.restart_step > c.steps)
+    throw ConfigError(r.where("restart_step") + ": restart_step (" + std::to_string(c.restart_step) +
+                      ") is after the last step, steps = " + std::to_string(c.steps) +
+                      " (restart from a checkpointed step <= steps; 0 starts afresh)");
   c.progress_interval = static_cast<int>(r.get_int("progress_interval", c.progress_interval, Range::closed(1, 100000000)));
   c.iterations_log = r.get_bool("iterations_log", c.iterations_log);
   c.history_flush_interval =

@@ -32,6 +32,8 @@ struct CouplerSection {
   double coincidence_tolerance_m = 1.0e-8;  ///< points closer than this coincide [m]
   // --- outputs
   int checkpoint_interval = 0;       ///< CHECKPOINT every this many steps [-] (0: never)
+  int restart_step = 0;              ///< > 0: continue the run folder's run from its checkpoint of this step [-]
+                                     ///< (RESTART instead of INIT); not part of the configuration hash
   int progress_interval = 1;         ///< progress line in the log every this many steps [-]
   bool iterations_log = true;        ///< write iterations.log (one line per subiteration)
   int history_flush_interval = 1;    ///< flush history.csv / iterations.log every this many steps [-]

@@ -129,15 +129,55 @@ StepRecord CouplingLoop::run_step(int step) {
   committed_ = x_tilde;
   predictor_.push_converged(committed_);
   rec.tip_displacement_m = committed_.segment<3>(3 * tip_);
-  if (options_.checkpoint_interval > 0 && step % options_.checkpoint_interval == 0) {
-    solvers_.checkpoint(step, t);
-    rec.checkpointed = true;
-  }
   total_subiterations_ += rec.subiterations;
   max_used_ = std::max(max_used_, rec.subiterations);
   ++steps_done_;
+  last_step_ = step;
+  // The history line first, then the checkpoint: a checkpoint of step n implies history up to n.
+  rec.checkpointed = options_.checkpoint_interval > 0 && step % options_.checkpoint_interval == 0;
   if (observer_) observer_->on_step(rec);
+  if (rec.checkpointed) solvers_.checkpoint(step, t);
   return rec;
+}
+
+CouplingLoopState CouplingLoop::state() const {
+  CouplingLoopState s;
+  s.step = last_step_;
+  s.acceleration = options_.acceleration;
+  s.committed = committed_;
+  s.predictor_history.assign(predictor_.history().begin(), predictor_.history().end());
+  if (const auto* a = dynamic_cast<const AitkenRelaxation*>(acceleration_.get())) s.aitken_omega = a->last_omega();
+  if (const auto* q = dynamic_cast<const IqnIls*>(acceleration_.get())) s.iqn = q->reuse_columns();
+  s.total_subiterations = total_subiterations_;
+  s.steps_done = steps_done_;
+  s.unconverged_steps = unconverged_steps_;
+  s.max_subiterations_used = max_used_;
+  return s;
+}
+
+void CouplingLoop::restore(const CouplingLoopState& s) {
+  const Eigen::Index n = 3 * s2f_.source_size();
+  const auto fail = [](const std::string& what) { throw std::invalid_argument("CouplingLoop::restore: " + what); };
+  if (s.acceleration != options_.acceleration) fail("the state is of another acceleration kind");
+  if (s.step < 0) fail("negative step");
+  if (s.committed.size() != n)
+    fail("committed translations have " + std::to_string(s.committed.size()) + " entries, expected " +
+         std::to_string(n));
+  if (s.predictor_history.empty() || s.predictor_history.size() > 3)
+    fail("predictor history of " + std::to_string(s.predictor_history.size()) + " steps (1 to 3)");
+  for (const auto& x : s.predictor_history)
+    if (x.size() != n) fail("a predictor step has " + std::to_string(x.size()) + " entries, expected " + std::to_string(n));
+  if (s.iqn.size >= 0 && s.iqn.size != n)
+    fail("IQN-ILS columns of size " + std::to_string(s.iqn.size) + ", expected " + std::to_string(n));
+  predictor_.restore(std::deque<Eigen::VectorXd>(s.predictor_history.begin(), s.predictor_history.end()));
+  committed_ = s.committed;
+  if (auto* a = dynamic_cast<AitkenRelaxation*>(acceleration_.get())) a->restore_last_omega(s.aitken_omega);
+  if (auto* q = dynamic_cast<IqnIls*>(acceleration_.get())) q->restore_reuse_columns(s.iqn);
+  total_subiterations_ = s.total_subiterations;
+  steps_done_ = s.steps_done;
+  unconverged_steps_ = s.unconverged_steps;
+  max_used_ = s.max_subiterations_used;
+  last_step_ = s.step;
 }
 
 void CouplingLoop::run(int first_step, int last_step) {

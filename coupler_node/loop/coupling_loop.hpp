@@ -8,7 +8,9 @@
 //     x~_k = STRUCTURE(p_s)                           (structure interface translations [m])
 //     decide(criterion, k, |x~_k - x_k|)              (converged / max reached / not finite)
 //     x_{k+1} = acceleration(x_k, x~_k)
-//   COMMIT; predictor <- x~_k; CHECKPOINT every checkpoint_interval steps
+//   COMMIT; predictor <- x~_k; history line; CHECKPOINT every checkpoint_interval steps
+// A restart (docs/coupling.md section 6) continues from a CouplingLoopState taken after a
+// committed step: a new loop given it by restore() computes what the old one would have.
 // It knows nothing of DDS or files: the two solvers and the commit/checkpoint are the
 // `CoupledSolvers` callbacks (the bus implements them with the DDS exchanges; the tests with an
 // analytic model), and what happens is reported to a `LoopObserver` (the run folder's files).
@@ -19,7 +21,10 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 #include "coupler_node/core/acceleration/acceleration.hpp"
+#include "coupler_node/core/acceleration/iqn_ils.hpp"
 #include "coupler_node/core/acceleration/predictor.hpp"
 #include "coupler_node/core/convergence/convergence_criterion.hpp"
 #include "coupler_node/core/mapping/interface_mapping.hpp"
@@ -51,6 +56,7 @@ struct CoupledSolvers {
   /// Both nodes commit their state of the last subiteration of `step`.
   std::function<void(int step, double time_s)> commit;
   /// Both nodes write a checkpoint after `step` (may be empty when checkpoint_interval is 0).
+  /// Called after the step's history line (LoopObserver::on_step), with state() at that step.
   std::function<void(int step, double time_s)> checkpoint;
 };
 
@@ -103,6 +109,19 @@ class LoopObserver {
   virtual void on_step(const StepRecord& r) = 0;
 };
 
+/// Everything the loop carries from one committed step to the next (a restart file's content):
+/// a loop restored with it continues bitwise as the loop it was taken from.
+struct CouplingLoopState {
+  int step = 0;                                    ///< the last committed step [-]
+  AccelerationKind acceleration = AccelerationKind::kIqnIls;  ///< of the loop it came from
+  Eigen::VectorXd committed;                       ///< that step's interface translations (3 ns) [m]
+  std::vector<Eigen::VectorXd> predictor_history;  ///< converged steps, newest first (<= 3) [m]
+  double aitken_omega = 0.0;                       ///< Aitken's last factor [-] (each step restarts from omega_0)
+  IqnReuseColumns iqn;                             ///< IQN-ILS reuse columns (empty for the others)
+  long total_subiterations = 0;
+  int steps_done = 0, unconverged_steps = 0, max_subiterations_used = 0;
+};
+
 /// Thrown when the coupled solution diverged (non-finite residual) or, with on_max = kStop,
 /// when a step did not converge within max_subiterations. The message names the step and the
 /// residuals.
@@ -133,6 +152,14 @@ class CouplingLoop {
   /// Runs steps first..last.
   void run(int first_step, int last_step);
 
+  /// The state after the last committed step (or the initial state before any).
+  [[nodiscard]] CouplingLoopState state() const;
+  /// Continues from `s` (taken from a loop of the same options and meshes): the next step to
+  /// run is s.step + 1. Throws std::invalid_argument naming what does not fit (sizes, kind).
+  void restore(const CouplingLoopState& s);
+  /// The last committed step (0 before any).
+  [[nodiscard]] int last_step() const { return last_step_; }
+
   [[nodiscard]] const Acceleration& acceleration() const { return *acceleration_; }
   [[nodiscard]] long total_subiterations() const { return total_subiterations_; }
   [[nodiscard]] int steps_done() const { return steps_done_; }
@@ -153,6 +180,7 @@ class CouplingLoop {
   Eigen::VectorXd committed_;
   long total_subiterations_ = 0;
   int steps_done_ = 0, unconverged_steps_ = 0, max_used_ = 0;
+  int last_step_ = 0;
 };
 
 const char* to_string(SubiterationDecision d);

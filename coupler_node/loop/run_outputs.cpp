@@ -1,6 +1,10 @@
 #include "coupler_node/loop/run_outputs.hpp"
 
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
+
+#include "coupler_node/loop/history_truncation.hpp"
 
 #include "log/log.hpp"
 
@@ -12,24 +16,63 @@ const char* history_csv_header() {
 }
 
 namespace {
-std::FILE* open_or_throw(const std::string& path) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
+std::FILE* open_or_throw(const std::string& path, const char* mode = "w") {
+  std::FILE* f = std::fopen(path.c_str(), mode);
   if (!f) throw std::runtime_error(path + ": cannot be created (does the run folder exist and is it writable?)");
   return f;
 }
+
+std::string first_line(const std::string& path) {
+  std::ifstream f(path);
+  std::string line;
+  std::getline(f, line);
+  return line;
+}
 }  // namespace
 
-RunOutputs::RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval)
+RunOutputs::RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval,
+                       int restart_step)
     : history_path_(run_dir + "/history.csv"),
       flush_interval_(std::max(1, flush_interval)),
       progress_interval_(std::max(1, progress_interval)) {
+  const std::string iterations_path = run_dir + "/iterations.log";
+  const char* iterations_header =
+      "# step subiteration time_s residual_abs_m residual_rel decision fluid_residual fluid_iterations "
+      "structure_residual newton_iterations\n";
+  if (restart_step > 0) {
+    if (first_line(history_path_) != history_csv_header() && std::filesystem::exists(history_path_))
+      throw std::runtime_error(history_path_ + ": its header is not that of this coupler's history.csv ('" +
+                               std::string(history_csv_header()) + "'): not the history of a run of this tool");
+    const TruncationResult h = truncate_to_step(history_path_, restart_step);
+    if (h.last_step != restart_step || h.lines_kept != restart_step)
+      throw std::runtime_error(history_path_ + ": holds " + std::to_string(h.lines_kept) + " lines up to step " +
+                               std::to_string(h.last_step) + ", a restart from step " + std::to_string(restart_step) +
+                               " needs the lines of steps 1.." + std::to_string(restart_step) +
+                               " (was the history edited, or is this another run's folder?)");
+    log::info("restart: ", history_path_, " cut back to steps 1..", restart_step, " (", h.lines_dropped,
+              " later lines dropped)");
+    history_ = open_or_throw(history_path_, "a");
+    if (iterations_log) {
+      if (std::filesystem::exists(iterations_path)) {
+        const TruncationResult it = truncate_to_step(iterations_path, restart_step);
+        log::info("restart: ", iterations_path, " cut back to steps 1..", restart_step, " (", it.lines_dropped,
+                  " later lines dropped)");
+        iterations_ = open_or_throw(iterations_path, "a");
+      } else {
+        log::warn("restart: ", iterations_path, " missing: a new one holds the subiterations from step ",
+                  restart_step + 1, " on");
+        iterations_ = open_or_throw(iterations_path);
+        std::fputs(iterations_header, iterations_);
+      }
+    }
+    flush();
+    return;
+  }
   history_ = open_or_throw(history_path_);
   std::fprintf(history_, "%s\n", history_csv_header());
   if (iterations_log) {
-    iterations_ = open_or_throw(run_dir + "/iterations.log");
-    std::fprintf(iterations_,
-                 "# step subiteration time_s residual_abs_m residual_rel decision fluid_residual fluid_iterations "
-                 "structure_residual newton_iterations\n");
+    iterations_ = open_or_throw(iterations_path);
+    std::fputs(iterations_header, iterations_);
   }
   flush();
 }

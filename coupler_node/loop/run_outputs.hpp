@@ -9,6 +9,8 @@
 //                   fluid_residual fluid_iterations structure_residual newton_iterations
 // Numbers are written with 17 significant digits (lossless for a restart comparison).
 // The progress line is logged every `progress_interval` steps.
+// On a restart from step k (restart_step > 0) both files are cut back to steps <= k
+// (history_truncation.hpp) and appended to; history.csv must then hold exactly steps up to k.
 #include <cstdio>
 #include <string>
 
@@ -20,7 +22,10 @@ class RunOutputs final : public LoopObserver {
  public:
   /// Creates (truncates) run_dir/history.csv and, if iterations_log, run_dir/iterations.log.
   /// Throws std::runtime_error naming the file when it cannot be created.
-  RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval);
+  /// restart_step > 0: keep the existing files' lines of steps <= restart_step and append
+  /// (throws naming history.csv when it is missing, has another header, or ends before that step).
+  RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval,
+             int restart_step = 0);
   ~RunOutputs() override;
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;

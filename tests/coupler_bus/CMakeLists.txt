@@ -7,7 +7,8 @@ if(TARGET coupler_loop)
     test_coupling_loop.cpp
     test_run_outputs.cpp
     test_response_report.cpp
-    test_loop_config.cpp)
+    test_loop_config.cpp
+    test_coupler_checkpoint.cpp)
   target_link_libraries(test_coupler_loop PRIVATE coupler_loop GTest::gtest_main)
   gtest_discover_tests(test_coupler_loop PROPERTIES LABELS unit)
 
@@ -34,3 +35,16 @@ if(TARGET coupler_loop AND TARGET aero_transport)
   add_dependencies(test_coupled_mode coupler_node coupler_bus_standin)
   gtest_discover_tests(test_coupled_mode PROPERTIES LABELS integration TIMEOUT 120)
 endif()
+
+# Restart of a coupled run ([coupler] restart_step) with the stand-ins (label integration).
+if(TARGET coupler_loop AND TARGET aero_transport)
+  add_executable(test_coupled_restart test_coupled_restart.cpp)
+  target_link_libraries(test_coupled_restart PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+  target_compile_definitions(test_coupled_restart PRIVATE
+    AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+    AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
+    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_coupled_restart coupler_node coupler_bus_standin)
+  gtest_discover_tests(test_coupled_restart PROPERTIES LABELS integration TIMEOUT 300)
+endif()
+

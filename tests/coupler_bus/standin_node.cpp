@@ -7,10 +7,28 @@
 //                      (q0 = 1000 Pa, f = 50 Hz, k_f = 1.5e6 Pa/m; c k_f = 1.5 > 1)
 // Coupled solution of step n+1 (t = (n+1) dt), uniform over the wing:
 //   u_z = c q0 sin(2 pi f t) / (1 + c k_f).
+// With --memory b (structure, default 0) the structure keeps its committed state:
+//   u_z^{n+1} = c p_s + b u_z^n,
+// so that a restart is only right when the node reloads the committed u_z^n of the step.
+// CHECKPOINT(n) writes <run_dir>/checkpoints/<node>_step_<n, 6 digits>.bin (PATH.part + rename):
+//   "AEROSTD1" | config hash (16 hex digits) | i64 step | u64 n | n f64 (committed u_z per node,
+//   the fluid's last committed pressure jumps)
+// RESTART(k) reads it back, and answers FAILED naming the file when it is missing or was
+// written for another case (hash), step or size.
+// Faults, for the fault tests: --nan-at-step N (fluid) makes the pressure at the middle point NaN
+// at step N, which the stand-in detects and reports as FAILED naming the step, subiteration and
+// point (as the real fluid node must); --die-at-step N kills the stand-in (SIGKILL, no goodbye)
+// at its first SUBITERATE of step N.
 // The structure node publishes the shared wing-surface points (transport check's structure mesh);
 // the fluid node publishes the transport check's placeholder plane (not coincident: TPS mapping)
 // or, with --coincident, the structure's points in reverse order (identity mapping).
 #include <cmath>
+#include <csignal>
+#include <cstdint>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "cli/node_main.hpp"
 #include "log/log.hpp"
@@ -21,6 +39,52 @@
 namespace {
 
 constexpr double kC = 1e-6, kQ0 = 1000.0, kF = 50.0, kKf = 1.5e6;
+
+std::string checkpoint_file(const std::string& run_dir, const std::string& node, int step) {
+  char name[32];
+  std::snprintf(name, sizeof name, "_step_%06d.bin", step);
+  return run_dir + "/checkpoints/" + node + name;
+}
+
+void write_checkpoint(const std::string& path, const std::string& hash, std::int64_t step,
+                      const std::vector<double>& state) {
+  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+  const std::string part = path + ".part";
+  {
+    std::ofstream f(part, std::ios::binary | std::ios::trunc);
+    const std::uint64_t n = state.size();
+    f.write("AEROSTD1", 8);
+    f.write(hash.data(), 16);
+    f.write(reinterpret_cast<const char*>(&step), sizeof step);
+    f.write(reinterpret_cast<const char*>(&n), sizeof n);
+    f.write(reinterpret_cast<const char*>(state.data()), static_cast<std::streamsize>(n * sizeof(double)));
+    if (!f.flush()) throw std::runtime_error("cannot write the checkpoint " + part);
+  }
+  std::filesystem::rename(part, path);
+}
+
+std::vector<double> read_checkpoint(const std::string& path, const std::string& hash, std::int64_t step,
+                                    std::size_t n) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("RESTART from step " + std::to_string(step) + ": the checkpoint " + path +
+                                   " does not exist (restart from a checkpointed step of this run folder)");
+  const std::string b(std::istreambuf_iterator<char>(f), {});
+  const std::size_t head = 8 + 16 + 8 + 8;
+  if (b.size() < head || b.compare(0, 8, "AEROSTD1") != 0) throw std::runtime_error(path + ": not a stand-in checkpoint");
+  if (b.compare(8, 16, hash) != 0)
+    throw std::runtime_error(path + " was written with case configuration hash " + b.substr(8, 16) +
+                             ", this run has " + hash);
+  std::int64_t s = 0;
+  std::uint64_t m = 0;
+  std::memcpy(&s, b.data() + 24, 8);
+  std::memcpy(&m, b.data() + 32, 8);
+  if (s != step || m != n || b.size() != head + n * sizeof(double))
+    throw std::runtime_error(path + ": step " + std::to_string(s) + " with " + std::to_string(m) +
+                             " values, expected step " + std::to_string(step) + " with " + std::to_string(n));
+  std::vector<double> v(n);
+  std::memcpy(v.data(), b.data() + head, n * sizeof(double));
+  return v;
+}
 
 int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
   using namespace aero;
@@ -65,12 +129,27 @@ int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
     const std::size_t n = mesh.n_points();
     log::info("analytic stand-in (NOT a solver) for ", me, ": ", n, " interface points");
     int checkpoints = 0;
+    const double memory = !fluid && args.has("memory") ? std::stod(args.value("memory")) : 0.0;
+    // The committed state (structure: u_z per node; fluid: the last committed pressure jumps,
+    // kept only to be checkpointed) and the working state of the current step.
+    std::vector<double> committed(n, 0.0), working(n, 0.0);
+    const int nan_at = fluid && args.has("nan-at-step") ? args.integer("nan-at-step") : -1;
+    const int die_at = args.has("die-at-step") ? args.integer("die-at-step") : -1;
     for (;;) {
       const Command c = link.next_command();
       const std::int32_t step = c.header.step, sub = c.header.subiteration;
       switch (c.kind) {
         case CommandKind::init: link.report(c, NodeState::ready); break;
+        case CommandKind::restart:
+          committed = read_checkpoint(checkpoint_file(setup.run_dir, me, step), cfg.hash_hex(), step, n);
+          log::info("stand-in restarted from step ", step);
+          link.report(c, NodeState::ready);
+          break;
         case CommandKind::subiterate: {
+          if (step == die_at) {
+            log::info("stand-in killing itself (SIGKILL) at step ", step, " as --die-at-step asks");
+            std::raise(SIGKILL);
+          }
           if (fluid) {
             const Displacement d = session.await(*d_in, {step, sub, kCouplerNode}, setup.timeout_s, "displacement");
             if (d.translation_m.size() != 3 * n) throw std::runtime_error("displacement of the wrong size");
@@ -78,6 +157,15 @@ int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
             p.pressure_jump_pa.resize(n);
             const double forcing = kQ0 * std::sin(2.0 * std::acos(-1.0) * kF * c.header.time_s);
             for (std::size_t i = 0; i < n; ++i) p.pressure_jump_pa[i] = forcing - kKf * d.translation_m[3 * i + 2];
+            if (step == nan_at) p.pressure_jump_pa[n / 2] = std::nan("");
+            for (std::size_t i = 0; i < n; ++i)
+              if (!std::isfinite(p.pressure_jump_pa[i]))
+                throw std::runtime_error(
+                    "fluid_node (stand-in): NaN pressure jump at step " + std::to_string(step) + ", subiteration " +
+                    std::to_string(sub) + ", fluid point " + std::to_string(i) + " at (" +
+                    std::to_string(mesh.coordinates_m[3 * i]) + ", " + std::to_string(mesh.coordinates_m[3 * i + 1]) +
+                    ", " + std::to_string(mesh.coordinates_m[3 * i + 2]) + ") m (the flow diverged there; reduce dt)");
+            working = p.pressure_jump_pa;
             p.header = session.header(step, sub, c.header.time_s);
             p_out->write(p);
             link.report(c, NodeState::subiterated, "", 0.0, 1);
@@ -86,15 +174,22 @@ int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
             if (l.pressure_jump_pa.size() != n) throw std::runtime_error("loads of the wrong size");
             Displacement d;
             d.translation_m.assign(3 * n, 0.0);
-            for (std::size_t i = 0; i < n; ++i) d.translation_m[3 * i + 2] = kC * l.pressure_jump_pa[i];
+            for (std::size_t i = 0; i < n; ++i) {
+              working[i] = kC * l.pressure_jump_pa[i] + memory * committed[i];
+              d.translation_m[3 * i + 2] = working[i];
+            }
             d.header = session.header(step, sub, c.header.time_s);
             d_out->write(d);
             link.report(c, NodeState::subiterated, "", 0.0, 1);
           }
           break;
         }
-        case CommandKind::commit: link.report(c, NodeState::committed); break;
+        case CommandKind::commit:
+          committed = working;
+          link.report(c, NodeState::committed);
+          break;
         case CommandKind::checkpoint:
+          write_checkpoint(checkpoint_file(setup.run_dir, me, step), cfg.hash_hex(), step, committed);
           ++checkpoints;
           link.report(c, NodeState::checkpointed);
           break;
@@ -120,6 +215,10 @@ int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
 
 int main(int argc, char** argv) {
   return aero::cli::node_main("coupler_bus_standin", argc, argv,
-                              {{"role", true, "fluid | structure"}, {"coincident", false, "fluid: publish the structure's points"}},
+                              {{"role", true, "fluid | structure"},
+                               {"coincident", false, "fluid: publish the structure's points"},
+                               {"memory", true, "structure: u_z = c p + b u_z(committed), this b (default 0)"},
+                               {"nan-at-step", true, "fluid: a NaN pressure at step N (reported as FAILED)"},
+                               {"die-at-step", true, "SIGKILL itself at step N"}},
                               run);
 }

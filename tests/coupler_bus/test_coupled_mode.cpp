@@ -9,64 +9,17 @@
 
 #include <cmath>
 #include <filesystem>
-#include <map>
-#include <memory>
 
-#include "../integration/process.hpp"
+#include "coupled_run.hpp"
 #include "coupler_node/loop/json_object.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
 
+using aero::test::CoupledRun;
 using aero::test::Process;
 using namespace aero::coupler;
 namespace fs = std::filesystem;
 
 namespace {
-
-const char* const kCase = AERO_SOURCE_DIR "/configs/delta_wing_coarse.toml";
-
-class CoupledRun {
- public:
-  CoupledRun(int domain, std::vector<std::string> sets) : domain_(domain) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    run_id_ = std::string("cb-") + info->name() + "-" + std::to_string(::getpid());
-    dir_ = fs::temp_directory_path() / ("aero_" + run_id_);
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    sets.insert(sets.begin(), "coupler.mode=coupled");
-    for (const auto& s : sets) {
-      common_.push_back("--set");
-      common_.push_back(s);
-    }
-  }
-  ~CoupledRun() {
-    procs_.clear();
-    if (!::testing::Test::HasFailure()) fs::remove_all(dir_);
-  }
-  Process& start(const std::string& name, const std::string& exe, std::vector<std::string> extra) {
-    std::vector<std::string> a = {"--config", kCase, "--domain", std::to_string(domain_), "--run-id", run_id_,
-                                  "--run-dir", dir_.string()};
-    a.insert(a.end(), common_.begin(), common_.end());
-    a.insert(a.end(), extra.begin(), extra.end());
-    procs_[name] = std::make_unique<Process>(exe, a, (dir_ / (name + ".log")).string());
-    return *procs_[name];
-  }
-  void start_all(bool coincident) {
-    start("coupler_node", AERO_COUPLER_NODE, {});
-    start("structure", AERO_STANDIN, {"--role", "structure"});
-    std::vector<std::string> f = {"--role", "fluid"};
-    if (coincident) f.push_back("--coincident");
-    start("fluid", AERO_STANDIN, f);
-  }
-  Process& operator[](const std::string& n) { return *procs_.at(n); }
-  [[nodiscard]] const fs::path& dir() const { return dir_; }
-
- private:
-  int domain_;
-  std::string run_id_;
-  fs::path dir_;
-  std::vector<std::string> common_;
-  std::map<std::string, std::unique_ptr<Process>> procs_;
-};
 
 double reference_uz(double t) {
   const double c = 1e-6, q0 = 1000.0, f = 50.0, kf = 1.5e6;

@@ -19,6 +19,7 @@
 
 #include <Eigen/Dense>
 
+#include "coupler_node/loop/coupler_checkpoint.hpp"
 #include "coupler_node/loop/coupling_loop.hpp"
 #include "coupler_node/loop/run_outputs.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
@@ -318,4 +319,61 @@ TEST(CouplingLoop, HistoryWrittenByTheLoopGivesTheDiscreteNewmarkFrequencyAndNoG
   EXPECT_TRUE(r.lco.settled);
   EXPECT_NEAR(r.lco.frequency_Hz, f_ref, 1e-3 * f_ref);
   std::filesystem::remove_all(dir);
+}
+
+// Restart (docs/coupling.md section 6): a loop stopped after step k, its state through the
+// coupler's checkpoint file, and a new loop (with the model's committed state of step k, as a
+// node would reload it) continue with the history of the uninterrupted loop. Reference: that
+// uninterrupted run in the same process; the continuation repeats the same floating-point
+// operations on the same restored numbers, so 1e-10 relative is a loose bound on what should be 0.
+TEST(CouplingLoop, RestartFromTheCheckpointFileContinuesTheUninterruptedHistory) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / ("aero_loop_restart_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const int steps = 24, k = 10;
+  for (AccelerationKind kind : {AccelerationKind::kIqnIls, AccelerationKind::kAitken, AccelerationKind::kConstant}) {
+    LoopOptions o = tight(kind, 0.3);
+    o.criterion.relative_tolerance = 1e-6;  // loose enough that the predictor and reuse matter
+    o.predictor_order = 2;
+    const InterfaceMapping s2f(structure_points(), fluid_points());
+    const InterfaceMapping f2s(fluid_points(), structure_points());
+    const Eigen::Index tip = trailing_edge_tip(structure_points());
+
+    AddedMassProblem full;
+    Recorder rec_full;
+    const LoopRun ref = run_loop(o, steps, full, rec_full);
+
+    AddedMassProblem first;
+    Recorder rec_first;
+    first.s = initial_state(first.md);
+    CouplingLoop a(o, s2f, f2s, tip, Eigen::VectorXd::Zero(6), first.solvers(), &rec_first);
+    a.run(1, k);
+    const std::string file = checkpoint_path(dir.string(), "coupler_node", k);
+    write_coupler_checkpoint(file, "0123456789abcdef", a.state());
+
+    AddedMassProblem second;
+    second.s = first.s;  // the node's committed state of step k
+    Recorder rec_second;
+    CouplingLoop b(o, s2f, f2s, tip, Eigen::VectorXd::Zero(6), second.solvers(), &rec_second);
+    b.restore(read_coupler_checkpoint(file, "0123456789abcdef", k, 6));
+    b.run(k + 1, steps);
+
+    ASSERT_EQ(rec_second.steps.size(), static_cast<std::size_t>(steps - k));
+    double worst = 0.0;
+    for (int n = k; n < steps; ++n) {
+      const StepRecord& x = ref.steps[static_cast<std::size_t>(n)];
+      const StepRecord& y = rec_second.steps[static_cast<std::size_t>(n - k)];
+      EXPECT_EQ(x.step, y.step);
+      EXPECT_EQ(x.subiterations, y.subiterations) << "step " << x.step;
+      const double scale = std::max(x.tip_displacement_m.norm(), 1e-300);
+      worst = std::max(worst, (x.tip_displacement_m - y.tip_displacement_m).norm() / scale);
+      worst = std::max(worst, std::abs(x.norms.relative - y.norms.relative) / std::max(x.norms.relative, 1e-300));
+    }
+    EXPECT_LE(worst, 1e-10);
+    EXPECT_EQ(b.total_subiterations(), static_cast<long>(ref.mean_subiterations * steps + 0.5));
+    EXPECT_EQ(b.steps_done(), steps);
+    std::printf("restart at step %d of %d (%s): worst relative difference %.3g, mean subiterations %.3f\n", k, steps,
+                b.acceleration().name().c_str(), worst, ref.mean_subiterations);
+  }
+  fs::remove_all(dir);
 }

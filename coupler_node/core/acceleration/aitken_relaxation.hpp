@@ -21,6 +21,9 @@ class AitkenRelaxation final : public Acceleration {
   [[nodiscard]] std::string name() const override;
   /// The factor used by the last call of next() [-].
   [[nodiscard]] double last_omega() const { return omega_; }
+  /// Sets the factor last_omega() reports (between steps, for a restart). The next step starts
+  /// from initial_omega in any case: between steps Aitken carries no other state.
+  void restore_last_omega(double omega) { omega_ = omega; }
 
  private:
   double initial_omega_, max_omega_;

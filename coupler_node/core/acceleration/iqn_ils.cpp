@@ -110,6 +110,46 @@ Eigen::VectorXd IqnIls::next(const Eigen::VectorXd& x, const Eigen::VectorXd& x_
   return x_next;
 }
 
+IqnReuseColumns IqnIls::reuse_columns() const {
+  IqnReuseColumns c;
+  c.size = size_;
+  for (const auto& s : past_) {
+    c.dr.emplace_back(s.dr.begin(), s.dr.end());
+    c.dxt.emplace_back(s.dxt.begin(), s.dxt.end());
+  }
+  return c;
+}
+
+void IqnIls::restore_reuse_columns(const IqnReuseColumns& c) {
+  if (c.dr.size() != c.dxt.size() || static_cast<int>(c.dr.size()) > options_.reuse_steps) {
+    throw std::invalid_argument("IQN-ILS restore: " + std::to_string(c.dr.size()) + " V and " +
+                                std::to_string(c.dxt.size()) + " W step groups for reuse_steps = " +
+                                std::to_string(options_.reuse_steps));
+  }
+  std::deque<StepColumns> past;
+  for (std::size_t s = 0; s < c.dr.size(); ++s) {
+    if (c.dr[s].size() != c.dxt[s].size()) {
+      throw std::invalid_argument("IQN-ILS restore: past step " + std::to_string(s) + " has " +
+                                  std::to_string(c.dr[s].size()) + " V and " +
+                                  std::to_string(c.dxt[s].size()) + " W columns");
+    }
+    StepColumns sc;
+    for (std::size_t i = 0; i < c.dr[s].size(); ++i) {
+      if (c.dr[s][i].size() != c.size || c.dxt[s][i].size() != c.size) {
+        throw std::invalid_argument("IQN-ILS restore: a column of past step " + std::to_string(s) +
+                                    " has the wrong size (expected " + std::to_string(c.size) + ")");
+      }
+      sc.dr.push_back(c.dr[s][i]);
+      sc.dxt.push_back(c.dxt[s][i]);
+    }
+    past.push_back(std::move(sc));
+  }
+  past_ = std::move(past);
+  size_ = c.size;
+  current_ = {};
+  have_previous_ = false;
+}
+
 std::string IqnIls::name() const {
   return "IQN-ILS (reuse " + std::to_string(options_.reuse_steps) + " steps, filter eps " +
          std::to_string(options_.filter_epsilon) + ")";

@@ -17,6 +17,7 @@
 // without reuse gives the exact solution at x_{N+1} (it is equivalent to GMRES: Haelterman,
 // Degroote, Van Heule & Vierendeels, SIAM J. Numer. Anal. 47, 2009).
 #include <deque>
+#include <vector>
 
 #include "coupler_node/core/acceleration/acceleration.hpp"
 
@@ -27,6 +28,14 @@ struct IqnIlsOptions {
   int reuse_steps = 2;          ///< past time steps whose columns are reused [-] (0: none)
   double filter_epsilon = 1e-6; ///< QR2 filter threshold, |R_ii| < eps |v_i| removes v_i [-]
   int max_columns = 100;        ///< at most this many columns in V (oldest dropped) [-]
+};
+
+/// The columns IQN-ILS carries from committed steps to the next ones (the reuse of the last
+/// reuse_steps steps): per past step, newest step first, its difference columns newest first.
+struct IqnReuseColumns {
+  std::vector<std::vector<Eigen::VectorXd>> dr;   ///< residual differences dr_i of each past step
+  std::vector<std::vector<Eigen::VectorXd>> dxt;  ///< output differences dx~_i of each past step
+  Eigen::Index size = -1;                         ///< the vector size seen so far (-1: none yet)
 };
 
 class IqnIls final : public Acceleration {
@@ -41,6 +50,13 @@ class IqnIls final : public Acceleration {
   /// Columns used by the last next() after filtering, and how many the filter removed there.
   [[nodiscard]] int last_columns_used() const { return last_used_; }
   [[nodiscard]] int last_columns_filtered() const { return last_filtered_; }
+
+  /// The state carried between steps (call between end_step() and begin_step()).
+  [[nodiscard]] IqnReuseColumns reuse_columns() const;
+  /// Restores that state exactly (between steps). Throws std::invalid_argument when the columns
+  /// do not fit the options (more past steps than reuse_steps, W and V of different shapes,
+  /// vectors of another size).
+  void restore_reuse_columns(const IqnReuseColumns& columns);
 
  private:
   /// The difference columns of one time step, newest first.

@@ -23,6 +23,19 @@ void Predictor::push_converged(const Eigen::VectorXd& x) {
   while (history_.size() > 3) history_.pop_back();
 }
 
+void Predictor::restore(const std::deque<Eigen::VectorXd>& newest_first) {
+  if (newest_first.size() > 3) {
+    throw std::invalid_argument("predictor: restore with " + std::to_string(newest_first.size()) +
+                                " steps (at most 3 are kept)");
+  }
+  for (const auto& x : newest_first) {
+    if (x.size() != newest_first.front().size()) {
+      throw std::invalid_argument("predictor: restore with steps of different sizes");
+    }
+  }
+  history_ = newest_first;
+}
+
 int Predictor::effective_order() const {
   return std::min(order_, static_cast<int>(history_.size()) - 1);
 }

@@ -25,6 +25,11 @@ class Predictor {
   /// The order predict() uses now: min(order, number of known steps - 1).
   [[nodiscard]] int effective_order() const;
   void clear() { history_.clear(); }
+  /// The recorded converged steps, newest first (at most 3), e.g. for a restart file.
+  [[nodiscard]] const std::deque<Eigen::VectorXd>& history() const { return history_; }
+  /// Replaces the recorded steps (newest first, at most 3, all of one size; std::invalid_argument
+  /// otherwise): the exact state of a predictor that recorded them, for a restart.
+  void restore(const std::deque<Eigen::VectorXd>& newest_first);
 
  private:
   int order_;

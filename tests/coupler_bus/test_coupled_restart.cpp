@@ -1,0 +1,161 @@
+// Restart of a coupled run over DDS ([coupler] restart_step; docs/coupling.md section 6): the
+// real coupler_node with the analytic stand-in nodes (standin_node.cpp, NOT solvers; the
+// structure stand-in with memory, u_z = c p + b u_z(committed), so that its reloaded state
+// matters). A TEST OF THE RESTART MACHINERY (CHECKPOINT/RESTART files of all three nodes, the
+// coupler's predictor and acceleration state, history.csv / iterations.log cut back and
+// continued), NOT OF THE PHYSICS.
+// Reference: the uninterrupted run of the same case. The restarted run repeats the same
+// floating-point operations on restored copies of the same numbers, so its history should equal
+// the uninterrupted one exactly; 1e-10 relative (issue 7) is asserted and the difference printed.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "coupled_run.hpp"
+#include "coupler_node/loop/json_object.hpp"
+#include "coupler_node/postprocess/history_csv.hpp"
+
+using aero::test::CoupledRun;
+using namespace aero::coupler;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::vector<std::string> kSets = {"coupler.steps=30", "coupler.dt_s=1.0e-3", "coupler.relative_tolerance=1.0e-9",
+                                        "coupler.absolute_tolerance_m=1.0e-18", "coupler.max_subiterations=30",
+                                        "coupler.checkpoint_interval=10", "coupler.predictor_order=2",
+                                        "coupler.node_timeout_s=30.0"};
+const std::vector<std::string> kMemory = {"--memory", "0.5"};
+
+std::vector<std::string> with(std::vector<std::string> v, const std::string& s) {
+  v.push_back(s);
+  return v;
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void expect_clean_finish(CoupledRun& run) {
+  ASSERT_EQ(run["coupler_node"].wait(120.0), 0) << run["coupler_node"].log();
+  ASSERT_EQ(run["fluid"].wait(10.0), 0) << run["fluid"].log();
+  ASSERT_EQ(run["structure"].wait(10.0), 0) << run["structure"].log();
+}
+
+/// The largest difference between two histories, relative to each column's largest magnitude.
+double history_difference(const History& a, const History& b) {
+  EXPECT_EQ(a.columns, b.columns);
+  EXPECT_EQ(a.rows(), b.rows());
+  double worst = 0.0;
+  for (std::size_t c = 0; c < a.columns.size() && c < b.columns.size(); ++c) {
+    double scale = 0.0;
+    for (double v : a.values[c]) scale = std::max(scale, std::abs(v));
+    if (scale == 0.0) scale = 1.0;
+    for (std::size_t r = 0; r < std::min(a.rows(), b.rows()); ++r)
+      worst = std::max(worst, std::abs(a.values[c][r] - b.values[c][r]) / scale);
+  }
+  return worst;
+}
+
+/// Runs the restart in `run`'s folder from step k and compares with the uninterrupted history.
+void restart_and_compare(CoupledRun& run, int domain, int k, const History& reference,
+                         const std::string& reference_iterations) {
+  run.add_set("coupler.restart_step=" + std::to_string(k));
+  run.next_launch(domain, "-restart");
+  run.start_all(false, kMemory);
+  expect_clean_finish(run);
+  const std::string log = run["coupler_node"].log();
+  EXPECT_NE(log.find("restart from step " + std::to_string(k)), std::string::npos) << log;
+  EXPECT_NE(run["structure"].log().find("stand-in restarted from step " + std::to_string(k)), std::string::npos)
+      << run["structure"].log();
+  const History h = read_history_csv((run.dir() / "history.csv").string());
+  ASSERT_EQ(h.rows(), reference.rows());
+  const double diff = history_difference(reference, h);
+  EXPECT_LE(diff, 1e-10);
+  EXPECT_EQ(slurp(run.dir() / "iterations.log"), reference_iterations) << "iterations.log differs";
+  const JsonObject s = JsonObject::read((run.dir() / "summary.json").string());
+  EXPECT_EQ(*s.find("status"), "\"completed\"");
+  EXPECT_EQ(*s.find("steps_done"), "30");
+  EXPECT_EQ(*s.find("restart_step"), std::to_string(k));
+  std::printf("restart from step %d: %zu rows, largest relative difference to the uninterrupted run %.3g\n", k,
+              h.rows(), diff);
+}
+
+}  // namespace
+
+TEST(CoupledRestart, IqnIlsRunRestartedAtStep20MatchesTheUninterruptedRun) {
+  CoupledRun run(173, with(kSets, "coupler.acceleration=\"iqn-ils\""));
+  run.start_all(false, kMemory);
+  expect_clean_finish(run);
+  const History reference = read_history_csv((run.dir() / "history.csv").string());
+  const std::string iterations = slurp(run.dir() / "iterations.log");
+  for (const char* node : {"coupler_node", "fluid_node", "structure_node"})
+    for (int k : {10, 20, 30})
+      EXPECT_TRUE(fs::exists(run.dir() / "checkpoints" / (std::string(node) + "_step_0000" + std::to_string(k) + ".bin")))
+          << node << " " << k;
+  restart_and_compare(run, 174, 20, reference, iterations);
+}
+
+TEST(CoupledRestart, AitkenRunKilledAfterItsCheckpointAndRestartedMatchesTheUninterruptedRun) {
+  const auto sets = with(kSets, "coupler.acceleration=\"aitken\"");
+  CoupledRun full(175, sets, "-full");
+  full.start_all(false, kMemory);
+  expect_clean_finish(full);
+  const History reference = read_history_csv((full.dir() / "history.csv").string());
+  const std::string iterations = slurp(full.dir() / "iterations.log");
+
+  // The same run, killed (SIGKILL, all three) once the coupler's checkpoint of step 10 exists.
+  CoupledRun run(176, sets, "-killed");
+  run.start_all(false, kMemory);
+  const fs::path marker = run.dir() / "checkpoints" / "coupler_node_step_000010.bin";
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  while (!fs::exists(marker) && std::chrono::steady_clock::now() < deadline && run["coupler_node"].running())
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  for (const char* n : {"coupler_node", "fluid", "structure"}) run[n].kill(SIGKILL);
+  ASSERT_TRUE(fs::exists(marker)) << run["coupler_node"].log();
+  const History partial = read_history_csv((run.dir() / "history.csv").string());
+  std::printf("killed after the step-10 checkpoint with %zu history lines\n", partial.rows());
+  restart_and_compare(run, 177, 10, reference, iterations);
+}
+
+TEST(CoupledRestart, MissingCheckpointAndOtherCaseAreRefusedWithTheFile) {
+  CoupledRun run(178, with(kSets, "coupler.steps=12"));
+  run.start_all(false, kMemory);
+  expect_clean_finish(run);
+
+  // No checkpoint of step 7 (every 10 steps): the coupler names the file and the steps it has.
+  run.add_set("coupler.restart_step=7");
+  run.next_launch(179, "-missing");
+  run.start_all(false, kMemory);
+  EXPECT_NE(run["coupler_node"].wait(60.0), 0);
+  EXPECT_NE(run["fluid"].wait(15.0), 0);
+  EXPECT_NE(run["structure"].wait(15.0), 0);
+  std::string log = run["coupler_node"].log();
+  EXPECT_NE(log.find("coupler_node_step_000007.bin does not exist (coupler checkpoints in"), std::string::npos) << log;
+  EXPECT_NE(log.find("checkpoints: 10)"), std::string::npos) << log;
+  JsonObject s = JsonObject::read((run.dir() / "summary.json").string());
+  EXPECT_EQ(*s.find("status"), "\"failed\"");
+
+  // Step 10 exists, but this case has another relaxation: another configuration hash.
+  run.add_set("coupler.restart_step=10");
+  run.add_set("coupler.relaxation=0.4");
+  run.next_launch(180, "-otherhash");
+  run.start_all(false, kMemory);
+  EXPECT_NE(run["coupler_node"].wait(60.0), 0);
+  EXPECT_NE(run["fluid"].wait(15.0), 0);
+  EXPECT_NE(run["structure"].wait(15.0), 0);
+  log = run["coupler_node"].log();
+  EXPECT_NE(log.find("coupler_node_step_000010.bin was written with case configuration hash"), std::string::npos)
+      << log;
+  s = JsonObject::read((run.dir() / "summary.json").string());
+  EXPECT_EQ(*s.find("status"), "\"failed\"");
+}
