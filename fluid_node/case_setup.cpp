@@ -104,7 +104,10 @@ SteadyStartResult converge_steady(EulerSolver& solver, const config::FluidSectio
     r.drop_orders = res > 0.0 && r0 > 0.0 ? std::log10(r0 / res) : 0.0;
     if (progress && it % 100 == 0)
       log::info("fluid: steady start iteration ", it, " residual ", res, " drop ", r.drop_orders, " orders");
-    if (r.drop_orders >= f.steady_residual_drop_orders || res == 0.0) break;
+    // A flow that is already steady to round-off (e.g. the free stream of a flat plate at alpha = 0)
+    // cannot drop any further: stop at the floor instead of running out the iteration limit.
+    r.at_floor = res <= f.steady_residual_floor;
+    if (r.drop_orders >= f.steady_residual_drop_orders || r.at_floor) break;
   }
   return r;
 }

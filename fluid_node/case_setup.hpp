@@ -42,9 +42,11 @@ struct SteadyStartResult {
   int iterations = 0;
   double residual = 0.0;     ///< last density residual
   double drop_orders = 0.0;  ///< log10(first / last residual)
+  bool at_floor = false;     ///< stopped at [fluid] steady_residual_floor (steady to round-off)
 };
 /// Converges `solver` from its current state with local time stepping ([fluid] steady_cfl) until
-/// the residual fell [fluid] steady_residual_drop_orders or after steady_max_iterations; a
+/// the residual fell [fluid] steady_residual_drop_orders, or reached steady_residual_floor, or after
+/// steady_max_iterations; a
 /// progress line every 100 iterations when `progress` is set. Throws std::runtime_error on a
 /// non-finite residual (naming the iteration).
 SteadyStartResult converge_steady(EulerSolver& solver, const config::FluidSection& f, bool progress);

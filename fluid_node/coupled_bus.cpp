@@ -147,7 +147,7 @@ class CoupledFluid {
       const SteadyStartResult st = converge_steady(solver_, f, true);
       log::info("fluid: steady start ", st.iterations, " iterations, residual drop ", st.drop_orders, " orders, CL ",
                 integrate_forces(solver_, ref_).cl);
-      if (st.drop_orders < f.steady_residual_drop_orders)
+      if (st.drop_orders < f.steady_residual_drop_orders && !st.at_floor)
         log::warn("fluid: the steady residual fell only ", st.drop_orders, " orders (asked for ",
                   f.steady_residual_drop_orders, "): raise [fluid] steady_max_iterations");
       solver_.set_time_levels_from_state();

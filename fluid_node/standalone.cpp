@@ -68,7 +68,7 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
 
   std::ostringstream hist;
   hist << "iteration,residual,drop_orders,cl,cd,cm\n" << std::setprecision(8);
-  double r0 = 0.0, drop = 0.0;
+  double r0 = 0.0, drop = 0.0, r_last = 0.0;
   int it = 0;
   ForceCoefficients fc;
   const auto t0 = std::chrono::steady_clock::now();
@@ -76,17 +76,18 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     const double r = solver.steady_iteration(f.steady_cfl);
     if (!std::isfinite(r)) throw std::runtime_error("fluid: the steady residual is not finite at iteration " + std::to_string(it));
     if (it == 1) r0 = r;
+    r_last = r;
     drop = r > 0.0 && r0 > 0.0 ? std::log10(r0 / r) : 0.0;
     fc = integrate_forces(solver, ref);
     hist << it << ',' << r << ',' << drop << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << '\n';
     if (it % 100 == 0) log::info("fluid: iteration ", it, " residual ", r, " drop ", drop, " orders, CL ", fc.cl);
-    if (drop >= f.steady_residual_drop_orders || r == 0.0) break;
+    if (drop >= f.steady_residual_drop_orders || r <= f.steady_residual_floor) break;  // floor: steady to round-off
   }
   it = std::min(it, f.steady_max_iterations);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log::info("fluid: steady run ", it, " iterations, residual drop ", drop, " orders, CL ", fc.cl, " CD ", fc.cd, " CM ", fc.cm,
             " (", secs, " s, ", 1e6 * secs / (it * static_cast<double>(g.points())), " us/node/iteration)");
-  if (drop < f.steady_residual_drop_orders)
+  if (drop < f.steady_residual_drop_orders && !(r_last <= f.steady_residual_floor))
     log::warn("fluid: the residual fell only ", drop, " orders in ", it, " iterations (asked for ", f.steady_residual_drop_orders,
               "): raise [fluid] steady_max_iterations");
   io::write_atomically(run_dir + "/residual_history.csv", [&](std::ostream& o) { o << hist.str(); });

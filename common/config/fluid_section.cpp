@@ -23,6 +23,7 @@ FluidSection read_fluid_section(SectionReader& r) {
   f.steady_cfl = r.get_double("steady_cfl", f.steady_cfl, {0.0, 1000.0, true, false});
   f.steady_max_iterations = static_cast<int>(r.get_int("steady_max_iterations", f.steady_max_iterations, Range::closed(1, 1000000)));
   f.steady_residual_drop_orders = r.get_double("steady_residual_drop_orders", f.steady_residual_drop_orders, {0.0, 16.0, true, false});
+  f.steady_residual_floor = r.get_double("steady_residual_floor", f.steady_residual_floor, Range::closed(0.0, 1e-3));
   f.threads = static_cast<int>(r.get_int("threads", f.threads, Range::closed(0, 1024)));
   f.write_vtk = r.get_bool("write_vtk", f.write_vtk);
   f.subiterations_per_exchange =

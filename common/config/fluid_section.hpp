@@ -26,6 +26,7 @@ struct FluidSection {
   double steady_cfl = 10.0;         ///< local-time-step Courant number of steady runs [-], (0, 1000]
   int steady_max_iterations = 3000; ///< iteration limit of steady runs [-], [1, 1000000]
   double steady_residual_drop_orders = 8.0;  ///< steady runs stop after this residual drop [orders], (0, 16]
+  double steady_residual_floor = 1.0e-12;  ///< ... or once the residual is this small (round-off: a free stream) [-], [0, 1e-3]
   int threads = 0;                  ///< OpenMP threads, 0 = OMP default [-], [0, 1024]
   bool write_vtk = true;            ///< write flow.vts and the surface files to the run folder
   // Coupled bus mode ([coupler] mode = "coupled", fluid_node/coupled_bus.cpp).

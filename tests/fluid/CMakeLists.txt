@@ -59,3 +59,9 @@ add_executable(fluid_theodorsen_tests test_theodorsen.cpp)
 target_link_libraries(fluid_theodorsen_tests PRIVATE fluid_core GTest::gtest_main)
 # The plunge cases take ~20-40 s each on one core: label verification (not unit).
 gtest_discover_tests(fluid_theodorsen_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+
+# fluid_node --steady: the round-off floor ends a flow that is steady from the start (alpha = 0).
+add_test(NAME fluid_cli_steady_floor
+         COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/steady_floor.sh $<TARGET_FILE:fluid_node>
+                 ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_steady_floor)
+set_tests_properties(fluid_cli_steady_floor PROPERTIES LABELS "unit" TIMEOUT 120)
