@@ -48,3 +48,16 @@ if(TARGET coupler_loop AND TARGET aero_transport)
   gtest_discover_tests(test_coupled_restart PROPERTIES LABELS integration TIMEOUT 300)
 endif()
 
+# scripts/run.sh with the stand-ins behind the node names: progress, postprocess, --restart,
+# and the faults (killed structure node, FAILED with NaN) (label integration).
+if(TARGET coupler_loop AND TARGET aero_transport)
+  add_executable(test_run_script test_run_script.cpp)
+  target_link_libraries(test_run_script PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+  target_compile_definitions(test_run_script PRIVATE
+    AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+    AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
+    AERO_POSTPROCESS="$<TARGET_FILE:postprocess>"
+    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_run_script coupler_node coupler_bus_standin postprocess)
+  gtest_discover_tests(test_run_script PROPERTIES LABELS integration TIMEOUT 400)
+endif()

@@ -1,0 +1,204 @@
+# Shared by scripts/run.sh and scripts/run_two_hosts.sh (sourced, not run): the command line,
+# the run folder, the fresh DDS domain and run id, live progress from the coupler's log, waiting
+# for the three nodes (stopping all when one fails), and the post-processing at the end.
+# The sourcing script defines start_node NAME LOGFILE ARGS... (start one node in the background
+# and leave its pid in $!) and may define cleanup_extra (called on every exit).
+
+launch_usage_options() {
+  cat <<'USAGE'
+  CASE.toml           case file (default configs/delta_wing_coarse.toml)
+  --out DIR           run folder (default runs/<case name>-<date>-<time>); per-node logs
+                      <node>.log, the resolved configurations, history.csv, summary.json land there
+  --structure M       structural model: corotational | von-karman | linear  (structure.model)
+  --q-psi Q           free-stream dynamic pressure [psi]  (case.dynamic_pressure_psi)
+  --set S.K=V         any other case-file override, passed to all three nodes
+  --restart RUN_DIR   continue the run in RUN_DIR (its coupler_node.resolved.toml: the case and
+  --from-step K       overrides it ran with) from its checkpoints of step K ([coupler] restart_step);
+                      history.csv / iterations.log are cut back to step K and continued; this
+                      launch's logs are <node>.restart-K.log
+  --no-postprocess    do not run scripts/postprocess.sh at the end
+  AEROELASTIC_BIN     environment: folder of the executables (default build/bin)
+USAGE
+}
+
+launch_parse() {
+  case_file="$here/configs/delta_wing_coarse.toml"
+  out=""
+  overrides=()
+  restart_dir=""
+  from_step=""
+  postprocess=1
+  case_given=0
+  while (($#)); do
+    case "$1" in
+      --out) out=$2; shift ;;
+      --structure) overrides+=(--set "structure.model=\"$2\""); shift ;;
+      --q-psi) overrides+=(--set "case.dynamic_pressure_psi=$2"); shift ;;
+      --set) overrides+=(--set "$2"); shift ;;
+      --restart) restart_dir=$2; shift ;;
+      --from-step) from_step=$2; shift ;;
+      --no-postprocess) postprocess=0 ;;
+      -h|--help) launch_help; exit 0 ;;
+      --*) echo "$script: unknown option '$1' (see --help)" >&2; exit 2 ;;
+      *) case_file=$1; case_given=1 ;;
+    esac
+    shift
+  done
+  if [ -n "$restart_dir$from_step" ]; then
+    if [ -z "$restart_dir" ] || [ -z "$from_step" ]; then
+      echo "$script: --restart RUN_DIR and --from-step K go together" >&2; exit 2
+    fi
+    if ! [[ "$from_step" =~ ^[0-9]+$ ]] || ((from_step < 1)); then
+      echo "$script: --from-step '$from_step': give a step number >= 1 with checkpoints in RUN_DIR/checkpoints" >&2; exit 2
+    fi
+    if [ ! -f "$restart_dir/coupler_node.resolved.toml" ]; then
+      echo "$script: --restart $restart_dir: no coupler_node.resolved.toml there (give the run folder of an earlier run)" >&2
+      exit 2
+    fi
+    if ((case_given)) || [ -n "$out" ]; then
+      echo "$script: --restart takes the case and the folder from RUN_DIR: leave out CASE.toml and --out" >&2; exit 2
+    fi
+    if ((${#overrides[@]})); then
+      echo "$script: warning: overrides with --restart change the configuration hash unless they repeat the run's values;" \
+           "the checkpoints are then refused" >&2
+    fi
+    out=$(cd "$restart_dir" && pwd)
+    # The resolved configuration of the run holds every key it ran with (defaults and overrides).
+    case_file="$out/coupler_node.resolved.toml"
+    # Kept aside: the nodes rewrite <node>.resolved.toml when they start.
+    cp "$case_file" "$out/restart-$from_step.case.toml"
+    case_file="$out/restart-$from_step.case.toml"
+    overrides+=(--set "coupler.restart_step=$from_step")
+    log_suffix=".restart-$from_step"
+  else
+    log_suffix=""
+  fi
+  if [ ! -f "$case_file" ]; then
+    echo "$script: case file '$case_file' not found (give e.g. configs/delta_wing_coarse.toml)" >&2
+    exit 2
+  fi
+  case_file=$(cd "$(dirname "$case_file")" && pwd)/$(basename "$case_file")
+}
+
+launch_prepare() {
+  nodes=(fluid_node structure_node coupler_node)
+  for n in "${nodes[@]}"; do
+    if [ ! -x "$bin/$n" ]; then
+      echo "$script: $bin/$n missing: setting up (scripts/setup.sh)"
+      "$here/scripts/setup.sh" || { echo "$script: setup failed" >&2; exit 1; }
+      break
+    fi
+  done
+  case_name=$(sed -n 's/^[[:space:]]*name[[:space:]]*=[[:space:]]*"\([^"]*\)".*/\1/p' "$case_file" | head -1)
+  stamp=$(date +%Y%m%d-%H%M%S)
+  [ -n "$out" ] || out="$here/runs/${case_name:-run}-$stamp"
+  mkdir -p "$out" || { echo "$script: cannot create $out" >&2; exit 1; }
+  out=$(cd "$out" && pwd)
+  # A fresh domain (1..200) and run id per run (and per restart).
+  domain=$(( (RANDOM + $$) % 200 + 1 ))
+  run_id="${case_name:-run}-$stamp-$$"
+  common=(--config "$case_file" --domain "$domain" --run-id "$run_id" --run-dir "$out" "${overrides[@]}")
+  coupler_log="$out/coupler_node$log_suffix.log"
+}
+
+declare -A pid
+progress_pid=""
+
+launch_stop_all() {
+  local k alive
+  for k in "${nodes[@]}"; do [ -n "${pid[$k]:-}" ] && kill -TERM "${pid[$k]}" 2>/dev/null; done
+  for _ in $(seq 20); do
+    alive=0
+    for k in "${nodes[@]}"; do [ -n "${pid[$k]:-}" ] && kill -0 "${pid[$k]}" 2>/dev/null && alive=1; done
+    ((alive)) || break
+    sleep 0.1
+  done
+  for k in "${nodes[@]}"; do [ -n "${pid[$k]:-}" ] && kill -KILL "${pid[$k]}" 2>/dev/null; done
+  for k in "${nodes[@]}"; do [ -n "${pid[$k]:-}" ] && wait "${pid[$k]}" 2>/dev/null; done
+  return 0
+}
+
+launch_stop_progress() {
+  if [ -n "$progress_pid" ]; then
+    for _ in $(seq 30); do kill -0 "$progress_pid" 2>/dev/null || break; sleep 0.1; done  # the last lines
+    kill "$progress_pid" 2>/dev/null
+    wait "$progress_pid" 2>/dev/null
+    progress_pid=""
+    sleep 0.1
+  fi
+}
+
+launch_cleanup() {
+  launch_stop_all
+  launch_stop_progress
+  if declare -F cleanup_extra >/dev/null; then cleanup_extra; fi
+}
+
+# Starts the three nodes (start_node of the sourcing script) and the live progress display.
+launch_start() {
+  echo "$script: case $case_file, run folder $out, DDS domain $domain, run id $run_id"
+  trap 'echo "$script: interrupted: stopping the nodes"; launch_cleanup; exit 130' INT TERM
+  : >"$coupler_log"
+  for n in "${nodes[@]}"; do
+    start_node "$n" "$out/$n$log_suffix.log" "${common[@]}"
+    pid[$n]=$!
+  done
+  # Progress on the terminal, as the coupler logs it (docs/coupling.md section 5): step, time,
+  # TE tip displacement, subiterations, residuals; warnings and errors. The per-node logs stay
+  # whole; tail ends by itself once the coupler has exited (--pid).
+  tail -n +1 -F --pid="${pid[coupler_node]}" "$coupler_log" 2>/dev/null > >(
+    grep --line-buffered -E '\[coupler_node\] (INFO  (step [0-9]+ |restart|coupled run|mapping built)|WARN|ERROR)|^coupler_node: error:' |
+      sed -u 's/^[^ ]* \[coupler_node\] \(INFO  \)\{0,1\}/  /') &
+  progress_pid=$!
+}
+
+# Waits for the nodes; on the first failure stops the others and exits with its code and message.
+launch_wait() {
+  local remaining=("${nodes[@]}") still n m rc msg alive
+  while ((${#remaining[@]})); do
+    wait -n "${pid[@]}" 2>/dev/null
+    still=()
+    for n in "${remaining[@]}"; do
+      if kill -0 "${pid[$n]}" 2>/dev/null; then still+=("$n"); continue; fi
+      wait "${pid[$n]}"; rc=$?
+      if ((rc != 0)); then
+        msg=$(grep -m1 "^$n: error:" "$out/$n$log_suffix.log" || true)
+        if [ -z "$msg" ]; then
+          if ((rc > 128)); then msg="killed by signal $((rc - 128))"; else msg=$(tail -n 1 "$out/$n$log_suffix.log"); fi
+        fi
+        # Give the others a liveliness lease (and a little) to notice and exit, then stop them.
+        for _ in $(seq 80); do
+          alive=0
+          for m in "${nodes[@]}"; do kill -0 "${pid[$m]}" 2>/dev/null && alive=1; done
+          ((alive)) || break
+          sleep 0.1
+        done
+        launch_cleanup
+        echo "$script: $n failed (exit $rc): $msg" >&2
+        # The coupler's reason names the node that failed first (it aborted the others).
+        if [ "$n" != coupler_node ]; then
+          local c; c=$(grep -m1 "^coupler_node: error:" "$coupler_log" || true)
+          [ -n "$c" ] && echo "$script: $c" >&2
+        fi
+        echo "$script: logs in $out" >&2
+        exit "$rc"
+      fi
+    done
+    remaining=("${still[@]}")
+  done
+  launch_stop_progress
+  trap - INT TERM
+}
+
+launch_finish() {
+  if declare -F cleanup_extra >/dev/null; then cleanup_extra; fi
+  echo "$script: all three nodes finished cleanly; logs and results in $out"
+  if grep -q '"status": "completed"' "$out/summary.json" 2>/dev/null; then
+    if ((postprocess)); then
+      echo "$script: post-processing (scripts/postprocess.sh $out)"
+      AEROELASTIC_BIN="$bin" "$here/scripts/postprocess.sh" "$out" ||
+        echo "$script: warning: scripts/postprocess.sh failed (exit $?); the run itself completed" >&2
+    fi
+  fi
+  exit 0
+}

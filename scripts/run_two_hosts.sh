@@ -1,0 +1,104 @@
+#!/usr/bin/env bash
+# The three-node run of scripts/run.sh on two "hosts": two Linux network namespaces joined by a
+# veth pair, with unicast DDS between them (configs/dds/two_hosts.xml.template; no multicast).
+#   host A (namespace aero-a-PID, 10.201.0.1/24 on the veth):  fluid_node
+#   host B (namespace aero-b-PID, 10.201.0.2/24 on the veth):  structure_node, coupler_node
+# Each namespace has only its loopback and its end of the veth pair, so DDS traffic can only take
+# the veth pair (and loopback); the profiles name the veth addresses only. Needs root (ip netns).
+#
+#   scripts/run_two_hosts.sh [the options of scripts/run.sh]
+#   AERO_TWO_HOSTS_NET   environment: the /24 prefix of the pair (default 10.201.0)
+#
+# The run folder also gets the two profiles made from the template (dds-host-a.xml,
+# dds-host-b.xml). The namespaces are removed on every exit (end, failure, Ctrl-C).
+# README, "Two hosts", says how to do the same on two real machines.
+set -uo pipefail
+
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+script=run_two_hosts.sh
+bin="${AEROELASTIC_BIN:-$here/build/bin}"
+# shellcheck source=launch_lib.sh
+. "$here/scripts/launch_lib.sh"
+
+launch_help() {
+  sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  launch_usage_options
+}
+
+launch_parse "$@"
+
+if [ "$(id -u)" != 0 ]; then
+  echo "$script: needs root to create network namespaces (ip netns); run it as root or use scripts/run.sh" >&2
+  exit 77
+fi
+if ! command -v ip >/dev/null 2>&1; then
+  echo "$script: the 'ip' command (iproute2) is missing: apt-get install iproute2" >&2
+  exit 77
+fi
+
+net=${AERO_TWO_HOSTS_NET:-10.201.0}
+addr_a="$net.1"
+addr_b="$net.2"
+ns_a="aero-a-$$"
+ns_b="aero-b-$$"
+veth_a="aeroa$$"
+veth_b="aerob$$"
+veth_a=${veth_a:0:15}
+veth_b=${veth_b:0:15}
+
+# What crossed the veth pair (host A's end), once, before the namespaces go.
+veth_reported=0
+report_veth() {
+  ((veth_reported)) && return 0
+  veth_reported=1
+  local stats
+  stats=$(ip -n "$ns_a" -s -o link show "$veth_a" 2>/dev/null) || return 0
+  # -o -s: "... RX: bytes packets ... \    BYTES PACKETS ... TX: ... \    BYTES PACKETS ..."
+  echo "$stats" | awk -v s="$script" '{ n = split($0, f, "\\\\"); split(f[n - 2], rx, " "); split(f[n], tx, " ");
+    printf "%s: veth pair (host A end): %s bytes / %s packets received, %s bytes / %s packets sent\n", s, rx[1], rx[2], tx[1], tx[2] }'
+}
+
+cleanup_extra() {
+  report_veth
+  ip netns del "$ns_a" 2>/dev/null
+  ip netns del "$ns_b" 2>/dev/null
+  ip link del "$veth_a" 2>/dev/null
+  return 0
+}
+trap 'launch_cleanup' EXIT
+
+setup_net() {
+  ip netns add "$ns_a" && ip netns add "$ns_b" &&
+    ip link add "$veth_a" type veth peer name "$veth_b" &&
+    ip link set "$veth_a" netns "$ns_a" && ip link set "$veth_b" netns "$ns_b" &&
+    ip -n "$ns_a" addr add "$addr_a/24" dev "$veth_a" && ip -n "$ns_b" addr add "$addr_b/24" dev "$veth_b" &&
+    ip -n "$ns_a" link set lo up && ip -n "$ns_b" link set lo up &&
+    ip -n "$ns_a" link set "$veth_a" up && ip -n "$ns_b" link set "$veth_b" up
+}
+if ! err=$(setup_net 2>&1); then
+  echo "$script: cannot build the two namespaces (ip netns / veth): $err" >&2
+  echo "$script: (in a container this needs CAP_SYS_ADMIN and CAP_NET_ADMIN)" >&2
+  exit 77
+fi
+
+launch_prepare
+
+template="$here/configs/dds/two_hosts.xml.template"
+profile_a="$out/dds-host-a.xml"
+profile_b="$out/dds-host-b.xml"
+sed -e "s/@LOCAL_ADDRESS@/$addr_a/g" -e "s/@PEER_ADDRESS@/$addr_b/g" "$template" >"$profile_a" &&
+  sed -e "s/@LOCAL_ADDRESS@/$addr_b/g" -e "s/@PEER_ADDRESS@/$addr_a/g" "$template" >"$profile_b" ||
+  { echo "$script: cannot write the DDS profiles into $out" >&2; exit 1; }
+echo "$script: host A = namespace $ns_a ($addr_a): fluid_node; host B = namespace $ns_b ($addr_b): structure_node, coupler_node"
+
+# fluid_node on host A, the others on host B, each with its host's profile.
+start_node() {
+  local n=$1 log=$2 ns=$ns_b profile=$profile_b
+  shift 2
+  if [ "$n" = fluid_node ]; then ns=$ns_a; profile=$profile_a; fi
+  ip netns exec "$ns" "$bin/$n" "$@" --dds-profile "$profile" >"$log" 2>&1 &
+}
+
+launch_start
+launch_wait
+launch_finish

@@ -1,0 +1,212 @@
+// scripts/run.sh as users run it, with the analytic stand-ins (standin_node.cpp, NOT solvers)
+// behind the fluid_node and structure_node names (wrapper scripts in a temporary bin folder;
+// AEROELASTIC_BIN points there): live progress, post-processing on completion, --restart,
+// and the faults of issue 7:
+//  - the structure node killed mid-run (SIGKILL): the coupler and the fluid node stop by
+//    themselves within the liveliness lease (+1 s), run.sh names structure_node, exits
+//    non-zero, and no process of the run is left;
+//  - a node that reports FAILED (a NaN pressure): the run stops, run.sh prints the node's
+//    message, and the coupler's summary.json says "failed" with it.
+// A TEST OF THE LAUNCH SCRIPT AND THE COUPLER'S FAULT HANDLING, NOT OF THE PHYSICS.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "../integration/process.hpp"
+#include "coupler_node/loop/json_object.hpp"
+#include "coupler_node/postprocess/history_csv.hpp"
+
+using aero::test::Process;
+using namespace aero::coupler;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+/// A bin folder whose fluid_node / structure_node are the stand-ins (extra arguments from the
+/// environment variables AERO_STANDIN_FLUID_ARGS / AERO_STANDIN_STRUCTURE_ARGS).
+class StandInBin {
+ public:
+  StandInBin() : dir_(fs::temp_directory_path() / ("aero_standin_bin_" + std::to_string(::getpid()))) {
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    fs::create_symlink(AERO_COUPLER_NODE, dir_ / "coupler_node");
+    fs::create_symlink(AERO_POSTPROCESS, dir_ / "postprocess");
+    wrapper("fluid_node", "--role fluid $AERO_STANDIN_FLUID_ARGS");
+    wrapper("structure_node", "--role structure --memory 0.5 $AERO_STANDIN_STRUCTURE_ARGS");
+  }
+  ~StandInBin() { fs::remove_all(dir_); }
+  [[nodiscard]] const fs::path& dir() const { return dir_; }
+
+ private:
+  void wrapper(const std::string& name, const std::string& args) {
+    const fs::path p = dir_ / name;
+    std::ofstream f(p);
+    f << "#!/bin/sh\nexec " << AERO_STANDIN << " " << args << " \"$@\"\n";
+    f.close();
+    fs::permissions(p, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec);
+  }
+  fs::path dir_;
+};
+
+struct ScriptRun {
+  int code = -1;
+  std::string output;
+};
+
+ScriptRun run_sh(const StandInBin& bin, const std::vector<std::string>& args, double timeout_s,
+                 const std::string& fluid_args = "", const std::string& structure_args = "") {
+  ::setenv("AEROELASTIC_BIN", bin.dir().c_str(), 1);
+  ::setenv("AERO_STANDIN_FLUID_ARGS", fluid_args.c_str(), 1);
+  ::setenv("AERO_STANDIN_STRUCTURE_ARGS", structure_args.c_str(), 1);
+  std::vector<std::string> a = {AERO_SOURCE_DIR "/scripts/run.sh"};
+  a.insert(a.end(), args.begin(), args.end());
+  const fs::path log = bin.dir() / ("terminal-" + std::to_string(std::rand()) + ".log");
+  ScriptRun r;
+  {
+    Process p("/bin/bash", a, log.string());
+    r.code = p.wait(timeout_s);
+    r.output = p.log();
+  }
+  return r;
+}
+
+std::vector<std::string> case_args(const fs::path& out, std::vector<std::string> sets) {
+  std::vector<std::string> a = {"--out", out.string(), "--set", "coupler.mode=coupled", "--set", "coupler.dt_s=1.0e-3",
+                                "--set", "coupler.relative_tolerance=1.0e-9", "--set",
+                                "coupler.absolute_tolerance_m=1.0e-18", "--set", "coupler.max_subiterations=30"};
+  for (const auto& s : sets) {
+    a.push_back("--set");
+    a.push_back(s);
+  }
+  return a;
+}
+
+fs::path fresh_out(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("aero_run_sh_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+/// Seconds since the epoch of a log line's timestamp (log/log.hpp: 2026-12-14T23:19:04.123Z ...).
+double stamp_of(const std::string& log, const std::string& marker) {
+  const auto at = log.find(marker);
+  if (at == std::string::npos) return NAN;
+  const auto bol = log.rfind('\n', at);
+  const std::string line = log.substr(bol == std::string::npos ? 0 : bol + 1, 23);
+  std::tm tm{};
+  int ms = 0;
+  if (std::sscanf(line.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d.%3d", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour,
+                  &tm.tm_min, &tm.tm_sec, &ms) != 7)
+    return NAN;
+  tm.tm_year -= 1900;
+  tm.tm_mon -= 1;
+  return static_cast<double>(timegm(&tm)) + ms * 1e-3;
+}
+
+/// Processes whose command line names `needle` (the run folder): none must be left.
+std::vector<std::string> processes_naming(const std::string& needle) {
+  std::vector<std::string> found;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string pid = e.path().filename().string();
+    if (pid.find_first_not_of("0123456789") != std::string::npos || pid == std::to_string(::getpid())) continue;
+    std::ifstream f(e.path() / "cmdline");
+    std::string cmd((std::istreambuf_iterator<char>(f)), {});
+    for (auto& c : cmd)
+      if (c == '\0') c = ' ';
+    if (cmd.find(needle) != std::string::npos) found.push_back(pid + ": " + cmd);
+  }
+  return found;
+}
+
+}  // namespace
+
+TEST(RunScript, ShowsProgressPostprocessesAndRestartsTheRunFolder) {
+  StandInBin bin;
+  const fs::path out = fresh_out("restart");
+  const ScriptRun a = run_sh(bin, case_args(out, {"coupler.steps=30", "coupler.checkpoint_interval=10",
+                                                  "coupler.progress_interval=5"}),
+                             180.0);
+  ASSERT_EQ(a.code, 0) << a.output;
+  // The coupler's progress lines, live on the terminal (timestamps and level stripped).
+  EXPECT_NE(a.output.find("\n  step 5  t = 0.005 s  TE tip"), std::string::npos) << a.output;
+  EXPECT_NE(a.output.find("\n  step 30  t = 0.03 s  TE tip"), std::string::npos) << a.output;
+  EXPECT_NE(a.output.find("run.sh: post-processing (scripts/postprocess.sh " + out.string() + ")"), std::string::npos)
+      << a.output;
+  const History reference = read_history_csv((out / "history.csv").string());
+  const std::string first_log = slurp(out / "coupler_node.log");
+
+  const ScriptRun b = run_sh(bin, {"--restart", out.string(), "--from-step", "20", "--no-postprocess"}, 180.0);
+  ASSERT_EQ(b.code, 0) << b.output;
+  EXPECT_NE(b.output.find("restart from step 20"), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("\n  step 25  t = 0.025 s  TE tip"), std::string::npos) << b.output;
+  EXPECT_EQ(b.output.find("\n  step 15  t ="), std::string::npos) << b.output;
+  EXPECT_EQ(slurp(out / "coupler_node.log"), first_log) << "the first launch's log was changed";
+  EXPECT_TRUE(fs::exists(out / "coupler_node.restart-20.log"));
+  const History h = read_history_csv((out / "history.csv").string());
+  ASSERT_EQ(h.rows(), reference.rows());
+  double worst = 0.0;
+  for (std::size_t c = 0; c < h.columns.size(); ++c)
+    for (std::size_t r = 0; r < h.rows(); ++r)
+      worst = std::max(worst, std::abs(h.values[c][r] - reference.values[c][r]) /
+                                  std::max(std::abs(reference.values[c][r]), 1e-300));
+  EXPECT_LE(worst, 1e-10);
+  std::printf("run.sh --restart --from-step 20: largest relative difference to the uninterrupted run %.3g\n", worst);
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
+
+TEST(RunScript, KilledStructureNodeStopsTheOthersWithinTheLeaseAndNamesIt) {
+  StandInBin bin;
+  const fs::path out = fresh_out("killed");
+  const double lease_s = 2.0;
+  const ScriptRun r = run_sh(bin, case_args(out, {"coupler.steps=100000", "coupler.liveliness_lease_s=2.0"}), 120.0,
+                             "", "--die-at-step 5");
+  EXPECT_NE(r.code, 0) << r.output;
+  EXPECT_NE(r.output.find("run.sh: structure_node failed (exit 137): killed by signal 9"), std::string::npos)
+      << r.output;
+  const std::string coupler = slurp(out / "coupler_node.log"), fluid = slurp(out / "fluid_node.log");
+  EXPECT_NE(coupler.find("lost structure_node"), std::string::npos) << coupler;
+  // Each of the others noticed by itself (exit before run.sh would stop it) within the lease + 1 s.
+  const double t_kill = stamp_of(slurp(out / "structure_node.log"), "stand-in killing itself");
+  const double t_coupler = stamp_of(coupler, "lost structure_node");
+  const double t_fluid = stamp_of(fluid, "aborted");
+  EXPECT_LE(t_coupler - t_kill, lease_s + 1.0) << coupler;
+  EXPECT_LE(t_fluid - t_kill, lease_s + 1.0) << fluid;
+  const JsonObject s = JsonObject::read((out / "summary.json").string());
+  EXPECT_EQ(*s.find("status"), "\"failed\"");
+  EXPECT_NE(s.find("message")->find("lost structure_node"), std::string::npos) << *s.find("message");
+  EXPECT_TRUE(processes_naming(out.string()).empty()) << processes_naming(out.string()).front();
+  std::printf("structure_node killed: coupler noticed after %.2f s, fluid after %.2f s (lease %.1f s)\n",
+              t_coupler - t_kill, t_fluid - t_kill, lease_s);
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
+
+TEST(RunScript, NodeReportingNaNStopsTheRunWithItsMessage) {
+  StandInBin bin;
+  const fs::path out = fresh_out("nan");
+  const ScriptRun r = run_sh(bin, case_args(out, {"coupler.steps=20"}), 120.0, "--nan-at-step 4");
+  EXPECT_NE(r.code, 0) << r.output;
+  const std::string what = "NaN pressure jump at step 4, subiteration 1, fluid point";
+  EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
+  const JsonObject s = JsonObject::read((out / "summary.json").string());
+  EXPECT_EQ(*s.find("status"), "\"failed\"");
+  EXPECT_NE(s.find("message")->find("fluid_node failed at step 4 subiteration 1: " + std::string("fluid_node (stand-in): ") + what),
+            std::string::npos)
+      << *s.find("message");
+  EXPECT_EQ(*s.find("steps_done"), "3");
+  EXPECT_TRUE(processes_naming(out.string()).empty()) << processes_naming(out.string()).front();
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
