@@ -355,6 +355,29 @@ Vec24 corotational_deformation(const ElementFrame& frame0, const CorotationalNod
 
 namespace {
 
+// K += B^T K_l B using the structure of B: the translation rows (6a..6a+2) depend on the 12
+// translations only, the rotation rows of node a on the translations and on node a's own
+// rotation increment (3 x 3 block G_a). Half the flops of the dense 24 x 24 x 24 products.
+void add_material_stiffness(const Mat24& Kl, const Mat24& B, Mat24& K) {
+  Eigen::Matrix<double, 24, 12> BT;
+  for (int j = 0; j < 12; ++j) BT.col(j) = B.col(translation_dof(j));
+  const Eigen::Matrix<double, 24, 12> KBT = Kl * BT;
+  const Mat12 KTT = BT.transpose() * KBT;
+  Eigen::Matrix3d G[4];
+  for (int a = 0; a < 4; ++a) G[a] = B.block<3, 3>(6 * a + 3, 6 * a + 3);
+  for (int a = 0; a < 4; ++a) {
+    for (int b = 0; b < 4; ++b) K.block<3, 3>(6 * a, 6 * b) += KTT.block<3, 3>(3 * a, 3 * b);
+    // (rotation a, translation) block: G_a^T (K_l B_T)_{rot a} + B_T^T K_l (0, G_a) = the same, both sides.
+    const Eigen::Matrix<double, 3, 12> X = G[a].transpose() * KBT.middleRows<3>(6 * a + 3);
+    for (int b = 0; b < 4; ++b) {
+      K.block<3, 3>(6 * a + 3, 6 * b) += X.middleCols<3>(3 * b);
+      K.block<3, 3>(6 * b, 6 * a + 3) += X.middleCols<3>(3 * b).transpose();
+    }
+    for (int b = 0; b < 4; ++b)
+      K.block<3, 3>(6 * a + 3, 6 * b + 3).noalias() += G[a].transpose() * Kl.block<3, 3>(6 * a + 3, 6 * b + 3) * G[b];
+  }
+}
+
 template <bool kJets>
 double element(const ElementFrame& frame0, const Mat24& K_local, const CorotationalNodes& nodes, Vec24& f, Mat24* K,
                Mat24* B_out, bool spin_correction) {
@@ -370,8 +393,12 @@ double element(const ElementFrame& frame0, const Mat24& K_local, const Corotatio
   const Vec24 fl = K_local * d;
   f.noalias() = B.transpose() * fl;
   if (K) {
-    const Mat24 KlB = K_local * B;
-    K->noalias() += B.transpose() * KlB;
+    if constexpr (kJets) {
+      const Mat24 KlB = K_local * B;
+      K->noalias() += B.transpose() * KlB;
+    } else {
+      add_material_stiffness(K_local, B, *K);
+    }
     for (int a = 0; a < 4 && spin_correction; ++a) {
       const Eigen::Vector3d m = f.segment<3>(6 * a + 3);
       // -1/2 [m]x on the rotation block of node a.

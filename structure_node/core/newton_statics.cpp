@@ -7,13 +7,17 @@
 
 namespace aero::structure {
 
+namespace {
+constexpr double kStagnationFactor = 10.0;  // largest |r| / tolerance accepted as round-off stagnation
+}  // namespace
+
 NewtonSolver::NewtonSolver(const NonlinearShellModel& model, NewtonOptions options)
     : model_(model), opt_(options), K_(model.base().make_matrix()) {}
 
 NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual, Eigen::VectorXd* accumulated) {
   NewtonReport rep;
   Eigen::VectorXd r(model_.n_free()), dq;
-  double e0 = 0.0, e_last = 0.0;
+  double e0 = 0.0, e_last = 0.0, rn_prev = std::numeric_limits<double>::infinity();
   for (int it = 0;; ++it) {
     const NewtonSolver::Scale sc = residual(s, r, &K_);
     const double floor = opt_.roundoff_factor * std::numeric_limits<double>::epsilon() * sc.magnitude;
@@ -27,11 +31,23 @@ NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual, Eigen:
       return rep;
     }
     const bool force_ok = rn <= scale;
+    const bool energy_ok = it > 0 && e_last <= opt_.energy_tol * std::max(e0, e_scale_);
     // At the round-off floor nothing more can be gained (the energy norm is then round-off too).
-    if (force_ok && (it == 0 || e_last <= opt_.energy_tol * std::max(e0, e_scale_) || rn <= floor)) {
+    if (force_ok && (it == 0 || energy_ok || rn <= floor)) {
       rep.converged = true;
       return rep;
     }
+    // Stagnation at round-off: the increments are below the energy tolerance, the residual has
+    // stopped decreasing (it falls quadratically while there is accuracy to gain) and it is within
+    // kStagnationFactor of the force tolerance. The floor estimate above can miss the round-off of
+    // large cancelling terms (von Karman membrane forces of the baseline wing near 1 psi: |r|
+    // wanders at 8e-8 N with |dq.r| 1e-18 J, 1e-3 of its tolerance, against a 7.5e-8 N tolerance).
+    if (energy_ok && it >= 2 && rn >= 0.5 * rn_prev && rn <= kStagnationFactor * scale) {
+      rep.converged = true;
+      rep.stagnated = true;
+      return rep;
+    }
+    rn_prev = rn;
     if (it == opt_.max_iterations) {
       std::ostringstream o;
       o << "no convergence in " << it << " iterations (|r| = " << rn << " N, tolerance " << scale

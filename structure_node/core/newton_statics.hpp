@@ -8,7 +8,8 @@
 // norm |dq . r| <= energy_tol * |dq_0 . r_0| of the last increment (Bathe, "Finite Element
 // Procedures", 1996, Sec. 8.4.3), |dq_0 . r_0| being the largest first-iteration energy this solver
 // has seen (so that cut, small load steps are not held to a tighter standard than large ones,
-// whose first energy scales with the square of the step).
+// whose first energy scales with the square of the step). A residual that stagnates within 10x
+// the force tolerance while the energy norm is met is accepted as round-off (report.stagnated).
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -35,6 +36,9 @@ struct NewtonReport {
   int iterations = 0;
   double residual_n = 0.0;   ///< final |r| [N]
   double force_scale = 0.0;  ///< |f_ext| used in the test [N]
+  /// Converged by stagnation at round-off: energy norm below its tolerance, |r| no longer
+  /// decreasing and within 10 times the force tolerance (newton_statics.cpp).
+  bool stagnated = false;
   std::string failure;       ///< why it did not converge
 };
 
