@@ -244,3 +244,41 @@ TEST(VonKarmanDeltaWing, CoarseWingConvergesToOnePsiAndStiffens) {
     last_secant = secant;
   }
 }
+
+TEST(SzeLiuLo, SlitAnnularPlateUnderEndLineForceWithinTwoPercent) {
+  // Sze, Liu & Lo (2004), slit annular plate (values in ../shared/reference/benchmarks.md, their
+  // ABAQUS S4R 10 x 80 results): inner radius 6, outer 10, h = 0.03, E = 21e6, nu = 0; the plate is
+  // cut along the radius at theta = 0; one side of the slit clamped, the other loaded by a
+  // transverse (fixed-direction) line force of q_max = 0.8 per unit length. Transverse
+  // displacements W_A (inner radius) and W_B (outer radius) of the loaded edge, co-rotational
+  // model, nr x ntheta = 10 x 80 elements like the reference.
+  const double Ri = 6.0, Ro = 10.0, h = 0.03, E = 21e6, q_max = 0.8;
+  const int nr = 10, nt = 80;
+  ShellMesh mesh = rectangle_mesh(Ro - Ri, 2.0 * M_PI, nr, nt);  // (r - Ri, theta)
+  for (auto& x : mesh.nodes_m) {
+    const double r = Ri + x.x(), t = x.y();
+    x = Eigen::Vector3d(r * std::cos(t), r * std::sin(t), 0.0);
+  }
+  for (int i = 0; i <= nr; ++i) mesh.clamped_nodes.push_back(i);  // theta = 0 side of the slit
+  const LinearShellModel lm = LinearShellModel::clamped(mesh, ShellMaterial{E, 0.0, h, 1.0}, {});
+  const NonlinearShellModel m(lm, ModelKind::corotational);
+  const int loaded0 = nt * (nr + 1);  // theta = 2 pi side, node A (r = Ri) ... node B (r = Ro)
+  LoadCase load;
+  load.nodal = Eigen::VectorXd::Zero(m.n_free());
+  const double dr = (Ro - Ri) / nr;
+  for (int i = 0; i <= nr; ++i)
+    load.nodal(lm.dofs().equation(loaded0 + i, 2)) = q_max * dr * ((i == 0 || i == nr) ? 0.5 : 1.0);
+  const double lf[5] = {0.1, 0.2, 0.5, 0.8, 1.0};
+  const double wa_ref[5] = {4.277, 6.725, 10.468, 12.642, 13.891};
+  const double wb_ref[5] = {5.876, 9.160, 13.768, 16.202, 17.528};
+  LoadStepping st;
+  st.max_increment = 0.05;
+  const auto steps = solve_static_path(m, load, std::vector<double>(lf, lf + 5), {}, st);
+  for (int k = 0; k < 5; ++k) {
+    const double wa = steps[k].state.q(6 * loaded0 + 2), wb = steps[k].state.q(6 * (loaded0 + nr) + 2);
+    std::printf("P/Pmax %.2f: W_A %.4f (ref %.3f, %+.2f%%), W_B %.4f (ref %.3f, %+.2f%%), %d iterations so far\n", lf[k],
+                wa, wa_ref[k], 100 * (wa / wa_ref[k] - 1), wb, wb_ref[k], 100 * (wb / wb_ref[k] - 1), steps[k].iterations);
+    EXPECT_NEAR(wa, wa_ref[k], 0.02 * wa_ref[k]) << "P/Pmax " << lf[k];
+    EXPECT_NEAR(wb, wb_ref[k], 0.02 * wb_ref[k]) << "P/Pmax " << lf[k];
+  }
+}
