@@ -240,8 +240,9 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
         }
         case CommandKind::stop: {
           std::ostringstream msg;
-          msg << model_kind << " structure: " << committed << " steps committed, " << subiterations
-              << " subiterations, " << newton_total << " Newton iterations, " << checkpoints << " checkpoints";
+          msg << model_kind << " structure: committed through step " << committed << "; this process: "
+              << subiterations << " subiterations, " << newton_total << " Newton iterations, " << checkpoints
+              << " checkpoints, " << std::chrono::duration<double>(Clock::now() - t_start).count() << " s";
           link.report(c, NodeState::stopped, msg.str());
           link.flush(setup.timeout_s);
           log::info("coupled mode done: ", msg.str(), "; stopping (", c.reason, ")");

@@ -225,6 +225,8 @@ TEST(StructureNodeCoupledBus, MatchesInProcessStepperRepeatsExactlyAndRestartsFr
       expect_same(a, ref.subiterate(p2), "step " + std::to_string(step) + " sub 2");
       EXPECT_GT(a.status.iterations, 0);
       EXPECT_GT(max_uz(a), 0.0);
+      std::printf("step %d, p = %g Pa: %d Newton iterations, |r| = %.3g N, max u_z = %.6g m\n", step, p2[0],
+                  a.status.iterations, a.status.residual, max_uz(a));
       c.commit(step);
       ref.stepper->commit();
     }
@@ -245,7 +247,7 @@ TEST(StructureNodeCoupledBus, MatchesInProcessStepperRepeatsExactlyAndRestartsFr
     c.commit(5);
     c.stop(5);
     EXPECT_EQ(c.wait(), 0) << c.log();
-    EXPECT_NE(c.log().find("5 steps committed, 11 subiterations"), std::string::npos) << c.log();
+    EXPECT_NE(c.log().find("committed through step 5; this process: 11 subiterations"), std::string::npos) << c.log();
     // vtk_interval = 2: the deformed wing after steps 2 and 4 only.
     EXPECT_TRUE(fs::exists(dir / "structure_step_000002.vtu"));
     EXPECT_TRUE(fs::exists(dir / "structure_step_000004.vtu"));
