@@ -27,31 +27,36 @@ struct Jet {
     j.g(i) = 1.0;
     return j;
   }
+  /// Uninitialised gradient and Hessian (for the operators below, which write every entry).
+  struct Uninitialised {};
+  explicit Jet(Uninitialised) : g(), H() {}
 };
 
+// The operators write each entry once in plain loops over the fixed size (no zero-filling of
+// temporaries, no out-of-line outer products): the co-rotational element's cost is mostly here.
 template <int N> Jet<N> operator+(const Jet<N>& a, const Jet<N>& b) {
-  Jet<N> r;
+  Jet<N> r{typename Jet<N>::Uninitialised{}};
   r.v = a.v + b.v;
   r.g = a.g + b.g;
   r.H = a.H + b.H;
   return r;
 }
 template <int N> Jet<N> operator-(const Jet<N>& a, const Jet<N>& b) {
-  Jet<N> r;
+  Jet<N> r{typename Jet<N>::Uninitialised{}};
   r.v = a.v - b.v;
   r.g = a.g - b.g;
   r.H = a.H - b.H;
   return r;
 }
 template <int N> Jet<N> operator-(const Jet<N>& a) {
-  Jet<N> r;
+  Jet<N> r{typename Jet<N>::Uninitialised{}};
   r.v = -a.v;
   r.g = -a.g;
   r.H = -a.H;
   return r;
 }
 template <int N> Jet<N> operator*(double s, const Jet<N>& a) {
-  Jet<N> r;
+  Jet<N> r{typename Jet<N>::Uninitialised{}};
   r.v = s * a.v;
   r.g = s * a.g;
   r.H = s * a.H;
@@ -60,12 +65,12 @@ template <int N> Jet<N> operator*(double s, const Jet<N>& a) {
 template <int N> Jet<N> operator*(const Jet<N>& a, double s) { return s * a; }
 /// Product rule to second order: (ab)'' = a b'' + b a'' + a' b'^T + b' a'^T.
 template <int N> Jet<N> operator*(const Jet<N>& a, const Jet<N>& b) {
-  Jet<N> r;
+  Jet<N> r{typename Jet<N>::Uninitialised{}};
   r.v = a.v * b.v;
-  r.g = a.v * b.g + b.v * a.g;
-  r.H.noalias() = a.v * b.H + b.v * a.H;
-  r.H.noalias() += a.g * b.g.transpose();
-  r.H.noalias() += b.g * a.g.transpose();
+  for (int i = 0; i < N; ++i) r.g(i) = a.v * b.g(i) + b.v * a.g(i);
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i)
+      r.H(i, j) = a.v * b.H(i, j) + b.v * a.H(i, j) + a.g(i) * b.g(j) + b.g(i) * a.g(j);
   return r;
 }
 template <int N> Jet<N>& operator+=(Jet<N>& a, const Jet<N>& b) {
@@ -77,11 +82,11 @@ template <int N> Jet<N>& operator+=(Jet<N>& a, const Jet<N>& b) {
 
 /// Chain rule of a scalar function f with f(a.v) = f0, f'(a.v) = f1, f''(a.v) = f2.
 template <int N> Jet<N> chain(const Jet<N>& a, double f0, double f1, double f2) {
-  Jet<N> r;
+  Jet<N> r{typename Jet<N>::Uninitialised{}};
   r.v = f0;
-  r.g = f1 * a.g;
-  r.H.noalias() = f1 * a.H;
-  r.H.noalias() += f2 * (a.g * a.g.transpose());
+  for (int i = 0; i < N; ++i) r.g(i) = f1 * a.g(i);
+  for (int j = 0; j < N; ++j)
+    for (int i = 0; i < N; ++i) r.H(i, j) = f1 * a.H(i, j) + f2 * a.g(i) * a.g(j);
   return r;
 }
 
