@@ -61,3 +61,15 @@ if(TARGET coupler_loop AND TARGET aero_transport)
   add_dependencies(test_run_script coupler_node coupler_bus_standin postprocess)
   gtest_discover_tests(test_run_script PROPERTIES LABELS integration TIMEOUT 400)
 endif()
+
+# The real physics nodes in the coupled mode through scripts/run.sh: restart and faults
+# (label integration; skipped while the nodes do not run that mode).
+if(TARGET coupler_loop AND TARGET fluid_node AND TARGET structure_node)
+  add_executable(test_real_nodes_coupled test_real_nodes_coupled.cpp)
+  target_link_libraries(test_real_nodes_coupled PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+  target_compile_definitions(test_real_nodes_coupled PRIVATE
+    AERO_BIN_DIR="$<TARGET_FILE_DIR:coupler_node>"
+    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_real_nodes_coupled coupler_node fluid_node structure_node)
+  gtest_discover_tests(test_real_nodes_coupled PROPERTIES LABELS integration TIMEOUT 600)
+endif()

@@ -7,6 +7,7 @@
 // Reference: the uninterrupted run of the same case. The restarted run repeats the same
 // floating-point operations on restored copies of the same numbers, so its history should equal
 // the uninterrupted one exactly; 1e-10 relative (issue 7) is asserted and the difference printed.
+// DDS domains 160..167: used by no other test.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -93,7 +94,7 @@ void restart_and_compare(CoupledRun& run, int domain, int k, const History& refe
 }  // namespace
 
 TEST(CoupledRestart, IqnIlsRunRestartedAtStep20MatchesTheUninterruptedRun) {
-  CoupledRun run(173, with(kSets, "coupler.acceleration=\"iqn-ils\""));
+  CoupledRun run(160, with(kSets, "coupler.acceleration=\"iqn-ils\""));
   run.start_all(false, kMemory);
   expect_clean_finish(run);
   const History reference = read_history_csv((run.dir() / "history.csv").string());
@@ -102,19 +103,19 @@ TEST(CoupledRestart, IqnIlsRunRestartedAtStep20MatchesTheUninterruptedRun) {
     for (int k : {10, 20, 30})
       EXPECT_TRUE(fs::exists(run.dir() / "checkpoints" / (std::string(node) + "_step_0000" + std::to_string(k) + ".bin")))
           << node << " " << k;
-  restart_and_compare(run, 174, 20, reference, iterations);
+  restart_and_compare(run, 161, 20, reference, iterations);
 }
 
 TEST(CoupledRestart, AitkenRunKilledAfterItsCheckpointAndRestartedMatchesTheUninterruptedRun) {
   const auto sets = with(kSets, "coupler.acceleration=\"aitken\"");
-  CoupledRun full(175, sets, "-full");
+  CoupledRun full(162, sets, "-full");
   full.start_all(false, kMemory);
   expect_clean_finish(full);
   const History reference = read_history_csv((full.dir() / "history.csv").string());
   const std::string iterations = slurp(full.dir() / "iterations.log");
 
   // The same run, killed (SIGKILL, all three) once the coupler's checkpoint of step 10 exists.
-  CoupledRun run(176, sets, "-killed");
+  CoupledRun run(163, sets, "-killed");
   run.start_all(false, kMemory);
   const fs::path marker = run.dir() / "checkpoints" / "coupler_node_step_000010.bin";
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
@@ -124,17 +125,17 @@ TEST(CoupledRestart, AitkenRunKilledAfterItsCheckpointAndRestartedMatchesTheUnin
   ASSERT_TRUE(fs::exists(marker)) << run["coupler_node"].log();
   const History partial = read_history_csv((run.dir() / "history.csv").string());
   std::printf("killed after the step-10 checkpoint with %zu history lines\n", partial.rows());
-  restart_and_compare(run, 177, 10, reference, iterations);
+  restart_and_compare(run, 164, 10, reference, iterations);
 }
 
 TEST(CoupledRestart, MissingCheckpointAndOtherCaseAreRefusedWithTheFile) {
-  CoupledRun run(178, with(kSets, "coupler.steps=12"));
+  CoupledRun run(165, with(kSets, "coupler.steps=12"));
   run.start_all(false, kMemory);
   expect_clean_finish(run);
 
   // No checkpoint of step 7 (every 10 steps): the coupler names the file and the steps it has.
   run.add_set("coupler.restart_step=7");
-  run.next_launch(179, "-missing");
+  run.next_launch(166, "-missing");
   run.start_all(false, kMemory);
   EXPECT_NE(run["coupler_node"].wait(60.0), 0);
   EXPECT_NE(run["fluid"].wait(15.0), 0);
@@ -148,7 +149,7 @@ TEST(CoupledRestart, MissingCheckpointAndOtherCaseAreRefusedWithTheFile) {
   // Step 10 exists, but this case has another relaxation: another configuration hash.
   run.add_set("coupler.restart_step=10");
   run.add_set("coupler.relaxation=0.4");
-  run.next_launch(180, "-otherhash");
+  run.next_launch(167, "-otherhash");
   run.start_all(false, kMemory);
   EXPECT_NE(run["coupler_node"].wait(60.0), 0);
   EXPECT_NE(run["fluid"].wait(15.0), 0);

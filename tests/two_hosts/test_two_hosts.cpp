@@ -1,0 +1,187 @@
+// scripts/run_two_hosts.sh (two network namespaces, a veth pair, unicast DDS profiles from
+// configs/dds/two_hosts.xml.template) against scripts/run.sh (one host, loopback):
+//  - the transport check (the protocol at full size, every value checked on both sides) passes
+//    across the two namespaces, the profiles name only the veth addresses with multicast off, and
+//    the namespaces are gone afterwards;
+//  - a coupled run gives the same history.csv on two hosts as on one, byte for byte (reference:
+//    the one-host run; the numerics do not depend on the transport): with the analytic stand-ins
+//    of tests/coupler_bus (NOT solvers) behind the node names, and with the real nodes on a
+//    short coarse case.
+// Skipped (with the reason) when not root or when network namespaces cannot be made; the
+// coupled comparison is skipped while the physics nodes do not run the coupled mode.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+#include "../integration/process.hpp"
+
+using aero::test::Process;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kSkipped = 77;  // run_two_hosts.sh: not root / no namespaces
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string command_output(const std::string& cmd) {
+  std::string out;
+  if (FILE* p = ::popen(cmd.c_str(), "r")) {
+    char buf[4096];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+    ::pclose(p);
+  }
+  return out;
+}
+
+fs::path fresh_dir(const std::string& tag) {
+  const fs::path d = fs::temp_directory_path() / ("aero_two_hosts_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  return d;
+}
+
+struct ScriptRun {
+  int code = -1;
+  std::string output;
+  pid_t pid = -1;
+};
+
+ScriptRun run_script(const std::string& script, const fs::path& out, std::vector<std::string> args, double timeout_s,
+                     const std::string& bin = AERO_BIN_DIR) {
+  ::setenv("AEROELASTIC_BIN", bin.c_str(), 1);
+  args.insert(args.begin(), {"--out", out.string(), "--no-postprocess"});
+  const fs::path log = out.string() + ".terminal.log";
+  Process p("/bin/bash", [&] {
+    std::vector<std::string> a = {std::string(AERO_SOURCE_DIR) + "/scripts/" + script};
+    a.insert(a.end(), args.begin(), args.end());
+    return a;
+  }(), log.string());
+  ScriptRun r;
+  r.pid = p.pid();
+  r.code = p.wait(timeout_s);
+  r.output = p.log();
+  fs::remove(log);
+  return r;
+}
+
+void skip_unless_namespaces() {
+  if (::geteuid() != 0) GTEST_SKIP() << "not root: run_two_hosts.sh needs root for ip netns (CI runs as root)";
+  if (std::system("ip netns list > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "`ip netns` is not available here (iproute2 missing or no network namespaces)";
+}
+
+/// A bin folder with the stand-ins behind the fluid_node / structure_node names.
+fs::path standin_bin() {
+  const fs::path d = fs::temp_directory_path() / ("aero_two_hosts_bin_" + std::to_string(::getpid()));
+  fs::remove_all(d);
+  fs::create_directories(d);
+  fs::create_symlink(AERO_COUPLER_NODE, d / "coupler_node");
+  for (const auto& [name, args] : {std::pair<std::string, std::string>{"fluid_node", "--role fluid"},
+                                   {"structure_node", "--role structure --memory 0.5"}}) {
+    std::ofstream f(d / name);
+    f << "#!/bin/sh\nexec " << AERO_STANDIN << " " << args << " \"$@\"\n";
+    f.close();
+    fs::permissions(d / name, fs::perms::owner_all);
+  }
+  return d;
+}
+
+}  // namespace
+
+TEST(TwoHosts, CoupledStandInsGiveTheSameHistoryOnTwoHostsAsOnOne) {
+  skip_unless_namespaces();
+  const fs::path bin = standin_bin();
+  const std::vector<std::string> sets = {"--set", "coupler.mode=\"coupled\"", "--set", "coupler.steps=30",
+                                         "--set", "coupler.dt_s=1.0e-3", "--set", "coupler.max_subiterations=30"};
+  const fs::path one = fresh_dir("standins_one"), two = fresh_dir("standins_two");
+  const ScriptRun a = run_script("run.sh", one, sets, 120.0, bin.string());
+  ASSERT_EQ(a.code, 0) << a.output;
+  const ScriptRun b = run_script("run_two_hosts.sh", two, sets, 120.0, bin.string());
+  if (b.code == kSkipped) GTEST_SKIP() << b.output;
+  ASSERT_EQ(b.code, 0) << b.output;
+  EXPECT_NE(b.output.find("veth pair (host A end): "), std::string::npos) << b.output;
+  const std::string h1 = slurp(one / "history.csv"), h2 = slurp(two / "history.csv");
+  EXPECT_EQ(std::count(h1.begin(), h1.end(), '\n'), 31);
+  EXPECT_EQ(h1, h2) << "one host:\n" << h1 << "two hosts:\n" << h2;
+  EXPECT_EQ(slurp(one / "iterations.log"), slurp(two / "iterations.log"));
+  fs::remove_all(bin);
+  if (!::testing::Test::HasFailure()) {
+    fs::remove_all(one);
+    fs::remove_all(two);
+  }
+}
+
+TEST(TwoHosts, TransportCheckPassesAcrossTwoNamespacesOverUnicastOnTheVethPair) {
+  skip_unless_namespaces();
+  const fs::path out = fresh_dir("transport");
+  const ScriptRun r = run_script("run_two_hosts.sh", out,
+                                 {"--set", "coupler.mode=\"transport-check\"", "--set", "coupler.steps=20", "--set",
+                                  "coupler.max_subiterations=3"},
+                                 240.0);
+  if (r.code == kSkipped) GTEST_SKIP() << r.output;
+  ASSERT_EQ(r.code, 0) << r.output << "\n" << slurp(out / "coupler_node.log");
+  EXPECT_NE(r.output.find("host A = namespace aero-a-" + std::to_string(r.pid) + " (10.201.0.1): fluid_node"),
+            std::string::npos)
+      << r.output;
+  const std::string coupler = slurp(out / "coupler_node.log");
+  EXPECT_NE(coupler.find("transport check passed: 60 exchanges"), std::string::npos) << coupler;
+  // Each node ran with its host's profile; the profiles name only the two veth addresses.
+  EXPECT_NE(slurp(out / "fluid_node.log").find("dds-host-a.xml"), std::string::npos) << slurp(out / "fluid_node.log");
+  EXPECT_NE(coupler.find("dds-host-b.xml"), std::string::npos) << coupler;
+  for (const char* f : {"dds-host-a.xml", "dds-host-b.xml"}) {
+    const std::string x = slurp(out / f);
+    EXPECT_NE(x.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos) << f;
+    EXPECT_EQ(x.find("127.0.0.1"), std::string::npos) << f;
+    EXPECT_EQ(x.find("@"), std::string::npos) << f << ": a placeholder left";
+    EXPECT_NE(x.find("<NetworkInterface address=\"10.201.0."), std::string::npos) << f;
+  }
+  // Nothing left behind: no namespace, no veth.
+  const std::string ns = command_output("ip netns list");
+  EXPECT_EQ(ns.find("aero-a-" + std::to_string(r.pid)), std::string::npos) << ns;
+  EXPECT_EQ(ns.find("aero-b-" + std::to_string(r.pid)), std::string::npos) << ns;
+  EXPECT_EQ(command_output("ip link show").find("aeroa" + std::to_string(r.pid)), std::string::npos);
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
+
+TEST(TwoHosts, CoupledRunGivesTheSameHistoryOnTwoHostsAsOnOne) {
+  skip_unless_namespaces();
+  // A few steps of the real coupled case on the coarse grid, the wing released with 0.5 m/s in
+  // its first bending mode (short steady start: the comparison needs the same numbers, not a
+  // converged flow).
+  const std::vector<std::string> sets = {"--set", "coupler.mode=\"coupled\"", "--set", "coupler.steps=4",
+                                         "--set", "coupler.max_subiterations=4", "--set",
+                                         "fluid.steady_max_iterations=30", "--set",
+                                         "structure.initial_condition=\"first_bending_mode\"", "--set",
+                                         "structure.initial_velocity_m_s=0.5"};
+  const fs::path one = fresh_dir("coupled_one"), two = fresh_dir("coupled_two");
+  const ScriptRun a = run_script("run.sh", one, sets, 280.0);
+  if (a.code != 0) {
+    // A node that runs the coupled mode logs "bus mode 'coupled'" (idl/support/bus_setup.cpp).
+    for (const char* n : {"fluid_node.log", "structure_node.log"})
+      if (slurp(one / n).find("bus mode 'coupled'") == std::string::npos)
+        GTEST_SKIP() << n << ": the node does not run the coupled mode (yet):\n" << slurp(one / n);
+  }
+  ASSERT_EQ(a.code, 0) << a.output;
+  const ScriptRun b = run_script("run_two_hosts.sh", two, sets, 280.0);
+  if (b.code == kSkipped) GTEST_SKIP() << b.output;
+  ASSERT_EQ(b.code, 0) << b.output;
+  const std::string h1 = slurp(one / "history.csv"), h2 = slurp(two / "history.csv");
+  EXPECT_FALSE(h1.empty());
+  EXPECT_EQ(h1, h2) << "one host:\n" << h1 << "two hosts:\n" << h2;
+  EXPECT_EQ(slurp(one / "iterations.log"), slurp(two / "iterations.log"));
+  std::printf("one host and two hosts: history.csv of %zu bytes, identical: %s\n", h1.size(), h1 == h2 ? "yes" : "no");
+  if (!::testing::Test::HasFailure()) {
+    fs::remove_all(one);
+    fs::remove_all(two);
+  }
+}
