@@ -9,3 +9,16 @@ target_compile_definitions(integration_tests PRIVATE
   AERO_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
 add_dependencies(integration_tests fluid_node structure_node coupler_node)
 gtest_discover_tests(integration_tests PROPERTIES LABELS integration TIMEOUT 120)
+
+# The coupled mode of the three real executables on a small delta-wing case (regression,
+# structural-model swap, restart).
+add_executable(coupled_run_tests test_coupled_run.cpp)
+target_link_libraries(coupled_run_tests PRIVATE GTest::gmock GTest::gtest_main Threads::Threads)
+target_compile_definitions(coupled_run_tests PRIVATE
+  AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
+  AERO_STRUCTURE_NODE="$<TARGET_FILE:structure_node>"
+  AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+  AERO_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+add_dependencies(coupled_run_tests fluid_node structure_node coupler_node)
+gtest_discover_tests(coupled_run_tests PROPERTIES LABELS integration TIMEOUT 600
+  ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")

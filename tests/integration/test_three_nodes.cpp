@@ -17,10 +17,13 @@ namespace {
 using ::testing::HasSubstr;
 using ::testing::Not;
 
+/// The case file runs the coupled solvers; these tests run the protocol scaffolding.
+const std::string kTransportCheck = "coupler.mode=\"transport-check\"";
+
 TEST(IntegrationThreeNodes, ThousandExchangesOfBaselineSizeFieldsEveryValueChecked) {
   // 250 steps x 4 subiterations = 1000 exchanges; fluid interface 141 x 109 points (baseline).
   NodeRun run(0);
-  const auto args = sets({"fluid.grid_points=[141,109,161]", "coupler.steps=250", "coupler.min_subiterations=4",
+  const auto args = sets({kTransportCheck, "fluid.grid_points=[141,109,161]", "coupler.steps=250", "coupler.min_subiterations=4",
                           "coupler.max_subiterations=4"});
   for (const auto& n : kNodes) run.start(n, args);
   for (const auto& n : kNodes) EXPECT_EQ(run[n].wait(90.0), 0) << n << " log:\n" << run[n].log();
@@ -35,7 +38,7 @@ TEST(IntegrationThreeNodes, ThousandExchangesOfBaselineSizeFieldsEveryValueCheck
 void kill_and_expect_detection(const std::string& victim, int index) {
   const double lease_s = 2.0;
   NodeRun run(index);
-  const auto args = sets({"coupler.steps=100000000", "coupler.liveliness_lease_s=2.0"});
+  const auto args = sets({kTransportCheck, "coupler.steps=100000000", "coupler.liveliness_lease_s=2.0"});
   for (const auto& n : kNodes) run.start(n, args);
   ASSERT_TRUE(run.wait_for_log("coupler_node", "both nodes joined", 30.0)) << run["coupler_node"].log();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
@@ -62,7 +65,7 @@ TEST(IntegrationFaults, KilledCouplerIsDetectedWithinTheLease) { kill_and_expect
 
 TEST(IntegrationFaults, ANodeWithAnotherConfigurationIsRefused) {
   NodeRun run(4);
-  const auto args = sets({"coupler.node_timeout_s=5"});
+  const auto args = sets({kTransportCheck, "coupler.node_timeout_s=5"});
   auto fluid_args = args;
   for (const auto& s : sets({"case.dynamic_pressure_psi=4.0"})) fluid_args.push_back(s);
   run.start("coupler_node", args);
@@ -83,7 +86,7 @@ TEST(IntegrationFaults, ANodeWithAnotherConfigurationIsRefused) {
 
 TEST(IntegrationFaults, AMissingNodeIsNamedWithTheDomainAndProfile) {
   NodeRun run(5);
-  const auto args = sets({"coupler.node_timeout_s=1.5"});
+  const auto args = sets({kTransportCheck, "coupler.node_timeout_s=1.5"});
   run.start("coupler_node", args);
   run.start("fluid_node", args);
   EXPECT_EQ(run["coupler_node"].wait(20.0), 1);
