@@ -85,3 +85,29 @@ TEST(CouplerConfig, BadValuesAreRefusedNamingTheKey) {
   EXPECT_NE(error_of({"coupler.predictor_order=3"}).find("out of range"), std::string::npos);
   EXPECT_NE(error_of({"coupler.mode=\"coupling\""}).find("transport-check"), std::string::npos);
 }
+
+// [coupler] restart_step: a restarted run has the configuration hash of the run it continues
+// (the checkpoints carry that hash), also when it reads the run folder's resolved
+// configuration (scripts/run.sh --restart); any other change still changes the hash.
+TEST(CouplerConfig, RestartStepIsNotPartOfTheHashAndTheResolvedFileHashesTheSame) {
+  const std::string f = write_case(kCase);
+  const config::CaseConfig a = config::load_case_config(f, {"coupler.steps=30"});
+  const config::CaseConfig b = config::load_case_config(f, {"coupler.steps=30", "coupler.restart_step=20"});
+  EXPECT_EQ(b.coupler.restart_step, 20);
+  EXPECT_EQ(a.hash_hex(), b.hash_hex());
+  EXPECT_NE(b.resolved_toml.find("restart_step = 20\n"), std::string::npos);
+  EXPECT_NE(config::load_case_config(f, {"coupler.steps=30", "coupler.relaxation=0.3"}).hash, a.hash);
+  const auto resolved = std::filesystem::path(f).replace_extension(".resolved.toml");
+  config::write_resolved_config(a, resolved.string());
+  const config::CaseConfig c = config::load_case_config(resolved.string(), {"coupler.restart_step=10"});
+  EXPECT_EQ(c.hash_hex(), a.hash_hex());
+  std::filesystem::remove(resolved);
+  try {
+    (void)config::load_case_config(f, {"coupler.steps=30", "coupler.restart_step=31"});
+    ADD_FAILURE() << "restart_step > steps accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("restart_step (31) is after the last step, steps = 30"), std::string::npos)
+        << e.what();
+  }
+  std::filesystem::remove(f);
+}
