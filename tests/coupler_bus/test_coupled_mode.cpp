@@ -47,7 +47,8 @@ TEST(CoupledModeOverDds, ThinPlateSplineRunMatchesTheStandInsCoupledSolution) {
   const int steps = 40;
   CoupledRun run(170, {"coupler.steps=40", "coupler.dt_s=1.0e-3", "coupler.relative_tolerance=1.0e-10",
                        "coupler.absolute_tolerance_m=1.0e-18", "coupler.max_subiterations=30",
-                       "coupler.checkpoint_interval=10", "coupler.node_timeout_s=30.0"});
+                       "coupler.checkpoint_interval=10", "coupler.node_timeout_s=30.0",
+                       "coupler.progress_interval=1"});
   run.start_all(false);
   ASSERT_EQ(run["coupler_node"].wait(90.0), 0) << run["coupler_node"].log();
   ASSERT_EQ(run["fluid"].wait(10.0), 0) << run["fluid"].log();
