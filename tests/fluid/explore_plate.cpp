@@ -44,6 +44,7 @@ int main(int argc, char** argv) {
     else if (key == "clust") pc.grid.chord_clustering = v;
     else if (key == "print") print = v != 0.0;
     else if (key == "trace") pc.trace_step = static_cast<int>(v);
+    else if (key == "nodes") pc.trace_nodes = v != 0.0;
     else if (key == "steady") steady_alpha_deg = v;
     else { std::fprintf(stderr, "unknown key '%s'\n", key.c_str()); return 2; }
   }

@@ -8,6 +8,7 @@
 // k = omega b / U = omega / 2. Motion h(t) = h0 sin(omega t) (z up), started impulsively from the
 // uniform stream at alpha = 0 (an exact steady solution of the aligned plate); the first periods
 // carry the start-up transient (Wagner-like wake build-up and an acoustic pulse) and are discarded.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -34,6 +35,7 @@ struct PlungeCase {
   double phi = 0.5;
   PlateSlotGridSpec grid;
   int trace_step = -1;            ///< >= 0: print every subiteration residual of this step (stdout)
+  bool trace_nodes = false;       ///< with trace_step: print the nodes of the largest |J R_rho| after it
 };
 
 struct PlungeResult {
@@ -84,6 +86,21 @@ inline PlungeResult run_plunge(const PlungeCase& pc) {
       if (n == pc.trace_step) std::printf("step %d subiteration %d residual %.4e\n", n, p + 1, r);
       ++used;
       if (pc.tolerance > 0.0 && p > 0 && r <= pc.tolerance) break;
+    }
+    if (n == pc.trace_step && pc.trace_nodes) {
+      auto& sv = flow.solver();
+      sv.compute_residual(dt);
+      const auto& R = sv.residual();
+      const auto& G = sv.grid();
+      std::vector<std::pair<double, std::size_t>> big;
+      for (std::size_t q = 0; q < G.points(); ++q)
+        if (!sv.bc_mask()[q]) big.emplace_back(std::abs(R[kNumCons * q] / sv.metrics().at(q)[kJinv]), q);
+      std::partial_sort(big.begin(), big.begin() + 8, big.end(), [](auto& a, auto& b) { return a.first > b.first; });
+      for (int e = 0; e < 8; ++e) {
+        const std::size_t q = big[static_cast<std::size_t>(e)].second;
+        std::printf("  |J R_rho| %.3e at (%zu,%zu,%zu)\n", big[static_cast<std::size_t>(e)].first, q % static_cast<std::size_t>(G.n[0]),
+                    (q / static_cast<std::size_t>(G.n[0])) % static_cast<std::size_t>(G.n[1]), q / static_cast<std::size_t>(G.n[0] * G.n[1]));
+      }
     }
     flow.commit();
     const double cl = integrate_forces(flow.solver(), ref).cl;
