@@ -152,37 +152,64 @@ launch_start() {
   progress_pid=$!
 }
 
-# Waits for the nodes; on the first failure stops the others and exits with its code and message.
+# The one-line reason of node $1 that exited with $2: its "...: error:" line, else the signal
+# or its last log line.
+node_message() {
+  local n=$1 rc=$2 msg
+  msg=$(grep -m1 -E "^[a-z_]+: error: " "$out/$n$log_suffix.log" 2>/dev/null || true)
+  if [ -z "$msg" ]; then
+    if ((rc > 128)); then msg="killed by signal $((rc - 128))"; else msg=$(tail -n 1 "$out/$n$log_suffix.log"); fi
+  fi
+  echo "$msg"
+}
+
+# Waits for the nodes; on the first failure gives the others a liveliness lease to stop by
+# themselves, stops what is left, names the node that failed first (not one the coupler aborted
+# because of it) with its message and the coupler's reason, and exits with that node's code.
 launch_wait() {
-  local remaining=("${nodes[@]}") still n m rc msg alive
+  local remaining=("${nodes[@]}") still n m rc alive culprit
+  local -A code
   while ((${#remaining[@]})); do
     wait -n "${pid[@]}" 2>/dev/null
     still=()
     for n in "${remaining[@]}"; do
       if kill -0 "${pid[$n]}" 2>/dev/null; then still+=("$n"); continue; fi
       wait "${pid[$n]}"; rc=$?
-      if ((rc != 0)); then
-        msg=$(grep -m1 "^$n: error:" "$out/$n$log_suffix.log" || true)
-        if [ -z "$msg" ]; then
-          if ((rc > 128)); then msg="killed by signal $((rc - 128))"; else msg=$(tail -n 1 "$out/$n$log_suffix.log"); fi
-        fi
-        # Give the others a liveliness lease (and a little) to notice and exit, then stop them.
-        for _ in $(seq 80); do
-          alive=0
-          for m in "${nodes[@]}"; do kill -0 "${pid[$m]}" 2>/dev/null && alive=1; done
-          ((alive)) || break
-          sleep 0.1
+      code[$n]=$rc
+      ((rc != 0)) || continue
+      for _ in $(seq 80); do
+        alive=0
+        for m in "${nodes[@]}"; do kill -0 "${pid[$m]}" 2>/dev/null && alive=1; done
+        ((alive)) || break
+        sleep 0.1
+      done
+      for m in "${nodes[@]}"; do
+        [ -n "${code[$m]:-}" ] && continue
+        kill -0 "${pid[$m]}" 2>/dev/null && continue
+        wait "${pid[$m]}"; code[$m]=$?
+      done
+      launch_cleanup
+      # The first to fail: this node, unless it is the coupler or was aborted by the coupler;
+      # then a physics node that failed by itself (killed, or its own error), if there is one.
+      culprit=$n
+      if [ "$n" = coupler_node ] || node_message "$n" "$rc" | grep -q "the coupler aborted the run"; then
+        for m in fluid_node structure_node; do
+          [ "$m" = "$n" ] && continue
+          if [ -n "${code[$m]:-}" ] && ((code[$m] != 0)) &&
+            ! node_message "$m" "${code[$m]}" | grep -q "the coupler aborted the run"; then
+            culprit=$m
+            break
+          fi
         done
-        launch_cleanup
-        echo "$script: $n failed (exit $rc): $msg" >&2
-        # The coupler's reason names the node that failed first (it aborted the others).
-        if [ "$n" != coupler_node ]; then
-          local c; c=$(grep -m1 "^coupler_node: error:" "$coupler_log" || true)
-          [ -n "$c" ] && echo "$script: $c" >&2
-        fi
-        echo "$script: logs in $out" >&2
-        exit "$rc"
       fi
+      echo "$script: $culprit failed (exit ${code[$culprit]}): $(node_message "$culprit" "${code[$culprit]}")" >&2
+      # The coupler's reason (it names the node it stopped the run for).
+      if [ "$culprit" != coupler_node ]; then
+        local c; c=$(grep -m1 "^coupler_node: error:" "$coupler_log" || true)
+        [ -n "$c" ] && echo "$script: $c" >&2
+      fi
+      echo "$script: logs in $out" >&2
+      exit "${code[$culprit]}"
     done
     remaining=("${still[@]}")
   done

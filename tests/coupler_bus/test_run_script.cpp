@@ -5,8 +5,9 @@
 //  - the structure node killed mid-run (SIGKILL): the coupler and the fluid node stop by
 //    themselves within the liveliness lease (+1 s), run.sh names structure_node, exits
 //    non-zero, and no process of the run is left;
-//  - a node that reports FAILED (a NaN pressure): the run stops, run.sh prints the node's
-//    message, and the coupler's summary.json says "failed" with it.
+//  - a node that reports FAILED (a NaN pressure): the run stops, run.sh names that node (not the
+//    one the coupler aborted because of it) with its message, and the coupler's summary.json
+//    says "failed" with it.
 // A TEST OF THE LAUNCH SCRIPT AND THE COUPLER'S FAULT HANDLING, NOT OF THE PHYSICS.
 #include <gtest/gtest.h>
 
@@ -201,6 +202,9 @@ TEST(RunScript, NodeReportingNaNStopsTheRunWithItsMessage) {
   EXPECT_NE(r.code, 0) << r.output;
   const std::string what = "NaN pressure jump at step 4, subiteration 1, fluid point";
   EXPECT_NE(r.output.find(what), std::string::npos) << r.output;
+  // The node that failed is named, not the structure node the coupler aborted because of it.
+  EXPECT_NE(r.output.find("run.sh: fluid_node failed (exit 1): "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("run.sh: structure_node failed"), std::string::npos) << r.output;
   const JsonObject s = JsonObject::read((out / "summary.json").string());
   EXPECT_EQ(*s.find("status"), "\"failed\"");
   EXPECT_NE(s.find("message")->find("fluid_node failed at step 4 subiteration 1: " + std::string("fluid_node (stand-in): ") + what),
