@@ -21,7 +21,7 @@ bin="${AEROELASTIC_BIN:-$here/build/bin}"
 . "$here/scripts/launch_lib.sh"
 
 launch_help() {
-  sed -n '2,16p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
   launch_usage_options
 }
 
