@@ -170,7 +170,10 @@ TEST(RealNodeFaults, KilledStructureNodeStopsTheOthersWithinTheLease) {
   EXPECT_EQ(*s.find("status"), "\"failed\"");
   std::printf("real nodes, structure_node killed: coupler noticed after %.2f s, fluid after %.2f s (lease %.1f s)\n",
               t_coupler - t_kill, t_fluid - t_kill, lease_s);
-  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+  if (!::testing::Test::HasFailure()) {
+    fs::remove_all(out);
+    fs::remove(out.string() + ".terminal.log");
+  }
 }
 
 TEST(RealNodeFaults, DivergingRunStopsWithTheFailingNodesMessage) {
@@ -191,5 +194,8 @@ TEST(RealNodeFaults, DivergingRunStopsWithTheFailingNodesMessage) {
   EXPECT_NE(run->log().find(msg.substr(1, 40)), std::string::npos) << run->log();
   EXPECT_TRUE(pids_naming(out.string()).empty());
   std::printf("diverging real run: %s\n", msg.c_str());
-  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+  if (!::testing::Test::HasFailure()) {
+    fs::remove_all(out);
+    fs::remove(out.string() + ".terminal.log");
+  }
 }
