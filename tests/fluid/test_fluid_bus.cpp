@@ -29,6 +29,7 @@
 #include "geometry/wing_planform.hpp"
 #include "transport/coupling.hpp"
 #include "transport/error.hpp"
+#include "units.hpp"
 
 namespace {
 
@@ -70,14 +71,15 @@ class ReferenceFlow {
     fluid::EulerSolver s(fluid::make_case_grid(cfg), fluid::make_scheme_parameters(cfg),
                          fluid::FreeStream{c.mach, c.alpha_deg * std::numbers::pi / 180.0});
     const fluid::StructuredGrid g0 = s.grid();
-    // Steady start: local time stepping until the residual fell steady_residual_drop_orders or
-    // steady_max_iterations were done.
+    // Steady start: local time stepping until the residual fell steady_residual_drop_orders,
+    // reached steady_residual_floor (round-off: at alpha = 0 the flat plate's steady flow is the
+    // free stream), or steady_max_iterations were done.
     s.apply_boundary_conditions();
     double r0 = 0.0;
     for (int it = 1; it <= cfg.fluid.steady_max_iterations; ++it) {
       const double r = s.steady_iteration(cfg.fluid.steady_cfl);
       if (it == 1) r0 = r;
-      if (std::log10(r0 / r) >= cfg.fluid.steady_residual_drop_orders || r == 0.0) break;
+      if (r <= cfg.fluid.steady_residual_floor || std::log10(r0 / r) >= cfg.fluid.steady_residual_drop_orders) break;
     }
     s.set_time_levels_from_state();
     const double cr = c.planform.root_chord_m, u = c.velocity_m_s();
@@ -400,9 +402,10 @@ TEST(FluidNodeCoupledMode, SteadyStartFileGivesTheSameFirstStep) {
     // Same Mach and temperature, so the same U_inf and non-dimensional dt and displacement: the
     // same non-dimensional flow; p = (Cp_l - Cp_u) q_inf scales with q_inf. Tolerance: the
     // rounding of q_inf = rho U^2 / 2 from the other rho and of the scaling (a few ulps).
-    const double ratio = fluid::flow_scales(run.cfg()).dynamic_pressure_pa() /
-                         fluid::flow_scales(config::load_case_config(kCase, small_case())).dynamic_pressure_pa();
-    EXPECT_NEAR(ratio, 4.0 / 5.46, 1e-12);
+    const config::CaseConfig base = config::load_case_config(kCase, small_case());
+    const double ratio =
+        fluid::flow_scales(run.cfg()).dynamic_pressure_pa() / fluid::flow_scales(base).dynamic_pressure_pa();
+    EXPECT_NEAR(ratio, 4.0 * units::pa_per_psi / base.case_.dynamic_pressure_pa, 1e-12);
     ASSERT_EQ(got.size(), computed.size());
     double err = 0.0, big = 0.0;
     for (std::size_t k = 0; k < got.size(); ++k) {
