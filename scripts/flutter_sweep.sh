@@ -11,6 +11,7 @@
 #                  DIR/<model>-q<Q>, each with history.csv, summary.json and plots
 #   --jobs N       runs at once (default 1; every run uses its own DDS domain and run id)
 #   --set S.K=V    any other case-file override, passed to every run
+#   --table-only   run nothing: tabulate the runs already in --out DIR (e.g. after adding runs)
 #
 # Writes DIR/sweep.csv, one line per q:
 #   model, q_psi, status, growth_rate_per_s, frequency_Hz, damping_ratio,
@@ -28,6 +29,7 @@ q_list=""
 model=""
 out=""
 jobs=1
+table_only=0
 overrides=()
 while (($#)); do
   case "$1" in
@@ -36,6 +38,7 @@ while (($#)); do
     --out) out=$2; shift ;;
     --jobs) jobs=$2; shift ;;
     --set) overrides+=(--set "$2"); shift ;;
+    --table-only) table_only=1 ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     --*) echo "flutter_sweep.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
     *) case_file=$1 ;;
@@ -82,7 +85,8 @@ run_one() {
 
 failed=0
 running=0
-for q in $q_list; do
+((table_only)) && q_run="" || q_run=$q_list
+for q in $q_run; do
   mkdir -p "$out/$model-q$q"
   run_one "$q" &
   running=$((running + 1))
@@ -118,9 +122,13 @@ table="$out/sweep.csv"
   done
 } > "$table.tmp" && mv "$table.tmp" "$table"
 
-# Onset: first bracket (in increasing q) where the growth rate goes from < 0 to > 0.
+# Onset: first bracket (in increasing q) where the growth rate goes from < 0 to > 0. A run that
+# ended on a settled limit cycle is left out: its growth rate over the whole run mixes the growth,
+# the overshoot and the cycle (it lies above onset; its LCO columns are what it measures).
 sort -t, -k2,2g <(tail -n +2 "$table") | awk -F, '
-  $3 == "completed" && $4 != "nan" { n++; q[n] = $2; s[n] = $4 }
+  $3 == "completed" && $10 == "true" { lco = lco " " $2 }
+  $3 == "completed" && $4 != "nan" && $10 != "true" { n++; q[n] = $2; s[n] = $4 }
+  END { if (lco != "") printf "settled limit cycles (above onset, not used for the onset) at q =%s psi\n", lco }
   END {
     for (i = 2; i <= n; i++)
       if (s[i - 1] < 0 && s[i] > 0) {
@@ -128,7 +136,7 @@ sort -t, -k2,2g <(tail -n +2 "$table") | awk -F, '
         printf "flutter onset q = %.4g psi (linear interpolation of the growth rate between q = %s psi, sigma = %s 1/s, and q = %s psi, sigma = %s 1/s)\n", qo, q[i - 1], s[i - 1], q[i], s[i];
         exit
       }
-    if (n == 0) print "no completed run with a growth rate: no onset estimate";
+    if (n == 0) print "no completed run without a settled limit cycle: no onset estimate";
     else if (s[1] > 0) printf "every run grows (lowest q = %s psi has sigma = %s 1/s): onset lies below; add lower q\n", q[1], s[1];
     else printf "every run decays (highest q = %s psi has sigma = %s 1/s): onset lies above; add higher q\n", q[n], s[n];
   }' > "$out/onset.txt"
