@@ -11,6 +11,7 @@
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
 #include "support/transport_check.hpp"
+#include "support/transport_check_node.hpp"
 #include "transport/coupling.hpp"
 
 namespace aero::fluid {
@@ -36,45 +37,19 @@ int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     log::info("transport check (scaffolding, not a flow solver): joined the run; interface mesh of ", n, " points (",
               cfg.fluid.grid_points[0], " x ", cfg.fluid.grid_points[1], ")");
 
-    check::Bookkeeping book;
     SurfacePressure pressure;
     pressure.pressure_jump_pa.resize(n);
-    for (;;) {
-      const Command c = link.next_command();
-      book.on_command(c);
+    return check::answer_commands(link, setup.timeout_s, n, {"displacements", "points"}, [&](const Command& c) {
       const std::int32_t step = c.header.step, sub = c.header.subiteration;
-      switch (c.kind) {
-        case CommandKind::init:
-          link.report(c, NodeState::ready);
-          break;
-        case CommandKind::subiterate: {
-          const Displacement d = session.await(displacement_in, {step, sub, kCouplerNode}, setup.timeout_s,
-                                               "the displacement of the fluid points");
-          // --- transport check: verify what came, send synthetic pressures (the solver goes here)
-          check::verify(check::Field::fluid_translation, step, sub, d.translation_m, 3 * n, "fluid displacement");
-          check::verify(check::Field::fluid_rotation, step, sub, d.rotation_rad, 3 * n, "fluid rotation");
-          check::fill(check::Field::pressure_jump, step, sub, pressure.pressure_jump_pa);
-          // ---
-          pressure.header = session.header(step, sub, c.header.time_s);
-          pressure_out.write(pressure);
-          link.report(c, NodeState::subiterated);
-          break;
-        }
-        case CommandKind::commit:
-          link.report(c, NodeState::committed);
-          break;
-        case CommandKind::stop:
-          link.report(c, NodeState::stopped, "transport check: " + std::to_string(book.subiterations()) +
-                                                 " displacements checked, " + std::to_string(book.committed_step()) +
-                                                 " steps committed");
-          link.flush(setup.timeout_s);
-          log::info("transport check passed: ", book.subiterations(), " displacements of ", n,
-                    " points checked over ", book.committed_step(), " steps; stopping (", c.reason, ")");
-          return 0;
-        default:
-          throw std::runtime_error(std::string("the transport check mode does not implement ") + to_string(c.kind));
-      }
-    }
+      const Displacement d = session.await(displacement_in, {step, sub, kCouplerNode}, setup.timeout_s,
+                                           "the displacement of the fluid points");
+      // transport check: verify what came, send synthetic pressures
+      check::verify(check::Field::fluid_translation, step, sub, d.translation_m, 3 * n, "fluid displacement");
+      check::verify(check::Field::fluid_rotation, step, sub, d.rotation_rad, 3 * n, "fluid rotation");
+      check::fill(check::Field::pressure_jump, step, sub, pressure.pressure_jump_pa);
+      pressure.header = session.header(step, sub, c.header.time_s);
+      pressure_out.write(pressure);
+    });
   } catch (const RunAborted&) {
     throw;  // the coupler knows
   } catch (const PeerLost&) {

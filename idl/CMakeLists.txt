@@ -23,6 +23,6 @@ target_link_libraries(aero_dds PUBLIC aero_bus_types CycloneDDS::ddsc)
 # the environment variable AEROELASTIC_DDS_PROFILE).
 target_compile_definitions(aero_dds PRIVATE AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
 
-add_library(aero_transport support/bus_setup.cpp support/transport_check.cpp)
+add_library(aero_transport support/bus_setup.cpp support/transport_check.cpp support/transport_check_node.cpp)
 target_include_directories(aero_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aero_transport PUBLIC aero_dds aero_common)

@@ -15,6 +15,7 @@
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
 #include "support/transport_check.hpp"
+#include "support/transport_check_node.hpp"
 #include "transport/coupling.hpp"
 
 namespace aero::structure {
@@ -42,46 +43,20 @@ int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
               " nodes (", cfg.case_.surface.n_chord, " x ", cfg.case_.surface.n_span, "), model ", cfg.structure.model,
               " (not used in this mode)");
 
-    check::Bookkeeping book;
     Displacement displacement;
     displacement.translation_m.resize(3 * n);
     displacement.rotation_rad.resize(3 * n);
-    for (;;) {
-      const Command c = link.next_command();
-      book.on_command(c);
+    return check::answer_commands(link, setup.timeout_s, n, {"loads", "nodes"}, [&](const Command& c) {
       const std::int32_t step = c.header.step, sub = c.header.subiteration;
-      switch (c.kind) {
-        case CommandKind::init:
-          link.report(c, NodeState::ready);
-          break;
-        case CommandKind::subiterate: {
-          const StructuralLoads loads =
-              session.await(loads_in, {step, sub, kCouplerNode}, setup.timeout_s, "the loads on the structure nodes");
-          // --- transport check: verify what came, send synthetic displacements
-          check::verify(check::Field::loads, step, sub, loads.pressure_jump_pa, n, "structural loads");
-          check::fill(check::Field::structure_translation, step, sub, displacement.translation_m);
-          check::fill(check::Field::structure_rotation, step, sub, displacement.rotation_rad);
-          // ---
-          displacement.header = session.header(step, sub, c.header.time_s);
-          displacement_out.write(displacement);
-          link.report(c, NodeState::subiterated);
-          break;
-        }
-        case CommandKind::commit:
-          link.report(c, NodeState::committed);
-          break;
-        case CommandKind::stop:
-          link.report(c, NodeState::stopped, "transport check: " + std::to_string(book.subiterations()) +
-                                                 " loads checked, " + std::to_string(book.committed_step()) +
-                                                 " steps committed");
-          link.flush(setup.timeout_s);
-          log::info("transport check passed: ", book.subiterations(), " loads of ", n, " nodes checked over ",
-                    book.committed_step(), " steps; stopping (", c.reason, ")");
-          return 0;
-        default:
-          throw std::runtime_error(std::string("the transport check mode does not implement ") + to_string(c.kind));
-      }
-    }
+      const StructuralLoads loads =
+          session.await(loads_in, {step, sub, kCouplerNode}, setup.timeout_s, "the loads on the structure nodes");
+      // transport check: verify what came, send synthetic displacements
+      check::verify(check::Field::loads, step, sub, loads.pressure_jump_pa, n, "structural loads");
+      check::fill(check::Field::structure_translation, step, sub, displacement.translation_m);
+      check::fill(check::Field::structure_rotation, step, sub, displacement.rotation_rad);
+      displacement.header = session.header(step, sub, c.header.time_s);
+      displacement_out.write(displacement);
+    });
   } catch (const RunAborted&) {
     throw;  // the coupler knows
   } catch (const PeerLost&) {
