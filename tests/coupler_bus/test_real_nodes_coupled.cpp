@@ -27,20 +27,16 @@
 #include <unistd.h>
 
 #include "../integration/process.hpp"
+#include "log_files.hpp"
 #include "coupler_node/loop/json_object.hpp"
 
 using aero::test::Process;
 using namespace aero::coupler;
 namespace fs = std::filesystem;
+using aero::test::slurp;
+using aero::test::stamp_of;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 /// Pids whose command line names both `a` and `b`.
 std::vector<pid_t> pids_naming(const std::string& a, const std::string& b = "") {
@@ -55,21 +51,6 @@ std::vector<pid_t> pids_naming(const std::string& a, const std::string& b = "") 
     if (cmd.find(a) != std::string::npos && cmd.find(b) != std::string::npos) found.push_back(std::stoi(pid));
   }
   return found;
-}
-
-double stamp_of(const std::string& log, const std::string& marker) {
-  const auto at = log.find(marker);
-  if (at == std::string::npos) return NAN;
-  const auto bol = log.rfind('\n', at);
-  const std::string line = log.substr(bol == std::string::npos ? 0 : bol + 1, 23);
-  std::tm tm{};
-  int ms = 0;
-  if (std::sscanf(line.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d.%3d", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour,
-                  &tm.tm_min, &tm.tm_sec, &ms) != 7)
-    return NAN;
-  tm.tm_year -= 1900;
-  tm.tm_mon -= 1;
-  return static_cast<double>(timegm(&tm)) + ms * 1e-3;
 }
 
 double now_s() {

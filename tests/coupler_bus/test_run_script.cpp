@@ -21,21 +21,17 @@
 #include <unistd.h>
 
 #include "../integration/process.hpp"
+#include "log_files.hpp"
 #include "coupler_node/loop/json_object.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
 
 using aero::test::Process;
 using namespace aero::coupler;
 namespace fs = std::filesystem;
+using aero::test::slurp;
+using aero::test::stamp_of;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
 
 /// A bin folder whose fluid_node / structure_node are the stand-ins (extra arguments from the
 /// environment variables AERO_STANDIN_FLUID_ARGS / AERO_STANDIN_STRUCTURE_ARGS).
@@ -100,22 +96,6 @@ fs::path fresh_out(const std::string& tag) {
   const fs::path d = fs::temp_directory_path() / ("aero_run_sh_" + tag + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   return d;
-}
-
-/// Seconds since the epoch of a log line's timestamp (log/log.hpp: 2026-12-14T23:19:04.123Z ...).
-double stamp_of(const std::string& log, const std::string& marker) {
-  const auto at = log.find(marker);
-  if (at == std::string::npos) return NAN;
-  const auto bol = log.rfind('\n', at);
-  const std::string line = log.substr(bol == std::string::npos ? 0 : bol + 1, 23);
-  std::tm tm{};
-  int ms = 0;
-  if (std::sscanf(line.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d.%3d", &tm.tm_year, &tm.tm_mon, &tm.tm_mday, &tm.tm_hour,
-                  &tm.tm_min, &tm.tm_sec, &ms) != 7)
-    return NAN;
-  tm.tm_year -= 1900;
-  tm.tm_mon -= 1;
-  return static_cast<double>(timegm(&tm)) + ms * 1e-3;
 }
 
 /// Processes whose command line names `needle` (the run folder): none must be left.
