@@ -20,6 +20,16 @@ endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
+# AddressSanitizer + UndefinedBehaviorSanitizer for every target (the nodes, the unit and the
+# integration tests): cmake -B build-asan -DAEROELASTIC_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo.
+# Any report stops the process with a non-zero exit (-fno-sanitize-recover), so a test that hits
+# one fails.
+option(AEROELASTIC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+if(AEROELASTIC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)

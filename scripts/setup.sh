@@ -30,9 +30,12 @@ packages=(
   libspectra-dev           # shift-invert Lanczos eigen-solver
   cyclonedds-dev cyclonedds-tools   # DDS C API and idlc
   libtomlplusplus-dev      # TOML case files
+  nlohmann-json3-dev       # JSON (summary.json, standalone results)
+  libcli11-dev             # command lines of the nodes
   libgtest-dev libgmock-dev libbenchmark-dev
   libgmsh-dev              # unstructured quad meshes of the wing
   gnuplot-nox              # post-processing plots
+  clang libclang-rt-dev    # libFuzzer targets (tests/fuzz, scripts/fuzz.sh; -fsanitize=fuzzer)
   iproute2 procps          # two-host test (network namespaces), process control
 )
 
