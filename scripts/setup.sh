@@ -29,6 +29,9 @@ packages=(
   libopenblas0-serial      # optimised single-threaded BLAS/LAPACK under CHOLMOD (4x faster than reference BLAS)
   libspectra-dev           # shift-invert Lanczos eigen-solver
   cyclonedds-dev cyclonedds-tools   # DDS C API and idlc
+  libddsc0debian           # Cyclone DDS runtime with the DDS Security plugins (libdds_security_auth/_ac/_crypto.so)
+  openssl                  # throwaway CA, certificates, signed governance/permissions (scripts/make_security.sh)
+  fastddsgen               # a second IDL compiler: the bus IDL is standard IDL (tests/transport/check_idl.sh)
   libtomlplusplus-dev      # TOML case files
   nlohmann-json3-dev       # JSON (summary.json, standalone results)
   libcli11-dev             # command lines of the nodes
@@ -37,6 +40,7 @@ packages=(
   gnuplot-nox              # post-processing plots
   clang libclang-rt-dev    # libFuzzer targets (tests/fuzz, scripts/fuzz.sh; -fsanitize=fuzzer)
   iproute2 procps          # two-host test (network namespaces), process control
+  tcpdump                  # two-host test: the secure run's veth traffic carries no payload in clear
 )
 
 missing=()
