@@ -4,6 +4,7 @@ target_include_directories(aero_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # aero_common: configuration (TOML case files), errors and logging, used by the node mains.
 find_package(tomlplusplus REQUIRED)
+find_package(CLI11 REQUIRED)
 add_library(aero_common
   config/config_reader.cpp
   config/case_config.cpp
@@ -14,4 +15,4 @@ add_library(aero_common
   log/log.cpp
   cli/node_main.cpp)
 target_include_directories(aero_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aero_common PUBLIC aero_geometry tomlplusplus::tomlplusplus)
+target_link_libraries(aero_common PUBLIC aero_geometry tomlplusplus::tomlplusplus PRIVATE CLI11::CLI11)

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "config/config_error.hpp"
+#include "grid_check.hpp"
 #include "grid_generation.hpp"
 #include "log/log.hpp"
 #include "plot3d.hpp"
@@ -52,6 +53,11 @@ StructuredGrid make_case_grid(const config::CaseConfig& cfg) {
       throw config::ConfigError(cfg.file + ": [fluid] grid_file '" + cfg.fluid.grid_file + "' has " + std::to_string(p3.n[0]) +
                                 " x " + std::to_string(p3.n[1]) + " x " + std::to_string(p3.n[2]) +
                                 " nodes but [fluid] grid_points says otherwise: make them agree (the file must have the H-H topology)");
+    try {
+      check_grid_geometry(g, p3.xyz, cfg.case_.planform);
+    } catch (const std::invalid_argument& e) {
+      throw config::ConfigError(cfg.file + ": [fluid] grid_file '" + cfg.fluid.grid_file + "': " + e.what());
+    }
     g.xyz = p3.xyz;
   }
   return g;

@@ -49,10 +49,8 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   const auto& f = cfg.fluid;
   const auto& c = cfg.case_;
   if (f.threads > 0) omp_set_num_threads(f.threads);
-  const double mach = args.has("mach") ? args.doubles("mach").at(0) : c.mach;
-  const double alpha_deg = args.has("alpha-deg") ? args.doubles("alpha-deg").at(0) : c.alpha_deg;
-  if (!(mach > 0.0 && mach < 10.0)) throw cli::UsageError("--mach must lie in (0, 10) (got " + std::to_string(mach) + ")");
-  if (!(std::abs(alpha_deg) <= 30.0)) throw cli::UsageError("--alpha-deg must lie in [-30, 30] (got " + std::to_string(alpha_deg) + ")");
+  const double mach = args.has("mach") ? args.number("mach", config::Range{0.05, 10.0, false, true}) : c.mach;
+  const double alpha_deg = args.has("alpha-deg") ? args.number("alpha-deg", config::Range::closed(-30.0, 30.0)) : c.alpha_deg;
   const std::string run_dir = args.ensure_run_dir(cfg);
   config::write_resolved_config(cfg, run_dir + "/fluid_resolved.toml");
 

@@ -90,6 +90,10 @@ launch_prepare() {
     fi
   done
   case_name=$(sed -n 's/^[[:space:]]*name[[:space:]]*=[[:space:]]*"\([^"]*\)".*/\1/p' "$case_file" | head -1)
+  # One safe folder-name component (as the nodes' config::run_folder_name): no '/', no "..", no
+  # spaces, at most 64 characters, so that the run folder stays under runs/ and the run id is short.
+  case_name=$(printf '%s' "$case_name" | LC_ALL=C tr -c 'A-Za-z0-9._-' '_' | cut -c1-64)
+  case_name=${case_name/#./_}
   stamp=$(date +%Y%m%d-%H%M%S)
   [ -n "$out" ] || out="$here/runs/${case_name:-run}-$stamp"
   mkdir -p "$out" || { echo "$script: cannot create $out" >&2; exit 1; }

@@ -24,7 +24,7 @@ std::string num(double v) {
 int run_free_vibration(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   const std::string model_kind = model_name(args, cfg);
   const int steps = args.has("steps") ? args.integer("steps") : cfg.coupler.steps;
-  const double dt = args.has("dt") ? args.doubles("dt").at(0) : cfg.coupler.dt_s;
+  const double dt = args.has("dt") ? args.number("dt", config::Range::positive()) : cfg.coupler.dt_s;
   if (steps < 1) throw cli::UsageError("--free-vibration: give --steps N >= 1 (or [coupler] steps)");
   if (!(dt > 0.0) || !std::isfinite(dt)) throw cli::UsageError("--free-vibration: give --dt S > 0 [s] (or [coupler] dt_s)");
   const auto& s = cfg.structure;

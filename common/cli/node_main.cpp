@@ -1,9 +1,16 @@
 #include "cli/node_main.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <map>
+#include <memory>
 #include <sstream>
 
+#include <CLI/CLI.hpp>
+
+#include "config/case_section.hpp"
 #include "log/log.hpp"
 
 namespace aero::cli {
@@ -13,7 +20,7 @@ namespace {
 const std::vector<FlagSpec> kCommon = {
     {"config", true, "case file (TOML), required"},
     {"set", true, "override a key: SECTION.KEY=VALUE (repeatable)"},
-    {"domain", true, "DDS domain id"},
+    {"domain", true, "DDS domain id, 0..230"},
     {"run-id", true, "run id carried by every DDS sample"},
     {"dds-profile", true, "Cyclone DDS XML profile"},
     {"run-dir", true, "folder for results and logs"},
@@ -21,15 +28,67 @@ const std::vector<FlagSpec> kCommon = {
     {"help", false, "print this help"},
 };
 
-std::string usage(const std::string& node, const std::vector<FlagSpec>& extra) {
-  std::ostringstream o;
-  o << "usage: " << node << " --config FILE [options]\n";
-  for (const auto* list : {&kCommon, &extra})
-    for (const auto& f : *list) {
-      std::string lhs = "--" + f.name + (f.takes_value ? " VALUE" : "");
-      o << "  " << lhs << std::string(lhs.size() < 26 ? 26 - lhs.size() : 1, ' ') << f.help << "\n";
-    }
-  return o.str();
+/// The CLI11 application of one node: every flag of kCommon and `extra` as "--name", the values
+/// kept as text (converted, strictly, by NodeArgs), --set repeatable, any other flag given twice
+/// taken at its last value.
+struct Parser {
+  CLI::App app;
+  std::vector<std::string> overrides;
+  std::map<std::string, std::string> values;
+  std::map<std::string, bool> switches;
+  std::map<std::string, CLI::Option*> options;
+
+  Parser(const std::string& node, const std::vector<FlagSpec>& extra) : app("", node) {
+    app.set_help_flag();        // --help is an ordinary switch here; node_main prints help()
+    app.allow_extras();         // unknown flags and stray words are reported with a hint, below
+    app.get_formatter()->column_width(30);
+    for (const auto* list : {&kCommon, &extra})
+      for (const auto& f : *list) {
+        CLI::Option* o = nullptr;
+        if (f.name == "set") {
+          o = app.add_option("--set", overrides, f.help)->allow_extra_args(false)->type_name("SEC.KEY=VALUE");
+        } else if (f.takes_value) {
+          o = app.add_option("--" + f.name, values[f.name], f.help)
+                  ->multi_option_policy(CLI::MultiOptionPolicy::TakeLast)
+                  ->type_name("VALUE");
+        } else {
+          o = app.add_flag("--" + f.name, switches[f.name], f.help);  // "=x" is refused, "=false" allowed
+        }
+        options[f.name] = o;
+      }
+  }
+};
+
+[[nodiscard]] std::string flag_name(const std::string& arg) {
+  std::string name = arg.substr(2);
+  if (const auto eq = name.find('='); eq != std::string::npos) name.resize(eq);
+  return name;
+}
+
+/// CLI11's "--domain: 1 required TEXT missing" and the like, in this tool's words.
+[[noreturn]] void rethrow_parse_error(const CLI::ParseError& e) {
+  const std::string what = e.what();
+  const std::string name = what.rfind("--", 0) == 0 ? what.substr(0, what.find(':')) : "";
+  if (dynamic_cast<const CLI::ConversionError*>(&e) && what.find("Could not convert: --") != std::string::npos) {
+    const std::string flag = what.substr(what.find("--"), what.find(" =") - what.find("--"));
+    throw UsageError(flag + " takes no value");
+  }
+  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) && !name.empty()) throw UsageError(name + " needs a value");
+  throw UsageError(what);
+}
+
+[[nodiscard]] std::string usage(const std::string& node, const std::vector<FlagSpec>& extra) {
+  Parser p(node, extra);
+  return "usage: " + node + " --config FILE [options]\n" + p.app.help("", CLI::AppFormatMode::Normal);
+}
+
+/// The whole of `text` as a number: from_chars, no leading or trailing characters; nullopt else.
+std::optional<double> whole_double(const std::string& text) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (ec != std::errc() || ptr != end) return std::nullopt;
+  return v;
 }
 
 }  // namespace
@@ -51,86 +110,114 @@ std::string NodeArgs::value(const std::string& flag) const {
 std::vector<double> NodeArgs::doubles(const std::string& flag) const {
   const std::string text = value(flag);
   std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
-    try {
-      std::size_t used = 0;
-      out.push_back(std::stod(item, &used));
-      if (used != item.size()) throw std::invalid_argument(item);
-    } catch (const std::exception&) {
-      throw UsageError("--" + flag + " " + text + ": '" + item + "' is not a number (give e.g. 100,200.5,1e3)");
-    }
+  std::size_t begin = 0;
+  for (;;) {
+    const std::size_t comma = text.find(',', begin);
+    const std::string item = text.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    const auto v = whole_double(item);
+    if (!v) throw UsageError("--" + flag + " " + text + ": '" + item + "' is not a number (give e.g. 100,200.5,1e3)");
+    if (!std::isfinite(*v)) throw UsageError("--" + flag + " " + text + ": '" + item + "' is not a finite number");
+    out.push_back(*v);
+    if (comma == std::string::npos) break;
+    begin = comma + 1;
   }
-  if (out.empty()) throw UsageError("--" + flag + ": give at least one number");
   return out;
+}
+
+double NodeArgs::number(const std::string& flag, const config::Range& range) const {
+  const std::string text = value(flag);
+  const auto v = whole_double(text);
+  if (!v) throw UsageError("--" + flag + " " + text + ": not a number (give one number, e.g. 0.8 or 1e-3)");
+  if (!range.contains(*v)) {
+    std::ostringstream o;
+    o << "--" << flag << " " << text << ": " << (std::isfinite(*v) ? "out of range" : "not a finite number")
+      << ": give a number in " << range.describe();
+    throw UsageError(o.str());
+  }
+  return *v;
 }
 
 int NodeArgs::integer(const std::string& flag) const {
   const std::string text = value(flag);
-  try {
-    std::size_t used = 0;
-    const int v = std::stoi(text, &used);
-    if (used != text.size()) throw std::invalid_argument(text);
-    return v;
-  } catch (const std::exception&) {
-    throw UsageError("--" + flag + " " + text + ": not an integer");
-  }
+  int v = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
+  if (ec == std::errc::result_out_of_range) throw UsageError("--" + flag + " " + text + ": integer out of range");
+  if (ec != std::errc() || ptr != end) throw UsageError("--" + flag + " " + text + ": not an integer");
+  return v;
 }
 
 std::string NodeArgs::ensure_run_dir(const config::CaseConfig& cfg) const {
-  const std::string dir = run_dir.empty() ? "runs/" + cfg.case_.name : run_dir;
+  const std::string dir = run_dir.empty() ? "runs/" + config::run_folder_name(cfg.case_.name) : run_dir;
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
-  if (ec) throw std::runtime_error("cannot create run folder " + dir + ": " + ec.message());
+  if (ec)
+    throw std::runtime_error("cannot create the run folder " + dir + " (" + ec.message() +
+                             "): give a writable folder with --run-dir");
   return dir;
 }
 
+void check_run_id(const std::string& run_id) {
+  if (run_id.empty() || run_id.size() > kMaxRunIdLength)
+    throw UsageError("--run-id: the run id has " + std::to_string(run_id.size()) + " characters: give 1 to " +
+                     std::to_string(kMaxRunIdLength));
+  for (const char c : run_id) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u <= 0x20 || u >= 0x7f || std::string_view("*?[]\\").find(c) != std::string_view::npos)
+      throw UsageError("--run-id: the run id may hold printable ASCII characters other than a space and * ? [ ] \\ "
+                       "(they are DDS partition wildcards); give e.g. myrun-2");
+  }
+}
+
 NodeArgs parse_node_args(const std::string& node, int argc, const char* const* argv, const std::vector<FlagSpec>& extra) {
+  Parser p(node, extra);
+  std::vector<std::string> args;
+  for (int i = argc - 1; i >= 1; --i) args.emplace_back(argv[i]);  // CLI11 takes them reversed
+  try {
+    p.app.parse(args);
+  } catch (const CLI::ParseError& e) {
+    rethrow_parse_error(e);
+  }
+  // A value that is itself one of the flags: the flag before it lost its value ("--run-dir --config x");
+  // an empty value ("--mach ''") is no value either.
+  for (const auto& [name, text] : p.values) {
+    if (p.options[name]->count() == 0) continue;
+    if (text.empty()) throw UsageError("--" + name + " needs a value");
+    if (text.rfind("--", 0) == 0 && p.options.count(flag_name(text)))
+      throw UsageError("--" + name + " needs a value (got the flag " + text + ")");
+  }
+  // The first word CLI11 did not take: an unknown flag (with the closest known one) or a stray word.
+  const std::vector<std::string> rest = p.app.remaining();
+  if (!rest.empty()) {
+    const std::string& arg = rest.front();
+    if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + arg + "' (flags start with --)");
+    std::vector<std::string> names;
+    for (const auto& [n, o] : p.options) names.push_back(n);
+    const std::string name = flag_name(arg);
+    std::string hint;
+    if (auto m = config::closest_match(name, names); !m.empty()) hint = " (did you mean --" + m + "?)";
+    throw UsageError("unknown flag --" + name + hint);
+  }
   NodeArgs a;
   a.node = node;
-  std::vector<std::string> names;
-  for (const auto* list : {&kCommon, &extra})
-    for (const auto& f : *list) names.push_back(f.name);
-  for (int i = 1; i < argc; ++i) {
-    std::string arg = argv[i];
-    if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + arg + "' (flags start with --)");
-    std::string name = arg.substr(2);
-    std::optional<std::string> inline_value;
-    if (auto eq = name.find('='); eq != std::string::npos) {
-      inline_value = name.substr(eq + 1);
-      name = name.substr(0, eq);
-    }
-    const FlagSpec* spec = nullptr;
-    for (const auto* list : {&kCommon, &extra})
-      for (const auto& f : *list)
-        if (f.name == name) spec = &f;
-    if (!spec) {
-      std::string hint;
-      if (auto m = config::closest_match(name, names); !m.empty()) hint = " (did you mean --" + m + "?)";
-      throw UsageError("unknown flag --" + name + hint);
-    }
-    std::string value;
-    if (spec->takes_value) {
-      if (inline_value) value = *inline_value;
-      else if (i + 1 < argc) value = argv[++i];
-      else throw UsageError("--" + name + " needs a value");
-    } else if (inline_value) {
-      throw UsageError("--" + name + " takes no value");
-    }
-    if (name == "config") a.config_path = value;
-    else if (name == "set") a.overrides.push_back(value);
+  a.overrides = p.overrides;
+  for (const auto& [name, opt] : p.options) {
+    if (opt->count() == 0 || name == "set") continue;
+    if (opt->get_expected() == 0 && !p.switches[name]) continue;  // --steady=false
+    const std::string text = opt->get_expected() == 0 ? std::string() : p.values[name];
+    if (name == "config") a.config_path = text;
     else if (name == "domain") {
-      try {
-        a.domain = std::stoi(value);
-      } catch (const std::exception&) {
-        throw UsageError("--domain " + value + ": not an integer");
-      }
-      if (*a.domain < 0 || *a.domain > 230) throw UsageError("--domain must lie in [0, 230]");
-    } else if (name == "run-id") a.run_id = value;
-    else if (name == "dds-profile") a.dds_profile = value;
-    else if (name == "run-dir") a.run_dir = value;
-    else a.flags.emplace_back(name, value);
+      int d = 0;
+      const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), d);
+      if (ec != std::errc() || ptr != text.data() + text.size()) throw UsageError("--domain " + text + ": not an integer");
+      if (d < 0 || d > 230) throw UsageError("--domain must lie in [0, 230]");
+      a.domain = d;
+    } else if (name == "run-id") {
+      check_run_id(text);
+      a.run_id = text;
+    } else if (name == "dds-profile") a.dds_profile = text;
+    else if (name == "run-dir") a.run_dir = text;
+    else a.flags.emplace_back(name, text);
   }
   return a;
 }
@@ -165,7 +252,7 @@ int node_main(const std::string& node, int argc, const char* const* argv, const 
     std::cerr << node << ": error: " << e.what() << "\n";
     return 2;
   }
-  if (args.run_id.empty()) args.run_id = cfg.case_.name;
+  if (args.run_id.empty()) args.run_id = config::run_folder_name(cfg.case_.name);
   try {
     return body(args, cfg);
   } catch (const UsageError& e) {
@@ -174,6 +261,11 @@ int node_main(const std::string& node, int argc, const char* const* argv, const 
   } catch (const config::ConfigError& e) {
     std::cerr << node << ": error: " << e.what() << "\n";
     return 2;
+  } catch (const std::bad_alloc&) {
+    log::error("out of memory");
+    std::cerr << node << ": error: out of memory: the case is too large for this machine (fewer grid points, "
+                 "[structure] mesh_target_elements or modes), or another program holds the memory\n";
+    return 1;
   } catch (const std::exception& e) {
     log::error(e.what());
     std::cerr << node << ": error: " << e.what() << "\n";

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "config/case_config.hpp"
+#include "config/config_reader.hpp"
 
 namespace aero::cli {
 
@@ -47,7 +48,10 @@ class NodeArgs {
   /// The value of a flag that takes one (the last one given); throws UsageError if absent.
   [[nodiscard]] std::string value(const std::string& flag) const;
   /// A comma-separated list of numbers, e.g. --static-pressure 100,200; throws UsageError.
+  /// Every item must be a whole finite number ("0.5x", "inf" and "" are refused).
   [[nodiscard]] std::vector<double> doubles(const std::string& flag) const;
+  /// Exactly one finite number in `range`, e.g. --mach 0.8 ("0.5,0.9" is refused); UsageError.
+  [[nodiscard]] double number(const std::string& flag, const config::Range& range = config::Range::any()) const;
   [[nodiscard]] int integer(const std::string& flag) const;
 
   /// The DDS domain: --domain, else [case] dds_domain.
@@ -55,10 +59,17 @@ class NodeArgs {
   /// --run-dir, else runs/<case name>; created if missing.
   [[nodiscard]] std::string ensure_run_dir(const config::CaseConfig& cfg) const;
 
-  std::vector<std::pair<std::string, std::string>> flags;  ///< node-specific flags given
+  std::vector<std::pair<std::string, std::string>> flags;  ///< node-specific flags given (value "" for switches)
 };
 
-/// Parses the command line (common flags plus `extra`), throws UsageError.
+/// The longest run id [characters]: it becomes a DDS partition name and a string in every sample.
+inline constexpr std::size_t kMaxRunIdLength = 200;
+
+/// Throws UsageError unless `run_id` is 1..kMaxRunIdLength printable ASCII characters without a
+/// space or a DDS partition wildcard (* ? [ ] \).
+void check_run_id(const std::string& run_id);
+
+/// Parses the command line (common flags plus `extra`, with CLI11), throws UsageError.
 NodeArgs parse_node_args(const std::string& node, int argc, const char* const* argv, const std::vector<FlagSpec>& extra);
 
 using NodeBody = std::function<int(const NodeArgs&, const config::CaseConfig&)>;

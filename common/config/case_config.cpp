@@ -20,6 +20,13 @@ void apply_override(toml::table& root, const std::string& file, const std::strin
   const std::string section = ov.substr(0, dot);
   const std::string key = ov.substr(dot + 1, eq - dot - 1);
   const std::string value = ov.substr(eq + 1);
+  // One override is one key: a line break would let the rest of the value be read as further keys
+  // (or silently dropped).
+  for (const char c : ov)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      throw ConfigError("override '" + section + "." + key + "=...': the value contains a control character (a line "
+                        "break or tab): give one value per --set, e.g. --set case.mach=0.8 --set coupler.steps=10");
+  if (key.empty()) throw ConfigError("override '" + ov + "': the key is empty (expected section.key=value)");
   if (std::find(kSections.begin(), kSections.end(), section) == kSections.end()) {
     std::string hint;
     if (auto m = closest_match(section, kSections); !m.empty()) hint = " (did you mean '" + m + "'?)";
@@ -28,6 +35,7 @@ void apply_override(toml::table& root, const std::string& file, const std::strin
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + value);
+    if (parsed.size() != 1) throw ConfigError("override '" + ov + "': the value holds more than one key");
   } catch (const toml::parse_error&) {
     // Bare words are taken as strings, so that --set structure.model=von-karman works.
     parsed = toml::table{{"v", value}};

@@ -26,6 +26,13 @@ struct CaseSection {
   [[nodiscard]] double density_kg_m3() const;       ///< rho = p / (R T) [kg/m^3]
 };
 
+/// The longest [case] name [characters]; run folders and DDS run ids are made from it.
+inline constexpr std::size_t kMaxCaseNameLength = 128;
+
+/// `name` as one safe folder-name component: every character other than A-Z a-z 0-9 - _ . becomes
+/// '_' (so no '/', no ".." and no spaces), a leading '.' becomes '_', at most kMaxCaseNameLength.
+std::string run_folder_name(const std::string& name);
+
 CaseSection read_case_section(SectionReader& r);
 
 }  // namespace aero::config

@@ -3,6 +3,7 @@
 
 
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 
 namespace aero::config {
@@ -18,11 +19,21 @@ std::string num(double v) {
   return s;
 }
 
+// A TOML basic string: quotes, backslashes and control characters escaped, so that the resolved
+// configuration stays one key a line and parses back to the same value.
 std::string quoted(const std::string& s) {
   std::string q = "\"";
   for (char c : s) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
+    if (c == '"' || c == '\\') {
+      q += '\\';
+      q += c;
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", static_cast<unsigned>(static_cast<unsigned char>(c)));
+      q += buf;
+    } else {
+      q += c;
+    }
   }
   return q + "\"";
 }
@@ -50,7 +61,9 @@ std::string show(const toml::node& n) {
 }  // namespace
 
 bool Range::contains(double v) const {
-  if (std::isnan(v)) return false;
+  // inf and nan are never valid values, also where a bound is infinite: "(0, inf)" means every
+  // positive finite number.
+  if (!std::isfinite(v)) return false;
   const bool lo_ok = lo_open ? v > lo : v >= lo;
   const bool hi_ok = hi_open ? v < hi : v <= hi;
   return lo_ok && hi_ok;
@@ -96,7 +109,8 @@ void SectionReader::check_range(std::string_view key, double v, const Range& ran
   if (!range.contains(v)) {
     std::ostringstream o;
     o.precision(12);
-    o << "value " << v << " is out of range: it must lie in " << range.describe();
+    if (!std::isfinite(v)) o << "value " << v << " is not a finite number: give a finite number in " << range.describe();
+    else o << "value " << v << " is out of range: it must lie in " << range.describe();
     fail(key, o.str());
   }
 }

@@ -59,42 +59,55 @@ ShellMesh read_msh(std::istream& in, const std::string& name) {
       std::istringstream s(L.must("$MeshFormat"));
       double version = 0;
       int file_type = -1;
-      s >> version >> file_type;
+      if (!(s >> version >> file_type)) L.fail("expected 'version file-type data-size' after $MeshFormat (e.g. 4.1 0 8)");
       if (version < 4.1 - 1e-9 || version >= 5.0)
         L.fail("MSH version " + std::to_string(version) + " is not supported: save the mesh as MSH 4.1 (gmsh -format msh41)");
       if (file_type != 0) L.fail("binary MSH is not supported: save the mesh as ASCII (Mesh.Binary = 0)");
       have_format = true;
     } else if (line == "$Nodes") {
       if (!have_format) L.fail("$Nodes before $MeshFormat");
+      if (have_nodes) L.fail("a second $Nodes section (one is expected)");
       std::size_t blocks = 0, total = 0, lo = 0, hi = 0;
-      std::istringstream(L.must("$Nodes header")) >> blocks >> total >> lo >> hi;
-      mesh.nodes_m.reserve(total);
+      if (!(std::istringstream(L.must("$Nodes header")) >> blocks >> total >> lo >> hi))
+        L.fail("expected 'numEntityBlocks numNodes minNodeTag maxNodeTag' after $Nodes");
+      // No memory is taken on the word of a count: the vectors grow with the lines actually read,
+      // so a count of 10^18 ends at the end of the file, not in an allocation.
       for (std::size_t b = 0; b < blocks; ++b) {
         int dim = 0, tag = 0, parametric = 0;
         std::size_t n = 0;
-        std::istringstream(L.must("node block header")) >> dim >> tag >> parametric >> n;
-        std::vector<std::size_t> tags(n);
-        for (auto& t : tags) {
+        if (!(std::istringstream(L.must("node block header")) >> dim >> tag >> parametric >> n))
+          L.fail("expected a node block header 'entityDim entityTag parametric numNodesInBlock'");
+        if (parametric != 0) L.fail("parametric node coordinates are not supported: save without them (Mesh.SaveParametric = 0)");
+        std::vector<std::size_t> tags;
+        for (std::size_t k = 0; k < n; ++k) {
           std::istringstream s(L.must("node tag"));
+          std::size_t t = 0;
           if (!(s >> t)) L.fail("expected a node tag");
+          tags.push_back(t);
         }
         for (std::size_t k = 0; k < n; ++k) {
           std::istringstream s(L.must("node coordinates"));
           double x, y, z;
-          if (!(s >> x >> y >> z)) L.fail("expected node coordinates x y z");
-          index[tags[k]] = mesh.n_nodes();
+          if (!(s >> x >> y >> z)) L.fail("expected node coordinates x y z (finite numbers)");
+          if (!index.emplace(tags[k], mesh.n_nodes()).second) L.fail("node tag " + std::to_string(tags[k]) + " is defined twice");
           mesh.nodes_m.emplace_back(x, y, z);
         }
       }
+      if (static_cast<std::size_t>(mesh.n_nodes()) != total)
+        L.fail("the $Nodes header says " + std::to_string(total) + " nodes, the blocks hold " + std::to_string(mesh.n_nodes()));
       if (L.must("$EndNodes") != "$EndNodes") L.fail("expected $EndNodes");
       have_nodes = true;
     } else if (line == "$Elements") {
+      if (!have_format) L.fail("$Elements before $MeshFormat");
+      if (have_elements) L.fail("a second $Elements section (one is expected)");
       std::size_t blocks = 0, total = 0, lo = 0, hi = 0;
-      std::istringstream(L.must("$Elements header")) >> blocks >> total >> lo >> hi;
+      if (!(std::istringstream(L.must("$Elements header")) >> blocks >> total >> lo >> hi))
+        L.fail("expected 'numEntityBlocks numElements minElementTag maxElementTag' after $Elements");
       for (std::size_t b = 0; b < blocks; ++b) {
         int dim = 0, tag = 0, type = 0;
         std::size_t n = 0;
-        std::istringstream(L.must("element block header")) >> dim >> tag >> type >> n;
+        if (!(std::istringstream(L.must("element block header")) >> dim >> tag >> type >> n))
+          L.fail("expected an element block header 'entityDim entityTag elementType numElementsInBlock'");
         if (type != 3 && type != 1 && type != 15) {
           L.fail("element type " + std::to_string(type) + (type == 2 ? " (triangles)" : "") +
                  " is not supported: the structure needs four-node quads (type 3); recombine the mesh "
@@ -102,8 +115,8 @@ ShellMesh read_msh(std::istream& in, const std::string& name) {
         }
         for (std::size_t k = 0; k < n; ++k) {
           std::istringstream s(L.must("element"));
-          std::size_t etag;
-          s >> etag;
+          std::size_t etag = 0;
+          if (!(s >> etag)) L.fail("expected an element tag");
           if (type != 3) continue;
           std::array<std::size_t, 4> q;
           if (!(s >> q[0] >> q[1] >> q[2] >> q[3])) L.fail("expected four node tags of a quad");

@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "config/case_config.hpp"
+#include "config/case_section.hpp"
 #include "units.hpp"
 
 using aero::config::ConfigError;
@@ -183,6 +184,52 @@ TEST_F(CaseFile, ResolvedConfigIsWrittenAndReadsBackToTheSameHash) {
   EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
   const auto b = load_case_config(out);
   EXPECT_EQ(a.hash, b.hash);
+}
+
+TEST_F(CaseFile, InfinityAndNanPassNoRange) {
+  // "(0, inf)" means every positive finite number: inf and nan are refused wherever they appear.
+  EXPECT_NE(error_of(kValid, {"case.dynamic_pressure_psi=inf"}).find("[case] dynamic_pressure_psi: value inf is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of(kValid, {"case.static_temperature_k=nan"}).find("is not a finite number"), std::string::npos);
+  EXPECT_NE(error_of(kValid, {"coupler.node_timeout_s=inf"}).find("[coupler] node_timeout_s: value inf is not a finite number"),
+            std::string::npos);
+  EXPECT_NE(error_of(kValid, {"structure.damping_ratios=[0.01, nan]", "structure.damping_frequencies_hz=[1, 2]"})
+                .find("[structure] damping_ratios: value nan is not a finite number"),
+            std::string::npos);
+  // Finite inputs whose free stream is not finite.
+  EXPECT_NE(error_of(kValid, {"case.dynamic_pressure_psi=1e305", "case.mach=0.05"}).find("the free stream it gives is not finite"),
+            std::string::npos);
+}
+
+TEST_F(CaseFile, MachBelowTheSchemesRangeIsRefused) {
+  const std::string msg = error_of(kValid, {"case.mach=1e-300"});
+  EXPECT_NE(msg.find("[case] mach: value 1e-300 is out of range: it must lie in [0.05, 10)"), std::string::npos) << msg;
+}
+
+TEST_F(CaseFile, CaseNamesAreOneLineOfBoundedLength) {
+  EXPECT_NE(error_of(replace(kValid, "name = \"t\"", "name = \"" + std::string(70000, 'x') + "\"")).find("the case name has 70000 characters: give 1 to 128"),
+            std::string::npos);
+  EXPECT_NE(error_of(replace(kValid, "name = \"t\"", "name = \"a\\nb\"")).find("control character"), std::string::npos);
+  EXPECT_NE(error_of(replace(kValid, "name = \"t\"", "name = \"\"")).find("the case name has 0 characters"), std::string::npos);
+  // A name that is legal but not a folder name: kept as it is, folders use run_folder_name().
+  const auto cfg = load_case_config(write(replace(kValid, "name = \"t\"", "name = \"../../escape \\\"x\\\"\"")));
+  EXPECT_EQ(cfg.case_.name, "../../escape \"x\"");
+  EXPECT_EQ(aero::config::run_folder_name(cfg.case_.name), "_._.._escape__x_");
+  EXPECT_EQ(aero::config::run_folder_name(".."), "_.");
+  EXPECT_EQ(aero::config::run_folder_name("delta_wing-coarse.2"), "delta_wing-coarse.2");
+}
+
+TEST_F(CaseFile, OverrideWithALineBreakIsRefused) {
+  EXPECT_NE(error_of(kValid, {"case.mach=0.8\ncoupler.steps = 9"}).find("the value contains a control character"),
+            std::string::npos);
+  EXPECT_NE(error_of(kValid, {"case.=1"}).find("the key is empty"), std::string::npos);
+  // A list where one number is wanted is a string, refused by the key's type.
+  EXPECT_NE(error_of(kValid, {"case.mach=0.5,0.9"}).find("expected a number, got a string \"0.5,0.9\""), std::string::npos);
+}
+
+TEST_F(CaseFile, ResolvedConfigEscapesControlCharactersInStrings) {
+  const auto cfg = load_case_config(write(kValid), {"fluid.grid_file=\"a\\tb\""});
+  EXPECT_NE(cfg.resolved_toml.find("grid_file = \"a\\u0009b\""), std::string::npos) << cfg.resolved_toml;
 }
 
 TEST(EditDistance, KnownValues) {
