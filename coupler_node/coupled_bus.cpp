@@ -22,6 +22,7 @@
 
 #include "coupler_node/loop/coupler_checkpoint.hpp"
 #include "coupler_node/loop/coupling_loop.hpp"
+#include "coupler_node/core/mapping/interface_overlap.hpp"
 #include "coupler_node/loop/json_object.hpp"
 #include "coupler_node/loop/loop_config.hpp"
 #include "coupler_node/loop/run_outputs.hpp"
@@ -119,6 +120,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
 
     // Mappings on the undeformed meshes (docs/coupling.md section 1).
     const MappingOptions mo = mapping_options(cfg.coupler);
+    check_interfaces_overlap(pf, ps);
     const auto t_map = Clock::now();
     const InterfaceMapping s2f(ps, pf, mo);  // displacements, structure -> fluid
     const InterfaceMapping f2s(pf, ps, mo);  // pressure jump, fluid -> structure

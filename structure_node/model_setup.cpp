@@ -1,7 +1,9 @@
 #include "model_setup.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "gmsh_wing_mesher.hpp"
 #include "log/log.hpp"
@@ -38,6 +40,36 @@ std::vector<io::VtuField> quality_fields(const ShellMesh& m) {
   return {ar, sk, wp, jr};
 }
 
+/// A mesh read from a file must be of the [case] wing: every node on the planform (between the
+/// edges, root to tip, in z = 0) and nodes out to the tip, within a tenth of a percent of the root
+/// chord (as the fluid grid file's check, fluid_node/core/grid_check.hpp: far below the surface
+/// spacing of any committed mesh, far above the rounding of a file written in float).
+void check_on_planform(const ShellMesh& m, const geometry::CroppedDeltaPlanform& pf, const std::string& file) {
+  const double tol = 1e-3 * pf.root_chord_m;
+  double y_max = -1e300;
+  for (int v = 0; v < m.n_nodes(); ++v) {
+    const Eigen::Vector3d& x = m.nodes_m[static_cast<std::size_t>(v)];
+    y_max = std::max(y_max, x.y());
+    const bool inside = std::isfinite(x.x()) && std::isfinite(x.y()) && std::isfinite(x.z()) && x.y() >= -tol &&
+                        x.y() <= pf.semispan_m + tol && x.x() >= pf.x_le(x.y()) - tol && x.x() <= pf.x_te(x.y()) + tol &&
+                        std::abs(x.z()) <= tol;
+    if (!inside) {
+      std::ostringstream o;
+      o << "mesh file " << file << ": node " << v << " at (" << x.x() << ", " << x.y() << ", " << x.z()
+        << ") m is off the [case] planform (root chord " << pf.root_chord_m << " m, semispan " << pf.semispan_m
+        << " m, root leading edge at the origin, the wing in z = 0; tolerance " << tol
+        << " m): give a mesh of this wing, in metres";
+      throw std::runtime_error(o.str());
+    }
+  }
+  if (y_max < pf.semispan_m - tol) {
+    std::ostringstream o;
+    o << "mesh file " << file << ": the mesh reaches y = " << y_max << " m, short of the tip at " << pf.semispan_m
+      << " m: give a mesh of the whole wing";
+    throw std::runtime_error(o.str());
+  }
+}
+
 }  // namespace
 
 ShellMesh build_mesh(const config::CaseConfig& cfg, const std::string& run_dir) {
@@ -51,6 +83,8 @@ ShellMesh build_mesh(const config::CaseConfig& cfg, const std::string& run_dir) 
   }
   if (s.mesh == "gmsh") {
     io::GmshMeshReport r;
+    log::info("structural mesh: Gmsh meshing the wing for ", s.mesh_target_elements,
+              " elements (up to 12 tries to reach the count)");
     ShellMesh m = io::gmsh_wing_mesh(pf, s.mesh_target_elements, &r);
     log::info("structural mesh: Gmsh unstructured quads, ", r.elements, " elements (requested ", r.requested,
               ", size ", r.size_m, " m after ", r.attempts, " tries), ", m.n_nodes(), " nodes");
@@ -61,6 +95,7 @@ ShellMesh build_mesh(const config::CaseConfig& cfg, const std::string& run_dir) 
   std::filesystem::path p(s.mesh_file);
   if (p.is_relative()) p = std::filesystem::path(cfg.file).parent_path() / p;
   ShellMesh m = io::read_msh(p.string());
+  check_on_planform(m, pf, p.string());
   m.clamped_nodes = nodes_on_root(m, 1e-9 * pf.root_chord_m);
   if (m.clamped_nodes.empty())
     throw std::runtime_error("mesh file " + p.string() + " has no nodes on the root y = 0, so nothing is clamped");

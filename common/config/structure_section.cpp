@@ -13,7 +13,9 @@ StructureSection read_structure_section(SectionReader& r) {
       r.get_double("drilling_stiffness_factor", s.drilling_stiffness_factor, Range{0.0, 1.0, true, false});
   s.mass_matrix = r.get_choice("mass_matrix", s.mass_matrix, {"consistent", "lumped"});
   s.mesh = r.get_choice("mesh", s.mesh, {"matched", "gmsh", "file"});
-  s.mesh_target_elements = static_cast<int>(r.get_int("mesh_target_elements", s.mesh_target_elements, Range::closed(4, 1e6)));
+  // At most 100000 quads, 28 times the paper's 3600 (up to 12 Gmsh tries are made for a count;
+  // 10^6 ran for minutes).
+  s.mesh_target_elements = static_cast<int>(r.get_int("mesh_target_elements", s.mesh_target_elements, Range::closed(4, 1e5)));
   s.mesh_file = r.get_string("mesh_file", s.mesh_file);
   s.follower_load_stiffness = r.get_bool("follower_load_stiffness", s.follower_load_stiffness);
   s.newton_force_tolerance = r.get_double("newton_force_tolerance", s.newton_force_tolerance, Range::positive());

@@ -11,6 +11,7 @@ add_library(coupler_core
   mapping/identity_mapping.cpp
   mapping/thin_plate_spline.cpp
   mapping/interface_mapping.cpp
+  mapping/interface_overlap.cpp
   convergence/convergence_criterion.cpp
   acceleration/constant_relaxation.cpp
   acceleration/aitken_relaxation.cpp

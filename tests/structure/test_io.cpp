@@ -67,6 +67,19 @@ TEST(MshFile, RejectsTrianglesOldVersionsAndMissingFilesClearly) {
   EXPECT_NE(error_of_msh(head + "$Elements\n1 1 1 1\n2 1 2 1\n1 1 2 3\n$EndElements\n").find("recombine"), std::string::npos);
   EXPECT_NE(error_of_msh("$MeshFormat\n2.2 0 8\n$EndMeshFormat\n").find("MSH 4.1"), std::string::npos);
   EXPECT_NE(error_of_msh(head).find("no $Nodes or no $Elements"), std::string::npos);
+  // Counts are not trusted with memory; they are checked against what the file holds.
+  const std::string fmt = "$MeshFormat\n4.1 0 8\n$EndMeshFormat\n";
+  EXPECT_NE(error_of_msh(fmt + "$Nodes\n1 999999999999999999 1 3\n2 1 0 999999999999999999\n1\n").find("unexpected end of file"),
+            std::string::npos);
+  EXPECT_NE(error_of_msh(fmt + "$Nodes\n1 4 1 3\n2 1 0 3\n1\n2\n3\n0 0 0\n1 0 0\n0 1 0\n$EndNodes\n").find("says 4 nodes, the blocks hold 3"),
+            std::string::npos);
+  EXPECT_NE(error_of_msh(fmt + "$Nodes\n1 3 1 3\n2 1 0 3\n1\n1\n3\n0 0 0\n1 0 0\n0 1 0\n$EndNodes\n").find("node tag 1 is defined twice"),
+            std::string::npos);
+  EXPECT_NE(error_of_msh(fmt + "$Nodes\nx\n").find("expected 'numEntityBlocks numNodes"), std::string::npos);
+  EXPECT_NE(error_of_msh(fmt + "$Nodes\n1 1 1 1\n2 1 0 1\n1\n0 nan 0\n$EndNodes\n").find("expected node coordinates"),
+            std::string::npos);
+  EXPECT_NE(error_of_msh(head + "$Elements\n1 1 1 1\n2 1 3 1\n1 1 2 3 9\n$EndElements\n").find("undefined node tag 9"),
+            std::string::npos);
   try {
     io::read_msh("/nonexistent/wing.msh");
     ADD_FAILURE() << "no error for a missing file";
