@@ -25,6 +25,16 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 # Any report stops the process with a non-zero exit (-fno-sanitize-recover), so a test that hits
 # one fails.
 option(AEROELASTIC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
+# libFuzzer targets of the file readers (tests/fuzz): clang only, every target instrumented for
+# coverage with ASan + UBSan; scripts/fuzz.sh configures such a build and runs them.
+option(AEROELASTIC_FUZZ "Build the libFuzzer targets (clang)" OFF)
+if(AEROELASTIC_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AEROELASTIC_FUZZ needs clang: -DCMAKE_C_COMPILER=clang -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(AEROELASTIC_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)

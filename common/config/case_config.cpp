@@ -66,6 +66,8 @@ std::uint64_t fnv1a64(const std::string& text) {
 CaseConfig load_case_config(const std::string& path, const std::vector<std::string>& overrides) {
   if (!std::filesystem::exists(path))
     throw ConfigError(path + ": case file not found (give an existing file, e.g. configs/delta_wing_coarse.toml)");
+  if (std::filesystem::is_directory(path))
+    throw ConfigError(path + ": is a folder, not a case file (give a .toml file, e.g. configs/delta_wing_coarse.toml)");
   toml::table root;
   try {
     root = toml::parse_file(path);

@@ -35,6 +35,10 @@ CouplerSection read_coupler_section(SectionReader& r) {
     throw ConfigError(r.where("restart_step") + ": restart_step (" + std::to_string(c.restart_step) +
                       ") is after the last step, steps = " + std::to_string(c.steps) +
                       " (restart from a checkpointed step <= steps; 0 starts afresh)");
+  if (c.restart_step > 0 && c.mode != "coupled")
+    throw ConfigError(r.where("restart_step") + ": restart_step = " + std::to_string(c.restart_step) + " with mode = \"" +
+                      c.mode + "\": only a coupled run has checkpoints to restart from (set mode = \"coupled\" or "
+                      "restart_step = 0)");
   c.progress_interval = static_cast<int>(r.get_int("progress_interval", c.progress_interval, Range::closed(1, 100000000)));
   c.iterations_log = r.get_bool("iterations_log", c.iterations_log);
   c.history_flush_interval =

@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Feeds every case of corpus.tsv to the node that reads it and checks the outcome (README.md):
+#   clear        non-zero exit (no signal), one "<program>: error: ..." line containing the
+#                case's expected text, no raw library text, nothing half-written left behind
+#   accepted     exit 0 on bad input            signal   killed by a signal (crash, abort)
+#   hang         still running after the limit  unclear  non-zero exit but no such line, or raw text
+#   half-written an output left behind that looks valid (a --json file, a *.tmp* file)
+# A case marked xfail is bad input whose fix belongs to another part (see its note); it is
+# reported as XFAIL while it fails and XPASS once it passes (then drop the mark).
+#
+#   run_corpus.sh BIN_DIR WORK_DIR [ID_PATTERN]      (exit 0 when every case ends as expected)
+set -uo pipefail
+bin=$(cd "$1" && pwd); work=$2; only=${3:-}
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+src=$(cd "$here/../.." && pwd)
+rm -rf "$work"; mkdir -p "$work"; work=$(cd "$work" && pwd)
+export OMP_NUM_THREADS=1
+FLUID=$bin/fluid_node STRUCT=$bin/structure_node COUPLER=$bin/coupler_node RUN=$src/scripts/run.sh
+C=$here/cases G=$work/generated CFG=$C/base.toml
+mkdir -p "$G"
+limit=${CORPUS_TIMEOUT_S:-60}
+
+# Generated inputs: grids of the base case (make_fuzz_grids), a checkpoint of a tiny forced-motion
+# run and corrupted copies, a case name and a run id longer than 65535 characters.
+if [ -x "$bin/make_fuzz_grids" ]; then "$bin/make_fuzz_grids" "$CFG" "$G" > "$G/grids.log" 2>&1; fi
+FORCED=(--forced-motion --set 'fluid.forced_motion="pitch"' --set fluid.forced_amplitude=0.5
+        --set fluid.forced_periods=0.25 --set fluid.forced_steps_per_period=16)
+"$FLUID" --config "$CFG" "${FORCED[@]}" --run-dir "$G/forced" > "$G/forced.log" 2>&1
+CKPT=$G/forced/fluid_checkpoint.bin
+if [ -s "$CKPT" ]; then
+  size=$(stat -c %s "$CKPT")
+  head -c $((size / 2)) "$CKPT" > "$G/ckpt_truncated.bin"
+  cp "$CKPT" "$G/ckpt_flipped.bin"   # one payload byte flipped (a density deep in U^n)
+  printf '\x55' | dd of="$G/ckpt_flipped.bin" bs=1 seek=$((size / 3)) conv=notrunc status=none
+  cp "$CKPT" "$G/ckpt_other_grid.bin"  # the grid sizes in the header changed
+  printf '\x1c\x00\x00\x00' | dd of="$G/ckpt_other_grid.bin" bs=1 seek=8 conv=notrunc status=none
+  cp "$CKPT" "$G/ckpt_huge_step.bin"
+  printf '\xff\xff\xff\xff\xff\xff\xff\x7f' | dd of="$G/ckpt_huge_step.bin" bs=1 seek=20 conv=notrunc status=none
+fi
+LONG=$(head -c 70000 /dev/zero | tr '\0' r)
+sed "s/^name = \"fuzz\"/name = \"$LONG\"/" "$CFG" > "$G/name_70000.toml"
+mkdir -p "$G/not_a_run" "$G/fake_run"
+# A coupled run's folder without checkpoints; and a transport-check run's (nothing to restart).
+sed 's/^\[coupler\]$/[coupler]\nmode = "coupled"/' "$CFG" > "$G/fake_run/coupler_node.resolved.toml"
+mkdir -p "$G/check_run" && cp "$CFG" "$G/check_run/coupler_node.resolved.toml"
+
+declare -A count
+total=0 bad=0
+printf '%-28s %-12s %s\n' case outcome "line" > "$work/outcomes.txt"
+while IFS=$'\t' read -r id mark expect cmd note; do
+  [[ -z "$id" || "$id" == \#* ]] && continue
+  [[ -n "$only" && ! "$id" =~ $only ]] && continue
+  W=$work/cases/$id
+  mkdir -p "$W"
+  total=$((total + 1))
+  ( cd "$W" && export W C G CFG FLUID STRUCT COUPLER RUN CKPT LONG && timeout -s KILL "$limit" bash -c "$cmd" ) \
+    < /dev/null > "$W/out.txt" 2>&1
+  rc=$?
+  prog=$(printf '%s' "$cmd" | sed -n 's/^[^$]*\$\(FLUID\|STRUCT\|COUPLER\|RUN\).*/\1/p')
+  case "$prog" in FLUID) p=fluid_node ;; STRUCT) p=structure_node ;; COUPLER) p=coupler_node ;; RUN) p=run.sh ;; *) p='[a-z_.]+' ;; esac
+  line=$(grep -E "^$p: " "$W/out.txt" | grep -m1 -F -- "$expect" || true)
+  # One error line from a node; run.sh relays the failing nodes' lines under its own.
+  nerr=0
+  [ "$p" != run.sh ] && nerr=$(grep -c -E "^(fluid_node|structure_node|coupler_node): error: " "$W/out.txt")
+  if ((rc == 137)); then outcome=hang
+  elif ((rc > 128)); then outcome=signal
+  elif ((rc == 0)); then outcome=accepted
+  elif grep -q -E 'std::|bad_alloc|vector::|basic_string|filesystem error|terminate called|Assertion|CHOLMOD|cholmod|Segmentation' "$W/out.txt"; then outcome=unclear
+  elif [ -z "$line" ] || ((nerr > 1)); then outcome=unclear
+  elif [ -e "$W/out.json" ] || [ -n "$(find "$W" -name '*.tmp*' -print -quit)" ]; then outcome=half-written
+  else outcome=clear
+  fi
+  if [ "$expect" = "EXIT0" ]; then  # a sanitising case: the run succeeds, its check must hold
+    if ((rc == 0)) && (cd "$W" && export W C G && bash -c "$note"); then outcome=clear; else outcome=${outcome/clear/unclear}; fi
+  fi
+  count[$outcome]=$(( ${count[$outcome]:-0} + 1 ))
+  verdict=ok
+  if [ "$mark" = xfail ]; then
+    if [ "$outcome" = clear ]; then verdict=XPASS; bad=$((bad + 1)); else verdict=XFAIL; fi
+  elif [ "$outcome" != clear ]; then verdict=FAIL; bad=$((bad + 1))
+  fi
+  shown=${line:-$(grep -v '^ \|^usage\|^$\|^Options' "$W/out.txt" | tail -n 1)}
+  printf '%-28s %-12s %-5s rc=%-3s %s\n' "$id" "$outcome" "$verdict" "$rc" "${shown:0:220}" | tee -a "$work/outcomes.txt"
+done < "$here/corpus.tsv"
+rm -rf "$src/runs/_._.._escape"-* 2>/dev/null  # the run.sh traversal case's folder (inside runs/)
+
+echo
+echo "outcomes of $total cases:" $(for k in "${!count[@]}"; do printf '%s=%s ' "$k" "${count[$k]}"; done)
+echo "$((total - bad)) passed, $bad failed"
+((bad == 0))
