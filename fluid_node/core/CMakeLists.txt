@@ -5,6 +5,9 @@ add_library(fluid_core
   grid_check.cpp
   grid_generation.cpp
   metrics.cpp
+  line_bundles.cpp
+  flux_difference.cpp
+  diagonal_sweep.cpp
   euler_solver.cpp
   boundary_conditions.cpp
   forces.cpp
@@ -12,4 +15,6 @@ add_library(fluid_core
   deforming_flow.cpp
   forced_motion.cpp)
 target_include_directories(fluid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# sqrt without errno: lets the line passes' lane loops vectorise (the solver never reads errno).
+target_compile_options(fluid_core PRIVATE -fno-math-errno)
 target_link_libraries(fluid_core PUBLIC aero_geometry OpenMP::OpenMP_CXX)

@@ -14,7 +14,7 @@ struct Normal {
 
 /// Outward unit normal of a node on a boundary of direction d; sign +1 when the fluid lies at
 /// lower index (high face / lower slot plane), -1 when it lies at higher index.
-inline Normal outward(const double* m, int d, double sign) {
+inline Normal outward(const NodeMetrics& m, int d, double sign) {
   const double mx = m[3 * d], my = m[3 * d + 1], mz = m[3 * d + 2];
   const double im = 1.0 / std::sqrt(mx * mx + my * my + mz * mz);
   // xi_t/J = -x_t . xi_hat, so the surface's normal speed along n is -sign xi_t/J / |xi_hat|.
@@ -63,7 +63,6 @@ void EulerSolver::apply_boundary_conditions() {
   const double gamma = par_.gamma;
   const Primitive qf = fs_.state(gamma);
   const auto& g = grid_;
-  const double* mt = metrics_.m.data();
   for (const auto& patch : g.patches) {
     const int d = patch.dir;
     const int ta = d == 0 ? 1 : 0, tb = d == 2 ? 1 : 2;
@@ -82,7 +81,7 @@ void EulerSolver::apply_boundary_conditions() {
                           p2 = g.index(n2[0], n2[1], n2[2]);
         double* u0 = U_.data() + kNumCons * p0;
         const double* u1 = U_.data() + kNumCons * p1;
-        const Normal nrm = outward(mt + kNumMetric * p0, d, sign);
+        const Normal nrm = outward(metrics_.at(p0), d, sign);
         switch (patch.type) {
           case BcType::farfield:
             farfield(to_primitive(u1, gamma), qf, nrm, gamma, u0);
@@ -123,7 +122,7 @@ void EulerSolver::apply_boundary_conditions() {
         for (int side = 0; side < 2; ++side) {
           const int k0 = side == 0 ? kl : kl + 1, k1 = side == 0 ? kl - 1 : kl + 2;
           const std::size_t p0 = g.index(i, j, k0), p1 = g.index(i, j, k1);
-          const Normal nrm = outward(mt + kNumMetric * p0, 2, side == 0 ? 1.0 : -1.0);
+          const Normal nrm = outward(metrics_.at(p0), 2, side == 0 ? 1.0 : -1.0);
           Primitive q = to_primitive(U_.data() + kNumCons * p1, gamma);
           tangential(q, nrm);
           to_conserved(q, gamma, U_.data() + kNumCons * p0);

@@ -16,10 +16,13 @@ struct Primitive {
   double rho, u, v, w, p;
 };
 
-/// p = (gamma - 1) (rho E - rho |u|^2 / 2).
+/// p = (gamma - 1) (rho E - |rho u|^2 / (2 rho)) from the conserved variables and 1/rho (the one
+/// pressure formula of the fluid: the solver's kernels, the boundary conditions and the forces).
+inline double pressure(double rho_inv, double mx, double my, double mz, double rho_e, double gamma) {
+  return (gamma - 1.0) * (rho_e - 0.5 * (mx * mx + my * my + mz * mz) * rho_inv);
+}
 inline double pressure(const double* U, double gamma) {
-  const double ke = 0.5 * (U[kMomX] * U[kMomX] + U[kMomY] * U[kMomY] + U[kMomZ] * U[kMomZ]) / U[kRho];
-  return (gamma - 1.0) * (U[kEnergy] - ke);
+  return pressure(1.0 / U[kRho], U[kMomX], U[kMomY], U[kMomZ], U[kEnergy], gamma);
 }
 
 inline Primitive to_primitive(const double* U, double gamma) {

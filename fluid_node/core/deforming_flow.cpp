@@ -49,7 +49,7 @@ DeformationCheck DeformingGridFlow::move_grid(const std::vector<double>& d) {
   double vmin = 1e300, rmin = 1e300;
   std::size_t at = 0;
   for (std::size_t p = 0; p < np; ++p) {
-    const double v = solver_.metrics().m[kNumMetric * p + kJinv], r = v / v0[p];
+    const double v = solver_.metrics().at(p)[kJinv], r = v / v0[p];
     vmin = std::min(vmin, v);
     if (r < rmin) { rmin = r; at = p; }
   }

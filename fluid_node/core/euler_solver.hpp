@@ -10,6 +10,7 @@
 // No allocation happens after construction (unless the OpenMP thread count grows).
 //
 // State (non-dimensional, conserved.hpp): U (current iterate U^p), U^n, U^{n-1}, 5 per node.
+#include <array>
 #include <cstddef>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,7 @@
 
 #include "conserved.hpp"
 #include "grid.hpp"
+#include "line_bundles.hpp"
 #include "metrics.hpp"
 
 namespace aero::fluid {
@@ -83,17 +85,23 @@ class EulerSolver {
   /// One Newton-like subiteration of Eq. 3 with physical step dt and subiteration step dt_s
   /// (non-dimensional). Returns the RMS of the density residual of Eq. 3 (before update).
   double subiteration(double dt, double dt_s);
+  /// The phi of Eq. 3 that the next subiteration uses: the scheme's, or 0 (backward Euler) on the
+  /// first step after a start.
+  [[nodiscard]] double step_phi() const { return have_previous_level_ ? par_.phi : 0.0; }
   /// Commits level n+1: U^{n-1} = U^n, U^n = U. The first step after set_uniform() or
   /// set_time_levels_from_state() uses phi = 0 (backward Euler): with U^{n-1} = U^n the three-level
   /// formula would advance by 2/3 dt only and make the run first-order accurate.
   void commit();
 
   // The pieces of a subiteration (public for the benchmark and tests).
-  /// R = time terms (if dt > 0) - U GCL + delta F + delta G + delta H - D (J^-1 scaled residual).
-  void compute_residual(double dt);
-  /// Right-hand side -h J R and the row scale h J (steady: cfl / sum sigma; unsteady phi^i dt_s J).
-  double scale_residual(double cfl_or_zero, double dt_s);
-  /// One implicit sweep along direction d (0 xi, 1 eta, 2 zeta) on the right-hand side in place.
+  /// R = time terms of Eq. 3 with phi (if dt > 0) - U GCL + delta F + delta G + delta H - D
+  /// (J^-1 scaled residual).
+  void compute_residual(double dt, double phi);
+  /// Right-hand side -h J R and the row scale h J (steady, cfl > 0: cfl / sum sigma; unsteady
+  /// phi^i dt_s J with phi^i = 1 / (1 + phi)). Returns the RMS of J R_rho over the updated nodes.
+  double scale_residual(double cfl_or_zero, double dt_s, double phi);
+  /// One implicit sweep along direction d (0 xi, 1 eta, 2 zeta) on the right-hand side in place
+  /// (diagonal_sweep.hpp).
   void implicit_sweep(int d);
   /// U += Delta U on the nodes not set by boundary conditions.
   void update();
@@ -107,18 +115,15 @@ class EulerSolver {
   [[nodiscard]] std::size_t bytes_allocated() const;
   /// Marks nodes set by boundary conditions (face nodes, wing slot walls).
   [[nodiscard]] const std::vector<unsigned char>& bc_mask() const { return bc_; }
+  /// The line segments of direction d in bundles (line_bundles.hpp), as the line passes use them.
+  [[nodiscard]] const LineBundles& line_bundles(int d) const { return lines_[static_cast<std::size_t>(d)]; }
 
  private:
-  struct Scratch {
-    std::vector<double> u, p, f, dis, sig, lam, nu, w, cp, cm, hj, band;
-  };
   void ensure_scratch();
-  void flux_line(Scratch& s, int d, std::size_t base, std::size_t stride, const Segment& seg);
-  /// Calls kernel(scratch, base, stride, segment) for every differenced segment of every grid line
-  /// in direction d (OpenMP across lines; each thread uses its own scratch).
-  template <class LineKernel>
-  void for_each_line_segment(int d, LineKernel&& kernel);
-  void sweep_line(Scratch& s, int d, std::size_t base, std::size_t stride, const Segment& seg);
+  /// Calls kernel(bundle, scratch) for every bundle of direction d (OpenMP across bundles, static
+  /// schedule; each thread has its own scratch).
+  template <class BundleKernel>
+  void for_each_bundle(int d, BundleKernel&& kernel);
 
   StructuredGrid grid_;
   SchemeParameters par_;
@@ -127,9 +132,9 @@ class EulerSolver {
   MetricWorkspace metric_ws_;
   std::vector<double> U_, Un_, Unm1_, R_, hJ_;
   std::vector<unsigned char> bc_;
-  std::vector<Scratch> scratch_;
+  std::array<LineBundles, 3> lines_;
+  std::vector<std::vector<LanePack>> scratch_;  ///< per thread, for the line passes
   bool have_previous_level_ = false;  ///< U^{n-1} valid; the first step after a start is phi = 0
-  int max_line_ = 0;
 };
 
 }  // namespace aero::fluid

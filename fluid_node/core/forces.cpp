@@ -27,7 +27,7 @@ void add_surface(const EulerSolver& s, int na, int nb, NodeFn node, int dir, dou
       const double* x01 = g.xyz.data() + 3 * p01;
       Vec A = cross(sub(x11, x00), sub(x01, x10));
       A = {0.5 * A.x, 0.5 * A.y, 0.5 * A.z};
-      const double* m = s.metrics().at(p00);
+      const NodeMetrics m = s.metrics().at(p00);
       const double dotn = sign * (A.x * m[3 * dir] + A.y * m[3 * dir + 1] + A.z * m[3 * dir + 2]);
       if (dotn < 0.0) A = {-A.x, -A.y, -A.z};
       const double pbar = 0.25 * (pressure(U.data() + kNumCons * p00, gamma) + pressure(U.data() + kNumCons * p10, gamma) +
@@ -134,7 +134,7 @@ double generalized_force(const EulerSolver& s, const std::vector<double>& phi) {
         const double* x01 = g.xyz.data() + 3 * p[3];
         Vec A = cross(sub(x11, x00), sub(x01, x10));
         A = {0.5 * A.x, 0.5 * A.y, 0.5 * A.z};
-        const double* m = s.metrics().at(p[0]);
+        const NodeMetrics m = s.metrics().at(p[0]);
         if (sign * (A.x * m[6] + A.y * m[7] + A.z * m[8]) < 0.0) A = {-A.x, -A.y, -A.z};
         double pbar = -pinf, ph[3] = {0.0, 0.0, 0.0};
         for (int c = 0; c < 4; ++c) {

@@ -67,16 +67,20 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
   ws.p1.clear();  // no product scratch: the passes form the products on the fly
   ws.p2.clear();
   // Every spatial metric and 1/J is overwritten below; only the time terms need zeroing.
-  out.m.resize(static_cast<std::size_t>(kNumMetric) * g.points());
+  const std::size_t np = g.points();
+  out.points = np;
+  out.m.resize(static_cast<std::size_t>(kNumMetric) * np);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j) {
       double* e = ws.ext.data() + 3 * x.idx(0, j, k);
       const double* src = g.xyz.data() + 3 * g.index(0, j, k);
       for (int q = 0; q < 3 * g.n[0]; ++q) e[q] = src[q];
-      double* m = out.m.data() + kNumMetric * g.index(0, j, k);
-      for (int i = 0; i < g.n[0]; ++i)
-        for (int c = kXiT; c < kNumMetric; ++c) m[kNumMetric * i + c] = 0.0;
+      const std::size_t p0 = g.index(0, j, k);
+      for (int c = kXiT; c < kNumMetric; ++c) {
+        double* m = out.component(c) + p0;
+        for (int i = 0; i < g.n[0]; ++i) m[i] = 0.0;
+      }
     }
   fill_ghosts(g, x, ws.ext);
 
@@ -99,7 +103,7 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
   for (int k = 0; k < n2; ++k)
     for (int j = 0; j < n1; ++j) {
       const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
-      double* mo = out.m.data() + kNumMetric * g.index(0, j, k);
+      double* mo = out.m.data() + g.index(0, j, k);
       for (int i = 0; i < n0; ++i) {
         const std::ptrdiff_t q = q0 + i;
         for (int d = 0; d < 3; ++d) {
@@ -109,7 +113,8 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
             // p1(r) = (x_c1)_e x_c2 at r, p2(r) = (x_c1)_f x_c2 at r.
             auto p1 = [&](std::ptrdiff_t r) { return 0.5 * (X[3 * (r + se) + c1] - X[3 * (r - se) + c1]) * X[3 * r + c2]; };
             auto p2 = [&](std::ptrdiff_t r) { return 0.5 * (X[3 * (r + sf) + c1] - X[3 * (r - sf) + c1]) * X[3 * r + c2]; };
-            mo[kNumMetric * i + 3 * d + c] = 0.5 * (p1(q + sf) - p1(q - sf)) - 0.5 * (p2(q + se) - p2(q - se));
+            mo[static_cast<std::size_t>(3 * d + c) * np + static_cast<std::size_t>(i)] =
+                0.5 * (p1(q + sf) - p1(q - sf)) - 0.5 * (p2(q + se) - p2(q - se));
           }
         }
       }
@@ -136,7 +141,7 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
                             t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0]) +
                             t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
         const std::size_t p = g.index(i, j, k);
-        out.m[kNumMetric * p + kJinv] = jinv;
+        out.component(kJinv)[p] = jinv;
         if (!(jinv > 0.0)) bad = std::min(bad, p);
       }
     }
@@ -145,19 +150,20 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
     const int j = static_cast<int>((bad / static_cast<std::size_t>(n0)) % static_cast<std::size_t>(n1));
     const int k = static_cast<int>(bad / (static_cast<std::size_t>(n0) * static_cast<std::size_t>(n1)));
     std::ostringstream m;
-    m << "metrics: non-positive cell volume 1/J = " << out.m[kNumMetric * bad + kJinv] << " at node (" << i << "," << j << "," << k
+    m << "metrics: non-positive cell volume 1/J = " << out.component(kJinv)[bad] << " at node (" << i << "," << j << "," << k
       << "), x = (" << g.xyz[3 * bad] << "," << g.xyz[3 * bad + 1] << "," << g.xyz[3 * bad + 2]
       << "): the grid is folded or left-handed there";
     throw std::runtime_error(m.str());
   }
   // Time metrics xi^d_t/J = -x_t . xi^d_hat, and the GCL term with the flux difference operators.
   if (!gv.empty()) {
-    const std::size_t np = g.points();
+    for (int d = 0; d < 3; ++d) {
+      const double* mx = out.component(3 * d);
+      const double* my = out.component(3 * d + 1);
+      const double* mz = out.component(3 * d + 2);
+      double* mt = out.component(kXiT + d);
 #pragma omp parallel for schedule(static)
-    for (std::size_t p = 0; p < np; ++p) {
-      double* m = out.m.data() + kNumMetric * p;
-      for (int d = 0; d < 3; ++d)
-        m[kXiT + d] = -(gv[3 * p] * m[3 * d] + gv[3 * p + 1] * m[3 * d + 1] + gv[3 * p + 2] * m[3 * d + 2]);
+      for (std::size_t p = 0; p < np; ++p) mt[p] = -(gv[3 * p] * mx[p] + gv[3 * p + 1] * my[p] + gv[3 * p + 2] * mz[p]);
     }
     // GCL term: central differences of xi^d_t/J along d; beyond a face the value is extrapolated
     // linearly (2 f_0 - f_1), in a periodic direction wrapped.
@@ -172,8 +178,8 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
           for (int d = 0; d < 3; ++d) {
             const std::size_t du = static_cast<std::size_t>(d);
             const int s = qv[du], nd = g.n[du];
-            const std::size_t mc = static_cast<std::size_t>(kXiT + d), sd = kNumMetric * sn[du];
-            const double* m = out.m.data() + kNumMetric * p + mc;
+            const std::size_t sd = sn[du];
+            const double* m = out.component(kXiT + d) + p;
             double hi, lo;
             if (s > 0 && s < nd - 1) {
               hi = m[sd];
@@ -190,7 +196,7 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
             }
             gcl += 0.5 * (hi - lo);
           }
-          out.m[kNumMetric * p + kGcl] = gcl;
+          out.component(kGcl)[p] = gcl;
         }
   }
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Metrics of the curvilinear transformation x(xi, eta, zeta, t), stored per node (14 values):
+// Metrics of the curvilinear transformation x(xi, eta, zeta, t), 14 values per node:
 //   xi_hat  = (xi_x, xi_y, xi_z) / J,  eta_hat, zeta_hat      (contravariant area vectors)
 //   1/J                                                       (cell volume)
 //   xi_t / J, eta_t / J, zeta_t / J                           (time metrics; 0 on a fixed grid)
@@ -20,6 +20,7 @@
 //
 // Grid motion (fluid issue part 2) enters through grid velocities x_t (3 per node): the time
 // metrics are xi_t/J = -(x_t . xi_hat), and the GCL term is differenced with the same operators.
+#include <cstddef>
 #include <vector>
 
 #include "grid.hpp"
@@ -36,9 +37,33 @@ enum MetricComp : int {
   kNumMetric
 };
 
+/// The metrics of one direction d, each an array over the nodes: grad(xi^d)/J and xi^d_t/J.
+struct DirectionMetrics {
+  const double* x;
+  const double* y;
+  const double* z;
+  const double* t;
+};
+
+/// The metric values of one node (a view: m[c] is component c).
+struct NodeMetrics {
+  const double* p;
+  std::size_t np;
+  double operator[](int c) const { return p[static_cast<std::size_t>(c) * np]; }
+};
+
+/// Stored component by component (component c of node p at m[c * points + p]), so that a line pass
+/// of direction d reads only the four arrays of d (and the lanes of a bundle, neighbouring nodes,
+/// are contiguous in each).
 struct Metrics {
-  std::vector<double> m;  ///< kNumMetric per node
-  [[nodiscard]] const double* at(std::size_t node) const { return m.data() + kNumMetric * node; }
+  std::size_t points = 0;
+  std::vector<double> m;  ///< kNumMetric * points
+  [[nodiscard]] const double* component(int c) const { return m.data() + static_cast<std::size_t>(c) * points; }
+  [[nodiscard]] double* component(int c) { return m.data() + static_cast<std::size_t>(c) * points; }
+  [[nodiscard]] NodeMetrics at(std::size_t node) const { return {m.data() + node, points}; }
+  [[nodiscard]] DirectionMetrics direction(int d) const {
+    return {component(3 * d), component(3 * d + 1), component(3 * d + 2), component(kXiT + d)};
+  }
 };
 
 /// Scratch buffers of the metric computation, allocated once per grid size.

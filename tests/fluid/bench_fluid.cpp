@@ -72,7 +72,7 @@ void BM_Residual(benchmark::State& st) {
   omp_set_num_threads(static_cast<int>(st.range(0)));
   auto& s = medium_solver();
   PerPoint t;
-  for (auto _ : st) s.compute_residual(0.01);
+  for (auto _ : st) s.compute_residual(0.01, s.step_phi());
   set_counters(st, s, t);
 }
 
@@ -80,8 +80,8 @@ void BM_Sweep(benchmark::State& st) {
   omp_set_num_threads(static_cast<int>(st.range(0)));
   auto& s = medium_solver();
   const int d = static_cast<int>(st.range(1));
-  s.compute_residual(0.01);
-  s.scale_residual(0.0, 0.01);
+  s.compute_residual(0.01, s.step_phi());
+  s.scale_residual(0.0, 0.01, s.step_phi());
   PerPoint t;
   for (auto _ : st) s.implicit_sweep(d);
   set_counters(st, s, t);
@@ -90,8 +90,8 @@ void BM_Sweep(benchmark::State& st) {
 void BM_UpdateAndBoundaryConditions(benchmark::State& st) {
   omp_set_num_threads(static_cast<int>(st.range(0)));
   auto& s = medium_solver();
-  s.compute_residual(0.01);
-  s.scale_residual(0.0, 0.01);
+  s.compute_residual(0.01, s.step_phi());
+  s.scale_residual(0.0, 0.01, s.step_phi());
   for (int d = 0; d < 3; ++d) s.implicit_sweep(d);
   PerPoint t;
   for (auto _ : st) {

@@ -28,7 +28,7 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   }
-  s.compute_residual(0.0);
+  s.compute_residual(0.0, 0.0);
   std::vector<std::pair<double,size_t>> v;
   for (size_t p = 0; p < s.grid().points(); ++p) if (!s.bc_mask()[p]) v.push_back({std::abs(s.residual()[5*p] / s.metrics().at(p)[kJinv]), p});
   std::sort(v.rbegin(), v.rend());

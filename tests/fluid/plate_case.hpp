@@ -89,7 +89,7 @@ inline PlungeResult run_plunge(const PlungeCase& pc) {
     }
     if (n == pc.trace_step && pc.trace_nodes) {
       auto& sv = flow.solver();
-      sv.compute_residual(dt);
+      sv.compute_residual(dt, sv.step_phi());
       const auto& R = sv.residual();
       const auto& G = sv.grid();
       std::vector<std::pair<double, std::size_t>> big;

@@ -75,11 +75,11 @@ TEST(DeformingGrid, UniformStreamPreservedOnStronglyDeformingGrid) {
       // The time metrics are the grid's real volume change: Eq. 5 with the backward difference
       // of Eq. 3 (phi = 1/2) holds to the truncation error, |defect| / |GCL| small.
       double num = 0.0, den = 0.0;
-      const auto& m = flow.solver().metrics().m;
+      const auto& m = flow.solver().metrics();
       for (std::size_t p = 0; p < g.points(); ++p) {
-        const double jt = (1.5 * m[kNumMetric * p + kJinv] - 2.0 * flow.jinv_n()[p] + 0.5 * flow.jinv_nm1()[p]) / dt;
-        num += std::abs(jt + m[kNumMetric * p + kGcl]);
-        den += std::abs(m[kNumMetric * p + kGcl]);
+        const double jt = (1.5 * m.at(p)[kJinv] - 2.0 * flow.jinv_n()[p] + 0.5 * flow.jinv_nm1()[p]) / dt;
+        num += std::abs(jt + m.at(p)[kGcl]);
+        den += std::abs(m.at(p)[kGcl]);
       }
       ASSERT_GT(den, 0.0);
       gcl_defect = std::max(gcl_defect, num / den);
@@ -122,7 +122,7 @@ TEST(DeformingGrid, MovingSlipWallHasNoRelativeNormalVelocity) {
     for (int i = sl.i0; i <= sl.i1; ++i)
       for (int k : {sl.k_lower, sl.k_lower + 1}) {
         const std::size_t p = g.index(i, j, k);
-        const double* m = s.metrics().at(p);
+        const NodeMetrics m = s.metrics().at(p);
         const double* u = s.state().data() + 5 * p;
         const double* xt = flow.grid_velocity().data() + 3 * p;
         const double nm = std::sqrt(m[kZetaX] * m[kZetaX] + m[kZetaY] * m[kZetaY] + m[kZetaZ] * m[kZetaZ]);

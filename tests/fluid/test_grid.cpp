@@ -63,7 +63,7 @@ TEST(Metrics, CartesianGridHasIdentityMetrics) {
   const double h[3] = {2.0 / 8, 1.0 / 8, 4.0 / 8};
   const double vol = h[0] * h[1] * h[2];
   for (std::size_t p = 0; p < g.points(); ++p) {
-    const double* q = m.at(p);
+    const NodeMetrics q = m.at(p);
     EXPECT_NEAR(q[kJinv], vol, 1e-14);
     EXPECT_NEAR(q[kXiX], vol / h[0], 1e-14);
     EXPECT_NEAR(q[kEtaY], vol / h[1], 1e-14);

@@ -1,0 +1,69 @@
+#pragma once
+// The grid lines of one direction grouped into bundles of kLanes line segments that share the
+// same segment [lo, hi]: every line pass (flux differences, implicit sweeps) works on a bundle at
+// once, with the point-wise kernels vectorised across its lanes (SIMD across lines) and the
+// bundle's working set in per-thread scratch in L1/L2.
+//
+// Segments are those of StructuredGrid::segments: a line is one segment, except a zeta line
+// through the wing slot, which is two (lower block 0..k_lower, upper block k_lower+1..n-1), so
+// nothing is differenced across the slot. A bundle never mixes segment kinds; its lanes are
+// consecutive lines of the same kind in line order (the first transverse index fastest), so
+// neighbouring lanes are usually neighbouring nodes in memory. A bundle with fewer than kLanes
+// real lanes repeats its first lane in the others (computed, never written back).
+//
+// Each node lies in exactly one segment of each direction, so the bundles of a direction write
+// disjoint nodes and can run in any order and on any thread. A domain decomposition builds the
+// bundles of its block's lines and calls the same passes.
+#include <array>
+#include <cstddef>
+#include <vector>
+
+#include "grid.hpp"
+
+namespace aero::fluid {
+
+/// Lines per bundle: 8 doubles = one 64-byte cache line = one AVX-512 register.
+inline constexpr int kLanes = 8;
+
+/// Put before a loop over the lanes of a bundle: the lanes are independent lines. (GCC's ivdep,
+/// not `omp simd`: the latter turns the kernels' small return structs into per-lane arrays in
+/// memory and leaves their selects as branches, which defeats the vectoriser.)
+#if defined(__clang__)
+#define AERO_LANE_LOOP _Pragma("clang loop vectorize(assume_safety)")
+#elif defined(__GNUC__)
+#define AERO_LANE_LOOP _Pragma("GCC ivdep")
+#else
+#define AERO_LANE_LOOP
+#endif
+
+/// kLanes doubles, one per lane, aligned so that a lane loop is one aligned vector operation.
+struct alignas(64) LanePack {
+  double v[kLanes];
+};
+
+/// Prefetch hint for the data of every lane at line offset `off` (ncomp doubles per node): the
+/// lines of a bundle in eta and zeta are far apart in memory (a node stride of n_i or n_i n_j
+/// nodes), where the hardware prefetchers do not follow.
+#define AERO_PREFETCH_LANES(array, ncomp, bundle, off, rw)                                                   \
+  do {                                                                                                    \
+    for (int pl_ = 0; pl_ < kLanes; ++pl_)                                                                \
+      __builtin_prefetch((array) + (ncomp) * ((bundle).base[static_cast<std::size_t>(pl_)] + (off)), (rw), 3); \
+  } while (0)
+
+struct LineBundle {
+  Segment seg;                             ///< the segment of every lane (nodes lo..hi of the line)
+  int lanes = 0;                           ///< real lanes, 1..kLanes
+  std::array<std::size_t, kLanes> base{};  ///< node index of line position 0 of each lane
+};
+
+/// The bundles of the lines along one direction.
+struct LineBundles {
+  int dir = 0;
+  std::size_t stride = 1;  ///< node-index distance between neighbours along the line
+  int max_segment = 0;     ///< most nodes of one segment
+  std::vector<LineBundle> bundles;
+};
+
+[[nodiscard]] LineBundles make_line_bundles(const StructuredGrid& grid, int dir);
+
+}  // namespace aero::fluid
