@@ -13,6 +13,8 @@ if(TARGET coupler_core)
     loop/history_truncation.cpp
     loop/loop_config.cpp
     loop/run_outputs.cpp
+    loop/step_timing.cpp
+    loop/timing_outputs.cpp
     loop/json_object.cpp
     postprocess/history_csv.cpp
     postprocess/response_report.cpp)

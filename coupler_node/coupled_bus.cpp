@@ -15,6 +15,9 @@
 //   restart ([coupler] restart_step = k > 0): the coupler's checkpoint of step k is read first,
 //   RESTART(k) -> all instead of INIT, Status{READY, step k} from each; history.csv and
 //   iterations.log cut back to steps 1..k; the loop restored and run over steps k+1..steps.
+//   timing: every exchange's round trip is timed here and joined with the nodes' timing records
+//   (their Status messages) into one row a step of timing.csv and summary.json's "timing"
+//   (loop/step_timing.hpp, docs/performance.md).
 #include "coupled_bus.hpp"
 
 #include <chrono>
@@ -26,6 +29,8 @@
 #include "coupler_node/loop/json_object.hpp"
 #include "coupler_node/loop/loop_config.hpp"
 #include "coupler_node/loop/run_outputs.hpp"
+#include "coupler_node/loop/step_timing.hpp"
+#include "coupler_node/loop/timing_outputs.hpp"
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
 #include "transport/coupling.hpp"
@@ -46,10 +51,26 @@ PointMatrix points_of(const transport::InterfaceMesh& m, const std::string& what
   return p;
 }
 
+/// The history files and, beside them, the step's row of the wall-time breakdown.
+class TimedOutputs final : public LoopObserver {
+ public:
+  TimedOutputs(RunOutputs& outputs, TimingCsv& csv, StepTimingLog& log) : outputs_(outputs), csv_(csv), log_(log) {}
+  void on_subiteration(const SubiterationRecord& r) override { outputs_.on_subiteration(r); }
+  void on_step(const StepRecord& r) override {
+    outputs_.on_step(r);
+    csv_.write(log_.close_step(r.step, r.subiterations, r.mapping_s));
+  }
+
+ private:
+  RunOutputs& outputs_;
+  TimingCsv& csv_;
+  StepTimingLog& log_;
+};
+
 /// summary.json of the coupler (scripts/postprocess.sh adds its "postprocess" member).
 void write_summary(const std::string& path, const config::CaseConfig& cfg, const std::string& status,
                    const std::string& message, const CouplingLoop* loop, const std::string& mapping, double wall_s,
-                   Eigen::Index nf, Eigen::Index ns, Eigen::Index tip) {
+                   Eigen::Index nf, Eigen::Index ns, Eigen::Index tip, const StepTimingLog* timing = nullptr) {
   JsonObject j;
   if (status != "running") {  // a fresh file at the start; later keep members written by others
     try {
@@ -80,6 +101,8 @@ void write_summary(const std::string& path, const config::CaseConfig& cfg, const
     j.set("unconverged_steps", loop->unconverged_steps());
   }
   j.set("wall_time_s", wall_s);
+  if (timing && timing->steps_in_totals() > 0)
+    j.set_raw("timing", timing_summary_json(timing->totals(), timing->steps_in_totals()));
   j.write_atomic(path);
 }
 
@@ -104,6 +127,9 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   const auto t_start = Clock::now();
   std::unique_ptr<CouplingLoop> loop;
   std::unique_ptr<RunOutputs> outputs;
+  std::unique_ptr<TimingCsv> timing_csv;
+  std::unique_ptr<TimedOutputs> observer;
+  StepTimingLog timing_log;
   std::string mapping_text = "(not built)";
   Eigen::Index nf = 0, ns = 0, tip = -1;
   const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t_start).count(); };
@@ -155,11 +181,13 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       for (Eigen::Index i = 0; i < nf; ++i)
         for (int c = 0; c < 3; ++c) d_fluid.translation_m[static_cast<std::size_t>(3 * i + c)] = d(i, c);
       d_fluid.header = session.header(step, k, t);
+      const auto t0 = timing::Clock::now();
       to_fluid.write(d_fluid);
       link.command(CommandKind::subiterate, kFluidNode, step, k, t, dt);
       // The Status first: a node that fails answers FAILED (with its reason) and sends no data.
       const Status st = link.await_status(kFluidNode, step, k, NodeState::subiterated);
       const SurfacePressure p = session.await(from_fluid, {step, k, kFluidNode}, timeout, "the pressure from fluid_node");
+      timing_log.fluid_exchange(timing::seconds_since(t0), timing::parse_record(st.message));
       FluidAnswer a;
       a.pressure_jump_pa = Eigen::Map<const Eigen::VectorXd>(p.pressure_jump_pa.data(),
                                                              static_cast<Eigen::Index>(p.pressure_jump_pa.size()));
@@ -170,11 +198,13 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     solvers.structure = [&](int step, int k, double t, const Eigen::VectorXd& p_s) {
       for (Eigen::Index i = 0; i < ns; ++i) loads.pressure_jump_pa[static_cast<std::size_t>(i)] = p_s(i);
       loads.header = session.header(step, k, t);
+      const auto t0 = timing::Clock::now();
       to_structure.write(loads);
       link.command(CommandKind::subiterate, kStructureNode, step, k, t, dt);
       const Status st = link.await_status(kStructureNode, step, k, NodeState::subiterated);
       const Displacement d =
           session.await(from_structure, {step, k, kStructureNode}, timeout, "the displacement from structure_node");
+      timing_log.structure_exchange(timing::seconds_since(t0), timing::parse_record(st.message), st.iterations);
       StructureAnswer a;
       a.translation_m =
           Eigen::Map<const Eigen::VectorXd>(d.translation_m.data(), static_cast<Eigen::Index>(d.translation_m.size()));
@@ -182,30 +212,40 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       a.newton_iterations = st.iterations;
       return a;
     };
-    solvers.commit = [&](int step, double t) {
-      link.command(CommandKind::commit, "", step, 0, t, dt);
-      for (const auto& node : link.nodes()) link.await_status(node, step, 0, NodeState::committed);
+    // COMMIT or CHECKPOINT to both nodes, timed with their records.
+    const auto to_both = [&](CommandKind kind, NodeState answer, int step, double t) {
+      const auto t0 = timing::Clock::now();
+      link.command(kind, "", step, 0, t, dt);
+      const Status sf = link.await_status(kFluidNode, step, 0, answer);
+      const Status ss = link.await_status(kStructureNode, step, 0, answer);
+      timing_log.both_exchange(timing::seconds_since(t0), timing::parse_record(sf.message),
+                               timing::parse_record(ss.message));
     };
+    solvers.commit = [&](int step, double t) { to_both(CommandKind::commit, NodeState::committed, step, t); };
     solvers.checkpoint = [&](int step, double t) {
       outputs->flush();  // history.csv holds step `step` before any checkpoint of it exists
-      link.command(CommandKind::checkpoint, "", step, 0, t, dt);
-      for (const auto& node : link.nodes()) link.await_status(node, step, 0, NodeState::checkpointed);
+      timing_csv->flush();
+      to_both(CommandKind::checkpoint, NodeState::checkpointed, step, t);
       // Last, so that the coupler's file of a step means that both nodes' files are complete.
       write_coupler_checkpoint(checkpoint_path(setup.run_dir, kCouplerNode, step), cfg.hash_hex(), loop->state());
     };
 
     outputs = std::make_unique<RunOutputs>(setup.run_dir, cfg.coupler.iterations_log, cfg.coupler.history_flush_interval,
                                            cfg.coupler.progress_interval, restart);
+    timing_csv = std::make_unique<TimingCsv>(setup.run_dir, restart);
+    observer = std::make_unique<TimedOutputs>(*outputs, *timing_csv, timing_log);
     loop = std::make_unique<CouplingLoop>(loop_options(cfg.coupler), s2f, f2s, tip, Eigen::VectorXd::Zero(3 * ns),
-                                          std::move(solvers), outputs.get());
+                                          std::move(solvers), observer.get());
     if (restart > 0) loop->restore(restored);
     log::info("coupled run: ", cfg.coupler.steps, " steps of ", dt, " s, acceleration ", loop->acceleration().name(),
               ", subiterations ", cfg.coupler.min_subiterations, "..", cfg.coupler.max_subiterations,
               ", tolerances relative ", cfg.coupler.relative_tolerance, ", absolute ", cfg.coupler.absolute_tolerance_m,
               " m; history in ", outputs->history_path());
     write_summary(summary_path, cfg, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
+    timing_log = StepTimingLog();  // the first step's time starts now
     loop->run(restart + 1, cfg.coupler.steps);
     outputs->flush();
+    timing_csv->flush();
     const int steps = cfg.coupler.steps;
     link.stop(steps, steps * dt, "coupled run complete");
     std::ostringstream msg;
@@ -214,14 +254,20 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     msg << ", mean subiterations "
         << (steps > 0 ? static_cast<double>(loop->total_subiterations()) / steps : 0.0) << ", "
         << loop->unconverged_steps() << " steps not converged";
-    write_summary(summary_path, cfg, "completed", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip);
+    write_summary(summary_path, cfg, "completed", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip, &timing_log);
+    if (timing_log.steps_in_totals() > 0) {
+      log::info("wall time per step (", timing_csv->path(), "; means over the steps after the first):");
+      std::istringstream table(timing_table(timing_log.totals(), timing_log.steps_in_totals()));
+      for (std::string line; std::getline(table, line);) log::info("  ", line);
+    }
     log::info("coupled run complete: ", msg.str(), "; ", wall(), " s in all");
     return 0;
   } catch (const std::exception& e) {
     if (outputs) outputs->flush();
+    if (timing_csv) timing_csv->flush();
     link.abort(std::string(kCouplerNode) + " stopped the run: " + e.what());
     try {
-      write_summary(summary_path, cfg, "failed", e.what(), loop.get(), mapping_text, wall(), nf, ns, tip);
+      write_summary(summary_path, cfg, "failed", e.what(), loop.get(), mapping_text, wall(), nf, ns, tip, &timing_log);
     } catch (...) {
     }
     throw;

@@ -15,6 +15,9 @@
 //   COMMIT     working state -> committed; fluid_history.csv row; VTK every [fluid] vtk_interval
 //   CHECKPOINT n  checkpoints/fluid_node_step_<n>.bin (atomic), with the restart hash
 //   STOP       STOPPED with a summary
+// SUBITERATED, COMMITTED and CHECKPOINTED carry the node's timing record in their message
+// (common/timing/timing_record.hpp: wait_s, work_s; a subiteration adds grid_s, the grid motion
+// and metrics, and flow_s, the flow subiterations).
 // Failures (non-finite residual or state, folded grid, bad input) are reported as FAILED naming
 // fluid_node, the step, the subiteration and, for a non-finite state, the node (i, j, k) and its
 // position (x, y, z) [m].
@@ -37,6 +40,7 @@
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
 #include "support/transport_check.hpp"
+#include "timing/timing_record.hpp"
 #include "transport/coupling.hpp"
 
 namespace aero::fluid {
@@ -186,8 +190,9 @@ class CoupledFluid {
     log::info("fluid: restarted from ", path, " (step ", k, ", t = ", flow_->time() * sc_.time_s, " s)");
   }
 
-  /// One global subiteration; fills `pressure` [Pa]. Returns the last density residual.
-  double subiterate(const Command& c, const Displacement& d, std::vector<double>& pressure) {
+  /// One global subiteration; fills `pressure` [Pa]. Returns the last density residual. The
+  /// grid motion (grid_s) and the flow subiterations (flow_s) are timed into `timer`.
+  double subiterate(const Command& c, const Displacement& d, std::vector<double>& pressure, timing::NodeTimer& timer) {
     const std::int32_t step = c.header.step, sub = c.header.subiteration;
     if (!flow_) throw StepFailure(where(step, sub) + "SUBITERATE before INIT/RESTART");
     if (step != flow_->step() + 1)
@@ -210,12 +215,15 @@ class CoupledFluid {
     sub_ = sub;
     sub_valid_ = false;
     DeformationCheck chk;
+    auto t0 = timing::Clock::now();
     try {
       chk = flow_->move_grid(d.translation_m);
     } catch (const GridFoldError& e) {
       throw StepFailure(where(step, sub) + "the displacement folds the fluid grid: " + e.what() +
                         " (a smaller [coupler] dt_s or stronger relaxation keeps the subiterates smaller)");
     }
+    timer.stage("grid_s", timing::seconds_since(t0));
+    t0 = timing::Clock::now();
     double res = 0.0;
     for (int q = 1; q <= cfg_.fluid.subiterations_per_exchange; ++q) {
       try {
@@ -227,6 +235,7 @@ class CoupledFluid {
       ++subiterations_done_;
       check_finite(res, step, sub, q);
     }
+    timer.stage("flow_s", timing::seconds_since(t0));
     surface_pressure_jump_pa(flow_->solver(), sc_, pressure);
     residual_ = res;
     min_ratio_ = chk.min_jinv_ratio;
@@ -421,8 +430,11 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
 
     SurfacePressure pressure;
     pressure.pressure_jump_pa.resize(node->n_points());
+    timing::NodeTimer timer;
     for (;;) {
+      timer.begin_wait();
       const Command c = link.next_command();
+      timer.work_started();  // SUBITERATE restarts it once its displacement is in
       const std::int32_t step = c.header.step, sub = c.header.subiteration;
       switch (c.kind) {
         case CommandKind::init:
@@ -439,19 +451,21 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
           node->check_dt(c);
           const Displacement d = session.await(displacement_in, {step, sub, kCouplerNode}, setup.timeout_s,
                                                "the displacement of the fluid points");
-          const double res = node->subiterate(c, d, pressure.pressure_jump_pa);
+          timer.work_started();
+          const double res = node->subiterate(c, d, pressure.pressure_jump_pa, timer);
+          const std::string record = timer.record();
           pressure.header = session.header(step, sub, c.header.time_s);
           pressure_out.write(pressure);
-          link.report(c, NodeState::subiterated, "", res, cfg.fluid.subiterations_per_exchange);
+          link.report(c, NodeState::subiterated, record, res, cfg.fluid.subiterations_per_exchange);
           break;
         }
         case CommandKind::commit:
           node->commit(step);
-          link.report(c, NodeState::committed);
+          link.report(c, NodeState::committed, timer.record());
           break;
         case CommandKind::checkpoint:
           node->checkpoint(step);
-          link.report(c, NodeState::checkpointed);
+          link.report(c, NodeState::checkpointed, timer.record());
           break;
         case CommandKind::stop: {
           node->flush();

@@ -12,6 +12,9 @@
 //   COMMIT      step n+1 becomes the committed state -> COMMITTED; VTK every vtk_interval
 //   CHECKPOINT  the committed state to checkpoints/structure_node_step_<n>.bin -> CHECKPOINTED
 //   STOP        -> STOPPED, return 0
+// SUBITERATED, COMMITTED and CHECKPOINTED carry the node's timing record in their message
+// (common/timing/timing_record.hpp: wait_s, work_s; a subiteration adds Newton's assembly_s,
+// factorization_s, solve_s and factorizations).
 // Any failure (Newton, non-finite loads or results, a command out of order): FAILED with the
 // node, step, subiteration and what to do, then the exception leaves (non-zero exit).
 // The StructuralStepper (core/structural_stepper.hpp) does the physics; this file is the bus.
@@ -29,6 +32,7 @@
 #include "node_checkpoint.hpp"
 #include "structural_stepper.hpp"
 #include "support/bus_setup.hpp"
+#include "timing/timing_record.hpp"
 #include "transport/coupling.hpp"
 #include "vtu_writer.hpp"
 
@@ -121,9 +125,12 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     std::int32_t subiterated = 0;  // the last subiteration of step committed + 1 (0: none yet)
     long subiterations = 0, newton_total = 0, checkpoints = 0;
     const auto t_start = Clock::now();
+    timing::NodeTimer timer;
 
     for (;;) {
+      timer.begin_wait();
       const Command c = link.next_command();
+      timer.work_started();  // SUBITERATE restarts it once its loads are in
       const std::int32_t step = c.header.step, sub = c.header.subiteration;
       switch (c.kind) {
         case CommandKind::init: {
@@ -165,6 +172,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
                                          " s (the nodes read different case files?)");
           const StructuralLoads loads =
               session.await(loads_in, {step, sub, kCouplerNode}, setup.timeout_s, "the loads on the structure nodes");
+          timer.work_started();
           if (loads.pressure_jump_pa.size() != static_cast<std::size_t>(n))
             throw failure(step, sub, "StructuralLoads with " + std::to_string(loads.pressure_jump_pa.size()) +
                                          " pressure values for " + std::to_string(n) + " structure nodes");
@@ -195,9 +203,14 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
             out.translation_m[static_cast<std::size_t>(i)] = translation(i);
             out.rotation_rad[static_cast<std::size_t>(i)] = rotation(i);
           }
+          timer.stage("assembly_s", status.assembly_s);
+          timer.stage("factorization_s", status.factorization_s);
+          timer.stage("solve_s", status.solve_s);
+          timer.stage("factorizations", status.factorizations);
+          const std::string record = timer.record();
           out.header = session.header(step, sub, c.header.time_s);
           displacement_out.write(out);
-          link.report(c, NodeState::subiterated, "", status.residual_n, status.newton_iterations);
+          link.report(c, NodeState::subiterated, record, status.residual_n, status.newton_iterations);
           log::debug("step ", step, " subiteration ", sub, ": ", status.newton_iterations, " Newton iterations, |r| = ",
                      status.residual_n, " N");
           subiterated = sub;
@@ -222,7 +235,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
                       " subiterations, ", newton_total, " Newton iterations so far, ", wall, " s)");
           else
             log::debug("step ", committed, "  t = ", d.time_s, " s  max |u_z| = ", uz_max, " m");
-          link.report(c, NodeState::committed);
+          link.report(c, NodeState::committed, timer.record());
           break;
         }
         case CommandKind::checkpoint: {
@@ -235,7 +248,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
           write_node_checkpoint(path, *stepper, t);
           ++checkpoints;
           log::info("checkpoint of step ", step, " written to ", path);
-          link.report(c, NodeState::checkpointed);
+          link.report(c, NodeState::checkpointed, timer.record());
           break;
         }
         case CommandKind::stop: {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "timing/timing_record.hpp"
+
 #include "coupler_node/core/acceleration/aitken_relaxation.hpp"
 #include "coupler_node/core/acceleration/constant_relaxation.hpp"
 #include "coupler_node/core/acceleration/iqn_ils.hpp"
@@ -83,13 +85,17 @@ StepRecord CouplingLoop::run_step(int step) {
   SubiterationDecision decision = SubiterationDecision::kContinue;
   for (int k = 1;; ++k) {
     // Structure -> fluid: consistent mapping of the translations (nodes x (ux, uy, uz)).
+    auto t_map = timing::Clock::now();
     const Eigen::MatrixXd d_f = s2f_.map_consistent(Eigen::Map<const RowMajor3>(x.data(), ns, 3));
+    rec.mapping_s += timing::seconds_since(t_map);
     FluidAnswer fa = solvers_.fluid(step, k, t, d_f);
     if (fa.pressure_jump_pa.size() != nf)
       throw std::runtime_error("step " + std::to_string(step) + ", subiteration " + std::to_string(k) + ": the fluid sent " +
                                std::to_string(fa.pressure_jump_pa.size()) + " pressures, expected " + std::to_string(nf));
     // Fluid -> structure: consistent mapping of the pressure jump.
+    t_map = timing::Clock::now();
     const Eigen::VectorXd p_s = f2s_.map_consistent(fa.pressure_jump_pa);
+    rec.mapping_s += timing::seconds_since(t_map);
     StructureAnswer sa = solvers_.structure(step, k, t, p_s);
     if (sa.translation_m.size() != 3 * ns)
       throw std::runtime_error("step " + std::to_string(step) + ", subiteration " + std::to_string(k) +

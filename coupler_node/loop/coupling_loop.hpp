@@ -100,6 +100,7 @@ struct StepRecord {
   double fluid_residual = 0.0;                 ///< of the last subiteration
   int newton_iterations = 0;                   ///< sum over the step's subiterations
   bool checkpointed = false;
+  double mapping_s = 0.0;                      ///< wall time of the step's mappings [s] (step_timing.hpp)
 };
 
 class LoopObserver {

@@ -1,14 +1,17 @@
 #include "newton_statics.hpp"
 
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <sstream>
-
 
 namespace aero::structure {
 
 namespace {
 constexpr double kStagnationFactor = 10.0;  // largest |r| / tolerance accepted as round-off stagnation
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 }  // namespace
 
 NewtonSolver::NewtonSolver(const NonlinearShellModel& model, NewtonOptions options)
@@ -19,7 +22,9 @@ NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual, Eigen:
   Eigen::VectorXd r(model_.n_free()), dq;
   double e0 = 0.0, e_last = 0.0, rn_prev = std::numeric_limits<double>::infinity();
   for (int it = 0;; ++it) {
+    auto t0 = Clock::now();
     const NewtonSolver::Scale sc = residual(s, r, &K_);
+    rep.assembly_s += seconds_since(t0);
     const double floor = opt_.roundoff_factor * std::numeric_limits<double>::epsilon() * sc.magnitude;
     const double scale = opt_.force_tol * sc.external + floor;
     const double rn = r.norm();
@@ -62,10 +67,16 @@ NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual, Eigen:
         spd_->analyze(K_);
       }
       try {
+        t0 = Clock::now();
+        ++rep.factorizations;
         spd_->factorize(K_);
+        rep.factorization_s += seconds_since(t0);
+        t0 = Clock::now();
         dq = -spd_->solve(r);
+        rep.solve_s += seconds_since(t0);
         solved = true;
       } catch (const std::runtime_error&) {
+        rep.factorization_s += seconds_since(t0);
         // Not positive definite (compressive membrane forces, past a limit point): LU instead.
         spd_.reset();
       }
@@ -75,12 +86,17 @@ NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual, Eigen:
         lu_ = std::make_unique<UnsymmetricSolver>();
         lu_->analyzePattern(K_);
       }
+      t0 = Clock::now();
+      ++rep.factorizations;
       lu_->factorize(K_);
+      rep.factorization_s += seconds_since(t0);
       if (lu_->info() != Eigen::Success) {
         rep.failure = "UMFPACK factorization of the tangent failed (singular?)";
         return rep;
       }
+      t0 = Clock::now();
       dq = -lu_->solve(r);
+      rep.solve_s += seconds_since(t0);
     }
     const double e = std::abs(dq.dot(r));
     if (it == 0) {

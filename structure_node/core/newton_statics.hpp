@@ -40,6 +40,11 @@ struct NewtonReport {
   /// decreasing and within 10 times the force tolerance (newton_statics.cpp).
   bool stagnated = false;
   std::string failure;       ///< why it did not converge
+  // Where the solve's wall time went (steady clock) and how often the tangent was factored.
+  int factorizations = 0;        ///< numeric factorizations of the tangent [-]
+  double assembly_s = 0.0;       ///< residual (and tangent) evaluations [s]
+  double factorization_s = 0.0;  ///< numeric factorizations [s]
+  double solve_s = 0.0;          ///< triangular solves [s]
 };
 
 /// Newton iterations on residual(state, r, K) = 0 (K the tangent dr/dq, pattern of the model).

@@ -28,7 +28,7 @@ StepStatus StructuralStepper::subiterate(double dt_s, const Eigen::VectorXd& p) 
       << (rep.converged ? "non-finite displacements" : rep.failure) << " after " << rep.iterations << " iterations";
     throw std::runtime_error(o.str());
   }
-  return {rep.iterations, rep.residual_n};
+  return {rep.iterations, rep.residual_n, rep.factorizations, rep.assembly_s, rep.factorization_s, rep.solve_s};
 }
 
 void StructuralStepper::commit() { committed_ = trial_; }

@@ -8,7 +8,8 @@ if(TARGET coupler_loop)
     test_run_outputs.cpp
     test_response_report.cpp
     test_loop_config.cpp
-    test_coupler_checkpoint.cpp)
+    test_coupler_checkpoint.cpp
+    test_step_timing.cpp)
   target_link_libraries(test_coupler_loop PRIVATE coupler_loop GTest::gtest_main)
   gtest_discover_tests(test_coupler_loop PROPERTIES LABELS unit)
 

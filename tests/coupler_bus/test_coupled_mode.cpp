@@ -9,6 +9,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <string>
 
 #include "coupled_run.hpp"
 #include "coupler_node/loop/json_object.hpp"
@@ -62,6 +64,13 @@ TEST(CoupledModeOverDds, ThinPlateSplineRunMatchesTheStandInsCoupledSolution) {
   EXPECT_EQ(*s.find("status"), "\"completed\"");
   EXPECT_EQ(*s.find("steps_done"), "40");
   EXPECT_TRUE(fs::exists(run.dir() / "iterations.log"));
+  // The stand-ins send no timing record: their round trips are counted as their work.
+  std::ifstream timing(run.dir() / "timing.csv");
+  std::string line;
+  int lines = 0;
+  while (std::getline(timing, line)) ++lines;
+  EXPECT_EQ(lines, steps + 1);
+  EXPECT_NE(s.find("timing"), nullptr);
 }
 
 TEST(CoupledModeOverDds, CoincidentMeshesUseTheIdentityMapping) {

@@ -24,6 +24,7 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 #include <unistd.h>
 
 #include "../integration/process.hpp"
@@ -102,6 +103,30 @@ TEST(RealNodes, RestartedRunEqualsTheUninterruptedRun) {
   skip_if_not_coupled(out);
   ASSERT_EQ(code, 0) << run->log();
   const std::string history = slurp(out / "history.csv"), iterations = slurp(out / "iterations.log");
+  // The wall-time breakdown (docs/performance.md): one timing.csv line a step, with the nodes'
+  // own figures (the flow subiterations, the structure's factorizations) in it.
+  {
+    std::ifstream t(out / "timing.csv");
+    std::string header, line;
+    std::getline(t, header);
+    ASSERT_EQ(header.rfind("step,wall_s,fluid_flow_s,", 0), 0u) << header;
+    int rows = 0;
+    double flow = 0.0, factorizations = 0.0;
+    while (std::getline(t, line)) {
+      ++rows;
+      std::vector<double> v;
+      std::stringstream ls(line);
+      for (std::string f; std::getline(ls, f, ',');) v.push_back(std::stod(f));
+      flow += v[2];
+      factorizations += v.back();
+    }
+    EXPECT_EQ(rows, 8);
+    EXPECT_GT(flow, 0.0);
+    EXPECT_GE(factorizations, 8.0);  // at least one a step
+    const JsonObject s = JsonObject::read((out / "summary.json").string());
+    ASSERT_NE(s.find("timing"), nullptr);
+    EXPECT_NE(s.find("timing")->find("factorizations_per_subiteration"), std::string::npos);
+  }
   ::setenv("AEROELASTIC_BIN", AERO_BIN_DIR, 1);
   Process again("/bin/bash",
                 {AERO_SOURCE_DIR "/scripts/run.sh", "--restart", out.string(), "--from-step", "4", "--no-postprocess"},
@@ -111,6 +136,8 @@ TEST(RealNodes, RestartedRunEqualsTheUninterruptedRun) {
   EXPECT_EQ(slurp(out / "history.csv"), history);
   EXPECT_EQ(slurp(out / "iterations.log"), iterations);
   EXPECT_EQ(std::count(history.begin(), history.end(), '\n'), 9);
+  const std::string timing = slurp(out / "timing.csv");
+  EXPECT_EQ(std::count(timing.begin(), timing.end(), '\n'), 9) << timing;  // steps 1..4 kept, 5..8 new
   if (!::testing::Test::HasFailure()) {
     fs::remove_all(out);
     fs::remove(out.string() + ".terminal.log");
