@@ -93,7 +93,7 @@ void EulerSolver::commit() {
 
 std::size_t EulerSolver::bytes_allocated() const {
   auto b = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
-  std::size_t s = b(grid_.xyz) + b(metrics_.m) + b(metric_ws_.ext) + b(metric_ws_.p1) + b(metric_ws_.p2) + b(U_) +
+  std::size_t s = b(grid_.xyz) + b(metrics_.by_component) + b(metric_ws_.ext) + b(metric_ws_.p1) + b(metric_ws_.p2) + b(U_) +
                   b(Un_) + b(Unm1_) + b(R_) + b(hJ_) + b(bc_);
   for (const auto& l : lines_) s += b(l.bundles);
   for (const auto& w : scratch_) s += b(w);

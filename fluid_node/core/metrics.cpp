@@ -69,7 +69,7 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
   // Every spatial metric and 1/J is overwritten below; only the time terms need zeroing.
   const std::size_t np = g.points();
   out.points = np;
-  out.m.resize(static_cast<std::size_t>(kNumMetric) * np);
+  out.by_component.resize(static_cast<std::size_t>(kNumMetric) * np);
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j) {
@@ -103,7 +103,7 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
   for (int k = 0; k < n2; ++k)
     for (int j = 0; j < n1; ++j) {
       const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
-      double* mo = out.m.data() + g.index(0, j, k);
+      double* mo = out.by_component.data() + g.index(0, j, k);
       for (int i = 0; i < n0; ++i) {
         const std::ptrdiff_t q = q0 + i;
         for (int d = 0; d < 3; ++d) {

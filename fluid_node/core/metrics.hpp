@@ -57,10 +57,12 @@ struct NodeMetrics {
 /// are contiguous in each).
 struct Metrics {
   std::size_t points = 0;
-  std::vector<double> m;  ///< kNumMetric * points
-  [[nodiscard]] const double* component(int c) const { return m.data() + static_cast<std::size_t>(c) * points; }
-  [[nodiscard]] double* component(int c) { return m.data() + static_cast<std::size_t>(c) * points; }
-  [[nodiscard]] NodeMetrics at(std::size_t node) const { return {m.data() + node, points}; }
+  /// kNumMetric * points (component-major; named `by_component`, not `m`, so that code written for
+  /// the former node-major record does not compile against it silently).
+  std::vector<double> by_component;
+  [[nodiscard]] const double* component(int c) const { return by_component.data() + static_cast<std::size_t>(c) * points; }
+  [[nodiscard]] double* component(int c) { return by_component.data() + static_cast<std::size_t>(c) * points; }
+  [[nodiscard]] NodeMetrics at(std::size_t node) const { return {by_component.data() + node, points}; }
   [[nodiscard]] DirectionMetrics direction(int d) const {
     return {component(3 * d), component(3 * d + 1), component(3 * d + 2), component(kXiT + d)};
   }
