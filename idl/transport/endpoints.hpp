@@ -155,7 +155,7 @@ class Reader final : public EndpointBase {
   std::optional<M> take(const SampleKey& key) {
     std::optional<M> out;
     for (auto it = inbox_.begin(); it != inbox_.end();) {
-      const Header& h = it->header;
+      const SampleHeader& h = it->header;
       const bool from = key.sender.empty() || h.sender == key.sender;
       const bool stale = h.step < key.step || (h.step == key.step && h.subiteration < key.subiteration);
       if (from && stale) {

@@ -11,12 +11,12 @@
 
 namespace aero::transport {
 
-/// Node names, as announced and as carried in Header::sender.
+/// Node names, as announced and as carried in SampleHeader::sender.
 inline constexpr const char* kFluidNode = "fluid_node";
 inline constexpr const char* kStructureNode = "structure_node";
 inline constexpr const char* kCouplerNode = "coupler_node";
 
-struct Header {
+struct SampleHeader {
   std::string run_id;        ///< run identifier (also the DDS partition)
   std::int32_t step = 0;     ///< time step n+1 the sample belongs to; 0 before the first step
   std::int32_t subiteration = 0;  ///< global subiteration p, 1-based; 0 outside the loop
@@ -35,7 +35,7 @@ struct Announcement {
 };
 
 struct InterfaceMesh {
-  Header header;
+  SampleHeader header;
   std::vector<std::int32_t> point_ids;   ///< [-], n_points
   std::vector<double> coordinates_m;     ///< (x0, y0, z0, x1, ...) [m], 3 n_points
   std::vector<std::int32_t> quads;       ///< 4 point indices per quad, CCW from +z; may be empty
@@ -43,25 +43,25 @@ struct InterfaceMesh {
 };
 
 struct Displacement {
-  Header header;
+  SampleHeader header;
   std::vector<double> translation_m;     ///< (ux0, uy0, uz0, ux1, ...) [m], 3 n_points
   std::vector<double> rotation_rad;      ///< (rx0, ry0, rz0, rx1, ...) [rad], 3 n_points or empty
 };
 
 struct SurfacePressure {
-  Header header;
+  SampleHeader header;
   std::vector<double> pressure_jump_pa;  ///< p_lower - p_upper per fluid point [Pa]
 };
 
 struct StructuralLoads {
-  Header header;
+  SampleHeader header;
   std::vector<double> pressure_jump_pa;  ///< p_lower - p_upper per structure node [Pa]
 };
 
 enum class CommandKind { init, subiterate, commit, checkpoint, restart, stop, abort };
 
 struct Command {
-  Header header;
+  SampleHeader header;
   CommandKind kind = CommandKind::init;
   std::string target;        ///< node the command is for, "" for every node
   double dt_s = 0.0;         ///< physical time step [s]
@@ -72,7 +72,7 @@ struct Command {
 enum class NodeState { ready, subiterated, committed, checkpointed, stopped, failed };
 
 struct Status {
-  Header header;
+  SampleHeader header;
   std::string node;
   NodeState state = NodeState::ready;
   double residual = 0.0;     ///< solver-defined norm [-]

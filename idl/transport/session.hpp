@@ -67,7 +67,7 @@ class Session {
   }
 
   /// A header with this run's id and this node as sender.
-  [[nodiscard]] Header header(std::int32_t step, std::int32_t subiteration, double time_s) const {
+  [[nodiscard]] SampleHeader header(std::int32_t step, std::int32_t subiteration, double time_s) const {
     return {options_.run_id, step, subiteration, time_s, options_.node};
   }
 

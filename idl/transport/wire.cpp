@@ -22,10 +22,10 @@ std::string copy(const char* s) { return s ? std::string(s) : std::string(); }
 std::vector<double> copy(const dds_sequence_double& s) { return {s._buffer, s._buffer + s._length}; }
 std::vector<std::int32_t> copy(const dds_sequence_long& s) { return {s._buffer, s._buffer + s._length}; }
 
-aero_bus_Header view_header(const Header& h) {
+aero_bus_SampleHeader view_header(const SampleHeader& h) {
   return {str(h.run_id), h.step, h.subiteration, h.time_s, str(h.sender)};
 }
-Header copy_header(const aero_bus_Header& h) {
+SampleHeader copy_header(const aero_bus_SampleHeader& h) {
   return {copy(h.run_id), h.step, h.subiteration, h.time_s, copy(h.sender)};
 }
 

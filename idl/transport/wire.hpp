@@ -34,9 +34,9 @@ AERO_TRANSPORT_WIRE(Status, aero_bus_Status)
 #undef AERO_TRANSPORT_WIRE
 
 /// The header of a message (for the run/step/subiteration filter); Announcement has none.
-inline const Header* header_of(const Announcement&) { return nullptr; }
+inline const SampleHeader* header_of(const Announcement&) { return nullptr; }
 template <class M>
-const Header* header_of(const M& m) {
+const SampleHeader* header_of(const M& m) {
   return &m.header;
 }
 

@@ -6,3 +6,12 @@ gtest_discover_tests(transport_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
 
 add_executable(bench_transport bench_transport.cpp)
 target_link_libraries(bench_transport PRIVATE aero_transport)
+
+# The IDL is standard IDL (docs/protocol.md, "Monitoring a run from another DDS tool"): no two
+# identifiers differ only in case, and a second IDL compiler (eProsima fastddsgen) accepts it.
+add_test(NAME IdlNoIdentifiersDifferOnlyInCase
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_idl.sh case ${PROJECT_SOURCE_DIR}/idl/aero_bus.idl)
+add_test(NAME IdlAcceptedByFastddsgen
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_idl.sh fastddsgen ${PROJECT_SOURCE_DIR}/idl/aero_bus.idl)
+set_tests_properties(IdlNoIdentifiersDifferOnlyInCase IdlAcceptedByFastddsgen PROPERTIES LABELS unit TIMEOUT 120)
+set_tests_properties(IdlAcceptedByFastddsgen PROPERTIES SKIP_RETURN_CODE 77)

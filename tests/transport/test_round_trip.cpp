@@ -29,12 +29,12 @@ class TransportRoundTrip : public ::testing::Test {
     return *got;
   }
 
-  Header header(std::int32_t step, std::int32_t sub) const { return session.header(step, sub, 0.125 * step); }
+  SampleHeader header(std::int32_t step, std::int32_t sub) const { return session.header(step, sub, 0.125 * step); }
 
   Session session;
 };
 
-void expect_header(const Header& got, const Header& sent) {
+void expect_header(const SampleHeader& got, const SampleHeader& sent) {
   EXPECT_EQ(got.run_id, sent.run_id);
   EXPECT_EQ(got.step, sent.step);
   EXPECT_EQ(got.subiteration, sent.subiteration);
