@@ -17,8 +17,8 @@
   - WriterLingerDuration: how long a deleted writer keeps trying to deliver unacknowledged
     data; short, so that a node exits promptly after a peer died (a clean stop waits for the
     acknowledgements explicitly).
-  - LeaseDuration: participant lease; writer liveliness (the run's lease, a few seconds) is
-    set per writer by the nodes ([coupler] liveliness_lease_s).
+  - LeaseDuration: the default participant lease; the nodes set theirs to the run's liveliness
+    lease ([coupler] liveliness_lease_s), as the lease of every writer (docs/protocol.md, "Failures").
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">

@@ -1,5 +1,7 @@
 #include "transport/coupling.hpp"
 
+#include <algorithm>
+
 #include "transport/error.hpp"
 
 namespace aero::transport {
@@ -118,8 +120,11 @@ void CouplerLink::stop(std::int32_t step, double time_s, const std::string& reas
 void CouplerLink::abort(const std::string& reason) noexcept {
   try {
     // Early in the handshake a node's command reader may still be matching: give it a moment.
+    // A node known lost is not waited for: its participant (readers included) is gone.
+    const auto alive = static_cast<std::size_t>(
+        std::count_if(nodes_.begin(), nodes_.end(), [&](const std::string& n) { return !session_.lost(n); }));
     try {
-      commands_.wait_for_readers(nodes_.size(), 1.0);
+      commands_.wait_for_readers(alive, 1.0);
     } catch (const TransportError&) {
     }
     command(CommandKind::abort, "", 0, 0, 0.0, 0.0, reason);

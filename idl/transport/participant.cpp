@@ -1,5 +1,6 @@
 #include "transport/participant.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 
@@ -29,7 +30,11 @@ Participant::Participant(ParticipantOptions options) : options_(std::move(option
   // Cyclone reads CYCLONEDDS_URI when it creates the domain, i.e. with the first participant.
   setenv("CYCLONEDDS_URI", ("file://" + profile_).c_str(), 1);
 
-  const dds_entity_t p = dds_create_participant(static_cast<dds_domainid_t>(options_.domain), nullptr, nullptr);
+  // Cyclone: the participant's liveliness QoS is its DDSI participant lease (AUTOMATIC only).
+  dds_qos_t* pq = dds_create_qos();
+  dds_qset_liveliness(pq, DDS_LIVELINESS_AUTOMATIC, static_cast<dds_duration_t>(std::llround(options_.lease_s * 1e9)));
+  const dds_entity_t p = dds_create_participant(static_cast<dds_domainid_t>(options_.domain), pq, nullptr);
+  dds_delete_qos(pq);
   if (p < 0)
     throw TransportError(options_.node + ": cannot create a DDS participant on " + where() + ": " +
                          dds_strretcode(p) + " (Cyclone prints the reason above: check the profile's XML and the domain id)");

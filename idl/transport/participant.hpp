@@ -5,6 +5,13 @@
 // the partition `run_id`, so that runs side by side (tests under ctest -j) never see each other's
 // samples, whether they share a domain or not.
 //
+// Lease: the participant's DDSI lease is the run's liveliness lease (not the profile's
+// Discovery/LeaseDuration), so that a peer that stops (killed, stopped, cut off) is removed whole
+// -- its writers lose liveliness and its readers are unmatched -- after one lease. With a longer
+// participant lease its readers stayed matched until then: a reliable write to a killed peer
+// (flow control waits for its acknowledgement) blocked the writing node past the liveliness
+// lease, up to the participant lease (docs/protocol.md, "Failures").
+//
 // The Cyclone DDS configuration comes from an XML profile (configs/dds/loopback.xml by default):
 // the constructor sets CYCLONEDDS_URI to it before creating the participant, replacing any value
 // inherited from the environment, so that a node never talks to a network it was not told to.
@@ -20,6 +27,7 @@ struct ParticipantOptions {
   int domain = 0;            ///< DDS domain id [0, 230]
   std::string run_id;        ///< the run; also the DDS partition (no '*' or '?')
   std::string dds_profile;   ///< Cyclone XML profile path; empty: default_dds_profile()
+  double lease_s = 3.0;      ///< participant lease = the writers' liveliness lease [s]
 };
 
 /// The default profile: $AEROELASTIC_DDS_PROFILE if set, else <source dir>/configs/dds/loopback.xml

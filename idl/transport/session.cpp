@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <thread>
 #include <unistd.h>
 
@@ -15,6 +16,12 @@ std::string host_name() {
   if (gethostname(buf, sizeof buf - 1) != 0) return "?";
   return buf;
 }
+/// A duration for messages: "2", "0.5", "1.5" [s].
+std::string seconds(double s) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", s);
+  return buf;
+}
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -22,7 +29,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 Session::Session(SessionOptions options)
     : options_(std::move(options)),
-      participant_(ParticipantOptions{options_.node, options_.domain, options_.run_id, options_.dds_profile}),
+      participant_(ParticipantOptions{options_.node, options_.domain, options_.run_id, options_.dds_profile, options_.lease_s}),
       waitset_(participant_.get()) {
   const Qos q = make_qos(QosKind::latched, options_.lease_s);
   const dds_entity_t topic = participant_.topic(kAnnouncementTopic, Wire<Announcement>::descriptor());
@@ -89,8 +96,9 @@ void Session::check_peers() {
   for (const auto& node : watched_)
     if (gone_.count(node))
       throw PeerLost(node, options_.node + ": lost " + describe(node) + ": its DDS liveliness (lease " +
-                               std::to_string(options_.lease_s) + " s) ended without a STOP on " + where() +
-                               "; it was killed, crashed, hung or lost its network: see its log");
+                               seconds(options_.lease_s) + " s) ended without a STOP on " + where() +
+                               "; it was killed, crashed, hung or lost its network (or this node itself was stopped "
+                               "or cut off for longer than the lease): see its log");
 }
 
 void Session::await_peers(const std::vector<std::string>& peers, double timeout_s, bool need_ready) {
@@ -122,7 +130,7 @@ void Session::await_peers(const std::vector<std::string>& peers, double timeout_
     const double left = timeout_s - seconds_since(t0);
     if (left <= 0)
       throw TransportError(options_.node + ": " + missing + (need_ready ? " did not become ready" : " did not appear") +
-                           " within " + std::to_string(timeout_s) + " s on " + where() +
+                           " within " + seconds(timeout_s) + " s on " + where() +
                            " (start every node with the same --domain, --run-id and --dds-profile; see its log)");
     waitset_.wait(std::min(left, 0.1));
   }
@@ -159,7 +167,7 @@ void Session::await_endpoints(double timeout_s) {
       if (seconds_since(t0) > timeout_s)
         throw TransportError(options_.node + ": topic '" + e->topic_name() + "': " + std::to_string(e->matched()) +
                              " of " + std::to_string(want) + (e->is_reader() ? " writer(s)" : " reader(s)") + " of " +
-                             e->expects().names() + " matched within " + std::to_string(timeout_s) + " s on " +
+                             e->expects().names() + " matched within " + seconds(timeout_s) + " s on " +
                              where() + " (incompatible QoS or a node of another version?)");
       waitset_.wait(0.002);
     }
@@ -175,7 +183,7 @@ void Session::wait_until(const std::function<bool()>& ready, double timeout_s, c
     check_peers();
     const double left = timeout_s - seconds_since(t0);
     if (left <= 0)
-      throw TransportError(options_.node + ": timed out after " + std::to_string(timeout_s) + " s waiting for " + what +
+      throw TransportError(options_.node + ": timed out after " + seconds(timeout_s) + " s waiting for " + what +
                            " on " + where() + " (raise [coupler] node_timeout_s if the node is merely slow)");
     waitset_.wait(left);
   }

@@ -99,6 +99,9 @@ class Session {
   /// Throws PeerLost when a watched peer is gone.
   void check_peers();
 
+  /// True once `peer` announced and then lost its live writers (killed, stopped, cut off).
+  [[nodiscard]] bool lost(const std::string& peer) const { return gone_.count(peer) > 0; }
+
   /// Stops watching `peer` (it was told to stop and answered).
   void release(const std::string& peer) { watched_.erase(peer); }
 

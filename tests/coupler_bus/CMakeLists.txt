@@ -60,7 +60,10 @@ if(TARGET coupler_loop AND TARGET aero_transport)
     AERO_POSTPROCESS="$<TARGET_FILE:postprocess>"
     AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_run_script coupler_node coupler_bus_standin postprocess)
-  gtest_discover_tests(test_run_script PROPERTIES LABELS integration TIMEOUT 400)
+  # The kill test asserts a detection time (lease + 1 s): RUN_SERIAL.
+  gtest_discover_tests(test_run_script TEST_FILTER "-RunScript.Killed*" PROPERTIES LABELS integration TIMEOUT 400)
+  gtest_discover_tests(test_run_script TEST_FILTER "RunScript.Killed*"
+    PROPERTIES LABELS integration TIMEOUT 400 RUN_SERIAL TRUE)
 endif()
 
 # The real physics nodes in the coupled mode through scripts/run.sh: restart and faults
@@ -72,5 +75,9 @@ if(TARGET coupler_loop AND TARGET fluid_node AND TARGET structure_node)
     AERO_BIN_DIR="$<TARGET_FILE_DIR:coupler_node>"
     AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_dependencies(test_real_nodes_coupled coupler_node fluid_node structure_node)
-  gtest_discover_tests(test_real_nodes_coupled PROPERTIES LABELS integration TIMEOUT 600)
+  # The kill test asserts a detection time (lease + 1 s): RUN_SERIAL.
+  gtest_discover_tests(test_real_nodes_coupled TEST_FILTER "-RealNodeFaults.Killed*"
+    PROPERTIES LABELS integration TIMEOUT 600)
+  gtest_discover_tests(test_real_nodes_coupled TEST_FILTER "RealNodeFaults.Killed*"
+    PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
 endif()

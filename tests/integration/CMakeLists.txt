@@ -8,7 +8,13 @@ target_compile_definitions(integration_tests PRIVATE
   AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
   AERO_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
 add_dependencies(integration_tests fluid_node structure_node coupler_node)
-gtest_discover_tests(integration_tests PROPERTIES LABELS integration TIMEOUT 120)
+# The fault tests assert detection times (lease + 1 s): RUN_SERIAL, so that the default suite never
+# runs them beside other tests (they also hold with a CPU-bound process on every core:
+# docs/protocol.md, "Failures").
+gtest_discover_tests(integration_tests TEST_FILTER "-IntegrationFaults.Killed*:IntegrationFaults.Stopped*"
+  PROPERTIES LABELS integration TIMEOUT 120)
+gtest_discover_tests(integration_tests TEST_FILTER "IntegrationFaults.Killed*:IntegrationFaults.Stopped*"
+  PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
 
 # The coupled mode of the three real executables on a small delta-wing case (regression,
 # structural-model swap, restart).

@@ -4,6 +4,7 @@
 // Each test has its own domain id and run id (partition), so ctest -j runs them side by side
 // (node_run.hpp).
 #include <chrono>
+#include <cstdio>
 #include <thread>
 
 #include <gmock/gmock.h>
@@ -33,35 +34,70 @@ TEST(IntegrationThreeNodes, ThousandExchangesOfBaselineSizeFieldsEveryValueCheck
   EXPECT_THAT(run["structure_node"].log(), HasSubstr("transport check passed: 1000 loads of"));
 }
 
-/// Starts a long run, SIGKILLs `victim` once the exchange runs, and checks that the two others
-/// exit non-zero within the liveliness lease (+1 s to wind down), naming the victim.
-void kill_and_expect_detection(const std::string& victim, int index) {
+/// Starts a long run and, once the exchange runs, SIGKILLs `victim` (or, with `stop_s` > 0,
+/// SIGSTOPs it for `stop_s` [s] and then SIGCONTs it); checks that the two others exit non-zero
+/// within the liveliness lease (+1 s to wind down), naming the victim. A stopped victim, once
+/// continued, must find the run gone and exit non-zero by itself with its own error line.
+void fault_and_expect_detection(const std::string& victim, int index, double stop_s = 0.0) {
   const double lease_s = 2.0;
+  const char* what = stop_s > 0.0 ? "stopped" : "killed";
   NodeRun run(index);
   const auto args = sets({kTransportCheck, "coupler.steps=100000000", "coupler.liveliness_lease_s=2.0"});
   for (const auto& n : kNodes) run.start(n, args);
   ASSERT_TRUE(run.wait_for_log("coupler_node", "both nodes joined", 30.0)) << run["coupler_node"].log();
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
-  const auto t_kill = std::chrono::steady_clock::now();
-  run[victim].kill(SIGKILL);
-  EXPECT_EQ(run[victim].wait(5.0), 128 + SIGKILL);
+  const auto t_fault = std::chrono::steady_clock::now();
+  const double t_fault_epoch_s =
+      std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+  run[victim].kill(stop_s > 0.0 ? SIGSTOP : SIGKILL);
+  if (stop_s == 0.0) {
+    EXPECT_EQ(run[victim].wait(5.0), 128 + SIGKILL);
+  }
   for (const auto& n : kNodes) {
     if (n == victim) continue;
     const int code = run[n].wait(lease_s + 10.0);
-    const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_kill).count();
-    EXPECT_NE(code, 0) << n << " did not fail after " << victim << " was killed";
-    EXPECT_NE(code, -1) << n << " still runs " << after_s << " s after " << victim << " was killed";
+    const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fault).count();
+    EXPECT_NE(code, 0) << n << " did not fail after " << victim << " was " << what;
+    EXPECT_NE(code, -1) << n << " still runs " << after_s << " s after " << victim << " was " << what;
     EXPECT_LE(after_s, lease_s + 1.0) << n << " took " << after_s << " s to notice (lease " << lease_s << " s)";
+    // One line a survivor, for the loaded repetitions (docs/protocol.md, "Failures").
+    std::printf("fault-detection: %s %s at %.3f (epoch s); %s exited %.3f s after\n", victim.c_str(), what,
+                t_fault_epoch_s, n.c_str(), after_s);
     const std::string log = run[n].log();
     EXPECT_THAT(log, HasSubstr(n + ": error:")) << log;
     EXPECT_THAT(log, HasSubstr("lost " + victim)) << log;
   }
+  if (stop_s > 0.0) {
+    const double stopped_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_fault).count();
+    if (stopped_s < stop_s)
+      std::this_thread::sleep_for(std::chrono::duration<double>(stop_s - stopped_s));
+    run[victim].kill(SIGCONT);
+    const auto t_cont = std::chrono::steady_clock::now();
+    const int code = run[victim].wait(lease_s + 10.0);
+    const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cont).count();
+    const std::string log = run[victim].log();
+    EXPECT_NE(code, -1) << victim << " still runs " << after_s << " s after SIGCONT:\n" << log;
+    EXPECT_NE(code, 0) << victim << " carried on after being stopped:\n" << log;
+    EXPECT_LT(code, 128) << victim << " did not exit by itself (signal " << code - 128 << "):\n" << log;
+    EXPECT_THAT(log, HasSubstr(victim + ": error:")) << log;
+    std::printf("fault-detection: %s continued after %.1f s stopped; exited %.3f s after SIGCONT with: %s\n",
+                victim.c_str(), stop_s, after_s, log.substr(log.find(victim + ": error:")).c_str());
+  }
   for (const auto& n : kNodes) EXPECT_FALSE(run[n].running()) << n << " left behind";
 }
 
-TEST(IntegrationFaults, KilledFluidNodeIsDetectedWithinTheLease) { kill_and_expect_detection("fluid_node", 1); }
-TEST(IntegrationFaults, KilledStructureNodeIsDetectedWithinTheLease) { kill_and_expect_detection("structure_node", 2); }
-TEST(IntegrationFaults, KilledCouplerIsDetectedWithinTheLease) { kill_and_expect_detection("coupler_node", 3); }
+TEST(IntegrationFaults, KilledFluidNodeIsDetectedWithinTheLease) { fault_and_expect_detection("fluid_node", 1); }
+TEST(IntegrationFaults, KilledStructureNodeIsDetectedWithinTheLease) { fault_and_expect_detection("structure_node", 2); }
+TEST(IntegrationFaults, KilledCouplerIsDetectedWithinTheLease) { fault_and_expect_detection("coupler_node", 3); }
+
+// SIGSTOP for longer than the lease (4 s against 2 s), then SIGCONT: a node that hangs without
+// dying is detected like a killed one, and when it resumes it stops by itself.
+TEST(IntegrationFaults, StoppedFluidNodeIsDetectedWithinTheLeaseAndStopsWhenContinued) {
+  fault_and_expect_detection("fluid_node", 6, 4.0);
+}
+TEST(IntegrationFaults, StoppedCouplerIsDetectedWithinTheLeaseAndStopsWhenContinued) {
+  fault_and_expect_detection("coupler_node", 7, 4.0);
+}
 
 TEST(IntegrationFaults, ANodeWithAnotherConfigurationIsRefused) {
   NodeRun run(4);
