@@ -61,3 +61,18 @@ add_subdirectory(structure_node)
 add_subdirectory(fluid_node)
 add_subdirectory(coupler_node)
 add_subdirectory(tests)
+
+# cmake --install build --prefix PREFIX: the three nodes and postprocess into PREFIX/bin; the
+# scripts, the case files, the README and the docs into PREFIX/share/aeroelastic-lco, where the
+# scripts find PREFIX/bin (scripts/locate.sh).
+include(GNUInstallDirs)
+set(AEROELASTIC_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/aeroelastic-lco)
+foreach(_exe fluid_node structure_node coupler_node postprocess)
+  if(TARGET ${_exe})
+    install(TARGETS ${_exe} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  endif()
+endforeach()
+install(DIRECTORY scripts/ DESTINATION ${AEROELASTIC_SHARE_DIR}/scripts USE_SOURCE_PERMISSIONS)
+install(DIRECTORY configs/ DESTINATION ${AEROELASTIC_SHARE_DIR}/configs)
+install(DIRECTORY docs/ DESTINATION ${AEROELASTIC_SHARE_DIR}/docs)
+install(FILES README.md DESTINATION ${AEROELASTIC_SHARE_DIR})

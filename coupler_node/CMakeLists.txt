@@ -15,6 +15,7 @@ if(TARGET coupler_core)
     loop/run_outputs.cpp
     loop/step_timing.cpp
     loop/timing_outputs.cpp
+    loop/progress_meter.cpp
     loop/json_object.cpp
     postprocess/history_csv.cpp
     postprocess/response_report.cpp)

@@ -243,6 +243,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
               " m; history in ", outputs->history_path());
     write_summary(summary_path, cfg, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
     timing_log = StepTimingLog();  // the first step's time starts now
+    outputs->start_progress(restart + 1, cfg.coupler.steps, wall);
     loop->run(restart + 1, cfg.coupler.steps);
     outputs->flush();
     timing_csv->flush();

@@ -14,12 +14,16 @@
 #   --table-only   run nothing: tabulate the runs already in --out DIR (e.g. after adding runs)
 #
 # Writes DIR/sweep.csv, one line per q:
-#   model, q_psi, status, growth_rate_per_s, frequency_Hz, damping_ratio,
-#   lco_amplitude_m, lco_amplitude_uncertainty_m, lco_frequency_Hz, lco_settled, wall_time_s, run_dir
-# (growth rate and frequency: matrix pencil of the TE tip z over the run, docs/coupling.md
-# section 4; LCO: half peak to peak over the last cycles), and DIR/onset.txt: the flutter-onset
-# dynamic pressure by linear interpolation of the growth rate between the two bracketing q
-# (the first sign change from decay to growth), or why there is none.
+#   model, q_psi, status, response (limit-cycle | flutter | stable | inconclusive),
+#   growth_rate_per_s, frequency_Hz, damping_ratio, growth_window_start_s, growth_window_end_s,
+#   lco_amplitude_mm, lco_amplitude_uncertainty_mm, lco_frequency_Hz, lco_settled, wall_time_s, run_dir
+# (growth rate and frequency: matrix pencil of the TE tip z over the linear part of the run,
+# before the amplitude levels off, docs/coupling.md section 4; LCO, for the runs that level off:
+# half peak to peak over the last cycles); DIR/onset.txt: the flutter-onset dynamic pressure by
+# linear interpolation of the growth rate between the two bracketing q (the first sign change
+# from decay to growth), or why there is none; and with gnuplot the plots
+#   DIR/amplitude_frequency.png  LCO amplitude [mm] and frequency [Hz] against q, onset marked
+#   DIR/growth_rate.png          growth rate [1/s] against q, with the onset
 # Exit status: 0 all runs completed; 1 some run failed (the table says which); 2 bad arguments.
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -67,7 +71,9 @@ if [ -z "$model" ]; then
   model=$(sed -n '/^\[structure\]/,/^\[/ s/^[[:space:]]*model[[:space:]]*=[[:space:]]*"\([^"]*\)".*/\1/p' "$case_file" | head -1)
   model=${model:-corotational}
 fi
-[ -n "$out" ] || out="$here/runs/sweep-$model-$(date +%Y%m%d-%H%M%S)"
+# shellcheck source=locate.sh
+. "$here/scripts/locate.sh"
+[ -n "$out" ] || out="$aero_runs/sweep-$model-$(date +%Y%m%d-%H%M%S)"
 mkdir -p "$out" || { echo "flutter_sweep.sh: cannot create $out" >&2; exit 1; }
 out=$(cd "$out" && pwd)
 echo "flutter_sweep.sh: $model, q = [$q_list] psi, case $case_file, sweep folder $out"
@@ -100,35 +106,32 @@ while ((running > 0)); do
   running=$((running - 1))
 done
 
-# The value of "key" in a pretty summary.json: the n-th occurrence (nested members included).
-json_number() {
-  local file=$1 key=$2 nth=${3:-1}
-  [ -f "$file" ] || { echo "nan"; return; }
-  grep -o "\"$key\": *[-+0-9.eEnulatrfs]*" "$file" | sed -n "${nth}p" | sed 's/.*: *//' | sed 's/^null$/nan/;s/^$/nan/' |
-    { read -r v || true; echo "${v:-nan}"; }
-}
-json_string() {
+# A top-level member of summary.json (one member a line, as the coupler writes it).
+json_top() {
   local file=$1 key=$2
   [ -f "$file" ] || { echo "missing"; return; }
-  grep -o "\"$key\": *\"[^\"]*\"" "$file" | head -1 | sed 's/.*: *"//;s/"$//'
+  sed -n "s/^  \"$key\": *\"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p" "$file" | head -1
+}
+# The figures of a run: the second line of its response.csv (scripts/postprocess.sh).
+figures() {
+  local f=$1/response.csv
+  if [ -f "$f" ]; then sed -n 2p "$f"; else echo "none,nan,nan,nan,nan,nan,nan,nan,nan,false"; fi
 }
 
 table="$out/sweep.csv"
 {
-  echo "model,q_psi,status,growth_rate_per_s,frequency_Hz,damping_ratio,lco_amplitude_m,lco_amplitude_uncertainty_m,lco_frequency_Hz,lco_settled,wall_time_s,run_dir"
+  echo "model,q_psi,status,response,growth_rate_per_s,frequency_Hz,damping_ratio,growth_window_start_s,growth_window_end_s,lco_amplitude_mm,lco_amplitude_uncertainty_mm,lco_frequency_Hz,lco_settled,wall_time_s,run_dir"
   for q in $q_list; do
-    s="$out/$model-q$q/summary.json"
-    echo "$model,$q,$(json_string "$s" status),$(json_number "$s" growth_rate_per_s),$(json_number "$s" frequency_Hz 1),$(json_number "$s" damping_ratio),$(json_number "$s" amplitude),$(json_number "$s" amplitude_uncertainty),$(json_number "$s" frequency_Hz 2),$(json_number "$s" settled),$(json_number "$s" wall_time_s),$model-q$q"
+    d="$out/$model-q$q"
+    echo "$model,$q,$(json_top "$d/summary.json" status),$(figures "$d"),$(json_top "$d/summary.json" wall_time_s),$model-q$q"
   done
 } > "$table.tmp" && mv "$table.tmp" "$table"
 
-# Onset: first bracket (in increasing q) where the growth rate goes from < 0 to > 0. A run that
-# ended on a settled limit cycle is left out: its growth rate over the whole run mixes the growth,
-# the overshoot and the cycle (it lies above onset; its LCO columns are what it measures).
+# Onset: the first bracket (in increasing q) where the growth rate of the linear part of the
+# response (the matrix pencil over the window before the amplitude levels off, postprocess.sh)
+# goes from < 0 to > 0; linear interpolation between the two runs.
 sort -t, -k2,2g <(tail -n +2 "$table") | awk -F, '
-  $3 == "completed" && $10 == "true" { lco = lco " " $2 }
-  $3 == "completed" && $4 != "nan" && $10 != "true" { n++; q[n] = $2; s[n] = $4 }
-  END { if (lco != "") printf "settled limit cycles (above onset, not used for the onset) at q =%s psi\n", lco }
+  $3 == "completed" && $5 != "nan" { n++; q[n] = $2; s[n] = $5 }
   END {
     for (i = 2; i <= n; i++)
       if (s[i - 1] < 0 && s[i] > 0) {
@@ -136,12 +139,49 @@ sort -t, -k2,2g <(tail -n +2 "$table") | awk -F, '
         printf "flutter onset q = %.4g psi (linear interpolation of the growth rate between q = %s psi, sigma = %s 1/s, and q = %s psi, sigma = %s 1/s)\n", qo, q[i - 1], s[i - 1], q[i], s[i];
         exit
       }
-    if (n == 0) print "no completed run without a settled limit cycle: no onset estimate";
+    if (n == 0) print "no completed run with a growth rate: no onset estimate";
     else if (s[1] > 0) printf "every run grows (lowest q = %s psi has sigma = %s 1/s): onset lies below; add lower q\n", q[1], s[1];
     else printf "every run decays (highest q = %s psi has sigma = %s 1/s): onset lies above; add higher q\n", q[n], s[n];
   }' > "$out/onset.txt"
+onset=$(sed -n 's/^flutter onset q = \([0-9.eE+-]*\) psi.*/\1/p' "$out/onset.txt")
+
+# The plots: LCO amplitude and frequency against q; growth rate against q with the onset.
+if command -v gnuplot > /dev/null 2>&1; then
+  sorted="$out/.sweep_sorted.csv"
+  { head -1 "$table"; tail -n +2 "$table" | sort -t, -k2,2g; } > "$sorted"
+  gnuplot <<GNUPLOT || echo "flutter_sweep.sh: gnuplot failed: no plots" >&2
+set terminal pngcairo size 1000,900 noenhanced font ",11"
+set datafile separator ","
+set datafile missing "nan"
+set grid
+set key top left opaque box
+onset = "$onset"
+set output "$out/amplitude_frequency.png"
+set multiplot layout 2,1 title "$(basename "$case_file" .toml), $model structure: limit cycles against dynamic pressure"
+if (onset ne "") { set arrow 1 from real(onset), graph 0 to real(onset), graph 1 nohead dt 2 lc rgb "#d62728"; set label 1 sprintf("onset %.3g psi", real(onset)) at real(onset), graph 0.9 offset 0.5,0 tc rgb "#d62728" }
+set ylabel "LCO amplitude, TE tip [mm]"
+set xlabel ""
+plot "$sorted" using 2:(strcol(4) eq "limit-cycle" ? column(10) : 1/0):(column(11)) with yerrorlines pt 7 lw 2 lc rgb "#1f77b4" title "LCO amplitude (half peak to peak)"
+set ylabel "frequency [Hz]"
+set xlabel "dynamic pressure q [psi]"
+plot "$sorted" using 2:(strcol(4) eq "limit-cycle" ? column(12) : 1/0) with linespoints pt 7 lw 2 lc rgb "#1f77b4" title "LCO frequency", \
+     "$sorted" using 2:6 with linespoints pt 6 lw 1 dt 2 lc rgb "#2ca02c" title "frequency of the linear part (matrix pencil)"
+unset multiplot
+set terminal pngcairo size 1000,600 noenhanced font ",11"
+set output "$out/growth_rate.png"
+set title "$(basename "$case_file" .toml), $model structure: growth rate of the linear part against dynamic pressure"
+set ylabel "growth rate sigma [1/s]"
+set arrow 2 from graph 0, first 0 to graph 1, first 0 nohead lc rgb "#000000"
+plot "$sorted" using 2:5 with linespoints pt 7 lw 2 lc rgb "#1f77b4" title "growth rate (> 0: flutter)"
+GNUPLOT
+  rm -f "$sorted"
+  plots=" $out/amplitude_frequency.png $out/growth_rate.png"
+else
+  echo "flutter_sweep.sh: gnuplot not installed (scripts/setup.sh installs gnuplot-nox): no plots" >&2
+  plots=""
+fi
 
 column -s, -t "$table" 2>/dev/null || cat "$table"
 cat "$out/onset.txt"
-echo "flutter_sweep.sh: table $table"
+echo "flutter_sweep.sh: table $table, onset $out/onset.txt${plots:+, plots$plots}"
 exit $failed

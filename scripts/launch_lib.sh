@@ -17,7 +17,8 @@ launch_usage_options() {
                       history.csv / iterations.log are cut back to step K and continued; this
                       launch's logs are <node>.restart-K.log
   --no-postprocess    do not run scripts/postprocess.sh at the end
-  AEROELASTIC_BIN     environment: folder of the executables (default build/bin)
+  AEROELASTIC_BIN     environment: folder of the executables (default build/bin; PREFIX/bin
+                      when run from an installation, cmake --install build --prefix PREFIX)
 USAGE
 }
 
@@ -84,6 +85,10 @@ launch_prepare() {
   nodes=(fluid_node structure_node coupler_node)
   for n in "${nodes[@]}"; do
     if [ ! -x "$bin/$n" ]; then
+      if ((aero_installed)); then
+        echo "$script: $bin/$n missing: this installation is incomplete (cmake --install build --prefix PREFIX installs it)" >&2
+        exit 1
+      fi
       echo "$script: $bin/$n missing: setting up (scripts/setup.sh)"
       "$here/scripts/setup.sh" || { echo "$script: setup failed" >&2; exit 1; }
       break
@@ -95,7 +100,7 @@ launch_prepare() {
   case_name=$(printf '%s' "$case_name" | LC_ALL=C tr -c 'A-Za-z0-9._-' '_' | cut -c1-64)
   case_name=${case_name/#./_}
   stamp=$(date +%Y%m%d-%H%M%S)
-  [ -n "$out" ] || out="$here/runs/${case_name:-run}-$stamp"
+  [ -n "$out" ] || out="$aero_runs/${case_name:-run}-$stamp"
   mkdir -p "$out" || { echo "$script: cannot create $out" >&2; exit 1; }
   out=$(cd "$out" && pwd)
   # A fresh domain (1..200) and run id per run (and per restart).
@@ -103,10 +108,15 @@ launch_prepare() {
   run_id="${case_name:-run}-$stamp-$$"
   common=(--config "$case_file" --domain "$domain" --run-id "$run_id" --run-dir "$out" "${overrides[@]}")
   coupler_log="$out/coupler_node$log_suffix.log"
+  rm -f "$out/progress.txt"   # of an earlier launch in this folder (a restart)
+  # An updating progress line only on a terminal that can redraw it.
+  interactive=0
+  if [ -t 1 ] && [ "${TERM:-dumb}" != dumb ]; then interactive=1; fi
 }
 
 declare -A pid
 progress_pid=""
+ticker_pid=""
 
 launch_stop_all() {
   local k alive
@@ -123,6 +133,12 @@ launch_stop_all() {
 }
 
 launch_stop_progress() {
+  if [ -n "$ticker_pid" ]; then
+    for _ in $(seq 30); do kill -0 "$ticker_pid" 2>/dev/null || break; sleep 0.1; done  # its last line
+    kill "$ticker_pid" 2>/dev/null && printf '\n'
+    wait "$ticker_pid" 2>/dev/null
+    ticker_pid=""
+  fi
   if [ -n "$progress_pid" ]; then
     for _ in $(seq 30); do kill -0 "$progress_pid" 2>/dev/null || break; sleep 0.1; done  # the last lines
     kill "$progress_pid" 2>/dev/null
@@ -147,13 +163,43 @@ launch_start() {
     start_node "$n" "$out/$n$log_suffix.log" "${common[@]}"
     pid[$n]=$!
   done
-  # Progress on the terminal, as the coupler logs it (docs/coupling.md section 5): step, time,
-  # TE tip displacement, subiterations, residuals; warnings and errors. The per-node logs stay
-  # whole; tail ends by itself once the coupler has exited (--pid).
+  # Progress on the terminal (docs/coupling.md section 5): step k of N, percent, elapsed and
+  # estimated remaining time, tip amplitude; the info lines of the start and the end; warnings
+  # and errors. On an interactive terminal the progress is one line, redrawn every second from
+  # the coupler's RUN_DIR/progress.txt; otherwise (a pipe, a log, CI) the coupler's progress lines
+  # as it logs them (every [coupler] progress_interval steps), without the numerical detail that
+  # the log keeps. The per-node logs stay whole; tail ends by itself once the coupler has exited.
+  local shown='\[coupler_node\] (INFO  (step [0-9]+ |restart|coupled run|mapping built)|WARN|ERROR)|^coupler_node: error:'
+  local lead=''
+  if ((interactive)); then
+    shown='\[coupler_node\] (INFO  (restart|coupled run|mapping built)|WARN|ERROR)|^coupler_node: error:'
+    lead=$'\r\033[K'   # back to the start of the line and clear it: the updating line is there
+  fi
   tail -n +1 -F --pid="${pid[coupler_node]}" "$coupler_log" 2>/dev/null > >(
-    grep --line-buffered -E '\[coupler_node\] (INFO  (step [0-9]+ |restart|coupled run|mapping built)|WARN|ERROR)|^coupler_node: error:' |
-      sed -u 's/^[^ ]* \[coupler_node\] \(INFO  \)\{0,1\}/  /') &
+    grep --line-buffered -E "$shown" |
+      sed -u -e 's/^[^ ]* \[coupler_node\] \(INFO  \)\{0,1\}/  /' -e 's/  |  .*//' -e "s/^/$lead/") &
   progress_pid=$!
+  if ((interactive)); then
+    (
+      local line cols t0=$SECONDS
+      while :; do
+        # The width now (the window may be resized), from the terminal itself: the line must
+        # not wrap, or the carriage return no longer goes back to its start.
+        cols=$(stty size < /dev/tty 2>/dev/null | awk '{ print $2 }')
+        [[ "$cols" =~ ^[0-9]+$ ]] && ((cols > 20)) || cols=80
+        alive=0
+        kill -0 "${pid[coupler_node]}" 2>/dev/null && alive=1
+        line=""
+        [ -s "$out/progress.txt" ] && { IFS= read -r line < "$out/progress.txt" || true; }
+        [ -n "$line" ] || line="starting: handshake, steady flow and initial state ($((SECONDS - t0)) s)"
+        printf '\r\033[K  %s' "${line:0:$((cols - 3))}"
+        ((alive)) || break
+        sleep 1
+      done
+      printf '\n'
+    ) &
+    ticker_pid=$!
+  fi
 }
 
 # The one-line reason of node $1 that exited with $2: its "...: error:" line, else the signal

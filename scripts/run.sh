@@ -16,7 +16,9 @@ set -uo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 script=run.sh
-bin="${AEROELASTIC_BIN:-$here/build/bin}"
+# shellcheck source=locate.sh
+. "$here/scripts/locate.sh"
+bin=$aero_bin
 # shellcheck source=launch_lib.sh
 . "$here/scripts/launch_lib.sh"
 

@@ -2,7 +2,8 @@
 #   mapping/       identity detection and thin-plate-spline interpolation between interface meshes
 #   convergence/   the convergence test of the global subiteration
 #   acceleration/  constant relaxation, Aitken, IQN-ILS (with QR filtering), the predictor
-#   analysis/      response analysis of time histories (matrix pencil, LCO amplitude/frequency)
+#   analysis/      response analysis of time histories (matrix pencil, LCO amplitude/frequency,
+#                  the linear part of a growth)
 # Headers are included as "coupler_node/core/<folder>/<file>.hpp". Documented in docs/coupling.md.
 add_library(coupler_core
   mapping/interface_points.cpp
@@ -19,7 +20,8 @@ add_library(coupler_core
   acceleration/iqn_ils.cpp
   acceleration/predictor.cpp
   analysis/matrix_pencil.cpp
-  analysis/lco_estimate.cpp)
+  analysis/lco_estimate.cpp
+  analysis/growth_window.cpp)
 target_include_directories(coupler_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coupler_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 # GCC 12 with -march=native (AVX-512) reports -Wmaybe-uninitialized inside Eigen's vectorized

@@ -33,6 +33,7 @@ std::string first_line(const std::string& path) {
 RunOutputs::RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval,
                        int restart_step)
     : history_path_(run_dir + "/history.csv"),
+      progress_path_(run_dir + "/progress.txt"),
       flush_interval_(std::max(1, flush_interval)),
       progress_interval_(std::max(1, progress_interval)) {
   const std::string iterations_path = run_dir + "/iterations.log";
@@ -87,6 +88,11 @@ void RunOutputs::flush() {
   if (iterations_) std::fflush(iterations_);
 }
 
+void RunOutputs::start_progress(int first_step, int last_step, std::function<double()> wall_s) {
+  wall_s_ = std::move(wall_s);
+  meter_.emplace(first_step, last_step, wall_s_());
+}
+
 void RunOutputs::on_subiteration(const SubiterationRecord& r) {
   if (!iterations_) return;
   std::fprintf(iterations_, "%d %d %.17g %.17g %.17g %s %.17g %d %.17g %d\n", r.step, r.subiteration, r.time_s,
@@ -103,11 +109,28 @@ void RunOutputs::on_step(const StepRecord& r) {
     log::warn("step ", r.step, ": not converged after ", r.subiterations, " subiterations (|r|_rms ",
               r.norms.absolute_rms, " m, relative ", r.norms.relative,
               "); continuing as [coupler] on_max_subiterations = \"continue\" asks");
+  std::string progress;
+  if (meter_) {
+    progress = progress_text(meter_->update(r.step, wall_s_(), r.tip_displacement_m.z()));
+    // Rewritten whole and renamed, so that a reader never sees half a line; a failure here
+    // costs the display only, not the run.
+    const std::string tmp = progress_path_ + ".tmp";
+    if (std::FILE* f = std::fopen(tmp.c_str(), "w")) {
+      const bool ok = std::fprintf(f, "%s\n", progress.c_str()) > 0;
+      if (std::fclose(f) == 0 && ok) {
+        std::error_code ignored;
+        std::filesystem::rename(tmp, progress_path_, ignored);
+      }
+    }
+    progress += "  |  ";
+  } else {
+    progress = "step " + std::to_string(r.step) + "  ";
+  }
   if (r.step % progress_interval_ == 0 || !r.converged)
-    log::info("step ", r.step, "  t = ", r.time_s, " s  TE tip (", r.tip_displacement_m.x(), ", ",
-              r.tip_displacement_m.y(), ", ", r.tip_displacement_m.z(), ") m  subiterations ", r.subiterations,
-              "  |r|_rms ", r.norms.absolute_rms, " m  rel ", r.norms.relative, "  fluid res ", r.fluid_residual,
-              "  Newton ", r.newton_iterations, r.checkpointed ? "  [checkpoint]" : "");
+    log::info(progress, "t = ", r.time_s, " s  TE tip (", r.tip_displacement_m.x(), ", ", r.tip_displacement_m.y(), ", ",
+              r.tip_displacement_m.z(), ") m  subiterations ", r.subiterations, "  |r|_rms ", r.norms.absolute_rms,
+              " m  rel ", r.norms.relative, "  fluid res ", r.fluid_residual, "  Newton ", r.newton_iterations,
+              r.checkpointed ? "  [checkpoint]" : "");
 }
 
 }  // namespace aero::coupler

@@ -8,13 +8,21 @@
 //                   step subiteration time_s residual_abs_m residual_rel decision
 //                   fluid_residual fluid_iterations structure_residual newton_iterations
 // Numbers are written with 17 significant digits (lossless for a restart comparison).
-// The progress line is logged every `progress_interval` steps.
+// progress.txt   one line, rewritten (atomically) after every committed step once
+//                 start_progress() was called: step k of N, percent, elapsed and estimated
+//                 remaining wall time, tip amplitude (progress_meter.hpp); scripts/run.sh shows it
+//                 as one updating line on an interactive terminal.
+// The progress line (the same text, then time, TE tip, subiterations and residuals) is logged
+// every `progress_interval` steps and at every step that did not converge.
 // On a restart from step k (restart_step > 0) both files are cut back to steps <= k
 // (history_truncation.hpp) and appended to; history.csv must then hold exactly steps up to k.
 #include <cstdio>
+#include <functional>
+#include <optional>
 #include <string>
 
 #include "coupler_node/loop/coupling_loop.hpp"
+#include "coupler_node/loop/progress_meter.hpp"
 
 namespace aero::coupler {
 
@@ -30,6 +38,10 @@ class RunOutputs final : public LoopObserver {
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;
 
+  /// From now on, progress of steps first_step..last_step in progress.txt and the log;
+  /// wall_s() is the wall time since the coupler started [s] (the loop starts at the call).
+  void start_progress(int first_step, int last_step, std::function<double()> wall_s);
+
   void on_subiteration(const SubiterationRecord& r) override;
   void on_step(const StepRecord& r) override;
   /// Flushes both files (at the end, or before an abort).
@@ -38,10 +50,12 @@ class RunOutputs final : public LoopObserver {
   [[nodiscard]] const std::string& history_path() const { return history_path_; }
 
  private:
-  std::string history_path_;
+  std::string history_path_, progress_path_;
   std::FILE* history_ = nullptr;
   std::FILE* iterations_ = nullptr;
   int flush_interval_, progress_interval_;
+  std::optional<ProgressMeter> meter_;
+  std::function<double()> wall_s_;
 };
 
 /// The header line of history.csv (without the newline).

@@ -9,6 +9,7 @@ add_executable(test_coupler_core
   test_predictor.cpp
   test_matrix_pencil.cpp
   test_lco_estimate.cpp
+  test_growth_window.cpp
   test_coupled_time_stepping.cpp)
 target_link_libraries(test_coupler_core PRIVATE coupler_core aero_geometry GTest::gtest_main)
 gtest_discover_tests(test_coupler_core PROPERTIES LABELS unit)

@@ -6,6 +6,7 @@ if(TARGET coupler_loop)
   add_executable(test_coupler_loop
     test_coupling_loop.cpp
     test_run_outputs.cpp
+    test_progress_meter.cpp
     test_response_report.cpp
     test_loop_config.cpp
     test_coupler_checkpoint.cpp

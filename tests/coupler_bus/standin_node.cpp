@@ -18,10 +18,12 @@
 // Faults, for the fault tests: --nan-at-step N (fluid) makes the pressure at the middle point NaN
 // at step N, which the stand-in detects and reports as FAILED naming the step, subiteration and
 // point (as the real fluid node must); --die-at-step N kills the stand-in (SIGKILL, no goodbye)
-// at its first SUBITERATE of step N.
+// at its first SUBITERATE of step N. --delay-ms N sleeps N ms at each SUBITERATE (a run that
+// lasts long enough to watch its progress).
 // The structure node publishes the shared wing-surface points (transport check's structure mesh);
 // the fluid node publishes the transport check's placeholder plane (not coincident: TPS mapping)
 // or, with --coincident, the structure's points in reverse order (identity mapping).
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdint>
@@ -29,6 +31,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <thread>
 
 #include "cli/node_main.hpp"
 #include "log/log.hpp"
@@ -135,6 +138,7 @@ int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
     std::vector<double> committed(n, 0.0), working(n, 0.0);
     const int nan_at = fluid && args.has("nan-at-step") ? args.integer("nan-at-step") : -1;
     const int die_at = args.has("die-at-step") ? args.integer("die-at-step") : -1;
+    const int delay_ms = args.has("delay-ms") ? args.integer("delay-ms") : 0;
     for (;;) {
       const Command c = link.next_command();
       const std::int32_t step = c.header.step, sub = c.header.subiteration;
@@ -150,6 +154,7 @@ int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
             log::info("stand-in killing itself (SIGKILL) at step ", step, " as --die-at-step asks");
             std::raise(SIGKILL);
           }
+          if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
           if (fluid) {
             const Displacement d = session.await(*d_in, {step, sub, kCouplerNode}, setup.timeout_s, "displacement");
             if (d.translation_m.size() != 3 * n) throw std::runtime_error("displacement of the wrong size");
@@ -219,6 +224,7 @@ int main(int argc, char** argv) {
                                {"coincident", false, "fluid: publish the structure's points"},
                                {"memory", true, "structure: u_z = c p + b u_z(committed), this b (default 0)"},
                                {"nan-at-step", true, "fluid: a NaN pressure at step N (reported as FAILED)"},
-                               {"die-at-step", true, "SIGKILL itself at step N"}},
+                               {"die-at-step", true, "SIGKILL itself at step N"},
+                               {"delay-ms", true, "sleep N ms at each SUBITERATE"}},
                               run);
 }

@@ -59,7 +59,11 @@ TEST(PostprocessCli, MergesTheFiguresIntoSummaryJson) {
   std::ofstream(d / "summary.json") << "{\"case\": \"synthetic\", \"steps_done\": 4000}\n";
   const auto [rc, out] = run(std::string(AERO_POSTPROCESS) + " " + d.string());
   ASSERT_EQ(rc, 0) << out;
+  // The verdict leads, on the terminal and in summary.json.
+  EXPECT_EQ(out.substr(0, out.find('\n')), "limit cycle: 4.000 +- 0.000 mm at 25.00 Hz (settled)") << out;
   const JsonObject j = JsonObject::read((d / "summary.json").string());
+  EXPECT_EQ(j.members().front().first, "verdict");
+  EXPECT_EQ(*j.find("verdict"), "\"limit cycle: 4.000 +- 0.000 mm at 25.00 Hz (settled)\"");
   EXPECT_EQ(*j.find("case"), "\"synthetic\"");
   EXPECT_EQ(*j.find("steps_done"), "4000");
   ASSERT_NE(j.find("postprocess"), nullptr);
@@ -69,10 +73,21 @@ TEST(PostprocessCli, MergesTheFiguresIntoSummaryJson) {
   const JsonObject lco = JsonObject::parse(*p.find("lco"), "lco");
   EXPECT_NEAR(std::stod(*lco.find("amplitude")), 4e-3, 1e-4 * 4e-3);  // parabolic peaks, 80 samples a cycle
   EXPECT_NEAR(std::stod(*lco.find("frequency_Hz")), 25.0, 1e-4 * 25.0);
+  EXPECT_EQ(*p.find("response"), "\"limit-cycle\"");
   EXPECT_TRUE(fs::exists(d / "envelope.csv"));
-  // Run again: the member is replaced, not duplicated.
+  std::ifstream csv(d / "response.csv");
+  std::string header, row;
+  std::getline(csv, header);
+  std::getline(csv, row);
+  EXPECT_EQ(header.substr(0, 26), "response,growth_rate_per_s") << header;
+  EXPECT_EQ(row.substr(0, 12), "limit-cycle,") << row;
+  std::ifstream gp(d / "plot_labels.gp");
+  std::string line;
+  std::getline(gp, line);
+  EXPECT_EQ(line, "case_title = 'synthetic'");
+  // Run again: the members are replaced, not duplicated.
   ASSERT_EQ(run(std::string(AERO_POSTPROCESS) + " " + d.string()).first, 0);
-  EXPECT_EQ(JsonObject::read((d / "summary.json").string()).members().size(), 3u);
+  EXPECT_EQ(JsonObject::read((d / "summary.json").string()).members().size(), 4u);
   fs::remove_all(d);
 }
 
@@ -102,5 +117,6 @@ TEST(PostprocessCli, ScriptWritesThePlots) {
   ASSERT_EQ(rc, 0) << out;
   EXPECT_GT(fs::file_size(d / "history.png"), 1000u) << out;
   EXPECT_GT(fs::file_size(d / "subiterations.png"), 1000u) << out;
+  EXPECT_NE(out.find("limit cycle: 4.000 +- 0.000 mm at 25.00 Hz (settled)"), std::string::npos) << out;
   fs::remove_all(d);
 }

@@ -1,12 +1,14 @@
 // Response analysis of histories (coupler_node/postprocess/response_report.hpp) on synthetic
-// histories whose growth rate, LCO amplitude and frequency are known analytically, and on the
-// history the coupling loop writes for a model whose discrete response is known exactly.
+// histories whose growth rate, LCO amplitude and frequency are known analytically: the figures,
+// the window of the growth-rate fit, and the verdict (pure growth, decay, growth into a settled
+// limit cycle, one that has not settled yet).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 
 #include <Eigen/Dense>
 
@@ -108,10 +110,93 @@ TEST(ResponseReport, ReportJsonIsAValidObjectWithTheFigures) {
   const History h = synthetic(1e-3, 3000, [](double t) { return 0.02 * std::cos(2.0 * kPi * 15.0 * t); });
   const ResponseReport r = analyse_response(h, {});
   const JsonObject j = JsonObject::parse(report_json(r), "report");
+  ASSERT_NE(j.find("verdict"), nullptr);
+  EXPECT_EQ(j.members().front().first, "verdict");
+  ASSERT_NE(j.find("window"), nullptr);
   ASSERT_NE(j.find("growth_rate_per_s"), nullptr);
   ASSERT_NE(j.find("lco"), nullptr);
   const JsonObject lco = JsonObject::parse(*j.find("lco"), "lco");
   ASSERT_NE(lco.find("amplitude"), nullptr);
   EXPECT_NEAR(std::stod(*lco.find("amplitude")), 0.02, 1e-6);
   EXPECT_EQ(*lco.find("settled"), "true");
+}
+
+TEST(ResponseVerdict, PureGrowthIsFlutterWithItsRate) {
+  // y = 1e-6 e^{5 t} sin(2 pi 20 t), 2 s: sigma = +5 /s, f = 20 Hz; the whole history is linear.
+  const History h = synthetic(1e-3, 2001, [](double t) { return 1e-6 * std::exp(5.0 * t) * std::sin(2.0 * kPi * 20.0 * t); });
+  const ResponseReport r = analyse_response(h, {});
+  EXPECT_EQ(r.kind, ResponseKind::kFlutter);
+  EXPECT_EQ(r.verdict, "flutter: growing at +5 1/s at 20 Hz") << r.verdict;
+  EXPECT_NEAR(r.dominant.growth_rate_per_s, 5.0, 1e-6);
+  EXPECT_DOUBLE_EQ(r.window_end_s, 2.0);
+  EXPECT_NE(r.window_reason.find("grows exponentially to the end"), std::string::npos) << r.window_reason;
+}
+
+TEST(ResponseVerdict, DecayIsStableWithItsRate) {
+  // y = 1e-3 e^{-18 t} cos(2 pi 25 t), 0.5 s: sigma = -18 /s, f = 25 Hz.
+  const History h = synthetic(4e-4, 1251, [](double t) { return 1e-3 * std::exp(-18.0 * t) * std::cos(2.0 * kPi * 25.0 * t); });
+  const ResponseReport r = analyse_response(h, {});
+  EXPECT_EQ(r.kind, ResponseKind::kStable);
+  EXPECT_EQ(r.verdict, "stable: decaying at -18 1/s at 25 Hz") << r.verdict;
+  EXPECT_NE(r.window_reason.find("decays exponentially to the end"), std::string::npos) << r.window_reason;
+  EXPECT_EQ(report_csv(r).substr(report_csv(r).find('\n') + 1, 7), "stable,");
+}
+
+TEST(ResponseVerdict, GrowthIntoASettledLimitCycleLeadsWithTheAmplitudeAndFitsOnlyTheLinearPart) {
+  // Stuart-Landau, sigma = 5 /s, A = 4.48 mm, a0 = 4.48 um, f = 33.61 Hz, dt = 0.4 ms (74 samples a
+  // cycle), 4 s: levelled to 1e-9 relative by the end.
+  const double sigma = 5.0, amp = 4.48e-3, a0 = 4.48e-6, f = 33.61;
+  const History h = synthetic(4e-4, 10001, [&](double t) { return stuart_landau(t, a0, amp, sigma) * std::sin(2.0 * kPi * f * t); });
+  const ResponseReport r = analyse_response(h, {});
+  EXPECT_EQ(r.kind, ResponseKind::kLimitCycle);
+  // Four significant digits at most: the uncertainty (1e-6 mm) is round-off.
+  EXPECT_EQ(r.verdict, "limit cycle: 4.480 +- 0.000 mm at 33.61 Hz (settled)") << r.verdict;
+  // The fit window ends where a reaches A/2 (t = 1.273 s; docs in growth_window.hpp), not at 4 s.
+  const double t_half = std::log((amp * amp / (a0 * a0) - 1.0) / 3.0) / (2.0 * sigma);
+  EXPECT_NEAR(r.window_end_s, t_half, 0.02) << r.window_reason;
+  EXPECT_DOUBLE_EQ(r.window_start_s, 0.0);
+  ASSERT_TRUE(r.have_oscillation);
+  // In the window the local rate falls from sigma to 0.75 sigma (at a = A/2); the single
+  // exponential of the matrix pencil gives 5.029 1/s there (0.6 % high; 1 % asserted). Over the
+  // whole history (the old default) it would be meaningless.
+  std::printf("Stuart-Landau into an LCO: sigma over the linear part %.5g 1/s (ref 5), window [%g, %g] s\n",
+              r.dominant.growth_rate_per_s, r.window_start_s, r.window_end_s);
+  EXPECT_NEAR(r.dominant.growth_rate_per_s, sigma, 0.01 * sigma);
+  EXPECT_NEAR(r.dominant.frequency_Hz, f, 1e-3 * f);
+  const std::string csv = report_csv(r);
+  EXPECT_NE(csv.find("lco_amplitude_mm"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nlimit-cycle,"), std::string::npos) << csv;
+  EXPECT_NE(csv.find(",4.48,"), std::string::npos) << csv;  // %.6g of 4.479998
+}
+
+TEST(ResponseVerdict, ALimitCycleStillApproachingItsAmplitudeIsNotSettled) {
+  // The same Stuart-Landau growth stopped where a = 0.96 A: the late rate sigma (1 - 0.92) is
+  // below a quarter of the early one (levelled), but over the last 5 cycles (0.149 s) the
+  // amplitude still changes by about 6 %: not settled.
+  const double sigma = 5.0, amp = 4.48e-3, a0 = 4.48e-6, f = 33.61;
+  const double t_stop = std::log((amp * amp / (a0 * a0) - 1.0) / (1.0 / (0.96 * 0.96) - 1.0)) / (2.0 * sigma);
+  const History h = synthetic(4e-4, static_cast<int>(t_stop / 4e-4), [&](double t) {
+    return stuart_landau(t, a0, amp, sigma) * std::sin(2.0 * kPi * f * t);
+  });
+  const ResponseReport r = analyse_response(h, {});
+  EXPECT_EQ(r.kind, ResponseKind::kLimitCycle) << r.verdict << "; " << r.window_reason;
+  EXPECT_EQ(r.verdict.rfind("limit cycle: ", 0), 0u) << r.verdict;
+  EXPECT_NE(r.verdict.find("mm at 33.6"), std::string::npos) << r.verdict;
+  EXPECT_NE(r.verdict.find("(not settled: the amplitude changes by "), std::string::npos) << r.verdict;
+  EXPECT_NE(r.verdict.find("run longer)"), std::string::npos) << r.verdict;
+  EXPECT_FALSE(r.lco.settled);
+  std::printf("unsettled: %s\n", r.verdict.c_str());
+}
+
+TEST(ResponseVerdict, AGivenWindowIsUsedAsGivenAndSaidSo) {
+  const History h = synthetic(1e-3, 2001, [](double t) { return 1e-6 * std::exp(5.0 * t) * std::sin(2.0 * kPi * 20.0 * t); });
+  ResponseOptions o;
+  o.window_start_s = 0.5;
+  o.window_end_s = 1.0;
+  const ResponseReport r = analyse_response(h, o);
+  EXPECT_TRUE(r.window_given);
+  EXPECT_DOUBLE_EQ(r.window_start_s, 0.5);
+  EXPECT_DOUBLE_EQ(r.window_end_s, 1.0);
+  EXPECT_EQ(r.window_reason, "the window given (--window)");
+  EXPECT_EQ(r.verdict, "flutter: growing at +5 1/s at 20 Hz");
 }

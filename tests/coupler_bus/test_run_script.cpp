@@ -122,9 +122,13 @@ TEST(RunScript, ShowsProgressPostprocessesAndRestartsTheRunFolder) {
                                                   "coupler.progress_interval=5"}),
                              180.0);
   ASSERT_EQ(a.code, 0) << a.output;
-  // The coupler's progress lines, live on the terminal (timestamps and level stripped).
-  EXPECT_NE(a.output.find("\n  step 5  t = 0.005 s  TE tip"), std::string::npos) << a.output;
-  EXPECT_NE(a.output.find("\n  step 30  t = 0.03 s  TE tip"), std::string::npos) << a.output;
+  // Not a terminal: the coupler's progress lines, plain, as they come (timestamps, level and
+  // the numerical detail stripped; the log keeps them).
+  EXPECT_NE(a.output.find("\n  step 5 of 30 (16 %), "), std::string::npos) << a.output;
+  EXPECT_NE(a.output.find("\n  step 30 of 30 (100 %), "), std::string::npos) << a.output;
+  EXPECT_NE(a.output.find(" left, tip amplitude "), std::string::npos) << a.output;
+  EXPECT_EQ(a.output.find("TE tip ("), std::string::npos) << a.output;
+  EXPECT_EQ(a.output.find('\r'), std::string::npos) << "no terminal control characters in a pipe";
   EXPECT_NE(a.output.find("run.sh: post-processing (scripts/postprocess.sh " + out.string() + ")"), std::string::npos)
       << a.output;
   const History reference = read_history_csv((out / "history.csv").string());
@@ -133,8 +137,8 @@ TEST(RunScript, ShowsProgressPostprocessesAndRestartsTheRunFolder) {
   const ScriptRun b = run_sh(bin, {"--restart", out.string(), "--from-step", "20", "--no-postprocess"}, 180.0);
   ASSERT_EQ(b.code, 0) << b.output;
   EXPECT_NE(b.output.find("restart from step 20"), std::string::npos) << b.output;
-  EXPECT_NE(b.output.find("\n  step 25  t = 0.025 s  TE tip"), std::string::npos) << b.output;
-  EXPECT_EQ(b.output.find("\n  step 15  t ="), std::string::npos) << b.output;
+  EXPECT_NE(b.output.find("\n  step 25 of 30 (83 %), "), std::string::npos) << b.output;
+  EXPECT_EQ(b.output.find("\n  step 15 of"), std::string::npos) << b.output;
   EXPECT_EQ(slurp(out / "coupler_node.log"), first_log) << "the first launch's log was changed";
   EXPECT_TRUE(fs::exists(out / "coupler_node.restart-20.log"));
   const History h = read_history_csv((out / "history.csv").string());
@@ -146,6 +150,35 @@ TEST(RunScript, ShowsProgressPostprocessesAndRestartsTheRunFolder) {
                                   std::max(std::abs(reference.values[c][r]), 1e-300));
   EXPECT_LE(worst, 1e-10);
   std::printf("run.sh --restart --from-step 20: largest relative difference to the uninterrupted run %.3g\n", worst);
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
+
+TEST(RunScript, OnATerminalTheProgressIsOneUpdatingLine) {
+  // script(1) (util-linux) runs run.sh on a pseudo-terminal, as a user's shell would.
+  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "script(1) not installed";
+  StandInBin bin;
+  const fs::path out = fresh_out("tty");
+  ::setenv("AEROELASTIC_BIN", bin.dir().c_str(), 1);
+  ::setenv("AERO_STANDIN_FLUID_ARGS", "--delay-ms 20", 1);
+  ::setenv("AERO_STANDIN_STRUCTURE_ARGS", "", 1);
+  ::setenv("TERM", "xterm", 1);
+  std::string cmd = "bash " AERO_SOURCE_DIR "/scripts/run.sh --no-postprocess";
+  for (const auto& a : case_args(out, {"coupler.steps=120", "coupler.progress_interval=10"})) cmd += " '" + a + "'";
+  const fs::path log = bin.dir() / "tty.log";
+  std::string output;
+  int code = -1;
+  {
+    Process p("/usr/bin/script", {"-qfec", cmd, "/dev/null"}, log.string());
+    code = p.wait(180.0);
+    output = p.log();
+  }
+  ASSERT_EQ(code, 0) << output;
+  // Redrawn in place (carriage return, clear to the end of the line), never a plain line per
+  // progress_interval, and the last state stays on the screen.
+  EXPECT_NE(output.find("\r\033[K  step "), std::string::npos) << output;
+  EXPECT_EQ(output.find("\n  step 10 of 120"), std::string::npos) << output;
+  EXPECT_NE(output.find("\r\033[K  step 120 of 120 (100 %), "), std::string::npos) << output;
+  EXPECT_NE(output.find("coupled run complete"), std::string::npos) << output;
   if (!::testing::Test::HasFailure()) fs::remove_all(out);
 }
 
