@@ -2,8 +2,8 @@
 add_library(aero_geometry geometry/wing_planform.cpp)
 target_include_directories(aero_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
-# aero_common: configuration (TOML case files), errors, logging and the nodes' timing records,
-# used by the node mains.
+# aero_common: configuration (TOML case files), errors, logging, the nodes' timing records, the
+# command line and the ParaView collection files of the VTK time series, used by the node mains.
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 add_library(aero_common
@@ -15,6 +15,7 @@ add_library(aero_common
   config/coupler_section.cpp
   log/log.cpp
   timing/timing_record.cpp
-  cli/node_main.cpp)
+  cli/node_main.cpp
+  vtk/pvd_collection.cpp)
 target_include_directories(aero_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aero_common PUBLIC aero_geometry tomlplusplus::tomlplusplus PRIVATE CLI11::CLI11)

@@ -7,11 +7,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "atomic_file.hpp"
 #include "config/config_error.hpp"
+#include "flow_diagnostics.hpp"
 #include "grid_check.hpp"
 #include "grid_generation.hpp"
 #include "log/log.hpp"
 #include "plot3d.hpp"
+#include "vtk/pvd_collection.hpp"
 #include "vtk_writer.hpp"
 
 namespace aero::fluid {
@@ -125,7 +128,8 @@ void surface_pressure_jump_pa(const EulerSolver& solver, const FlowScales& s, st
   for (std::size_t p = 0; p < out.size(); ++p) out[p] = (sp.cp_lower[p] - sp.cp_upper[p]) * q;
 }
 
-void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg) {
+void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg,
+                    const std::vector<double>* grid_velocity) {
   const auto& g = solver.grid();
   const double gamma = cfg.case_.gamma;
   const FlowScales s = flow_scales(cfg);
@@ -133,19 +137,31 @@ void write_flow_vts(const std::string& path, const EulerSolver& solver, const co
   std::vector<double> xyz(g.xyz.size());
   for (std::size_t q = 0; q < xyz.size(); ++q) xyz[q] = g.xyz[q] * s.length_m;
   io::VtsField rho{"density_kg_m3", 1, std::vector<double>(np)}, vel{"velocity_m_s", 3, std::vector<double>(3 * np)},
-      pr{"pressure_pa", 1, std::vector<double>(np)}, cp{"cp", 1, std::vector<double>(np)}, ma{"mach", 1, std::vector<double>(np)};
+      pr{"pressure_pa", 1, std::vector<double>(np)}, cp{"cp", 1, std::vector<double>(np)}, ma{"mach", 1, std::vector<double>(np)},
+      vort{"vorticity_magnitude_per_s", 1, {}}, gv{"grid_velocity_m_s", 3, std::vector<double>(3 * np, 0.0)};
   const double pinf = solver.free_stream_state().state(gamma).p;
+  std::vector<double> u(3 * np);  // non-dimensional velocity, for the vorticity
   for (std::size_t q = 0; q < np; ++q) {
     const auto w = to_primitive(solver.state().data() + kNumCons * q, gamma);
     rho.data[q] = w.rho * s.density_kg_m3;
-    vel.data[3 * q] = w.u * s.velocity_m_s;
-    vel.data[3 * q + 1] = w.v * s.velocity_m_s;
-    vel.data[3 * q + 2] = w.w * s.velocity_m_s;
+    u[3 * q] = w.u;
+    u[3 * q + 1] = w.v;
+    u[3 * q + 2] = w.w;
+    for (int c = 0; c < 3; ++c) vel.data[3 * q + static_cast<std::size_t>(c)] = u[3 * q + static_cast<std::size_t>(c)] * s.velocity_m_s;
     pr.data[q] = w.p * s.pressure_pa;
     cp.data[q] = (w.p - pinf) / 0.5;
     ma.data[q] = std::sqrt((w.u * w.u + w.v * w.v + w.w * w.w) * w.rho / (gamma * w.p));
   }
-  io::write_vts(path, g.n, xyz, {rho, vel, pr, cp, ma});
+  vorticity_magnitude(g, u, vort.data);
+  for (double& v : vort.data) v *= s.velocity_m_s / s.length_m;
+  if (grid_velocity && grid_velocity->size() == 3 * np)
+    for (std::size_t q = 0; q < 3 * np; ++q) gv.data[q] = (*grid_velocity)[q] * s.velocity_m_s;
+  io::write_vts(path, g.n, xyz, {rho, vel, pr, cp, ma, vort, gv});
+}
+
+void write_flow_collection(const std::string& run_dir, long step, const config::CaseConfig& cfg) {
+  const std::string text = vtk::collection_text(vtk::scan_series(run_dir, "flow_step_", ".vts", step, cfg.coupler.dt_s));
+  io::write_atomically(run_dir + "/flow.pvd", [&](std::ostream& o) { o << text; });
 }
 
 std::string config_hash_without(const config::CaseConfig& cfg, const std::vector<std::string>& skipped) {

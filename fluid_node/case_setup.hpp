@@ -55,8 +55,16 @@ SteadyStartResult converge_steady(EulerSolver& solver, const config::FluidSectio
 /// (Cp_lower - Cp_upper) q_inf.
 void surface_pressure_jump_pa(const EulerSolver& solver, const FlowScales& s, std::vector<double>& out);
 
-/// The flow in SI (density, velocity, pressure, Cp, Mach) on the grid [m], as VTK .vts (atomic).
-void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg);
+/// The flow in SI on the grid [m], as VTK .vts (atomic): density_kg_m3, velocity_m_s,
+/// pressure_pa, cp, mach, vorticity_magnitude_per_s (|curl u|, flow_diagnostics.hpp) and
+/// grid_velocity_m_s (`grid_velocity`, 3 per node in c_r / (c_r / U_inf), e.g.
+/// DeformingFlow::grid_velocity(); zero when null: a fixed grid).
+void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg,
+                    const std::vector<double>* grid_velocity = nullptr);
+
+/// RUN_DIR/flow.pvd: the collection of RUN_DIR/flow_step_<n>.vts up to `step` with the time
+/// n [coupler] dt_s of each (ParaView opens the series as one animation).
+void write_flow_collection(const std::string& run_dir, long step, const config::CaseConfig& cfg);
 
 /// 16 hex digits: FNV-1a of the resolved configuration's "section.key = value" lines without
 /// those named in `skipped` ("section.key", "section.prefix*" or "section.*").

@@ -12,7 +12,7 @@
 //              p_lower - p_upper [Pa] -> SUBITERATED (residual: last density residual)
 //              Repeating p starts again from the iterate after p - 1 (p = 1: from U^n), so
 //              identical displacements give bitwise identical pressures.
-//   COMMIT     working state -> committed; fluid_history.csv row; VTK every [fluid] vtk_interval
+//   COMMIT     working state -> committed; fluid_history.csv row; VTK every [fluid] vtk_interval (and flow.pvd)
 //   CHECKPOINT n  checkpoints/fluid_node_step_<n>.bin (atomic), with the restart hash
 //   STOP       STOPPED with a summary
 // SUBITERATED, COMMITTED and CHECKPOINTED carry the node's timing record in their message
@@ -254,7 +254,8 @@ class CoupledFluid {
     if (vi > 0 && flow_->step() % vi == 0) {
       char name[64];
       std::snprintf(name, sizeof name, "/flow_step_%06lld.vts", static_cast<long long>(flow_->step()));
-      write_flow_vts(run_dir_ + name, flow_->solver(), cfg_);
+      write_flow_vts(run_dir_ + name, flow_->solver(), cfg_, &flow_->grid_velocity());
+      write_flow_collection(run_dir_, flow_->step(), cfg_);
     }
     if (flow_->step() % 10 == 0)
       log::info("fluid: step ", flow_->step(), " t = ", flow_->time() * sc_.time_s, " s, CL ", fc.cl, ", residual ",

@@ -2,21 +2,26 @@
 # Installs every Debian package the build and the tests need (idempotent), then configures and
 # builds into build/. The single place where dependencies are listed: add new ones here.
 #
-#   scripts/setup.sh [--no-build] [--build-dir DIR] [--portable]
+#   scripts/setup.sh [--no-build] [--build-dir DIR] [--portable] [--paraview]
 #
 #   --portable   build without -march=native (binaries that run on any x86-64)
+#   --paraview   also install ParaView with pvpython and a virtual X server (about 1 GB: not
+#                needed to build, test or run; for looking at the VTK output, the `long` test
+#                that renders it offscreen, and docs/tutorial.md)
 set -euo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir="$here/build"
 do_build=1
+with_paraview=0
 cmake_extra=()
 while (($#)); do
   case "$1" in
     --no-build) do_build=0 ;;
     --build-dir) build_dir=$2; shift ;;
     --portable) cmake_extra+=(-DAEROELASTIC_NATIVE=OFF) ;;
-    -h|--help) sed -n '2,8p' "$0"; exit 0 ;;
+    --paraview) with_paraview=1 ;;
+    -h|--help) sed -n '2,11p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -42,6 +47,10 @@ packages=(
   iproute2 procps          # two-host test (network namespaces), process control
   tcpdump                  # two-host test: the secure run's veth traffic carries no payload in clear
 )
+# Optional (--paraview): ParaView for the VTK output (flow.pvd, wing.pvd, structure_modes.vtu);
+# pvpython renders offscreen under the virtual X server (xvfb-run).
+optional_paraview=(paraview python3-paraview xvfb xauth libgl1-mesa-dri)
+if ((with_paraview)); then packages+=("${optional_paraview[@]}"); fi
 
 missing=()
 for p in "${packages[@]}"; do

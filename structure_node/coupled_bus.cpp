@@ -1,7 +1,8 @@
 // structure_node, bus mode "coupled": the structural half of the partitioned coupling.
 //
 //   join -> InterfaceMesh (the structural mesh nodes, step 0)
-//   INIT        model, mass, Rayleigh damping, initial condition ([structure]) -> READY
+//   INIT        model, mass, Rayleigh damping, initial condition ([structure]), the lowest mode
+//               shapes to structure_modes.vtu -> READY
 //   RESTART k   the committed state of step k from checkpoints/structure_node_step_<k>.bin
 //               (config hash, model and step checked) -> READY
 //   SUBITERATE  StructuralLoads(step, p): pressure jump p_lower - p_upper at each node [Pa],
@@ -9,7 +10,7 @@
 //               times, bitwise identical for identical loads); Displacement(step, p) of each
 //               node (translation [m], rotation vector [rad]) -> SUBITERATED (residual: final
 //               Newton force residual [N], iterations: Newton iterations)
-//   COMMIT      step n+1 becomes the committed state -> COMMITTED; VTK every vtk_interval
+//   COMMIT      step n+1 becomes the committed state -> COMMITTED; VTK every vtk_interval (and wing.pvd)
 //   CHECKPOINT  the committed state to checkpoints/structure_node_step_<n>.bin -> CHECKPOINTED
 //   STOP        -> STOPPED, return 0
 // SUBITERATED, COMMITTED and CHECKPOINTED carry the node's timing record in their message
@@ -26,14 +27,17 @@
 #include <memory>
 #include <sstream>
 
+#include "atomic_file.hpp"
 #include "initial_condition.hpp"
 #include "log/log.hpp"
 #include "model_setup.hpp"
 #include "node_checkpoint.hpp"
 #include "structural_stepper.hpp"
 #include "support/bus_setup.hpp"
+#include "surface_strain.hpp"
 #include "timing/timing_record.hpp"
 #include "transport/coupling.hpp"
+#include "vtk/pvd_collection.hpp"
 #include "vtu_writer.hpp"
 
 namespace aero::structure {
@@ -41,6 +45,7 @@ namespace aero::structure {
 namespace {
 
 inline constexpr const char* kMode = "coupled";
+inline constexpr int kModeShapes = 6;  ///< mode shapes written at INIT (structure_modes.vtu)
 
 /// An error of the command (step, subiteration) of this node, with its context.
 std::runtime_error failure(std::int32_t step, std::int32_t sub, const std::string& what) {
@@ -65,17 +70,31 @@ transport::InterfaceMesh interface_mesh(const ShellMesh& m) {
   return out;
 }
 
-/// The deformed wing of the committed state with its displacement, rotation and last pressure
-/// jump, to RUN_DIR/structure_step_<n, 6 digits>.vtu.
+/// The deformed wing of the committed state with its displacement and rotation, the last
+/// pressure jump (point data) and its strain (cell data, surface_strain.hpp), to
+/// RUN_DIR/structure_step_<n, 6 digits>.vtu; then RUN_DIR/wing.pvd, the collection of those files
+/// with their physical times (ParaView opens the series as one animation).
 void write_step_vtu(const std::string& run_dir, const ShellMesh& mesh, const DynamicState& d,
-                    const Eigen::VectorXd& pressure_pa) {
+                    const Eigen::VectorXd& pressure_pa, double thickness_m, double dt_s) {
   ShellMesh deformed = mesh;
   for (int v = 0; v < mesh.n_nodes(); ++v) deformed.nodes_m[v] += d.s.q.segment<3>(6 * v);
   std::vector<io::VtuField> fields = io::displacement_fields("", d.s.q);
   fields.push_back({"pressure_jump_pa", 1, std::vector<double>(pressure_pa.data(), pressure_pa.data() + pressure_pa.size())});
+  const std::vector<ElementStrain> strain = element_strains(mesh, d.s.q, thickness_m);
+  io::VtuField membrane{"membrane_strain", 3, {}}, curvature{"curvature_per_m", 3, {}},
+      surface{"surface_strain_equivalent", 1, {}};
+  for (const auto& e : strain) {
+    for (int c = 0; c < 3; ++c) {
+      membrane.values.push_back(e.membrane(c));
+      curvature.values.push_back(e.curvature(c));
+    }
+    surface.values.push_back(e.surface_equivalent);
+  }
   char name[64];
   std::snprintf(name, sizeof name, "/structure_step_%06ld.vtu", d.step);
-  io::write_vtu(run_dir + name, deformed, fields);
+  io::write_vtu(run_dir + name, deformed, fields, {membrane, curvature, surface});
+  io::write_file_atomically(run_dir + "/wing.pvd",
+                            vtk::collection_text(vtk::scan_series(run_dir, "structure_step_", ".vtu", d.step, dt_s)));
 }
 
 }  // namespace
@@ -135,6 +154,8 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       switch (c.kind) {
         case CommandKind::init: {
           if (step != 0) throw failure(step, 0, "INIT for step " + std::to_string(step) + " (expected 0)");
+          // The lowest mode shapes of the undeformed wing, for ParaView (structure_modes.vtu).
+          (void)write_mode_shapes(base, kModeShapes, setup.run_dir);
           const InitialCondition ic = initial_condition(sc, base, M);
           stepper = std::make_unique<StructuralStepper>(model, M, damping.alpha_per_s, damping.beta_s, newton,
                                                         ic.velocity());
@@ -226,7 +247,8 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
           committed = step;
           subiterated = 0;
           const DynamicState& d = stepper->committed();
-          if (sc.vtk_interval > 0 && committed % sc.vtk_interval == 0) write_step_vtu(setup.run_dir, mesh, d, pressure);
+          if (sc.vtk_interval > 0 && committed % sc.vtk_interval == 0)
+            write_step_vtu(setup.run_dir, mesh, d, pressure, sc.thickness_m, cfg.coupler.dt_s);
           double uz_max = 0.0;
           for (int v = 0; v < n; ++v) uz_max = std::max(uz_max, std::abs(d.s.q(6 * v + 2)));
           const double wall = std::chrono::duration<double>(Clock::now() - t_start).count();

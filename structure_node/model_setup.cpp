@@ -120,6 +120,25 @@ LinearShellModel build_model(const config::CaseConfig& cfg, const std::string& r
   return model;
 }
 
+Modes write_mode_shapes(const LinearShellModel& model, int n, const std::string& run_dir) {
+  SparseMatrix K = model.make_matrix(), M = model.make_matrix();
+  model.assemble_stiffness(K);
+  model.assemble_mass(M);
+  // Shift below zero: K - sigma M is positive definite; the wing's modes are all above it.
+  Modes modes = lowest_modes(K, M, n, -1.0);
+  const std::vector<double> f = modes.frequencies_hz();
+  std::vector<io::VtuField> fields;
+  for (int k = 0; k < n; ++k) {
+    const auto f2 = io::displacement_fields("mode_" + std::to_string(k + 1) + "_", model.dofs().expand(modes.phi.col(k)));
+    fields.insert(fields.end(), f2.begin(), f2.end());
+    log::info("mode ", k + 1, ": ", f[static_cast<std::size_t>(k)], " Hz");
+  }
+  io::write_vtu(run_dir + "/structure_modes.vtu", model.mesh(), fields);
+  log::info(n, " mode shapes of the undeformed structure (mass-normalised) written to ", run_dir,
+            "/structure_modes.vtu");
+  return modes;
+}
+
 std::string model_name(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   if (!args.has("model")) return cfg.structure.model;
   const std::string m = args.value("model");

@@ -6,10 +6,12 @@
 //   model_name       --model, else [structure] model
 //   newton_options   [structure] newton_* and follower_load_stiffness
 //   rayleigh         [structure] rayleigh_* or damping_ratios at damping_frequencies_hz
+//   write_mode_shapes  the lowest vibration modes to RUN_DIR/structure_modes.vtu (ParaView)
 #include <string>
 
 #include "cli/node_main.hpp"
 #include "linear_shell_model.hpp"
+#include "modal_analysis.hpp"
 #include "newton_statics.hpp"
 
 namespace aero::structure {
@@ -26,6 +28,12 @@ LinearShellModel build_model(const config::CaseConfig& cfg, const std::string& r
 std::string model_name(const cli::NodeArgs& args, const config::CaseConfig& cfg);
 
 NewtonOptions newton_options(const config::StructureSection& s);
+
+/// The n lowest vibration modes of the undeformed linear model (the same for every structural
+/// model; mass-normalised, phi^T M phi = I), each logged with its frequency and written to
+/// RUN_DIR/structure_modes.vtu as point fields mode_<k>_displacement [m] and mode_<k>_rotation
+/// [rad] (ParaView: Warp By Vector with one of them). Returns the modes.
+Modes write_mode_shapes(const LinearShellModel& model, int n, const std::string& run_dir);
 
 /// Rayleigh damping C = alpha M + beta K0.
 struct RayleighDamping {

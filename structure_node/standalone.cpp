@@ -40,28 +40,14 @@ int run_modal(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   const std::string run_dir = args.ensure_run_dir(cfg);
   const LinearShellModel model = build_standalone_model(cfg, run_dir);
   const auto t0 = std::chrono::steady_clock::now();
-  SparseMatrix K = model.make_matrix(), M = model.make_matrix();
-  model.assemble_stiffness(K);
-  model.assemble_mass(M);
-  // Shift below zero: K - sigma M is positive definite; the wing's modes are all above it.
-  const Modes modes = lowest_modes(K, M, n, -1.0);
+  const Modes modes = write_mode_shapes(model, n, run_dir);
   const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::vector<double> f = modes.frequencies_hz();
   std::ostringstream json;
   json << "{\"frequencies_hz\": [";
-  for (int k = 0; k < n; ++k) {
-    json << (k ? ", " : "") << num(f[k]);
-    log::info("mode ", k + 1, ": ", f[k], " Hz");
-  }
+  for (int k = 0; k < n; ++k) json << (k ? ", " : "") << num(f[k]);
   json << "], \"nodes\": " << model.mesh().n_nodes() << ", \"elements\": " << model.mesh().n_elements() << "}\n";
   log::info(n, " modes of the undeformed structure (the same for every model) in ", dt, " s");
-  std::vector<io::VtuField> fields;
-  for (int k = 0; k < n; ++k) {
-    const auto f2 = io::displacement_fields("mode_" + std::to_string(k + 1) + "_", model.dofs().expand(modes.phi.col(k)));
-    fields.insert(fields.end(), f2.begin(), f2.end());
-  }
-  io::write_vtu(run_dir + "/structure_modes.vtu", model.mesh(), fields);
-  log::info("mode shapes (mass-normalised) written to ", run_dir, "/structure_modes.vtu");
   if (args.has("json")) io::write_file_atomically(args.value("json"), json.str());
   else std::fputs(json.str().c_str(), stdout);
   return 0;

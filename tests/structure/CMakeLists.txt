@@ -1,7 +1,7 @@
 # Structure node tests: element identities and patch tests (unit), published benchmarks
 # (verification), the command line (integration).
 add_executable(structure_unit_tests test_material.cpp test_element.cpp test_mesh.cpp
-  test_corotational.cpp)
+  test_corotational.cpp test_surface_strain.cpp)
 target_link_libraries(structure_unit_tests PRIVATE structure_core GTest::gtest_main)
 gtest_discover_tests(structure_unit_tests PROPERTIES LABELS unit)
 
