@@ -57,7 +57,9 @@ TEST(CoupledModeOverDds, ThinPlateSplineRunMatchesTheStandInsCoupledSolution) {
   ASSERT_EQ(run["structure"].wait(10.0), 0) << run["structure"].log();
   const std::string log = run["coupler_node"].log();
   EXPECT_NE(log.find("thin-plate-spline mapping 357 -> 1271 points"), std::string::npos) << log;
-  EXPECT_NE(log.find("step 40  t = 0.04 s  TE tip"), std::string::npos) << log;
+  // The progress line of the last step, then its numerical detail.
+  EXPECT_NE(log.find("step 40 of 40 (100 %), "), std::string::npos) << log;
+  EXPECT_NE(log.find(" mm  |  t = 0.04 s  TE tip ("), std::string::npos) << log;
   EXPECT_NE(run["fluid"].log().find("4 checkpoints"), std::string::npos) << run["fluid"].log();
   expect_history_matches_reference(run.dir(), steps);
   const JsonObject s = JsonObject::read((run.dir() / "summary.json").string());
