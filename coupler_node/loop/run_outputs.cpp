@@ -90,6 +90,7 @@ void RunOutputs::flush() {
 
 void RunOutputs::start_progress(int first_step, int last_step, std::function<double()> wall_s) {
   wall_s_ = std::move(wall_s);
+  last_step_ = last_step;
   meter_.emplace(first_step, last_step, wall_s_());
 }
 
@@ -126,7 +127,7 @@ void RunOutputs::on_step(const StepRecord& r) {
   } else {
     progress = "step " + std::to_string(r.step) + "  ";
   }
-  if (r.step % progress_interval_ == 0 || !r.converged)
+  if (r.step % progress_interval_ == 0 || !r.converged || (meter_ && r.step == last_step_))
     log::info(progress, "t = ", r.time_s, " s  TE tip (", r.tip_displacement_m.x(), ", ", r.tip_displacement_m.y(), ", ",
               r.tip_displacement_m.z(), ") m  subiterations ", r.subiterations, "  |r|_rms ", r.norms.absolute_rms,
               " m  rel ", r.norms.relative, "  fluid res ", r.fluid_residual, "  Newton ", r.newton_iterations,

@@ -13,7 +13,7 @@
 //                 remaining wall time, tip amplitude (progress_meter.hpp); scripts/run.sh shows it
 //                 as one updating line on an interactive terminal.
 // The progress line (the same text, then time, TE tip, subiterations and residuals) is logged
-// every `progress_interval` steps and at every step that did not converge.
+// every `progress_interval` steps, at every step that did not converge, and at the last step.
 // On a restart from step k (restart_step > 0) both files are cut back to steps <= k
 // (history_truncation.hpp) and appended to; history.csv must then hold exactly steps up to k.
 #include <cstdio>
@@ -55,6 +55,7 @@ class RunOutputs final : public LoopObserver {
   std::FILE* iterations_ = nullptr;
   int flush_interval_, progress_interval_;
   std::optional<ProgressMeter> meter_;
+  int last_step_ = 0;
   std::function<double()> wall_s_;
 };
 
