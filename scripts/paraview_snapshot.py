@@ -17,8 +17,8 @@ import os
 import sys
 
 from paraview import servermanager
-from paraview.simple import (ColorBy, CreateRenderView, GetColorTransferFunction, GetScalarBar, PVDReader,
-                             Calculator, SaveScreenshot, Show, Slice, Text, XMLUnstructuredGridReader)
+from paraview.simple import (Calculator, Clip, ColorBy, CreateRenderView, GetColorTransferFunction, GetScalarBar,
+                             PVDReader, SaveScreenshot, Show, Slice, Text, XMLUnstructuredGridReader)
 
 FLOW_FIELDS = ["pressure_pa", "mach", "vorticity_magnitude_per_s", "grid_velocity_m_s"]
 WING_FIELDS = ["displacement", "rotation", "pressure_jump_pa"]
@@ -82,6 +82,8 @@ def main(argv):
     view = CreateRenderView()
     view.ViewSize = [1400, 800]
     view.ViewTime = t
+    if hasattr(view, "UseColorPaletteForBackground"):
+        view.UseColorPaletteForBackground = 0
     view.Background = [1.0, 1.0, 1.0]
     view.OrientationAxesVisibility = 1
 
@@ -89,12 +91,21 @@ def main(argv):
     cut.SliceType = "Plane"
     cut.SliceType.Origin = [0.5 * (x0 + x1), y0 + span_fraction * (y1 - y0), 0.0]
     cut.SliceType.Normal = [0.0, 1.0, 0.0]
-    cut_display = Show(cut, view)
+    # Only the part of the cut around the wing (the grid reaches far out).
+    chord = x1 - x0
+    y_cut = y0 + span_fraction * (y1 - y0)
+    near = Clip(Input=cut)
+    near.ClipType = "Box"
+    near.ClipType.Position = [x0 - 0.4 * chord, y_cut - 0.05 * chord, -0.4 * chord]
+    near.ClipType.Length = [1.8 * chord, 0.1 * chord, 0.8 * chord]
+    if hasattr(near, "Invert"):
+        near.Invert = 1
+    cut_display = Show(near, view)
     ColorBy(cut_display, ("POINTS", "pressure_pa"))
     cut_display.RescaleTransferFunctionToDataRange(True, False)
     cut_display.SetScalarBarVisibility(view, True)
     bar = GetScalarBar(GetColorTransferFunction("pressure_pa"), view)
-    bar.Title = "pressure [Pa], cut at y = %.3f m" % (y0 + span_fraction * (y1 - y0))
+    bar.Title = "pressure [Pa], cut at y = %.3f m" % y_cut
     bar.TitleColor = bar.LabelColor = [0.0, 0.0, 0.0]
 
     uz = Calculator(Input=wing)
@@ -122,9 +133,9 @@ def main(argv):
     title_display.WindowLocation = "Upper Center"
     title_display.FontSize = 14
 
-    chord = x1 - x0
-    view.CameraFocalPoint = [0.5 * (x0 + x1), 0.5 * (y0 + y1), 0.0]
-    view.CameraPosition = [x0 - 1.3 * chord, y1 + 1.6 * chord, 1.0 * chord]
+    # From outboard, behind and above: the cut with the outer part of the wing in front of it.
+    view.CameraFocalPoint = [0.5 * (x0 + x1), y_cut, 0.0]
+    view.CameraPosition = [x1 + 1.2 * chord, y_cut + 3.2 * chord, 1.3 * chord]
     view.CameraViewUp = [0.0, 0.0, 1.0]
     view.CameraParallelProjection = 0
     SaveScreenshot(out, view, ImageResolution=[1400, 800])
