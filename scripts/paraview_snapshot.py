@@ -1,8 +1,8 @@
 #!/usr/bin/env pvpython
 """Renders a run folder's flow and wing at one time to a PNG with ParaView (offscreen).
 
-usage: xvfb-run -a pvpython scripts/paraview_snapshot.py RUN_DIR OUT.png [--time T] [--span-fraction F]
-       (scripts/setup.sh --paraview installs pvpython and xvfb-run)
+usage: scripts/pvpython_offscreen.sh scripts/paraview_snapshot.py RUN_DIR OUT.png [--time T] [--span-fraction F]
+       (pvpython on a virtual X server; scripts/setup.sh --paraview installs pvpython and xvfb-run)
 
 Opens RUN_DIR/flow.pvd (the flow_step_*.vts series of fluid_node) and RUN_DIR/wing.pvd (the
 structure_step_*.vtu series of structure_node) as ParaView does, checks that the fields the
