@@ -129,6 +129,14 @@ ResponseReport analyse_response(const History& h, const ResponseOptions& o) {
     r.oscillation_message = e.what();
   }
 
+  if (r.have_oscillation) {
+    const double cycles = (r.window_end_s - r.window_start_s) * r.dominant.frequency_Hz;
+    if (cycles < 3.0)
+      r.window_reason += printf_string("; the window holds %.2g cycles only, so the growth rate is a rough estimate (a "
+                                       "smaller start, [structure] initial_velocity_m_s, gives a longer linear part)",
+                                       cycles);
+  }
+
   try {
     r.lco = estimate_lco(t, y, o.lco);
     r.have_lco = true;

@@ -200,3 +200,14 @@ TEST(ResponseVerdict, AGivenWindowIsUsedAsGivenAndSaidSo) {
   EXPECT_EQ(r.window_reason, "the window given (--window)");
   EXPECT_EQ(r.verdict, "flutter: growing at +5 1/s at 20 Hz");
 }
+
+TEST(ResponseVerdict, AShortLinearPartIsSaidToGiveARoughRate) {
+  // Stuart-Landau from a0 = A / 6.4 (sigma = 23 /s, 33.6 Hz): the amplitude reaches A/2 after
+  // about two cycles, as in the default run; the window's note says so.
+  const double sigma = 23.0, amp = 4.48e-3, a0 = 7e-4, f = 33.6;
+  const History h = synthetic(4e-4, 1001, [&](double t) { return stuart_landau(t, a0, amp, sigma) * std::sin(2.0 * kPi * f * t); });
+  const ResponseReport r = analyse_response(h, {});
+  EXPECT_EQ(r.kind, ResponseKind::kLimitCycle) << r.verdict;
+  EXPECT_NE(r.window_reason.find("cycles only, so the growth rate is a rough estimate"), std::string::npos)
+      << r.window_reason;
+}
