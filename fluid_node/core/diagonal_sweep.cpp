@@ -6,10 +6,21 @@ namespace aero::fluid {
 
 namespace k = kernels;
 
+/// Line positions ahead of the gather at which the node data are prefetched.
+constexpr int kPrefetchAhead = 4;
+
 std::size_t diagonal_sweep_packs(int m) { return 29 * static_cast<std::size_t>(m + 4) + 8; }
 
-void diagonal_sweep(const DiagonalSweepArgs& a, const LineBundle& b, LanePack* work) {
+namespace {
+
+/// The bundle's lanes are neighbouring nodes (Contiguous) or anywhere (node = base[l] + offset).
+template <bool Contiguous>
+void diagonal_sweep_lanes(const DiagonalSweepArgs& a, const LineBundle& b, LanePack* work) {
   constexpr int NC = kNumCons;
+  auto lane_node = [&b](int l, std::size_t off) {
+    if constexpr (Contiguous) return b.base[0] + off + static_cast<std::size_t>(l);
+    else return b.base[static_cast<std::size_t>(l)] + off;
+  };
   const Segment& seg = b.seg;
   const int m = seg.hi - seg.lo + 1;
   const double gamma = a.gamma, gm1 = gamma - 1.0, k2 = a.k2, k4 = a.k4, ci = a.implicit_dissipation;
@@ -40,15 +51,29 @@ void diagonal_sweep(const DiagonalSweepArgs& a, const LineBundle& b, LanePack* w
     const std::size_t off = a.stride * static_cast<std::size_t>(seg.lo + q);
     const bool seg_end = !seg.periodic && (q == 0 || q == m - 1);
     // Gather the lanes' node data (state, right-hand side, metrics, row scale).
+    if (q + kPrefetchAhead < m) {
+      const std::size_t ahead = off + kPrefetchAhead * a.stride;
+      AERO_PREFETCH_LANES(a.U, NC, b, ahead, 0);
+      AERO_PREFETCH_LANES(a.R, NC, b, ahead, 1);
+      AERO_PREFETCH_LANES(a.m.x, 1, b, ahead, 0);
+      AERO_PREFETCH_LANES(a.m.y, 1, b, ahead, 0);
+      AERO_PREFETCH_LANES(a.m.z, 1, b, ahead, 0);
+      AERO_PREFETCH_LANES(a.m.t, 1, b, ahead, 0);
+      AERO_PREFETCH_LANES(a.hJ, 1, b, ahead, 0);
+    }
     LanePack g[2 * NC + 5];
     for (int l = 0; l < kLanes; ++l) {
-      const std::size_t node = b.base[static_cast<std::size_t>(l)] + off;
+      const std::size_t node = lane_node(l, off);
       const double* u = a.U + NC * node;
       const double* r = a.R + NC * node;
       for (int c = 0; c < NC; ++c) {
         g[c].v[l] = u[c];
         g[NC + c].v[l] = r[c];
       }
+    }
+AERO_LANE_LOOP
+    for (int l = 0; l < kLanes; ++l) {
+      const std::size_t node = lane_node(l, off);
       g[2 * NC].v[l] = a.m.x[node];
       g[2 * NC + 1].v[l] = a.m.y[node];
       g[2 * NC + 2].v[l] = a.m.z[node];
@@ -88,7 +113,7 @@ AERO_LANE_LOOP
     for (int q = 0; q < m; ++q) {
       const std::size_t off = a.stride * static_cast<std::size_t>(seg.lo + q);
       for (int l = 0; l < b.lanes; ++l) {
-        double* r = a.R + NC * (b.base[static_cast<std::size_t>(l)] + off);
+        double* r = a.R + NC * lane_node(l, off);
         for (int c = 0; c < NC; ++c) r[c] = 0.0;
       }
     }
@@ -185,10 +210,17 @@ AERO_LANE_LOOP
     }
     const std::size_t off = a.stride * static_cast<std::size_t>(seg.lo + q);
     for (int l = 0; l < b.lanes; ++l) {
-      double* r = a.R + NC * (b.base[static_cast<std::size_t>(l)] + off);
+      double* r = a.R + NC * lane_node(l, off);
       for (int c = 0; c < NC; ++c) r[c] = d[c].v[l];
     }
   }
+}
+
+}  // namespace
+
+void diagonal_sweep(const DiagonalSweepArgs& a, const LineBundle& b, LanePack* work) {
+  if (b.contiguous) diagonal_sweep_lanes<true>(a, b, work);
+  else diagonal_sweep_lanes<false>(a, b, work);
 }
 
 }  // namespace aero::fluid

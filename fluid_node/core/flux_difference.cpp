@@ -6,8 +6,16 @@ namespace k = kernels;
 
 std::size_t flux_difference_packs(int m) { return (3 * kNumCons + 3) * static_cast<std::size_t>(m + 4); }
 
-void flux_difference(const FluxDifferenceArgs& a, const LineBundle& b, LanePack* work) {
+namespace {
+
+/// The bundle's lanes are neighbouring nodes (Contiguous) or anywhere (node = base[l] + offset).
+template <bool Contiguous>
+void flux_difference_lanes(const FluxDifferenceArgs& a, const LineBundle& b, LanePack* work) {
   constexpr int NC = kNumCons;
+  auto lane_node = [&b](int l, std::size_t off) {
+    if constexpr (Contiguous) return b.base[0] + off + static_cast<std::size_t>(l);
+    else return b.base[static_cast<std::size_t>(l)] + off;
+  };
   const Segment& seg = b.seg;
   const int m = seg.hi - seg.lo + 1, n = m + 4;  // buffer position q = s - lo + 2
   LanePack* u = work;          // 5 per position
@@ -35,7 +43,7 @@ void flux_difference(const FluxDifferenceArgs& a, const LineBundle& b, LanePack*
     AERO_PREFETCH_LANES(a.m.t, 1, b, off, 0);
     if (s + 4 <= seg.hi) AERO_PREFETCH_LANES(a.U, NC, b, off + 4 * a.stride, 0);
     for (int l = 0; l < kLanes; ++l) {
-      const double* src = a.U + NC * (b.base[static_cast<std::size_t>(l)] + off);
+      const double* src = a.U + NC * lane_node(l, off);
       for (int c = 0; c < NC; ++c) u[NC * q + c].v[l] = src[c];
     }
   }
@@ -62,7 +70,7 @@ AERO_LANE_LOOP
       const double rho = uq[kRho].v[l], mx_ = uq[kMomX].v[l], my_ = uq[kMomY].v[l], mz_ = uq[kMomZ].v[l],
                    re = uq[kEnergy].v[l];
       const k::PointState s = k::point_state(rho, mx_, my_, mz_, re, gamma);
-      const std::size_t node = b.base[static_cast<std::size_t>(l)] + off;
+      const std::size_t node = lane_node(l, off);
       const double mx = a.m.x[node], my = a.m.y[node], mz = a.m.z[node], mt = a.m.t[node];
       const double uc = k::contravariant_velocity(mx, my, mz, mt, s.vx, s.vy, s.vz);
       const k::Flux fl = k::euler_flux(rho, mx_, my_, mz_, re, s.p, uc, mx, my, mz, mt);
@@ -112,7 +120,7 @@ AERO_LANE_LOOP
     }
     const std::size_t off = a.stride * static_cast<std::size_t>(seg.lo - 2 + q);
     for (int l = 0; l < b.lanes; ++l) {
-      const std::size_t node = b.base[static_cast<std::size_t>(l)] + off;
+      const std::size_t node = lane_node(l, off);
       double* r = a.R + NC * node;
       if (a.time_terms) {
         const double* up = a.U + NC * node;
@@ -125,6 +133,13 @@ AERO_LANE_LOOP
       }
     }
   }
+}
+
+}  // namespace
+
+void flux_difference(const FluxDifferenceArgs& a, const LineBundle& b, LanePack* work) {
+  if (b.contiguous) flux_difference_lanes<true>(a, b, work);
+  else flux_difference_lanes<false>(a, b, work);
 }
 
 }  // namespace aero::fluid

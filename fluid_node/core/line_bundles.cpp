@@ -13,9 +13,13 @@ LineBundles make_line_bundles(const StructuredGrid& g, int dir) {
   // One open bundle per segment kind (at most three: whole line, below and above the slot).
   std::vector<LineBundle> open;
   auto flush = [&](LineBundle& b) {
+    b.contiguous = b.lanes == kLanes;
+    for (int l = 1; l < b.lanes; ++l)
+      if (b.base[static_cast<std::size_t>(l)] != b.base[0] + static_cast<std::size_t>(l)) b.contiguous = false;
     for (int l = b.lanes; l < kLanes; ++l) b.base[static_cast<std::size_t>(l)] = b.base[0];
     out.bundles.push_back(b);
     b.lanes = 0;
+    b.contiguous = false;
   };
   for (int b = 0; b < nb; ++b)
     for (int a = 0; a < na; ++a) {

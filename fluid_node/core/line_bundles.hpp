@@ -54,6 +54,9 @@ struct LineBundle {
   Segment seg;                             ///< the segment of every lane (nodes lo..hi of the line)
   int lanes = 0;                           ///< real lanes, 1..kLanes
   std::array<std::size_t, kLanes> base{};  ///< node index of line position 0 of each lane
+  /// base[l] = base[0] + l for all kLanes lanes (eta and zeta lines away from row ends and
+  /// planform edges): the lanes' nodes are neighbours, so per-node arrays load as vectors.
+  bool contiguous = false;
 };
 
 /// The bundles of the lines along one direction.
