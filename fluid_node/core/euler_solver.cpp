@@ -101,8 +101,10 @@ std::size_t EulerSolver::bytes_allocated() const {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Right-hand side of Eq. 3: the xi pass writes the time terms with its flux difference, the eta
-// and zeta passes add theirs (flux_difference.hpp).
+// Right-hand side of Eq. 3 (flux_difference.hpp). The xi and eta lines of a k-plane lie in it, so
+// the passes run plane by plane: the xi pass writes the time terms with its flux difference, the
+// eta pass adds its own while the plane's state and residual are still in cache; then the zeta
+// pass adds the third direction.
 
 template <class BundleKernel>
 void EulerSolver::for_each_bundle(int d, BundleKernel&& kernel) {
@@ -114,39 +116,61 @@ void EulerSolver::for_each_bundle(int d, BundleKernel&& kernel) {
     kernel(bundles[static_cast<std::size_t>(i)], scratch_[static_cast<std::size_t>(omp_get_thread_num())].data());
 }
 
-void EulerSolver::compute_residual(double dt, double phi) {
-  for (int d = 0; d < 3; ++d) {
-    FluxDifferenceArgs a;
-    a.stride = lines_[static_cast<std::size_t>(d)].stride;
-    a.nd = grid_.n[static_cast<std::size_t>(d)];
-    a.U = U_.data();
-    a.m = metrics_.direction(d);
-    a.gamma = par_.gamma;
-    a.k2 = par_.k2;
-    a.k4 = par_.k4;
-    a.R = R_.data();
-    if (d == 0) {
-      a.time_terms = true;
-      a.Un = Un_.data();
-      a.Unm1 = Unm1_.data();
-      a.jinv = metrics_.component(kJinv);
-      a.gcl = metrics_.component(kGcl);
-      a.ct = kernels::time_coefficients(dt, phi);
-    }
-    for_each_bundle(d, [&a](const LineBundle& b, LanePack* work) { flux_difference(a, b, work); });
-  }
+template <class PlaneKernel>
+void EulerSolver::for_each_plane(PlaneKernel&& kernel) {
+  ensure_scratch();
+  const int nk = grid_.n[2];
+#pragma omp parallel for schedule(static)
+  for (int k = 0; k < nk; ++k) kernel(k, scratch_[static_cast<std::size_t>(omp_get_thread_num())].data());
 }
 
-double EulerSolver::scale_residual(double cfl, double dt_s, double phi) {
-  const std::size_t np = grid_.points();
+template <class BundleKernel>
+void EulerSolver::for_bundles_of_plane(int d, int k, BundleKernel&& kernel) const {
+  const LineBundles& lb = lines_[static_cast<std::size_t>(d)];
+  for (int i = lb.row_begin[static_cast<std::size_t>(k)]; i < lb.row_begin[static_cast<std::size_t>(k) + 1]; ++i)
+    kernel(lb.bundles[static_cast<std::size_t>(i)]);
+}
+
+FluxDifferenceArgs EulerSolver::flux_args(int d, double dt, double phi) {
+  FluxDifferenceArgs a;
+  a.stride = lines_[static_cast<std::size_t>(d)].stride;
+  a.nd = grid_.n[static_cast<std::size_t>(d)];
+  a.U = U_.data();
+  a.m = metrics_.direction(d);
+  a.gamma = par_.gamma;
+  a.k2 = par_.k2;
+  a.k4 = par_.k4;
+  a.R = R_.data();
+  if (d == 0) {
+    a.time_terms = true;
+    a.Un = Un_.data();
+    a.Unm1 = Unm1_.data();
+    a.jinv = metrics_.component(kJinv);
+    a.gcl = metrics_.component(kGcl);
+    a.ct = kernels::time_coefficients(dt, phi);
+  }
+  return a;
+}
+
+void EulerSolver::compute_residual(double dt, double phi) {
+  const FluxDifferenceArgs ax = flux_args(0, dt, phi), ae = flux_args(1, dt, phi), az = flux_args(2, dt, phi);
+  for_each_plane([&](int k, LanePack* work) {
+    for_bundles_of_plane(0, k, [&](const LineBundle& b) { flux_difference(ax, b, work); });
+    for_bundles_of_plane(1, k, [&](const LineBundle& b) { flux_difference(ae, b, work); });
+  });
+  for_each_bundle(2, [&az](const LineBundle& b, LanePack* work) { flux_difference(az, b, work); });
+}
+
+// ---------------------------------------------------------------------------------------------
+// Row scale h J: -h J R is the right-hand side of the implicit operator.
+
+void EulerSolver::scale_nodes(std::size_t p0, std::size_t p1, double cfl, double dt_s, double phi, double& sum,
+                              std::size_t& count) {
   const double* jinv = metrics_.component(kJinv);
   const DirectionMetrics m0 = metrics_.direction(0), m1 = metrics_.direction(1), m2 = metrics_.direction(2);
   const double phii = 1.0 / (1.0 + phi);
   const double gamma = par_.gamma;
-  double sum = 0.0;
-  std::size_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : sum, count)
-  for (std::size_t p = 0; p < np; ++p) {
+  for (std::size_t p = p0; p < p1; ++p) {
     double* r = R_.data() + NC * p;
     if (bc_[p]) {
       for (int c = 0; c < NC; ++c) r[c] = 0.0;
@@ -168,13 +192,22 @@ double EulerSolver::scale_residual(double cfl, double dt_s, double phi) {
     hJ_[p] = hj;
     for (int c = 0; c < NC; ++c) r[c] *= -hj;
   }
+}
+
+double EulerSolver::scale_residual(double cfl, double dt_s, double phi) {
+  const std::size_t plane = static_cast<std::size_t>(grid_.n[0]) * static_cast<std::size_t>(grid_.n[1]);
+  double sum = 0.0;
+  std::size_t count = 0;
+  const int nk = grid_.n[2];
+#pragma omp parallel for schedule(static) reduction(+ : sum, count)
+  for (int k = 0; k < nk; ++k) scale_nodes(plane * static_cast<std::size_t>(k), plane * static_cast<std::size_t>(k + 1), cfl, dt_s, phi, sum, count);
   return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
 }
 
 // ---------------------------------------------------------------------------------------------
 // Implicit side: one diagonalised factor per direction (diagonal_sweep.hpp).
 
-void EulerSolver::implicit_sweep(int d) {
+DiagonalSweepArgs EulerSolver::sweep_args(int d) {
   DiagonalSweepArgs a;
   a.stride = lines_[static_cast<std::size_t>(d)].stride;
   a.U = U_.data();
@@ -185,7 +218,33 @@ void EulerSolver::implicit_sweep(int d) {
   a.k4 = par_.k4;
   a.implicit_dissipation = par_.implicit_dissipation;
   a.R = R_.data();
+  return a;
+}
+
+void EulerSolver::implicit_sweep(int d) {
+  const DiagonalSweepArgs a = sweep_args(d);
   for_each_bundle(d, [&a](const LineBundle& b, LanePack* work) { diagonal_sweep(a, b, work); });
+}
+
+double EulerSolver::implicit_side(double cfl, double dt_s, double phi) {
+  // Plane by plane: the row scale of the plane's nodes, then its xi and eta factors (the xi and
+  // eta lines of a k-plane lie in it, and the eta factor needs only the xi factor's result on its
+  // own lines); then the zeta factor. The same order of factors as implicit_sweep(0), (1), (2).
+  const std::size_t plane = static_cast<std::size_t>(grid_.n[0]) * static_cast<std::size_t>(grid_.n[1]);
+  const DiagonalSweepArgs ax = sweep_args(0), ae = sweep_args(1);
+  double sum = 0.0;
+  std::size_t count = 0;
+  ensure_scratch();
+  const int nk = grid_.n[2];
+#pragma omp parallel for schedule(static) reduction(+ : sum, count)
+  for (int k = 0; k < nk; ++k) {
+    LanePack* work = scratch_[static_cast<std::size_t>(omp_get_thread_num())].data();
+    scale_nodes(plane * static_cast<std::size_t>(k), plane * static_cast<std::size_t>(k + 1), cfl, dt_s, phi, sum, count);
+    for_bundles_of_plane(0, k, [&](const LineBundle& b) { diagonal_sweep(ax, b, work); });
+    for_bundles_of_plane(1, k, [&](const LineBundle& b) { diagonal_sweep(ae, b, work); });
+  }
+  implicit_sweep(2);
+  return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
 }
 
 void EulerSolver::update() {
@@ -221,8 +280,7 @@ void EulerSolver::check_positivity() const {
 
 double EulerSolver::steady_iteration(double cfl) {
   compute_residual(0.0, 0.0);
-  const double res = scale_residual(cfl, 0.0, 0.0);
-  for (int d = 0; d < 3; ++d) implicit_sweep(d);
+  const double res = implicit_side(cfl, 0.0, 0.0);
   update();
   apply_boundary_conditions();
   check_positivity();
@@ -232,8 +290,7 @@ double EulerSolver::steady_iteration(double cfl) {
 double EulerSolver::subiteration(double dt, double dt_s) {
   const double phi = step_phi();
   compute_residual(dt, phi);
-  const double res = scale_residual(0.0, dt_s, phi);
-  for (int d = 0; d < 3; ++d) implicit_sweep(d);
+  const double res = implicit_side(0.0, dt_s, phi);
   update();
   apply_boundary_conditions();
   check_positivity();

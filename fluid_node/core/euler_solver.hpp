@@ -17,6 +17,8 @@
 #include <vector>
 
 #include "conserved.hpp"
+#include "diagonal_sweep.hpp"
+#include "flux_difference.hpp"
 #include "grid.hpp"
 #include "line_bundles.hpp"
 #include "metrics.hpp"
@@ -103,6 +105,10 @@ class EulerSolver {
   /// One implicit sweep along direction d (0 xi, 1 eta, 2 zeta) on the right-hand side in place
   /// (diagonal_sweep.hpp).
   void implicit_sweep(int d);
+  /// scale_residual, then the three sweeps (xi, eta, zeta): Delta U in residual(). The row scale
+  /// and the xi and eta factors run plane by plane while the plane is in cache. Returns the RMS
+  /// of J R_rho, as scale_residual.
+  double implicit_side(double cfl_or_zero, double dt_s, double phi);
   /// U += Delta U on the nodes not set by boundary conditions.
   void update();
   void apply_boundary_conditions();
@@ -124,6 +130,16 @@ class EulerSolver {
   /// schedule; each thread has its own scratch).
   template <class BundleKernel>
   void for_each_bundle(int d, BundleKernel&& kernel);
+  /// Calls kernel(k, scratch) for every k-plane (OpenMP across planes, static schedule).
+  template <class PlaneKernel>
+  void for_each_plane(PlaneKernel&& kernel);
+  /// Calls kernel(bundle) for the bundles of direction d (0 or 1) that lie in the k-plane k.
+  template <class BundleKernel>
+  void for_bundles_of_plane(int d, int k, BundleKernel&& kernel) const;
+  [[nodiscard]] FluxDifferenceArgs flux_args(int d, double dt, double phi);
+  [[nodiscard]] DiagonalSweepArgs sweep_args(int d);
+  /// The row scale of the nodes p0..p1-1 (scale_residual); adds their (J R_rho)^2 and count.
+  void scale_nodes(std::size_t p0, std::size_t p1, double cfl, double dt_s, double phi, double& sum, std::size_t& count);
 
   StructuredGrid grid_;
   SchemeParameters par_;

@@ -10,8 +10,14 @@ LineBundles make_line_bundles(const StructuredGrid& g, int dir) {
   out.stride = dir == 0 ? 1 : (dir == 1 ? static_cast<std::size_t>(g.n[0]) : static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1]));
   const int ta = dir == 0 ? 1 : 0, tb = dir == 2 ? 1 : 2;
   const int na = g.n[static_cast<std::size_t>(ta)], nb = g.n[static_cast<std::size_t>(tb)];
-  // One open bundle per segment kind (at most three: whole line, below and above the slot).
-  std::vector<LineBundle> open;
+  // One open bundle per segment kind (at most three: whole line, below and above the slot). A
+  // bundle holds consecutive lines of one row (transverse index b) only: it is closed at the end
+  // of the row and when the next line of its kind is not the neighbour of its last one.
+  struct Open {
+    LineBundle b;
+    int last_a = -2;
+  };
+  std::vector<Open> open;
   auto flush = [&](LineBundle& b) {
     b.contiguous = b.lanes == kLanes;
     for (int l = 1; l < b.lanes; ++l)
@@ -21,7 +27,9 @@ LineBundles make_line_bundles(const StructuredGrid& g, int dir) {
     b.lanes = 0;
     b.contiguous = false;
   };
-  for (int b = 0; b < nb; ++b)
+  out.row_begin.assign(static_cast<std::size_t>(nb) + 1, 0);
+  for (int b = 0; b < nb; ++b) {
+    out.row_begin[static_cast<std::size_t>(b)] = static_cast<int>(out.bundles.size());
     for (int a = 0; a < na; ++a) {
       std::array<Segment, 2> seg;
       const int ns = g.segments(dir, a, b, seg);
@@ -30,19 +38,23 @@ LineBundles make_line_bundles(const StructuredGrid& g, int dir) {
       for (int s = 0; s < ns; ++s) {
         const Segment& sg = seg[static_cast<std::size_t>(s)];
         out.max_segment = std::max(out.max_segment, sg.hi - sg.lo + 1);
-        LineBundle* ob = nullptr;
+        Open* ob = nullptr;
         for (auto& o : open)
-          if (o.seg.lo == sg.lo && o.seg.hi == sg.hi && o.seg.periodic == sg.periodic) ob = &o;
+          if (o.b.seg.lo == sg.lo && o.b.seg.hi == sg.hi && o.b.seg.periodic == sg.periodic) ob = &o;
         if (!ob) {
-          open.push_back(LineBundle{sg, 0, {}});
+          open.push_back(Open{LineBundle{sg, 0, {}, false}, -2});
           ob = &open.back();
         }
-        ob->base[static_cast<std::size_t>(ob->lanes++)] = base;
-        if (ob->lanes == kLanes) flush(*ob);
+        if (ob->b.lanes > 0 && ob->last_a != a - 1) flush(ob->b);
+        ob->b.base[static_cast<std::size_t>(ob->b.lanes++)] = base;
+        ob->last_a = a;
+        if (ob->b.lanes == kLanes) flush(ob->b);
       }
     }
-  for (auto& o : open)
-    if (o.lanes > 0) flush(o);
+    for (auto& o : open)
+      if (o.b.lanes > 0) flush(o.b);
+  }
+  out.row_begin[static_cast<std::size_t>(nb)] = static_cast<int>(out.bundles.size());
   return out;
 }
 

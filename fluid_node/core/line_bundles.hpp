@@ -7,9 +7,10 @@
 // Segments are those of StructuredGrid::segments: a line is one segment, except a zeta line
 // through the wing slot, which is two (lower block 0..k_lower, upper block k_lower+1..n-1), so
 // nothing is differenced across the slot. A bundle never mixes segment kinds; its lanes are
-// consecutive lines of the same kind in line order (the first transverse index fastest), so
-// neighbouring lanes are usually neighbouring nodes in memory. A bundle with fewer than kLanes
-// real lanes repeats its first lane in the others (computed, never written back).
+// neighbouring lines of the same kind in one row (the first transverse index consecutive, the
+// second fixed), so for eta and zeta lines neighbouring lanes are neighbouring nodes in memory,
+// and the xi and eta bundles of a k-plane lie in that plane. A bundle with fewer than kLanes real
+// lanes repeats its first lane in the others (computed, never written back).
 //
 // Each node lies in exactly one segment of each direction, so the bundles of a direction write
 // disjoint nodes and can run in any order and on any thread. A domain decomposition builds the
@@ -65,6 +66,9 @@ struct LineBundles {
   std::size_t stride = 1;  ///< node-index distance between neighbours along the line
   int max_segment = 0;     ///< most nodes of one segment
   std::vector<LineBundle> bundles;
+  /// bundles[row_begin[b] .. row_begin[b + 1]) are the lines with second transverse index b (the
+  /// k-plane b for xi and eta lines, the j-row b for zeta lines); nb + 1 entries.
+  std::vector<int> row_begin;
 };
 
 [[nodiscard]] LineBundles make_line_bundles(const StructuredGrid& grid, int dir);

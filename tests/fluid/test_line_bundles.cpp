@@ -40,6 +40,20 @@ void check_cover(const StructuredGrid& g) {
       }
     }
     for (std::size_t p = 0; p < hits.size(); ++p) ASSERT_EQ(hits[p], 1) << "direction " << d << " node " << p;
+    // row_begin: the bundles of row b hold lines with second transverse index b (the k-plane for
+    // xi and eta lines, the j-row for zeta lines); contiguous bundles are 8 neighbouring nodes.
+    const int tb = d == 2 ? 1 : 2;
+    const std::size_t row = d == 2 ? static_cast<std::size_t>(g.n[0]) : static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1]);
+    ASSERT_EQ(lb.row_begin.size(), static_cast<std::size_t>(g.n[static_cast<std::size_t>(tb)]) + 1);
+    EXPECT_EQ(lb.row_begin.back(), static_cast<int>(lb.bundles.size()));
+    for (int r = 0; r < g.n[static_cast<std::size_t>(tb)]; ++r)
+      for (int i = lb.row_begin[static_cast<std::size_t>(r)]; i < lb.row_begin[static_cast<std::size_t>(r) + 1]; ++i) {
+        const LineBundle& b = lb.bundles[static_cast<std::size_t>(i)];
+        for (int l = 0; l < b.lanes; ++l) EXPECT_EQ(b.base[static_cast<std::size_t>(l)] / row, static_cast<std::size_t>(r));
+        if (b.contiguous) {
+          for (int l = 0; l < kLanes; ++l) EXPECT_EQ(b.base[static_cast<std::size_t>(l)], b.base[0] + static_cast<std::size_t>(l));
+        }
+      }
   }
 }
 
