@@ -149,16 +149,20 @@ onset=$(sed -n 's/^flutter onset q = \([0-9.eE+-]*\) psi.*/\1/p' "$out/onset.txt
 if command -v gnuplot > /dev/null 2>&1; then
   sorted="$out/.sweep_sorted.csv"
   { head -1 "$table"; tail -n +2 "$table" | sort -t, -k2,2g; } > "$sorted"
+  # The same q axis on every panel, a little wider than the swept range.
+  xrange=$(tail -n +2 "$sorted" | awk -F, 'NR == 1 { lo = $2 } { hi = $2 }
+    END { m = (hi > lo ? 0.05 * (hi - lo) : 0.1); printf "[%g:%g]", lo - m, hi + m }')
   gnuplot <<GNUPLOT || echo "flutter_sweep.sh: gnuplot failed: no plots" >&2
 set terminal pngcairo size 1000,900 noenhanced font ",11"
 set datafile separator ","
 set datafile missing "nan"
 set grid
 set key top left opaque box
+set xrange $xrange
 onset = "$onset"
 set output "$out/amplitude_frequency.png"
 set multiplot layout 2,1 title "$(basename "$case_file" .toml), $model structure: limit cycles against dynamic pressure"
-if (onset ne "") { set arrow 1 from real(onset), graph 0 to real(onset), graph 1 nohead dt 2 lc rgb "#d62728"; set label 1 sprintf("onset %.3g psi", real(onset)) at real(onset), graph 0.9 offset 0.5,0 tc rgb "#d62728" }
+if (onset ne "") { set arrow 1 from real(onset), graph 0 to real(onset), graph 1 nohead dt 2 lc rgb "#d62728"; set label 1 sprintf("onset %.3g psi", real(onset)) at real(onset), graph 0.5 offset 0.5,0 tc rgb "#d62728" }
 set ylabel "LCO amplitude, TE tip [mm]"
 set xlabel ""
 plot "$sorted" using 2:(strcol(4) eq "limit-cycle" ? column(10) : 1/0):(column(11)) with yerrorlines pt 7 lw 2 lc rgb "#1f77b4" title "LCO amplitude (half peak to peak)"
