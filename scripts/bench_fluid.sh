@@ -6,7 +6,7 @@
 #
 #   scripts/bench_fluid.sh [BUILD_DIR]
 #       the whole benchmark of this tree (default build dir: build)
-#   scripts/bench_fluid.sh --against REV [--pairs N] [--min-time S] [--threads "1 2"] [BUILD_DIR]
+#   scripts/bench_fluid.sh --against REV [--pairs N] [--min-time S] [--threads "1 2"] [--wait POLICY] [BUILD_DIR]
 #       side-by-side comparison of BM_Subiteration with the benchmark of git revision REV: REV's
 #       tree is exported (git archive, no worktree) to /tmp/bench_fluid_<commit>/src and its
 #       fluid_bench built beside it (kept for the next call); then N pairs (default 5) of runs,
@@ -14,22 +14,27 @@
 #       that the load of a shared machine falls on both alike. Prints per pair and the medians of
 #       the wall and process-CPU us/pt/subiteration and the speed-up REV / this tree (the median
 #       of the per-pair ratios). Absolute times move 20-40 % between machines and with load:
-#       compare only figures of the same call.
+#       compare only figures of the same call. --wait passive (OMP_WAIT_POLICY; default active)
+#       makes idle threads sleep instead of spin, so that the process CPU time of a 2-thread run
+#       is the work of both threads: its ratio to the 1-thread CPU time shows how much each
+#       thread slows the other (memory bandwidth), even on a machine too loaded for wall times.
 set -euo pipefail
 here="$(cd "$(dirname "$0")/.." && pwd)"
-against="" pairs=5 min_time=1 threads="1 2" build="$here/build"
+against="" pairs=5 min_time=1 threads="1 2" wait=active build="$here/build"
 while [ $# -gt 0 ]; do
   case "$1" in
     --against) against="$2"; shift 2 ;;
     --pairs) pairs="$2"; shift 2 ;;
     --min-time) min_time="$2"; shift 2 ;;
     --threads) threads="$2"; shift 2 ;;
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --wait) wait="$2"; shift 2 ;;
+    -h|--help) sed -n '2,/^[^#]/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;;
     -*) echo "bench_fluid.sh: unknown option $1 (see --help)" >&2; exit 2 ;;
     *) build="$1"; shift ;;
   esac
 done
-export OMP_PROC_BIND=close OMP_WAIT_POLICY=active
+case "$wait" in active|passive) ;; *) echo "bench_fluid.sh: --wait active or passive (got $wait)" >&2; exit 2 ;; esac
+export OMP_PROC_BIND=close OMP_WAIT_POLICY="$wait"
 if [ ! -f "$build/CMakeCache.txt" ]; then
   echo "bench_fluid.sh: $build is not a configured build folder (cmake -S . -B $build -DCMAKE_BUILD_TYPE=Release)" >&2
   exit 2
@@ -71,7 +76,7 @@ b = json.load(open(sys.argv[1]))["benchmarks"][0]
 print(sys.argv[2], sys.argv[3], sys.argv[4], b["wall_us_per_pt"], b["cpu_us_per_pt"], b["bytes_per_pt"])
 EOF
 }
-echo "fluid_bench BM_Subiteration, medium grid; REV = ${commit:0:12} ($against), NEW = this tree ($build)"
+echo "fluid_bench BM_Subiteration, medium grid; REV = ${commit:0:12} ($against), NEW = this tree ($build); OMP_WAIT_POLICY=$wait"
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 for ((p = 1; p <= pairs; ++p)); do
   for t in $threads; do
@@ -105,6 +110,7 @@ for t, (rw, nw, qw, rc, nc, qc, rb, nb) in res.items():
     print(f"  {t} thread(s): wall REV {rw:.4f}  NEW {nw:.4f} us/pt  speed-up {qw:.2f}x   "
           f"cpu REV {rc:.4f}  NEW {nc:.4f} us/pt  speed-up {qc:.2f}x   memory REV {rb:.1f}  NEW {nb:.1f} B/pt")
 if "1" in res and "2" in res:
-    for tag, i in (("REV", 0), ("NEW", 1)):
-        print(f"  {tag} two-thread speed-up over one thread (wall medians): {res['1'][i] / res['2'][i]:.2f}x")
+    for tag, i, c in (("REV", 0, 3), ("NEW", 1, 4)):
+        print(f"  {tag} two-thread speed-up over one thread (wall medians): {res['1'][i] / res['2'][i]:.2f}x; "
+              f"CPU time of both threads / one thread: {res['2'][c] / res['1'][c]:.3f}")
 EOF
