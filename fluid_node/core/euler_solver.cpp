@@ -109,11 +109,22 @@ std::size_t EulerSolver::bytes_allocated() const {
 template <class BundleKernel>
 void EulerSolver::for_each_bundle(int d, BundleKernel&& kernel) {
   ensure_scratch();
-  const auto& bundles = lines_[static_cast<std::size_t>(d)].bundles;
-  const int nb = static_cast<int>(bundles.size());
-#pragma omp parallel for schedule(static)
-  for (int i = 0; i < nb; ++i)
-    kernel(bundles[static_cast<std::size_t>(i)], scratch_[static_cast<std::size_t>(omp_get_thread_num())].data());
+  const LineBundles& lb = lines_[static_cast<std::size_t>(d)];
+  // Each thread takes a contiguous range of bundles with an equal share of the nodes (a split by
+  // count would give the thread with the cut zeta lines 13 % more work on the medium grid); the
+  // ranges depend only on the thread count, so runs repeat bitwise.
+#pragma omp parallel
+  {
+    const std::size_t nt = static_cast<std::size_t>(omp_get_num_threads()), t = static_cast<std::size_t>(omp_get_thread_num());
+    const auto& wb = lb.work_before;
+    const std::size_t total = wb.back();
+    auto first = [&](std::size_t share) {
+      return static_cast<std::size_t>(std::lower_bound(wb.begin(), wb.end() - 1, total * share / nt) - wb.begin());
+    };
+    const std::size_t lo = first(t), hi = t + 1 == nt ? lb.bundles.size() : first(t + 1);
+    LanePack* work = scratch_[t].data();
+    for (std::size_t i = lo; i < hi; ++i) kernel(lb.bundles[i], work);
+  }
 }
 
 template <class PlaneKernel>

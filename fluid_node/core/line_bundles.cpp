@@ -55,6 +55,9 @@ LineBundles make_line_bundles(const StructuredGrid& g, int dir) {
       if (o.b.lanes > 0) flush(o.b);
   }
   out.row_begin[static_cast<std::size_t>(nb)] = static_cast<int>(out.bundles.size());
+  out.work_before.assign(out.bundles.size() + 1, 0);
+  for (std::size_t i = 0; i < out.bundles.size(); ++i)
+    out.work_before[i + 1] = out.work_before[i] + static_cast<std::size_t>(out.bundles[i].seg.hi - out.bundles[i].seg.lo + 1);
   return out;
 }
 

@@ -69,6 +69,9 @@ struct LineBundles {
   /// bundles[row_begin[b] .. row_begin[b + 1]) are the lines with second transverse index b (the
   /// k-plane b for xi and eta lines, the j-row b for zeta lines); nb + 1 entries.
   std::vector<int> row_begin;
+  /// work_before[i] = nodes of the segments of bundles 0..i-1 (nb + 1 entries): for splitting the
+  /// bundles among threads by work (the cut zeta lines' bundles are half as long).
+  std::vector<std::size_t> work_before;
 };
 
 [[nodiscard]] LineBundles make_line_bundles(const StructuredGrid& grid, int dir);
