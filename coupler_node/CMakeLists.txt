@@ -10,7 +10,6 @@ if(TARGET coupler_core)
   add_library(coupler_loop
     loop/coupling_loop.cpp
     loop/coupler_checkpoint.cpp
-    loop/history_truncation.cpp
     loop/loop_config.cpp
     loop/run_outputs.cpp
     loop/step_timing.cpp

@@ -163,6 +163,10 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       // Our own state first: a missing or foreign checkpoint stops the run before the nodes load theirs.
       const std::string path = checkpoint_path(setup.run_dir, kCouplerNode, restart);
       restored = read_coupler_checkpoint(path, cfg.hash_hex(), restart, 3 * ns);
+      // Then every file the restart reads or cuts back, before anything is changed: the nodes'
+      // checkpoints (complete, checksums, step) and history.csv (steps 1..k).
+      check_checkpoint_set(setup.run_dir, {kFluidNode, kStructureNode}, restart);
+      RunOutputs::check_restart(setup.run_dir, restart);
       log::info("restart from step ", restart, " (t = ", restart * dt, " s): ", path, "; RESTART to both nodes");
       link.command(CommandKind::restart, "", restart, 0, restart * dt, dt);
       for (const auto& node : link.nodes()) link.await_status(node, restart, 0, NodeState::ready);

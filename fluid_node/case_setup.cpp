@@ -7,7 +7,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "config/config_error.hpp"
 #include "flow_diagnostics.hpp"
 #include "grid_check.hpp"
@@ -161,7 +161,7 @@ void write_flow_vts(const std::string& path, const EulerSolver& solver, const co
 
 void write_flow_collection(const std::string& run_dir, long step, const config::CaseConfig& cfg) {
   const std::string text = vtk::collection_text(vtk::scan_series(run_dir, "flow_step_", ".vts", step, cfg.coupler.dt_s));
-  io::write_atomically(run_dir + "/flow.pvd", [&](std::ostream& o) { o << text; });
+  ::aero::io::write_file_atomic(run_dir + "/flow.pvd", text);
 }
 
 std::string config_hash_without(const config::CaseConfig& cfg, const std::vector<std::string>& skipped) {

@@ -12,7 +12,8 @@
 //              p_lower - p_upper [Pa] -> SUBITERATED (residual: last density residual)
 //              Repeating p starts again from the iterate after p - 1 (p = 1: from U^n), so
 //              identical displacements give bitwise identical pressures.
-//   COMMIT     working state -> committed; fluid_history.csv row; VTK every [fluid] vtk_interval (and flow.pvd)
+//   COMMIT     working state -> committed; fluid_history.csv row (after a RESTART k the first
+//              COMMIT cuts the file back to steps <= k); VTK every [fluid] vtk_interval (and flow.pvd)
 //   CHECKPOINT n  checkpoints/fluid_node_step_<n>.bin (atomic), with the restart hash
 //   STOP       STOPPED with a summary
 // SUBITERATED, COMMITTED and CHECKPOINTED carry the node's timing record in their message
@@ -35,6 +36,8 @@
 
 #include "case_setup.hpp"
 #include "checkpoint.hpp"
+#include "io/line_file.hpp"
+#include "io/step_lines.hpp"
 #include "deforming_flow.hpp"
 #include "grid_motion.hpp"
 #include "log/log.hpp"
@@ -66,39 +69,38 @@ std::string xyz_text(const double* x, double scale) {
   return o.str();
 }
 
-/// fluid_history.csv: one row per committed step, flushed every kFlushEvery rows.
+/// fluid_history.csv: one row per committed step, flushed every kFlushEvery rows (whole lines).
 class History {
  public:
   static constexpr int kFlushEvery = 10;
-  /// A fresh file, or (restart_step > 0) the file's rows up to restart_step kept.
+  static constexpr const char* kHeader = "step,time_s,cl,cd,cm,subiteration_residual,min_volume_ratio";
+  /// A fresh file, or (restart_step > 0) the file cut back to the rows of steps <= restart_step
+  /// (io/step_lines.hpp; a fresh file when there is none).
   History(const std::string& path, std::int64_t restart_step) : path_(path) {
-    std::string kept = "step,time_s,cl,cd,cm,subiteration_residual,min_volume_ratio\n";
-    if (restart_step > 0) {
-      std::ifstream in(path);
-      std::string line;
-      std::getline(in, line);
-      while (std::getline(in, line)) {
-        long long step = 0;
-        if (std::sscanf(line.c_str(), "%lld,", &step) == 1 && step <= restart_step) kept += line + "\n";
-      }
+    const bool keep = restart_step > 0 && fs::exists(path);
+    if (keep) {
+      const auto cut = aero::io::truncate_to_step(path, restart_step);
+      log::info("fluid: restart: ", path, " cut back to steps 1..", cut.last_step, " (", cut.lines_dropped,
+                " later lines dropped)");
+    } else if (restart_step > 0) {
+      log::warn("fluid: restart: ", path, " missing: a new one holds the steps from ", restart_step + 1, " on");
     }
-    out_.open(path, std::ios::trunc);
-    if (!out_) throw std::runtime_error("cannot write '" + path + "': check that the run folder is writable");
-    out_ << kept << std::setprecision(12);
+    out_.emplace(path, keep ? aero::io::LineFile::Mode::append : aero::io::LineFile::Mode::fresh);
+    if (!keep) out_->line(kHeader);
+    line_ << std::setprecision(12);
   }
   void row(std::int64_t step, double time_s, const ForceCoefficients& fc, double residual, double min_ratio) {
-    out_ << step << ',' << time_s << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << ',' << residual << ',' << min_ratio
-         << '\n';
+    line_.str("");
+    line_ << step << ',' << time_s << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << ',' << residual << ',' << min_ratio;
+    out_->line(line_.str());
     if (++rows_ % kFlushEvery == 0) flush();
   }
-  void flush() {
-    out_.flush();
-    if (!out_) throw std::runtime_error("writing '" + path_ + "' failed (disk full?)");
-  }
+  void flush() { out_->flush(); }
 
  private:
   std::string path_;
-  std::ofstream out_;
+  std::optional<aero::io::LineFile> out_;
+  std::ostringstream line_;
   long rows_ = 0;
 };
 
@@ -157,7 +159,7 @@ class CoupledFluid {
       solver_.set_time_levels_from_state();
       const CommittedState s{solver_.level_n(), solver_.level_nm1(), g0_.xyz, g0_.xyz, false, 0, 0.0, 0.0};
       const std::string path = run_dir_ + "/steady_flow.bin";
-      io::write_checkpoint(path, g0_.n, s, info());
+      io::write_checkpoint(path, g0_.n, s, info(), io::StateFile::steady_flow);
       log::info("fluid: steady flow saved to ", path, " (reusable as [fluid] steady_start_file for any dynamic pressure)");
     }
     start_flow(0);
@@ -175,7 +177,7 @@ class CoupledFluid {
                         " of a run with this case and --run-dir " + run_dir_ + ")");
     }
     const std::string h = restart_hash(cfg_);
-    if (!ci.present || ci.config_hash != h)
+    if (ci.config_hash != h)
       throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written for a case with restart hash '" +
                         ci.config_hash + "', this case has '" + h +
                         "': restart with the case file of that run (only [coupler] steps, restart_step, "
@@ -249,6 +251,7 @@ class CoupledFluid {
     flow_->commit();
     sub_valid_ = false;
     const ForceCoefficients fc = integrate_forces(flow_->solver(), ref_);
+    if (!history_) history_.emplace(run_dir_ + "/fluid_history.csv", history_from_);
     history_->row(flow_->step(), flow_->time() * sc_.time_s, fc, residual_, min_ratio_);
     const int vi = cfg_.fluid.vtk_interval;
     if (vi > 0 && flow_->step() % vi == 0) {
@@ -269,7 +272,7 @@ class CoupledFluid {
     fs::create_directories(run_dir_ + "/checkpoints");
     const std::string path = checkpoint_path(step);
     io::write_checkpoint(path, g0_.n, flow_->committed(), info());
-    history_->flush();
+    flush();
     log::info("fluid: checkpoint of step ", step, " in ", path);
   }
 
@@ -290,7 +293,6 @@ class CoupledFluid {
     ci.alpha_deg = cfg_.case_.alpha_deg;
     ci.config_hash = restart_hash(cfg_);
     ci.steady_flow_hash = steady_flow_hash(cfg_);
-    ci.present = true;
     return ci;
   }
 
@@ -299,12 +301,10 @@ class CoupledFluid {
     io::CheckpointInfo ci;
     CommittedState s;
     try {
-      s = io::read_checkpoint(path, g0_.n, &ci);
+      s = io::read_checkpoint(path, g0_.n, &ci, io::StateFile::steady_flow);
     } catch (const std::exception& e) {
-      throw StepFailure(where(0, 0) + key + e.what() + " (give the steady_flow.bin of an earlier run of this grid)");
+      throw StepFailure(where(0, 0) + key + e.what());
     }
-    if (!ci.present)
-      throw StepFailure(where(0, 0) + key + "an old checkpoint without the case data: compute the steady flow again");
     if (ci.mach != cfg_.case_.mach || ci.alpha_deg != cfg_.case_.alpha_deg) {
       std::ostringstream o;
       o << where(0, 0) << key << "computed at M = " << ci.mach << ", alpha = " << ci.alpha_deg
@@ -325,7 +325,7 @@ class CoupledFluid {
   void start_flow(std::int64_t restart_step) {
     flow_.emplace(std::move(solver_), AlgebraicGridMotion(g0_, *g0_.slot, sc_.length_m), dt_);
     u_before_.assign(flow_->solver().state().size(), 0.0);
-    history_.emplace(run_dir_ + "/fluid_history.csv", restart_step);
+    history_from_ = restart_step;  // the file is opened (a restart: cut back) at the first COMMIT
     log::info("fluid: time stepping with dt = ", cfg_.coupler.dt_s, " s (", dt_, " c_r/U_inf), dt_s/dt = ",
               cfg_.fluid.dt_subiteration_ratio, ", ", cfg_.fluid.subiterations_per_exchange,
               " fluid subiteration(s) per exchange, phi = ", cfg_.fluid.phi);
@@ -401,6 +401,7 @@ class CoupledFluid {
   ForceReference ref_;
   std::optional<DeformingGridFlow> flow_;
   std::optional<History> history_;
+  std::int64_t history_from_ = 0;  // the restart step whose history the first COMMIT keeps
   std::vector<double> u_before_;  // the iterate before the current global subiteration (p > 1)
   std::int32_t step_ = 0, sub_ = 0;
   bool sub_valid_ = false;

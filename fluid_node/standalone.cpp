@@ -20,7 +20,7 @@
 #include "forces.hpp"
 #include "grid_generation.hpp"
 #include "json_writer.hpp"
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "log/log.hpp"
 #include "plot3d.hpp"
 #include "vtk_writer.hpp"
@@ -88,14 +88,14 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   if (drop < f.steady_residual_drop_orders && !(r_last <= f.steady_residual_floor))
     log::warn("fluid: the residual fell only ", drop, " orders in ", it, " iterations (asked for ", f.steady_residual_drop_orders,
               "): raise [fluid] steady_max_iterations");
-  io::write_atomically(run_dir + "/residual_history.csv", [&](std::ostream& o) { o << hist.str(); });
+  ::aero::io::write_file_atomic(run_dir + "/residual_history.csv", [&](std::ostream& o) { o << hist.str(); });
 
   // Dimensional output at the boundary of the node: p [Pa] = p_nd rho_inf U_inf^2.
   const double q_pa = flow_scales(cfg).dynamic_pressure_pa();
   if (g.slot) {
     const auto sp = slot_surface_pressure(solver);
     const auto pts = geometry::wing_surface_points(c.planform, c.surface);
-    io::write_atomically(run_dir + "/surface_pressure.csv", [&](std::ostream& o) {
+    ::aero::io::write_file_atomic(run_dir + "/surface_pressure.csv", [&](std::ostream& o) {
       o << "i_chord,j_span,x_m,y_m,cp_lower,cp_upper,dp_lower_minus_upper_pa\n" << std::setprecision(10);
       for (std::size_t q = 0; q < pts.size(); ++q)
         o << pts[q].i_chord << ',' << pts[q].j_span << ',' << pts[q].x_m << ',' << pts[q].y_m << ',' << sp.cp_lower[q] << ','
@@ -178,7 +178,7 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
     const std::string path = args.value("restart");
     io::CheckpointInfo ci;
     restart = io::read_checkpoint(path, g0.n, &ci);  // throws naming the file
-    if (!ci.present || ci.config_hash != forced_hash)
+    if (ci.config_hash != forced_hash)
       throw std::runtime_error("fluid: --restart '" + path + "': written by a run of another case (hash '" + ci.config_hash +
                                "', this case '" + forced_hash + "'): use the case file of that run; only [fluid] "
                                "forced_periods may change");
@@ -226,7 +226,7 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
     hist << '\n';
     if ((n + 1) % 50 == 0) log::info("fluid: step ", n + 1, " t = ", t * t_scale, " s, CL ", fc.cl, ", residual ", res);
   }
-  io::write_atomically(run_dir + "/force_history.csv", [&](std::ostream& o) { o << hist.str(); });
+  ::aero::io::write_file_atomic(run_dir + "/force_history.csv", [&](std::ostream& o) { o << hist.str(); });
   io::CheckpointInfo info;
   info.mach = c.mach;
   info.alpha_deg = c.alpha_deg;

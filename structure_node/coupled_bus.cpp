@@ -27,7 +27,7 @@
 #include <memory>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "initial_condition.hpp"
 #include "log/log.hpp"
 #include "model_setup.hpp"
@@ -93,8 +93,8 @@ void write_step_vtu(const std::string& run_dir, const ShellMesh& mesh, const Dyn
   char name[64];
   std::snprintf(name, sizeof name, "/structure_step_%06ld.vtu", d.step);
   io::write_vtu(run_dir + name, deformed, fields, {membrane, curvature, surface});
-  io::write_file_atomically(run_dir + "/wing.pvd",
-                            vtk::collection_text(vtk::scan_series(run_dir, "structure_step_", ".vtu", d.step, dt_s)));
+  ::aero::io::write_file_atomic(run_dir + "/wing.pvd",
+                                vtk::collection_text(vtk::scan_series(run_dir, "structure_step_", ".vtu", d.step, dt_s)));
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "initial_condition.hpp"
 #include "log/log.hpp"
 #include "model_setup.hpp"
@@ -82,7 +82,7 @@ int run_free_vibration(const cli::NodeArgs& args, const config::CaseConfig& cfg)
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double period = crossings >= 2 ? (last - first) / (crossings - 1) : 0.0;
-  io::write_file_atomically(run_dir + "/free_vibration.csv", csv.str());
+  ::aero::io::write_file_atomic(run_dir + "/free_vibration.csv", csv.str());
   log::info("free vibration: ", steps, " steps in ", wall, " s; written to ", run_dir, "/free_vibration.csv");
   log::info("energy: initial ", e0, " J, largest relative drift ", drift,
             damping.alpha_per_s != 0.0 || damping.beta_s != 0.0 ? " (damped)" : "");
@@ -96,7 +96,7 @@ int run_free_vibration(const cli::NodeArgs& args, const config::CaseConfig& cfg)
     j << "{\"steps\": " << steps << ", \"dt_s\": " << num(dt) << ", \"mode_frequency_hz\": " << num(ic.mode_frequency_hz)
       << ", \"period_s\": " << num(period) << ", \"modal_period_s\": " << num(modal_period)
       << ", \"max_energy_drift\": " << num(drift) << "}\n";
-    io::write_file_atomically(args.value("json"), j.str());
+    ::aero::io::write_file_atomic(args.value("json"), j.str());
   }
   return 0;
 }

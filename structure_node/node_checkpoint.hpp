@@ -1,13 +1,13 @@
 #pragma once
 // The structure node's checkpoint file of a committed step (docs/protocol.md, CHECKPOINT /
-// RESTART): <run_dir>/checkpoints/structure_node_step_<n, 6 digits>.bin.
-//
-// Layout: the core's exact state record (StructuralStepper::checkpoint: u, v, a, the nodal
-// rotation matrices, step, time; binary doubles), then a fixed 56-byte trailer naming the case:
-//   "AEROSNC1" | config hash (16 hex digits) | model name (16 bytes, NUL padded) |
-//   step (int64) | length of the state record in bytes (uint64)
-// Written through PATH.part and a rename, so a file under PATH is always complete. Reading
-// checks the trailer (magic, length, hash, model, step) before the state is restored.
+// RESTART): <run_dir>/checkpoints/structure_node_step_<n, 6 digits>.bin, a record file
+// (io/record_file.hpp: checksummed, written atomically with fsync) of kind
+// "structure_checkpoint" holding the core's committed state (StructuralStepper::committed())
+// exactly and the case it belongs to; records:
+//   config_hash model (text), step n_nodes n_free (int64), time_s (float64),
+//   q (6 a node: translations [m], rotation vectors [rad]), R (the nodal rotation matrices, 9 a
+//   node, column-major), v a (free DOFs) (float64 arrays).
+// Reading checks the file in full, then hash, model, step and sizes, before the state is restored.
 #include <string>
 
 #include "structural_stepper.hpp"
@@ -24,11 +24,11 @@ struct CheckpointTag {
 std::string checkpoint_path(const std::string& run_dir, long step);
 
 /// Writes the stepper's committed state with `tag` to `path` (creating its folder). Throws
-/// std::runtime_error naming the file.
+/// io::FileError naming the file.
 void write_node_checkpoint(const std::string& path, const StructuralStepper& stepper, const CheckpointTag& tag);
 
 /// Restores `stepper`'s committed state from `path` after checking that it was written for
-/// `expected` (hash, model, step). Throws std::runtime_error naming the file and what differs.
+/// `expected` (hash, model, step). Throws io::FileError naming the file and what differs.
 void restore_node_checkpoint(const std::string& path, StructuralStepper& stepper, const CheckpointTag& expected);
 
 }  // namespace aero::structure

@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 #include "free_vibration.hpp"
 #include "linear_shell_model.hpp"
 #include "linear_statics.hpp"
@@ -48,7 +48,7 @@ int run_modal(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   for (int k = 0; k < n; ++k) json << (k ? ", " : "") << num(f[k]);
   json << "], \"nodes\": " << model.mesh().n_nodes() << ", \"elements\": " << model.mesh().n_elements() << "}\n";
   log::info(n, " modes of the undeformed structure (the same for every model) in ", dt, " s");
-  if (args.has("json")) io::write_file_atomically(args.value("json"), json.str());
+  if (args.has("json")) ::aero::io::write_file_atomic(args.value("json"), json.str());
   else std::fputs(json.str().c_str(), stdout);
   return 0;
 }
@@ -111,7 +111,7 @@ int run_static(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   }
   json << "]}\n";
   io::write_vtu(run_dir + "/structure_static.vtu", model.mesh(), fields);
-  if (args.has("json")) io::write_file_atomically(args.value("json"), json.str());
+  if (args.has("json")) ::aero::io::write_file_atomic(args.value("json"), json.str());
   else std::fputs(json.str().c_str(), stdout);
   return 0;
 }

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <sstream>
 
+#include "io/atomic_file.hpp"
+
 namespace aero::config {
 
 namespace {
@@ -129,14 +131,7 @@ CaseConfig load_case_config(const std::string& path, const std::vector<std::stri
 }
 
 void write_resolved_config(const CaseConfig& cfg, const std::string& path) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    if (!f) throw std::runtime_error("cannot write " + tmp + ": check that the run folder exists and is writable");
-    f << cfg.resolved_toml << "\n# hash " << cfg.hash_hex() << "\n";
-    if (!f) throw std::runtime_error("error writing " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
+  io::write_file_atomic(path, cfg.resolved_toml + "\n# hash " + cfg.hash_hex() + "\n");
 }
 
 }  // namespace aero::config

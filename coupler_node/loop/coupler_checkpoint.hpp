@@ -3,17 +3,14 @@
 //   <run_dir>/checkpoints/coupler_node_step_<n, 6 digits>.bin
 // written on every CHECKPOINT after both nodes answered CHECKPOINTED (so that the coupler's
 // file of step n means a complete set), holding the CouplingLoopState of committed step n and
-// the case configuration hash. Written through PATH.part + fsync + rename: a file under PATH is
-// always complete.
-//
-// Layout (little-endian as the machine writes it; read back on the same kind of machine):
-//   "AEROCPL1" | u32 version (1) | config hash (16 hex digits) | i32 step | i32 acceleration kind |
-//   i64 n (entries of one interface vector, 3 ns) | i64 total subiterations | i32 steps done |
-//   i32 unconverged steps | i32 max subiterations used | f64 Aitken omega |
-//   committed (n f64) | u32 predictor steps, each n f64 (newest first) |
-//   i64 IQN-ILS vector size | u32 past steps, each: u32 columns, columns x (dr: n f64, dx~: n f64) |
-//   "END.CPL1"
+// the case configuration hash. A record file (io/record_file.hpp: checksummed, written
+// atomically with fsync) of kind "coupler_checkpoint"; records:
+//   config_hash (text), step acceleration n total_subiterations steps_done unconverged_steps
+//   max_subiterations_used predictor_steps iqn_size iqn_past_steps (int64), aitken_omega
+//   (float64), committed (n), predictor_<i> (n, newest first), for each IQN-ILS past step k:
+//   iqn_columns_<k> (int64), iqn_dr_<k> iqn_dxt_<k> (columns x n, column after column).
 #include <string>
+#include <vector>
 
 #include "coupler_node/loop/coupling_loop.hpp"
 
@@ -23,14 +20,20 @@ namespace aero::coupler {
 /// checkpoint, docs/protocol.md).
 std::string checkpoint_path(const std::string& run_dir, const std::string& node, int step);
 
-/// Writes `state` with `config_hash` to `path` (creating its folder). Throws std::runtime_error
+/// Writes `state` with `config_hash` to `path` (creating its folder). Throws io::FileError
 /// naming the file when it cannot be written; nothing is left under `path` then.
 void write_coupler_checkpoint(const std::string& path, const std::string& config_hash, const CouplingLoopState& state);
 
 /// Reads the state of `path`, checking that it is a coupler checkpoint of `step` written with
 /// `config_hash` for interface vectors of `n` entries. Throws std::runtime_error naming the file
-/// and what is wrong (missing: which checkpoints the folder has; other hash; other size; cut off).
+/// and what is wrong (missing: which checkpoints the folder has; damaged or edited (checksum);
+/// old format; other hash; other size).
 CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::string& config_hash, int step,
                                           Eigen::Index n);
+
+/// Before a restart from `step` changes anything: checks every node's checkpoint of that step in
+/// `run_dir` (present, complete, checksum, kind, step) without reading its state. Throws
+/// std::runtime_error naming the first bad file.
+void check_checkpoint_set(const std::string& run_dir, const std::vector<std::string>& nodes, int step);
 
 }  // namespace aero::coupler

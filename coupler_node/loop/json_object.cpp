@@ -1,7 +1,5 @@
 #include "coupler_node/loop/json_object.hpp"
 
-#include <unistd.h>
-
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+
+#include "io/atomic_file.hpp"
 
 namespace aero::coupler {
 
@@ -121,7 +121,7 @@ std::string JsonObject::text(int indent) const {
   return out + "}\n";
 }
 
-void JsonObject::write_atomic(const std::string& path) const { write_file_atomic(path, text()); }
+void JsonObject::write_atomic(const std::string& path) const { io::write_file_atomic(path, text()); }
 
 std::string json_quote(const std::string& s) {
   std::string out = "\"";
@@ -150,26 +150,6 @@ std::string json_number(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.17g", v);
   return buf;
-}
-
-void write_file_atomic(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw std::runtime_error(path + ": cannot write the temporary file " + tmp);
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error(path + ": cannot replace it (" + ec.message() + ")");
-  }
 }
 
 }  // namespace aero::coupler

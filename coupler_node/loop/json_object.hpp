@@ -30,8 +30,8 @@ class JsonObject {
 
   /// Pretty text: one member a line, nested values verbatim.
   [[nodiscard]] std::string text(int indent = 2) const;
-  /// Writes text() to `path` via `path.tmp.<pid>` and rename(2): a reader sees the old or the
-  /// new file, never a half-written one. Throws std::runtime_error naming the path.
+  /// Writes text() to `path` atomically (io/atomic_file.hpp): a reader sees the old or the new
+  /// file, never a half-written one. Throws io::FileError naming the path.
   void write_atomic(const std::string& path) const;
 
  private:
@@ -42,8 +42,5 @@ class JsonObject {
 std::string json_quote(const std::string& s);
 /// A number as JSON (non-finite values as null, JSON has no NaN), 17 significant digits.
 std::string json_number(double v);
-
-/// Writes `text` to `path` atomically (temporary file + rename). Throws naming the path.
-void write_file_atomic(const std::string& path, const std::string& text);
 
 }  // namespace aero::coupler

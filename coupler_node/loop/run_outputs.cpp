@@ -1,10 +1,10 @@
 #include "coupler_node/loop/run_outputs.hpp"
 
 #include <filesystem>
-#include <fstream>
+#include <cstdio>
 #include <stdexcept>
 
-#include "coupler_node/loop/history_truncation.hpp"
+#include "io/step_lines.hpp"
 
 #include "log/log.hpp"
 
@@ -16,19 +16,25 @@ const char* history_csv_header() {
 }
 
 namespace {
-std::FILE* open_or_throw(const std::string& path, const char* mode = "w") {
-  std::FILE* f = std::fopen(path.c_str(), mode);
-  if (!f) throw std::runtime_error(path + ": cannot be created (does the run folder exist and is it writable?)");
-  return f;
-}
 
-std::string first_line(const std::string& path) {
-  std::ifstream f(path);
-  std::string line;
-  std::getline(f, line);
-  return line;
-}
+constexpr const char* kIterationsHeader =
+    "# step subiteration time_s residual_abs_m residual_rel decision fluid_residual fluid_iterations "
+    "structure_residual newton_iterations";
+
 }  // namespace
+
+void RunOutputs::check_restart(const std::string& run_dir, int restart_step) {
+  const std::string path = run_dir + "/history.csv";
+  const io::StepLines h = io::scan_to_step(path, restart_step);
+  if (h.header != history_csv_header())
+    throw std::runtime_error(path + ": its header is not that of this coupler's history.csv ('" +
+                             std::string(history_csv_header()) + "'): not the history of a run of this tool");
+  if (h.last_step != restart_step || h.lines_kept != restart_step)
+    throw std::runtime_error(path + ": holds " + std::to_string(h.lines_kept) + " lines up to step " +
+                             std::to_string(h.last_step) + ", a restart from step " + std::to_string(restart_step) +
+                             " needs the lines of steps 1.." + std::to_string(restart_step) +
+                             " (was the history edited, or is this another run's folder?)");
+}
 
 RunOutputs::RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval,
                        int restart_step)
@@ -36,56 +42,44 @@ RunOutputs::RunOutputs(const std::string& run_dir, bool iterations_log, int flus
       progress_path_(run_dir + "/progress.txt"),
       flush_interval_(std::max(1, flush_interval)),
       progress_interval_(std::max(1, progress_interval)) {
+  using Mode = io::LineFile::Mode;
   const std::string iterations_path = run_dir + "/iterations.log";
-  const char* iterations_header =
-      "# step subiteration time_s residual_abs_m residual_rel decision fluid_residual fluid_iterations "
-      "structure_residual newton_iterations\n";
   if (restart_step > 0) {
-    if (first_line(history_path_) != history_csv_header() && std::filesystem::exists(history_path_))
-      throw std::runtime_error(history_path_ + ": its header is not that of this coupler's history.csv ('" +
-                               std::string(history_csv_header()) + "'): not the history of a run of this tool");
-    const TruncationResult h = truncate_to_step(history_path_, restart_step);
-    if (h.last_step != restart_step || h.lines_kept != restart_step)
-      throw std::runtime_error(history_path_ + ": holds " + std::to_string(h.lines_kept) + " lines up to step " +
-                               std::to_string(h.last_step) + ", a restart from step " + std::to_string(restart_step) +
-                               " needs the lines of steps 1.." + std::to_string(restart_step) +
-                               " (was the history edited, or is this another run's folder?)");
+    check_restart(run_dir, restart_step);
+    const io::StepLines h = io::truncate_to_step(history_path_, restart_step);
     log::info("restart: ", history_path_, " cut back to steps 1..", restart_step, " (", h.lines_dropped,
               " later lines dropped)");
-    history_ = open_or_throw(history_path_, "a");
+    history_ = std::make_unique<io::LineFile>(history_path_, Mode::append);
     if (iterations_log) {
       if (std::filesystem::exists(iterations_path)) {
-        const TruncationResult it = truncate_to_step(iterations_path, restart_step);
+        const io::StepLines it = io::truncate_to_step(iterations_path, restart_step);
         log::info("restart: ", iterations_path, " cut back to steps 1..", restart_step, " (", it.lines_dropped,
                   " later lines dropped)");
-        iterations_ = open_or_throw(iterations_path, "a");
+        iterations_ = std::make_unique<io::LineFile>(iterations_path, Mode::append);
       } else {
         log::warn("restart: ", iterations_path, " missing: a new one holds the subiterations from step ",
                   restart_step + 1, " on");
-        iterations_ = open_or_throw(iterations_path);
-        std::fputs(iterations_header, iterations_);
+        iterations_ = std::make_unique<io::LineFile>(iterations_path, Mode::fresh);
+        iterations_->line(kIterationsHeader);
       }
     }
     flush();
     return;
   }
-  history_ = open_or_throw(history_path_);
-  std::fprintf(history_, "%s\n", history_csv_header());
+  history_ = std::make_unique<io::LineFile>(history_path_, Mode::fresh);
+  history_->line(history_csv_header());
   if (iterations_log) {
-    iterations_ = open_or_throw(iterations_path);
-    std::fputs(iterations_header, iterations_);
+    iterations_ = std::make_unique<io::LineFile>(iterations_path, Mode::fresh);
+    iterations_->line(kIterationsHeader);
   }
   flush();
 }
 
-RunOutputs::~RunOutputs() {
-  if (history_) std::fclose(history_);
-  if (iterations_) std::fclose(iterations_);
-}
+RunOutputs::~RunOutputs() = default;
 
 void RunOutputs::flush() {
-  if (history_) std::fflush(history_);
-  if (iterations_) std::fflush(iterations_);
+  if (history_) history_->flush();
+  if (iterations_) iterations_->flush();
 }
 
 void RunOutputs::start_progress(int first_step, int last_step, std::function<double()> wall_s) {
@@ -96,15 +90,19 @@ void RunOutputs::start_progress(int first_step, int last_step, std::function<dou
 
 void RunOutputs::on_subiteration(const SubiterationRecord& r) {
   if (!iterations_) return;
-  std::fprintf(iterations_, "%d %d %.17g %.17g %.17g %s %.17g %d %.17g %d\n", r.step, r.subiteration, r.time_s,
-               r.norms.absolute_rms, r.norms.relative, to_string(r.decision), r.fluid_residual, r.fluid_iterations,
-               r.structure_residual, r.newton_iterations);
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%d %d %.17g %.17g %.17g %s %.17g %d %.17g %d", r.step, r.subiteration, r.time_s,
+                r.norms.absolute_rms, r.norms.relative, to_string(r.decision), r.fluid_residual, r.fluid_iterations,
+                r.structure_residual, r.newton_iterations);
+  iterations_->line(buf);
 }
 
 void RunOutputs::on_step(const StepRecord& r) {
-  std::fprintf(history_, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%.17g,%d\n", r.step, r.time_s,
-               r.tip_displacement_m.x(), r.tip_displacement_m.y(), r.tip_displacement_m.z(), r.subiterations,
-               r.converged ? 1 : 0, r.norms.absolute_rms, r.norms.relative, r.fluid_residual, r.newton_iterations);
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%.17g,%d", r.step, r.time_s,
+                r.tip_displacement_m.x(), r.tip_displacement_m.y(), r.tip_displacement_m.z(), r.subiterations,
+                r.converged ? 1 : 0, r.norms.absolute_rms, r.norms.relative, r.fluid_residual, r.newton_iterations);
+  history_->line(buf);
   if (r.step % flush_interval_ == 0) flush();
   if (!r.converged)
     log::warn("step ", r.step, ": not converged after ", r.subiterations, " subiterations (|r|_rms ",

@@ -14,15 +14,18 @@
 //                 as one updating line on an interactive terminal.
 // The progress line (the same text, then time, TE tip, subiterations and residuals) is logged
 // every `progress_interval` steps, at every step that did not converge, and at the last step.
-// On a restart from step k (restart_step > 0) both files are cut back to steps <= k
-// (history_truncation.hpp) and appended to; history.csv must then hold exactly steps up to k.
-#include <cstdio>
+// history.csv and iterations.log grow by whole lines (io/line_file.hpp), so that a killed
+// coupler leaves no line cut off. On a restart from step k (restart_step > 0) both files are cut
+// back to steps <= k (io/step_lines.hpp) and appended to; history.csv must then hold exactly
+// steps up to k.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 
 #include "coupler_node/loop/coupling_loop.hpp"
 #include "coupler_node/loop/progress_meter.hpp"
+#include "io/line_file.hpp"
 
 namespace aero::coupler {
 
@@ -35,6 +38,10 @@ class RunOutputs final : public LoopObserver {
   RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval,
              int restart_step = 0);
   ~RunOutputs() override;
+  /// What the constructor's restart would refuse, found without changing any file: throws
+  /// std::runtime_error naming history.csv when it is missing, has another header, or does not
+  /// hold exactly the lines of steps 1..restart_step.
+  static void check_restart(const std::string& run_dir, int restart_step);
   RunOutputs(const RunOutputs&) = delete;
   RunOutputs& operator=(const RunOutputs&) = delete;
 
@@ -51,8 +58,7 @@ class RunOutputs final : public LoopObserver {
 
  private:
   std::string history_path_, progress_path_;
-  std::FILE* history_ = nullptr;
-  std::FILE* iterations_ = nullptr;
+  std::unique_ptr<io::LineFile> history_, iterations_;
   int flush_interval_, progress_interval_;
   std::optional<ProgressMeter> meter_;
   int last_step_ = 0;

@@ -1,11 +1,11 @@
 #include "coupler_node/loop/timing_outputs.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
-#include <stdexcept>
 
-#include "coupler_node/loop/history_truncation.hpp"
 #include "coupler_node/loop/json_object.hpp"
+#include "io/step_lines.hpp"
 
 namespace aero::coupler {
 
@@ -17,26 +17,27 @@ std::string timing_csv_header() {
 
 TimingCsv::TimingCsv(const std::string& run_dir, int restart_step) : path_(run_dir + "/timing.csv") {
   const bool append = restart_step > 0 && std::filesystem::exists(path_);
-  if (append) truncate_to_step(path_, restart_step);
-  file_ = std::fopen(path_.c_str(), append ? "a" : "w");
-  if (!file_) throw std::runtime_error(path_ + ": cannot be created (does the run folder exist and is it writable?)");
-  if (!append) std::fprintf(file_, "%s\n", timing_csv_header().c_str());
+  if (append) io::truncate_to_step(path_, restart_step);
+  file_ = std::make_unique<io::LineFile>(path_, append ? io::LineFile::Mode::append : io::LineFile::Mode::fresh);
+  if (!append) file_->line(timing_csv_header());
   flush();
 }
 
-TimingCsv::~TimingCsv() {
-  if (file_) std::fclose(file_);
-}
+TimingCsv::~TimingCsv() = default;
 
 void TimingCsv::write(const StepTimingRow& r) {
-  std::fprintf(file_, "%d,%.6g", r.step, r.wall_s);
-  for (const TimingColumn& c : timing_columns()) std::fprintf(file_, ",%.6g", r.*c.seconds);
-  std::fprintf(file_, ",%d,%d,%d\n", r.subiterations, r.newton_iterations, r.factorizations);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%d,%.6g", r.step, r.wall_s);
+  std::string line = buf;
+  for (const TimingColumn& c : timing_columns()) {
+    std::snprintf(buf, sizeof buf, ",%.6g", r.*c.seconds);
+    line += buf;
+  }
+  std::snprintf(buf, sizeof buf, ",%d,%d,%d", r.subiterations, r.newton_iterations, r.factorizations);
+  file_->line(line + buf);
 }
 
-void TimingCsv::flush() {
-  if (file_) std::fflush(file_);
-}
+void TimingCsv::flush() { file_->flush(); }
 
 std::string timing_summary_json(const StepTimingRow& sum, int rows) {
   const double n = std::max(rows, 1);

@@ -5,30 +5,33 @@
 //   summary.json member "timing" (timing_summary_json): the mean per step [s] and its share of
 //                the step [%] of every column over the steps after the first of this launch,
 //                with the counts per step and per subiteration
-// On a restart from step k the lines of steps <= k are kept and the new ones appended.
-#include <cstdio>
+// On a restart from step k the lines of steps <= k are kept and the new ones appended
+// (io/step_lines.hpp); lines go out whole (io/line_file.hpp).
+#include <memory>
 #include <string>
 
 #include "coupler_node/loop/step_timing.hpp"
+#include "io/line_file.hpp"
 
 namespace aero::coupler {
 
 class TimingCsv {
  public:
   /// Creates run_dir/timing.csv (restart_step > 0: keeps its lines of steps <= restart_step, or
-  /// starts a new one when it is missing). Throws std::runtime_error naming the file.
+  /// starts a new one when it is missing). Throws io::FileError naming the file.
   TimingCsv(const std::string& run_dir, int restart_step = 0);
   ~TimingCsv();
   TimingCsv(const TimingCsv&) = delete;
   TimingCsv& operator=(const TimingCsv&) = delete;
 
   void write(const StepTimingRow& row);
+  /// Writes the pending lines. Throws io::FileError (the file then ends with a whole line).
   void flush();
   [[nodiscard]] const std::string& path() const { return path_; }
 
  private:
   std::string path_;
-  std::FILE* file_ = nullptr;
+  std::unique_ptr<io::LineFile> file_;
 };
 
 /// The header line of timing.csv (without the newline).

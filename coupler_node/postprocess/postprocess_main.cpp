@@ -13,6 +13,7 @@
 #include <string>
 
 #include "coupler_node/loop/json_object.hpp"
+#include "io/atomic_file.hpp"
 #include "coupler_node/postprocess/response_report.hpp"
 
 namespace {
@@ -86,7 +87,7 @@ int main(int argc, char** argv) {
       std::snprintf(buf, sizeof buf, "%.17g,%.17g,%d\n", p.time_s, p.value, p.upper ? 1 : 0);
       env += buf;
     }
-    write_file_atomic(dir + "/envelope.csv", env);
+    aero::io::write_file_atomic(dir + "/envelope.csv", env);
 
     const std::string summary = dir + "/summary.json";
     JsonObject old = std::filesystem::exists(summary) ? JsonObject::read(summary) : JsonObject{};
@@ -97,7 +98,7 @@ int main(int argc, char** argv) {
       if (key != "verdict" && key != "postprocess") j.set_raw(key, value);
     j.set_raw("postprocess", report_json(r));
     j.write_atomic(summary);
-    write_file_atomic(dir + "/response.csv", report_csv(r));
+    aero::io::write_file_atomic(dir + "/response.csv", report_csv(r));
 
     // Title and labels of the plots (scripts/postprocess.sh loads them).
     const std::string case_name = string_member(old, "case"), model = string_member(old, "structure_model");
@@ -124,7 +125,7 @@ int main(int argc, char** argv) {
       std::snprintf(buf, sizeof buf, "lco_amplitude = %.9g\nlco_mean = %.9g\n", r.lco.amplitude, r.lco.mean);
       gp += buf;
     }
-    write_file_atomic(dir + "/plot_labels.gp", gp);
+    aero::io::write_file_atomic(dir + "/plot_labels.gp", gp);
 
     std::printf("%s\n", r.verdict.c_str());
     std::printf("  %s: %zu samples of %s\n", h.path.c_str(), h.rows(), r.signal.c_str());

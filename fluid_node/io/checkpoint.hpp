@@ -1,13 +1,12 @@
 #pragma once
-// Checkpoint file of the fluid node's committed state (deforming_flow.hpp: U^n, U^{n-1}, x^n,
-// x^{n-1}, the previous-level flag, step, time, dt), binary, little-endian host order:
-//   "AEFLCKP2" (8 bytes), int32 ni nj nk, int64 step, float64 time dt, int32 have_previous,
-//   float64 mach alpha_deg, char[16] config hash, char[16] steady-flow hash (CheckpointInfo),
-//   then float64 arrays U^n (5/node), U^{n-1} (5/node), x^n (3/node), x^{n-1} (3/node),
-//   and the trailing magic "AEFLEND1". Version 1 ("AEFLCKP1": no mach .. hashes) is still read,
-//   with an empty CheckpointInfo. Non-dimensional values (root chord, free-stream density
-//   and velocity). Written atomically (temporary file, then rename), so a restart never reads a
-//   half-written checkpoint.
+// The fluid node's files of a committed state (deforming_flow.hpp: U^n, U^{n-1}, x^n, x^{n-1},
+// the previous-level flag, step, time, dt): checkpoints (kind "fluid_checkpoint") and the steady
+// start (steady_flow.bin, kind "fluid_steady_flow", step 0). Record files (io/record_file.hpp:
+// checksummed, written atomically with fsync); records:
+//   ni nj nk step have_previous (int64), time dt mach alpha_deg (float64),
+//   config_hash steady_flow_hash (text, 16 hex digits or ""),
+//   U_n U_nm1 (5 a node), x_n x_nm1 (3 a node) (float64 arrays).
+// Non-dimensional values (root chord, free-stream density and velocity).
 #include <array>
 #include <string>
 
@@ -21,14 +20,16 @@ struct CheckpointInfo {
   double alpha_deg = 0.0;
   std::string config_hash;       ///< 16 hex digits (e.g. fluid::restart_hash), "" = none
   std::string steady_flow_hash;  ///< 16 hex digits (fluid::steady_flow_hash), "" = none
-  bool present = false;          ///< false when read from a version-1 file
 };
 
+enum class StateFile { checkpoint, steady_flow };
+
 void write_checkpoint(const std::string& path, const std::array<int, 3>& n, const CommittedState& s,
-                      const CheckpointInfo& info = {});
-/// Reads a checkpoint for a grid of `n` nodes; `info` (if given) gets the file's CheckpointInfo.
-/// Throws std::runtime_error naming the file and the problem (missing, not a checkpoint, other
-/// grid size, truncated).
-CommittedState read_checkpoint(const std::string& path, const std::array<int, 3>& n, CheckpointInfo* info = nullptr);
+                      const CheckpointInfo& info = {}, StateFile kind = StateFile::checkpoint);
+/// Reads a state file of `kind` for a grid of `n` nodes; `info` (if given) gets its
+/// CheckpointInfo. Throws aero::io::FileError naming the file and the problem (missing, not a
+/// fluid file of that kind, damaged or edited (checksum), old format, other grid size).
+CommittedState read_checkpoint(const std::string& path, const std::array<int, 3>& n, CheckpointInfo* info = nullptr,
+                               StateFile kind = StateFile::checkpoint);
 
 }  // namespace aero::fluid::io

@@ -3,12 +3,12 @@
 #include <cmath>
 #include <iomanip>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace aero::fluid::io {
 
 void write_json_numbers(const std::string& path, const std::vector<std::pair<std::string, double>>& values) {
-  write_atomically(path, [&](std::ostream& o) {
+  ::aero::io::write_file_atomic(path, [&](std::ostream& o) {
     o << "{" << std::setprecision(12);
     for (std::size_t q = 0; q < values.size(); ++q) {
       o << (q ? ", " : "") << '"' << values[q].first << "\": ";

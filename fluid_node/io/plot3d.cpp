@@ -9,7 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace aero::fluid::io {
 namespace {
@@ -106,7 +106,7 @@ void write_plot3d(const std::string& path, const Plot3dGrid& g, Plot3dForm form)
   const std::size_t np = static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1]) * static_cast<std::size_t>(g.n[2]);
   if (g.xyz.size() != 3 * np) throw std::invalid_argument("write_plot3d: coordinate count does not match the sizes");
   if (form == Plot3dForm::formatted) {
-    write_atomically(path, [&](std::ostream& o) {
+    ::aero::io::write_file_atomic(path, [&](std::ostream& o) {
       o << g.n[0] << ' ' << g.n[1] << ' ' << g.n[2] << '\n' << std::setprecision(17);
       for (int c = 0; c < 3; ++c)
         for (std::size_t p = 0; p < np; ++p) o << g.xyz[3 * p + static_cast<std::size_t>(c)] << (p % 4 == 3 ? '\n' : ' ');
@@ -114,7 +114,7 @@ void write_plot3d(const std::string& path, const Plot3dGrid& g, Plot3dForm form)
     });
     return;
   }
-  write_atomically(path, [&](std::ostream& o) {
+  ::aero::io::write_file_atomic(path, [&](std::ostream& o) {
     auto i32 = [&](std::int32_t v) { o.write(reinterpret_cast<const char*>(&v), 4); };
     i32(12);
     i32(g.n[0]); i32(g.n[1]); i32(g.n[2]);
@@ -124,7 +124,7 @@ void write_plot3d(const std::string& path, const Plot3dGrid& g, Plot3dForm form)
     for (int c = 0; c < 3; ++c)
       for (std::size_t p = 0; p < np; ++p) o.write(reinterpret_cast<const char*>(&g.xyz[3 * p + static_cast<std::size_t>(c)]), 8);
     i32(bytes);
-  }, true);
+  });
 }
 
 }  // namespace aero::fluid::io

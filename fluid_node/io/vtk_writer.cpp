@@ -3,7 +3,7 @@
 #include <iomanip>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace aero::fluid::io {
 
@@ -14,7 +14,7 @@ void write_vts(const std::string& path, const std::array<int, 3>& n, const std::
   for (const auto& f : fields)
     if (f.data.size() != static_cast<std::size_t>(f.ncomp) * np)
       throw std::invalid_argument("write_vts: field '" + f.name + "' has the wrong size");
-  write_atomically(path, [&](std::ostream& o) {
+  ::aero::io::write_file_atomic(path, [&](std::ostream& o) {
     const std::string ext = "0 " + std::to_string(n[0] - 1) + " 0 " + std::to_string(n[1] - 1) + " 0 " + std::to_string(n[2] - 1);
     o << "<?xml version=\"1.0\"?>\n<VTKFile type=\"StructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       << "<StructuredGrid WholeExtent=\"" << ext << "\">\n<Piece Extent=\"" << ext << "\">\n<PointData>\n";

@@ -1,8 +1,5 @@
 #include "newmark.hpp"
 
-#include <cstdint>
-#include <filesystem>
-#include <fstream>
 #include <stdexcept>
 
 namespace aero::structure {
@@ -83,64 +80,6 @@ double NewmarkIntegrator::kinetic_energy(const DynamicState& d) const { return 0
 double NewmarkIntegrator::strain_energy(const DynamicState& d) const {
   Eigen::VectorXd f(model_.n_free());
   return model_.internal_force(d.s, f, nullptr);
-}
-
-namespace {
-constexpr std::uint64_t kMagic = 0x31504B4348535452ULL;  // "RTSHCKP1"
-}
-
-void write_checkpoint(const std::string& path, const DynamicState& d) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw std::runtime_error("cannot write the checkpoint " + tmp);
-    auto put = [&](const void* p, std::size_t n) { f.write(static_cast<const char*>(p), static_cast<std::streamsize>(n)); };
-    const std::int64_t nq = d.s.q.size(), nr = static_cast<std::int64_t>(d.s.R.size()), nv = d.v.size();
-    put(&kMagic, 8);
-    put(&nq, 8);
-    put(&nr, 8);
-    put(&nv, 8);
-    put(&d.step, sizeof d.step);
-    put(&d.time_s, 8);
-    put(d.s.q.data(), 8 * nq);
-    for (const auto& R : d.s.R) put(R.data(), 72);
-    put(d.v.data(), 8 * nv);
-    put(d.a.data(), 8 * nv);
-    if (!f) throw std::runtime_error("error writing the checkpoint " + tmp);
-  }
-  std::filesystem::rename(tmp, path);
-}
-
-DynamicState read_checkpoint(const std::string& path, int n_nodes, int n_free) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("cannot read the checkpoint " + path + ": no such file or not readable");
-  auto get = [&](void* p, std::size_t n) {
-    f.read(static_cast<char*>(p), static_cast<std::streamsize>(n));
-    if (!f) throw std::runtime_error("the checkpoint " + path + " is truncated");
-  };
-  std::uint64_t magic;
-  std::int64_t nq, nr, nv;
-  get(&magic, 8);
-  if (magic != kMagic) throw std::runtime_error(path + " is not a structure checkpoint");
-  get(&nq, 8);
-  get(&nr, 8);
-  get(&nv, 8);
-  if (nq != 6 * n_nodes || nr != n_nodes || nv != n_free)
-    throw std::runtime_error("the checkpoint " + path + " is of a model with " + std::to_string(nr) + " nodes and " +
-                             std::to_string(nv) + " free DOFs, this one has " + std::to_string(n_nodes) + " and " +
-                             std::to_string(n_free));
-  DynamicState d;
-  get(&d.step, sizeof d.step);
-  get(&d.time_s, 8);
-  d.s.q.resize(nq);
-  get(d.s.q.data(), 8 * nq);
-  d.s.R.resize(nr);
-  for (auto& R : d.s.R) get(R.data(), 72);
-  d.v.resize(nv);
-  d.a.resize(nv);
-  get(d.v.data(), 8 * nv);
-  get(d.a.data(), 8 * nv);
-  return d;
 }
 
 }  // namespace aero::structure

@@ -59,10 +59,4 @@ class NewmarkIntegrator {
   NewtonSolver newton_;
 };
 
-/// Checkpoint: writes the state exactly (binary doubles; rotation matrices included) to `path`
-/// (through PATH.tmp and a rename); read_checkpoint throws std::runtime_error naming the file when
-/// it is missing, truncated or of another model size.
-void write_checkpoint(const std::string& path, const DynamicState& d);
-DynamicState read_checkpoint(const std::string& path, int n_nodes, int n_free);
-
 }  // namespace aero::structure

@@ -33,8 +33,12 @@ StepStatus StructuralStepper::subiterate(double dt_s, const Eigen::VectorXd& p) 
 
 void StructuralStepper::commit() { committed_ = trial_; }
 
-void StructuralStepper::restart(const std::string& path) {
-  committed_ = read_checkpoint(path, model_.base().mesh().n_nodes(), model_.n_free());
+void StructuralStepper::restore(const DynamicState& d) {
+  const int n = model_.base().mesh().n_nodes();
+  if (d.s.q.size() != 6 * n || static_cast<int>(d.s.R.size()) != n || d.v.size() != model_.n_free() ||
+      d.a.size() != model_.n_free())
+    throw std::invalid_argument("StructuralStepper::restore: a state of another model size");
+  committed_ = d;
   trial_ = committed_;
 }
 

@@ -5,7 +5,8 @@
 //                      mesh nodes [Pa] (following the surface); any number of times per step,
 //                      identical answers for identical loads
 //   commit()           the last subiteration's state becomes the committed state
-//   checkpoint/restart the committed state to/from a file, exactly
+//   committed()/restore(d)  the committed state, to be saved and restored exactly (the node
+//                      writes it to its checkpoint file; the core does no file I/O)
 // Throws std::runtime_error when Newton fails or the solution is not finite (the bus node then
 // reports the failure and the coupler aborts).
 #include <string>
@@ -32,8 +33,9 @@ class StructuralStepper {
 
   StepStatus subiterate(double dt_s, const Eigen::VectorXd& pressure_jump_pa);
   void commit();
-  void checkpoint(const std::string& path) const { write_checkpoint(path, committed_); }
-  void restart(const std::string& path);
+  /// Makes `d` (a committed state of this model, e.g. read from a checkpoint) the committed state.
+  /// Throws std::invalid_argument when its sizes are not this model's.
+  void restore(const DynamicState& d);
 
   /// Node displacements (3 a node, global) [m] and rotation vectors (3 a node) [rad] of the last
   /// subiteration (or of the committed state before any).

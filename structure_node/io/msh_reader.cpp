@@ -7,7 +7,7 @@
 
 #include <Eigen/Geometry>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace aero::structure::io {
 
@@ -177,7 +177,7 @@ void write_msh(const std::string& path, const ShellMesh& mesh) {
     o << e + 1 << " " << q[0] + 1 << " " << q[1] + 1 << " " << q[2] + 1 << " " << q[3] + 1 << "\n";
   }
   o << "$EndElements\n";
-  write_file_atomically(path, o.str());
+  ::aero::io::write_file_atomic(path, o.str());
 }
 
 }  // namespace aero::structure::io

@@ -4,7 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "atomic_file.hpp"
+#include "io/atomic_file.hpp"
 
 namespace aero::structure::io {
 
@@ -54,7 +54,7 @@ void write_vtu(const std::string& path, const ShellMesh& mesh, const std::vector
   o << "\n        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
   for (int e = 0; e < mesh.n_elements(); ++e) o << 9 << ((e + 1) % 24 == 0 ? '\n' : ' ');  // VTK_QUAD
   o << "\n        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  write_file_atomically(path, o.str());
+  ::aero::io::write_file_atomic(path, o.str());
 }
 
 }  // namespace aero::structure::io

@@ -10,9 +10,9 @@
 // With --memory b (structure, default 0) the structure keeps its committed state:
 //   u_z^{n+1} = c p_s + b u_z^n,
 // so that a restart is only right when the node reloads the committed u_z^n of the step.
-// CHECKPOINT(n) writes <run_dir>/checkpoints/<node>_step_<n, 6 digits>.bin (PATH.part + rename):
-//   "AEROSTD1" | config hash (16 hex digits) | i64 step | u64 n | n f64 (committed u_z per node,
-//   the fluid's last committed pressure jumps)
+// CHECKPOINT(n) writes <run_dir>/checkpoints/<node>_step_<n, 6 digits>.bin, a record file
+// (io/record_file.hpp) of kind "standin_checkpoint": config_hash, step, state (committed u_z per
+// node, the fluid's last committed pressure jumps)
 // RESTART(k) reads it back, and answers FAILED naming the file when it is missing or was
 // written for another case (hash), step or size.
 // Faults, for the fault tests: --nan-at-step N (fluid) makes the pressure at the middle point NaN
@@ -34,6 +34,7 @@
 #include <thread>
 
 #include "cli/node_main.hpp"
+#include "io/record_file.hpp"
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
 #include "support/transport_check.hpp"
@@ -51,42 +52,22 @@ std::string checkpoint_file(const std::string& run_dir, const std::string& node,
 
 void write_checkpoint(const std::string& path, const std::string& hash, std::int64_t step,
                       const std::vector<double>& state) {
-  std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-  const std::string part = path + ".part";
-  {
-    std::ofstream f(part, std::ios::binary | std::ios::trunc);
-    const std::uint64_t n = state.size();
-    f.write("AEROSTD1", 8);
-    f.write(hash.data(), 16);
-    f.write(reinterpret_cast<const char*>(&step), sizeof step);
-    f.write(reinterpret_cast<const char*>(&n), sizeof n);
-    f.write(reinterpret_cast<const char*>(state.data()), static_cast<std::streamsize>(n * sizeof(double)));
-    if (!f.flush()) throw std::runtime_error("cannot write the checkpoint " + part);
-  }
-  std::filesystem::rename(part, path);
+  aero::io::RecordWriter w(path, "standin_checkpoint");
+  w.put_text("config_hash", hash);
+  w.put("step", step);
+  w.put_array("state", state);
+  w.commit();
 }
 
 std::vector<double> read_checkpoint(const std::string& path, const std::string& hash, std::int64_t step,
                                     std::size_t n) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw std::runtime_error("RESTART from step " + std::to_string(step) + ": the checkpoint " + path +
-                                   " does not exist (restart from a checkpointed step of this run folder)");
-  const std::string b(std::istreambuf_iterator<char>(f), {});
-  const std::size_t head = 8 + 16 + 8 + 8;
-  if (b.size() < head || b.compare(0, 8, "AEROSTD1") != 0) throw std::runtime_error(path + ": not a stand-in checkpoint");
-  if (b.compare(8, 16, hash) != 0)
-    throw std::runtime_error(path + " was written with case configuration hash " + b.substr(8, 16) +
-                             ", this run has " + hash);
-  std::int64_t s = 0;
-  std::uint64_t m = 0;
-  std::memcpy(&s, b.data() + 24, 8);
-  std::memcpy(&m, b.data() + 32, 8);
-  if (s != step || m != n || b.size() != head + n * sizeof(double))
-    throw std::runtime_error(path + ": step " + std::to_string(s) + " with " + std::to_string(m) +
-                             " values, expected step " + std::to_string(step) + " with " + std::to_string(n));
-  std::vector<double> v(n);
-  std::memcpy(v.data(), b.data() + head, n * sizeof(double));
-  return v;
+  const auto f = aero::io::RecordFile::read(path, "standin_checkpoint",
+                                            "restart from a checkpointed step of this run folder");
+  if (f.text("config_hash") != hash)
+    f.fail("written with case configuration hash " + f.text("config_hash") + ", this run has " + hash);
+  if (f.integer("step") != step)
+    f.fail("step " + std::to_string(f.integer("step")) + ", expected step " + std::to_string(step));
+  return f.reals("state", static_cast<long long>(n));
 }
 
 int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {

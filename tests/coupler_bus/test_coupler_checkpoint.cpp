@@ -1,7 +1,8 @@
-// The coupler's restart files (coupler_node/loop/coupler_checkpoint.hpp, history_truncation.hpp):
-// a state written and read back bitwise, and each refusal with its clear message (missing file
-// with the steps present, another configuration hash, another mesh size, a cut-off file); the
-// run folder's per-step files cut back to the restart step. Reference: the values written.
+// The coupler's restart files (coupler_node/loop/coupler_checkpoint.hpp, run_outputs.hpp): a
+// state written and read back bitwise, and each refusal with its clear message (missing file
+// with the steps present, another configuration hash, another mesh size, a cut-off, damaged or
+// old-format file, a node's checkpoint damaged); history.csv checked before it is cut back.
+// Reference: the values written. (The record format itself: tests/common/test_io.cpp.)
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -11,8 +12,8 @@
 #include <unistd.h>
 
 #include "coupler_node/loop/coupler_checkpoint.hpp"
-#include "coupler_node/loop/history_truncation.hpp"
 #include "coupler_node/loop/run_outputs.hpp"
+#include "io/record_file.hpp"
 
 using namespace aero::coupler;
 namespace fs = std::filesystem;
@@ -69,7 +70,7 @@ TEST(CouplerCheckpoint, StateRoundTripsBitwise) {
   EXPECT_EQ(path, (d / "checkpoints" / "coupler_node_step_000020.bin").string());
   const CouplingLoopState s = sample_state(9);
   write_coupler_checkpoint(path, kHash, s);
-  EXPECT_FALSE(fs::exists(path + ".part"));
+  for (const auto& e : fs::directory_iterator(d / "checkpoints")) EXPECT_EQ(e.path(), fs::path(path)) << "left behind";
   const CouplingLoopState r = read_coupler_checkpoint(path, kHash, 20, 9);
   EXPECT_EQ(r.step, 20);
   EXPECT_EQ(r.acceleration, AccelerationKind::kIqnIls);
@@ -120,29 +121,57 @@ TEST(CouplerCheckpoint, RefusalsNameTheFileAndWhatIsWrong) {
 
   fs::resize_file(copy, fs::file_size(copy) - 5);
   m = message_of([&] { (void)read_coupler_checkpoint(copy, kHash, 20, 6); });
-  EXPECT_NE(m.find(copy + ": cut off while reading the end mark"), std::string::npos) << m;
+  EXPECT_NE(m.find(copy + ": cut off or damaged"), std::string::npos) << m;
+
+  // One edited value (Aitken's omega, a double in the middle of the file): the checksum refuses it.
+  fs::remove(copy);
+  fs::copy_file(p20, copy);
+  {
+    std::string b = slurp(copy);
+    const double omega = s.aitken_omega;
+    const auto at = b.find(std::string(reinterpret_cast<const char*>(&omega), 8));
+    ASSERT_NE(at, std::string::npos);
+    b[at + 3] ^= 0x10;
+    std::ofstream(copy, std::ios::binary | std::ios::trunc) << b;
+  }
+  m = message_of([&] { (void)read_coupler_checkpoint(copy, kHash, 20, 6); });
+  EXPECT_NE(m.find(copy + ": checksum mismatch"), std::string::npos) << m;
+  EXPECT_NE(m.find("restart from another checkpoint step"), std::string::npos) << m;
+
+  // A checkpoint of the format before record files: refused, saying how to get a new one.
+  std::ofstream(copy, std::ios::binary | std::ios::trunc) << "AEROCPL1" << std::string(200, '\0') << "END.CPL1";
+  m = message_of([&] { (void)read_coupler_checkpoint(copy, kHash, 20, 6); });
+  EXPECT_NE(m.find(copy + ": a coupler checkpoint in the format of an earlier version"), std::string::npos) << m;
+  EXPECT_NE(m.find("Regenerate it"), std::string::npos) << m;
   fs::remove_all(d);
 }
 
-TEST(HistoryTruncation, KeepsHeadersAndStepsUpToTheRestartStep) {
-  const fs::path d = fresh_dir("truncate");
-  {
-    std::ofstream h(d / "history.csv");
-    h << "step,time_s,x\n1,0.1,5\n2,0.2,6\n3,0.3,7\n10,1.0,8\n";
-    std::ofstream it(d / "iterations.log");
-    it << "# step subiteration\n1 1 a\n1 2 b\n2 1 c\n3 1 d\n3 2 e\n";
+TEST(CouplerCheckpoint, TheNodesCheckpointsAreCheckedBeforeARestartChangesAnything) {
+  const fs::path d = fresh_dir("set");
+  CouplingLoopState s = sample_state(6);
+  s.step = 10;
+  write_coupler_checkpoint(checkpoint_path(d.string(), "coupler_node", 10), kHash, s);
+  // Stand-ins for the nodes' files: record files of a checkpoint kind with the step.
+  for (const char* node : {"fluid_node", "structure_node"}) {
+    aero::io::RecordWriter w(checkpoint_path(d.string(), node, 10), std::string(node) + "_checkpoint");
+    w.put("step", std::int64_t{10});
+    w.put_array("state", std::vector<double>(100, 0.25));
+    w.commit();
   }
-  TruncationResult r = truncate_to_step((d / "history.csv").string(), 2);
-  EXPECT_EQ(r.lines_kept, 2);
-  EXPECT_EQ(r.lines_dropped, 2);
-  EXPECT_EQ(r.last_step, 2);
-  EXPECT_EQ(slurp(d / "history.csv"), "step,time_s,x\n1,0.1,5\n2,0.2,6\n");
-  r = truncate_to_step((d / "iterations.log").string(), 2);
-  EXPECT_EQ(r.lines_kept, 3);
-  EXPECT_EQ(slurp(d / "iterations.log"), "# step subiteration\n1 1 a\n1 2 b\n2 1 c\n");
-  EXPECT_FALSE(fs::exists(d / "history.csv.part"));
-  const std::string m = message_of([&] { (void)truncate_to_step((d / "nothing.csv").string(), 2); });
-  EXPECT_NE(m.find("nothing.csv: not found"), std::string::npos) << m;
+  EXPECT_EQ(message_of([&] { check_checkpoint_set(d.string(), {"fluid_node", "structure_node"}, 10); }),
+            "(no exception)");
+  const std::string fluid = checkpoint_path(d.string(), "fluid_node", 10);
+  std::string b = slurp(fluid);
+  b[b.size() / 2] ^= 0x01;  // one flipped bit in the state
+  std::ofstream(fluid, std::ios::binary | std::ios::trunc) << b;
+  std::string m = message_of([&] { check_checkpoint_set(d.string(), {"fluid_node", "structure_node"}, 10); });
+  EXPECT_EQ(m.rfind(fluid + ": checksum mismatch", 0), 0u) << m;
+  fs::remove(checkpoint_path(d.string(), "structure_node", 10));
+  m = message_of([&] { check_checkpoint_set(d.string(), {"structure_node"}, 10); });
+  EXPECT_NE(m.find("the structure_node checkpoint " + checkpoint_path(d.string(), "structure_node", 10) +
+                   " does not exist"),
+            std::string::npos)
+      << m;
   fs::remove_all(d);
 }
 
@@ -152,25 +181,16 @@ TEST(HistoryTruncation, RunOutputsOnRestartRefuseAHistoryThatEndsBeforeTheStep) 
     std::ofstream h(d / "history.csv");
     h << history_csv_header() << "\n1,0.1,0,0,0,1,1,0,0,0,1\n2,0.2,0,0,0,1,1,0,0,0,1\n";
   }
-  const std::string m = message_of([&] { RunOutputs o(d.string(), true, 1, 1, 5); });
+  const std::string before = slurp(d / "history.csv");
+  std::string m = message_of([&] { RunOutputs::check_restart(d.string(), 5); });
   EXPECT_NE(m.find("holds 2 lines up to step 2, a restart from step 5 needs the lines of steps 1..5"),
             std::string::npos)
       << m;
+  m = message_of([&] { RunOutputs o(d.string(), true, 1, 1, 5); });
+  EXPECT_NE(m.find("holds 2 lines up to step 2"), std::string::npos) << m;
+  EXPECT_EQ(slurp(d / "history.csv"), before) << "a refused restart leaves history.csv as it was";
   { RunOutputs o(d.string(), true, 1, 1, 1); }  // cut to step 1; iterations.log missing: a new one
   EXPECT_EQ(slurp(d / "history.csv"), std::string(history_csv_header()) + "\n1,0.1,0,0,0,1,1,0,0,0,1\n");
   EXPECT_TRUE(fs::exists(d / "iterations.log"));
-  fs::remove_all(d);
-}
-
-TEST(HistoryTruncation, DropsALineCutOffByAKill) {
-  const fs::path d = fresh_dir("torn");
-  {
-    std::ofstream h(d / "history.csv");
-    h << "step,x\n1,5\n2,6\n3,7\n1";  // "1" of "14,..." written when the node was killed
-  }
-  const TruncationResult r = truncate_to_step((d / "history.csv").string(), 3);
-  EXPECT_EQ(r.lines_kept, 3);
-  EXPECT_EQ(r.lines_dropped, 1);
-  EXPECT_EQ(slurp(d / "history.csv"), "step,x\n1,5\n2,6\n3,7\n");
   fs::remove_all(d);
 }

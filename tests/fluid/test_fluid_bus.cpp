@@ -17,6 +17,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <memory>
 #include <numbers>
@@ -441,6 +442,28 @@ TEST(FluidNodeCoupledMode, SteadyStartFileGivesTheSameFirstStep) {
       EXPECT_NE(m.find("27 x 19 x 21"), std::string::npos) << m;
     }
     EXPECT_NE(run.wait(), 0);
+  }
+  // An edited density (one byte of the file's state): refused by the checksum, naming the file,
+  // before anything is written.
+  {
+    const fs::path edited = dir / "edited_steady_flow.bin";
+    {
+      std::ifstream in(dir / "a" / "steady_flow.bin", std::ios::binary);
+      std::string b((std::istreambuf_iterator<char>(in)), {});
+      b[b.size() / 3] = static_cast<char>(b[b.size() / 3] ^ 0x04);
+      std::ofstream(edited, std::ios::binary | std::ios::trunc) << b;
+    }
+    FluidRun run(185, dir / "f", small_case({"fluid.steady_start_file=\"" + edited.string() + "\""}));
+    try {
+      run.init();
+      ADD_FAILURE() << "an edited steady flow was accepted";
+    } catch (const TransportError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(edited.string() + ": checksum mismatch"), std::string::npos) << m;
+      EXPECT_NE(m.find("leave [fluid] steady_start_file empty"), std::string::npos) << m;
+    }
+    EXPECT_NE(run.wait(), 0);
+    EXPECT_FALSE(fs::exists(dir / "f" / "fluid_history.csv"));
   }
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }

@@ -14,6 +14,8 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 
@@ -272,7 +274,7 @@ TEST(StructureNodeCoupledBus, MatchesInProcessStepperRepeatsExactlyAndRestartsFr
     // Another case configuration (hash) must not restart from that checkpoint.
     ScriptedCoupler c(192, dir, case_sets({"structure.rayleigh_alpha_per_s=1.0"}), "other_hash");
     const std::string msg = failure_of([&] { c.restart(3); });
-    EXPECT_NE(msg.find("structure_node_step_000003.bin was written with case configuration hash"), std::string::npos)
+    EXPECT_NE(msg.find("structure_node_step_000003.bin: written with case configuration hash"), std::string::npos)
         << msg;
     EXPECT_NE(c.wait(), 0) << c.log();
   }
@@ -357,8 +359,8 @@ TEST(StructureNodeCoupledBus, FirstBendingModeInitialVelocity) {
   fs::remove_all(dir);
 }
 
-// The checkpoint file's checks, in process (no DDS): the trailer's hash, model and step, a
-// missing or truncated file, and the exact restore.
+// The checkpoint file's checks, in process (no DDS): hash, model and step, a missing, cut-off
+// or edited file (checksum), and the exact restore.
 TEST(StructureNodeCheckpointFile, ChecksTheCaseAndRestoresExactly) {
   const fs::path dir = test_dir();
   fs::remove_all(dir);
@@ -371,7 +373,7 @@ TEST(StructureNodeCheckpointFile, ChecksTheCaseAndRestoresExactly) {
   EXPECT_EQ(path, (dir / "checkpoints" / "structure_node_step_000001.bin").string());
   const structure::CheckpointTag tag{cfg.hash_hex(), cfg.structure.model, 1};
   structure::write_node_checkpoint(path, *ref.stepper, tag);
-  EXPECT_FALSE(fs::exists(path + ".part"));
+  for (const auto& e : fs::directory_iterator(dir / "checkpoints")) EXPECT_EQ(e.path(), fs::path(path)) << "left behind";
   auto error_of = [&](const std::string& file, structure::CheckpointTag want) {
     structure::StructuralStepper st(ref.model, ref.M, 0.0, 0.0, structure::newton_options(cfg.structure));
     try {
@@ -387,15 +389,24 @@ TEST(StructureNodeCheckpointFile, ChecksTheCaseAndRestoresExactly) {
   EXPECT_NE(error_of(path, other).find("written with case configuration hash " + tag.config_hash), std::string::npos);
   other = tag;
   other.model = "von-karman";
-  EXPECT_NE(error_of(path, other).find("is of the corotational model, this run uses von-karman"), std::string::npos);
+  EXPECT_NE(error_of(path, other).find("of the corotational model, this run uses von-karman"), std::string::npos);
   other = tag;
   other.step = 2;
-  EXPECT_NE(error_of(structure::checkpoint_path(dir.string(), 2), other).find("no checkpoint "), std::string::npos);
+  EXPECT_NE(error_of(structure::checkpoint_path(dir.string(), 2), other).find("structure_node_step_000002.bin: no such file"), std::string::npos);
   EXPECT_NE(error_of(path, other).find("holds step 1, not 2"), std::string::npos);
   const fs::path cut = dir / "cut.bin";
   fs::copy_file(path, cut);
   fs::resize_file(cut, fs::file_size(path) - 9);
-  EXPECT_NE(error_of(cut.string(), tag).find("is truncated or not a structure_node checkpoint"), std::string::npos);
+  EXPECT_NE(error_of(cut.string(), tag).find("cut.bin: cut off or damaged"), std::string::npos);
+  // An edited displacement (one byte of the state) is refused by the checksum.
+  const fs::path edited = dir / "edited.bin";
+  {
+    std::ifstream in(path, std::ios::binary);
+    std::string b((std::istreambuf_iterator<char>(in)), {});
+    b[b.size() / 2] = static_cast<char>(b[b.size() / 2] ^ 0x40);
+    std::ofstream(edited, std::ios::binary | std::ios::trunc) << b;
+  }
+  EXPECT_NE(error_of(edited.string(), tag).find("edited.bin: checksum mismatch"), std::string::npos);
   // Exact restore: the next step from the restored state equals the next step of the original.
   structure::StructuralStepper st(ref.model, ref.M, 0.0, 0.0, structure::newton_options(cfg.structure));
   structure::restore_node_checkpoint(path, st, tag);

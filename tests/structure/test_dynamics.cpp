@@ -1,7 +1,7 @@
 // Newmark average acceleration with Newton: energy conservation and period of linear free
 // vibration (exact properties of the trapezoidal rule: Newmark 1959; period elongation
 // (omega dt)^2 / 12, Hughes, "The Finite Element Method", 2000, Sec. 9.3), bounded energy in large-
-// amplitude co-rotational free vibration, exact re-solves and checkpoints.
+// amplitude co-rotational free vibration, exact re-solves and a continued copy of the state.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -121,16 +121,12 @@ TEST(Newmark, ResolvingFromCommittedStateAndCheckpointAreExact) {
   nm.step(d, dt, load(0.1), b);
   EXPECT_TRUE(a.s.q == b.s.q && a.v == b.v && a.a == b.a);
   EXPECT_FALSE(a.s.q == c.s.q);
-  const std::string path = (std::filesystem::temp_directory_path() / "structure_checkpoint_test.bin").string();
-  write_checkpoint(path, d);
-  const DynamicState r = read_checkpoint(path, s.base.mesh().n_nodes(), s.base.dofs().n_free());
-  EXPECT_TRUE(r.s.q == d.s.q && r.v == d.v && r.a == d.a && r.step == d.step && r.time_s == d.time_s);
-  for (std::size_t k = 0; k < d.s.R.size(); ++k) EXPECT_TRUE(r.s.R[k] == d.s.R[k]);
+  // A copy of the committed state (what a checkpoint holds, structure_node/node_checkpoint.hpp)
+  // continues exactly.
+  const DynamicState r = d;
   DynamicState e;
   nm.step(r, dt, load(0.1), e);
   EXPECT_TRUE(e.s.q == a.s.q && e.v == a.v);
-  EXPECT_THROW(read_checkpoint(path, 3, 10), std::runtime_error);
-  std::filesystem::remove(path);
 }
 
 TEST(Newmark, RayleighFromTwoRatios) {

@@ -1,5 +1,5 @@
 // The structure's coupling step (StructuralStepper): subiterations from the committed state are
-// exact repeats, commit advances, checkpoint/restart reproduces the run, bad loads fail clearly;
+// exact repeats, commit advances, committed()/restore() reproduces the run, bad loads fail clearly;
 // the nodal pressure field reduces to the uniform follower pressure.
 #include <gtest/gtest.h>
 
@@ -54,22 +54,23 @@ TEST(StructuralStepper, SubiterationsRepeatExactlyCommitAdvancesCheckpointRestar
   EXPECT_FALSE(t1 == t2);
   EXPECT_GT(status.newton_iterations, 0);
   EXPECT_GT(t1(3 * 6 + 2), 0.0) << "positive pressure jump pushes the free corner up";
-  const std::string path = (std::filesystem::temp_directory_path() / "stepper_checkpoint_test.bin").string();
-  st.checkpoint(path);
+  const DynamicState saved = st.committed();  // what the node writes to its checkpoint
   st.commit();  // step 4 with p1
   st.subiterate(dt, p2);
   Eigen::VectorXd ta, ra;
   st.nodal_motion(ta, ra);
   StructuralStepper st2(m, M, 0.0, 0.0, {});
-  st2.restart(path);  // back at step 3
+  st2.restore(saved);  // back at step 3
   EXPECT_EQ(st2.committed().step, 3);
   st2.subiterate(dt, p1);
   st2.commit();
   st2.subiterate(dt, p2);
   Eigen::VectorXd tb, rb;
   st2.nodal_motion(tb, rb);
-  EXPECT_TRUE(ta == tb && ra == rb) << "restart from the checkpoint reproduces the run exactly";
-  std::filesystem::remove(path);
+  EXPECT_TRUE(ta == tb && ra == rb) << "restart from the saved state reproduces the run exactly";
+  DynamicState wrong = saved;
+  wrong.v.resize(3);
+  EXPECT_THROW(st2.restore(wrong), std::invalid_argument);
   Eigen::VectorXd bad = p1;
   bad(5) = std::nan("");
   EXPECT_THROW(st.subiterate(dt, bad), std::runtime_error);
