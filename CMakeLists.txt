@@ -62,12 +62,12 @@ add_subdirectory(fluid_node)
 add_subdirectory(coupler_node)
 add_subdirectory(tests)
 
-# cmake --install build --prefix PREFIX: the three nodes and postprocess into PREFIX/bin; the
-# scripts, the case files, the README and the docs into PREFIX/share/aeroelastic-lco, where the
-# scripts find PREFIX/bin (scripts/locate.sh).
+# cmake --install build --prefix PREFIX: the three nodes, postprocess and run_summary (the
+# launcher's last word on a run) into PREFIX/bin; the scripts, the case files, the README and the
+# docs into PREFIX/share/aeroelastic-lco, where the scripts find PREFIX/bin (scripts/locate.sh).
 include(GNUInstallDirs)
 set(AEROELASTIC_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/aeroelastic-lco)
-foreach(_exe fluid_node structure_node coupler_node postprocess)
+foreach(_exe fluid_node structure_node coupler_node postprocess run_summary)
   if(TARGET ${_exe})
     install(TARGETS ${_exe} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
   endif()

@@ -24,6 +24,10 @@ if(TARGET coupler_core)
   # scripts/postprocess.sh RUN_DIR runs this on RUN_DIR/history.csv.
   add_executable(postprocess postprocess/postprocess_main.cpp)
   target_link_libraries(postprocess PRIVATE coupler_loop)
+
+  # scripts/launch_lib.sh: the run's final state in summary.json, its outcome line and exit code.
+  add_executable(run_summary loop/run_summary_main.cpp)
+  target_link_libraries(run_summary PRIVATE coupler_loop)
 endif()
 
 add_executable(coupler_node main.cpp bus.cpp coupled_bus.cpp)

@@ -31,6 +31,8 @@
 #include "coupler_node/loop/run_outputs.hpp"
 #include "coupler_node/loop/step_timing.hpp"
 #include "coupler_node/loop/timing_outputs.hpp"
+#include "error/stop_signal.hpp"
+#include "io/atomic_file.hpp"
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
 #include "transport/coupling.hpp"
@@ -51,14 +53,25 @@ PointMatrix points_of(const transport::InterfaceMesh& m, const std::string& what
   return p;
 }
 
-/// The history files and, beside them, the step's row of the wall-time breakdown.
-class TimedOutputs final : public LoopObserver {
+/// SIGTERM or SIGINT arrived: the run ends after the step `step` (error/stop_signal.hpp).
+struct StopRequested {
+  int signal, step;
+};
+
+/// After each step: its lines in the history files, its row of the wall-time breakdown, then the
+/// look at the stop signals.
+class StepOutputs final : public LoopObserver {
  public:
-  TimedOutputs(RunOutputs& outputs, TimingCsv& csv, StepTimingLog& log) : outputs_(outputs), csv_(csv), log_(log) {}
+  StepOutputs(RunOutputs& outputs, TimingCsv& csv, StepTimingLog& log) : outputs_(outputs), csv_(csv), log_(log) {}
   void on_subiteration(const SubiterationRecord& r) override { outputs_.on_subiteration(r); }
   void on_step(const StepRecord& r) override {
     outputs_.on_step(r);
     csv_.write(log_.close_step(r.step, r.subiterations, r.mapping_s));
+    if (const int sig = stop_requested()) {
+      outputs_.flush();
+      csv_.flush();
+      throw StopRequested{sig, r.step};
+    }
   }
 
  private:
@@ -67,10 +80,14 @@ class TimedOutputs final : public LoopObserver {
   StepTimingLog& log_;
 };
 
-/// summary.json of the coupler (scripts/postprocess.sh adds its "postprocess" member).
+/// summary.json of the coupler (scripts/postprocess.sh adds its "postprocess" member). status:
+/// running, completed, failed (failed_node: the node whose failure ended the run), stopped.
+/// Written atomically; when that fails (a full disk) the final state overwrites the file in place
+/// (io::overwrite_in_place), so that it never keeps saying "running".
 void write_summary(const std::string& path, const config::CaseConfig& cfg, const std::string& status,
                    const std::string& message, const CouplingLoop* loop, const std::string& mapping, double wall_s,
-                   Eigen::Index nf, Eigen::Index ns, Eigen::Index tip, const StepTimingLog* timing = nullptr) {
+                   Eigen::Index nf, Eigen::Index ns, Eigen::Index tip, const StepTimingLog* timing = nullptr,
+                   const std::string& failed_node = "") {
   JsonObject j;
   if (status != "running") {  // a fresh file at the start; later keep members written by others
     try {
@@ -82,6 +99,7 @@ void write_summary(const std::string& path, const config::CaseConfig& cfg, const
   j.set_string("config_hash", cfg.hash_hex());
   j.set_string("status", status);
   j.set_string("message", message);
+  if (!failed_node.empty()) j.set_string("failed_node", failed_node);
   j.set("steps_requested", cfg.coupler.steps);
   j.set("dt_s", cfg.coupler.dt_s);
   j.set_string("structure_model", cfg.structure.model);
@@ -103,7 +121,25 @@ void write_summary(const std::string& path, const config::CaseConfig& cfg, const
   j.set("wall_time_s", wall_s);
   if (timing && timing->steps_in_totals() > 0)
     j.set_raw("timing", timing_summary_json(timing->totals(), timing->steps_in_totals()));
-  j.write_atomic(path);
+  try {
+    j.write_atomic(path);
+  } catch (const io::FileError&) {
+    if (status == "running") throw;
+    io::overwrite_in_place(path, j.text() + "\n");
+  }
+}
+
+/// The node whose failure ended the run: the one that answered FAILED or vanished, else the coupler.
+std::string failed_node_of(const std::exception_ptr& e) {
+  try {
+    std::rethrow_exception(e);
+  } catch (const transport::NodeFailed& f) {
+    return f.node();
+  } catch (const transport::PeerLost& f) {
+    return f.node();
+  } catch (...) {
+  }
+  return transport::kCouplerNode;
 }
 
 }  // namespace
@@ -128,9 +164,10 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   std::unique_ptr<CouplingLoop> loop;
   std::unique_ptr<RunOutputs> outputs;
   std::unique_ptr<TimingCsv> timing_csv;
-  std::unique_ptr<TimedOutputs> observer;
+  std::unique_ptr<StepOutputs> observer;
   StepTimingLog timing_log;
   std::string mapping_text = "(not built)";
+  int last_checkpoint = cfg.coupler.restart_step;
   Eigen::Index nf = 0, ns = 0, tip = -1;
   const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t_start).count(); };
   try {
@@ -232,12 +269,13 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       to_both(CommandKind::checkpoint, NodeState::checkpointed, step, t);
       // Last, so that the coupler's file of a step means that both nodes' files are complete.
       write_coupler_checkpoint(checkpoint_path(setup.run_dir, kCouplerNode, step), cfg.hash_hex(), loop->state());
+      last_checkpoint = step;
     };
 
     outputs = std::make_unique<RunOutputs>(setup.run_dir, cfg.coupler.iterations_log, cfg.coupler.history_flush_interval,
                                            cfg.coupler.progress_interval, restart);
     timing_csv = std::make_unique<TimingCsv>(setup.run_dir, restart);
-    observer = std::make_unique<TimedOutputs>(*outputs, *timing_csv, timing_log);
+    observer = std::make_unique<StepOutputs>(*outputs, *timing_csv, timing_log);
     loop = std::make_unique<CouplingLoop>(loop_options(cfg.coupler), s2f, f2s, tip, Eigen::VectorXd::Zero(3 * ns),
                                           std::move(solvers), observer.get());
     if (restart > 0) loop->restore(restored);
@@ -248,6 +286,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     write_summary(summary_path, cfg, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
     timing_log = StepTimingLog();  // the first step's time starts now
     outputs->start_progress(restart + 1, cfg.coupler.steps, wall);
+    if (const int sig = stop_requested()) throw StopRequested{sig, restart};
     loop->run(restart + 1, cfg.coupler.steps);
     outputs->flush();
     timing_csv->flush();
@@ -267,13 +306,53 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     }
     log::info("coupled run complete: ", msg.str(), "; ", wall(), " s in all");
     return 0;
-  } catch (const std::exception& e) {
-    if (outputs) outputs->flush();
-    if (timing_csv) timing_csv->flush();
-    link.abort(std::string(kCouplerNode) + " stopped the run: " + e.what());
+  } catch (const StopRequested& s) {
+    // Between two steps: the nodes are told to stop (they exit cleanly), the files are complete.
+    std::ostringstream msg;
+    msg << "stopped by " << signal_name(s.signal) << " after step " << s.step << "; ";
+    if (last_checkpoint > 0)
+      msg << "continue from the last checkpoint with scripts/run.sh --restart " << setup.run_dir << " --from-step "
+          << last_checkpoint;
+    else
+      msg << "no checkpoint was written ([coupler] checkpoint_interval)";
     try {
-      write_summary(summary_path, cfg, "failed", e.what(), loop.get(), mapping_text, wall(), nf, ns, tip, &timing_log);
+      if (outputs) outputs->flush();
+      if (timing_csv) timing_csv->flush();
+      link.stop(s.step, s.step * cfg.coupler.dt_s, msg.str());
+    } catch (const std::exception& e) {
+      log::warn("while stopping: ", e.what());
+      link.abort(std::string(kCouplerNode) + ": " + msg.str());
+    }
+    write_summary(summary_path, cfg, "stopped", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip, &timing_log);
+    log::info(msg.str());
+    return 128 + s.signal;
+  } catch (...) {
+    // Every other exit path: the nodes are told, summary.json gets the final state, then the
+    // exception leaves for node_main's final line and exit code.
+    const auto e = std::current_exception();
+    std::string what = "an exception of unknown type";
+    try {
+      throw;
+    } catch (const std::exception& x) {
+      what = x.what();
     } catch (...) {
+    }
+    try {
+      if (outputs) outputs->flush();
+    } catch (const std::exception& x) {
+      log::warn(x.what());
+    }
+    try {
+      if (timing_csv) timing_csv->flush();
+    } catch (const std::exception& x) {
+      log::warn(x.what());
+    }
+    link.abort(std::string(kCouplerNode) + " stopped the run: " + what);
+    try {
+      write_summary(summary_path, cfg, "failed", what, loop.get(), mapping_text, wall(), nf, ns, tip, &timing_log,
+                    failed_node_of(e));
+    } catch (const std::exception& x) {
+      log::warn("summary.json: ", x.what());
     }
     throw;
   }

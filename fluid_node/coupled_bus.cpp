@@ -40,6 +40,8 @@
 #include "io/step_lines.hpp"
 #include "deforming_flow.hpp"
 #include "grid_motion.hpp"
+#include "error/failure.hpp"
+#include "error/stop_signal.hpp"
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
 #include "support/transport_check.hpp"
@@ -53,10 +55,11 @@ namespace {
 namespace fs = std::filesystem;
 using namespace transport;
 
-/// Thrown for a failure at a known step and subiteration; what() is the whole message.
-class StepFailure : public std::runtime_error {
+/// Thrown for a failure at a known step and subiteration; what() is the whole message (it names
+/// the node, step and subiteration: where()); the kind is the exit code (error/failure.hpp).
+class StepFailure : public Failure {
  public:
-  using std::runtime_error::runtime_error;
+  explicit StepFailure(const std::string& what, ExitCode kind = ExitCode::protocol) : Failure(kind, what) {}
 };
 
 std::string where(std::int32_t step, std::int32_t sub) {
@@ -174,7 +177,7 @@ class CoupledFluid {
       s = io::read_checkpoint(path, g0_.n, &ci);
     } catch (const std::exception& e) {
       throw StepFailure(where(k, 0) + "RESTART: " + e.what() + " (write it with CHECKPOINT at step " + std::to_string(k) +
-                        " of a run with this case and --run-dir " + run_dir_ + ")");
+                        " of a run with this case and --run-dir " + run_dir_ + ")", ExitCode::input);
     }
     const std::string h = restart_hash(cfg_);
     if (ci.config_hash != h)
@@ -222,7 +225,8 @@ class CoupledFluid {
       chk = flow_->move_grid(d.translation_m);
     } catch (const GridFoldError& e) {
       throw StepFailure(where(step, sub) + "the displacement folds the fluid grid: " + e.what() +
-                        " (a smaller [coupler] dt_s or stronger relaxation keeps the subiterates smaller)");
+                        " (a smaller [coupler] dt_s or stronger relaxation keeps the subiterates smaller)",
+                        ExitCode::numerical);
     }
     timer.stage("grid_s", timing::seconds_since(t0));
     t0 = timing::Clock::now();
@@ -232,7 +236,8 @@ class CoupledFluid {
         res = flow_->subiteration(dt_s_);
       } catch (const PositivityError& e) {
         throw StepFailure(where(step, sub) + "fluid subiteration " + std::to_string(q) + ": " + first_bad_node() + " (" +
-                          e.what() + "); lower [coupler] dt_s or [fluid] dt_subiteration_ratio");
+                          e.what() + "); lower [coupler] dt_s or [fluid] dt_subiteration_ratio",
+                          ExitCode::numerical);
       }
       ++subiterations_done_;
       check_finite(res, step, sub, q);
@@ -303,7 +308,7 @@ class CoupledFluid {
     try {
       s = io::read_checkpoint(path, g0_.n, &ci, io::StateFile::steady_flow);
     } catch (const std::exception& e) {
-      throw StepFailure(where(0, 0) + key + e.what());
+      throw StepFailure(where(0, 0) + key + e.what(), ExitCode::input);
     }
     if (ci.mach != cfg_.case_.mach || ci.alpha_deg != cfg_.case_.alpha_deg) {
       std::ostringstream o;
@@ -342,7 +347,7 @@ class CoupledFluid {
         o << where(step, sub) << "non-finite displacement " << d.translation_m[q] << " (component " << "xyz"[q % 3]
           << ") at wing-surface point " << q / 3 << " (i_chord " << p.i_chord << ", j_span " << p.j_span << ") at (" << p.x_m
           << ", " << p.y_m << ", 0) m: the structure or the coupler diverged";
-        throw StepFailure(o.str());
+        throw StepFailure(o.str(), ExitCode::numerical);
       }
   }
 
@@ -388,7 +393,7 @@ class CoupledFluid {
     const std::string at = first_bad_node();
     o << (at.empty() ? "the density residual is not finite" : at) << "; residual " << res
       << ": lower [coupler] dt_s or [fluid] dt_subiteration_ratio";
-    throw StepFailure(o.str());
+    throw StepFailure(o.str(), ExitCode::numerical);
   }
 
   const config::CaseConfig& cfg_;
@@ -434,6 +439,13 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     pressure.pressure_jump_pa.resize(node->n_points());
     timing::NodeTimer timer;
     for (;;) {
+      if (const int sig = stop_requested()) {  // between commands (error/stop_signal.hpp)
+        node->flush();
+        link.report_failure(std::string(kFluidNode) + ": stopped by " + signal_name(sig) + " after step " +
+                            std::to_string(node->committed_step()));
+        log::error("stopped by ", signal_name(sig));
+        return 128 + sig;
+      }
       timer.begin_wait();
       const Command c = link.next_command();
       timer.work_started();  // SUBITERATE restarts it once its displacement is in

@@ -18,7 +18,7 @@ add_library(aero_dds
   transport/session.cpp
   transport/coupling.cpp)
 target_include_directories(aero_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aero_dds PUBLIC aero_bus_types CycloneDDS::ddsc)
+target_link_libraries(aero_dds PUBLIC aero_bus_types aero_error CycloneDDS::ddsc)
 # The default DDS profile is found from any working directory (overridable: --dds-profile, or
 # the environment variable AEROELASTIC_DDS_PROFILE).
 target_compile_definitions(aero_dds PRIVATE AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")

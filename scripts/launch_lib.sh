@@ -1,6 +1,8 @@
 # Shared by scripts/run.sh and scripts/run_two_hosts.sh (sourced, not run): the command line,
 # the run folder, the fresh DDS domain and run id, live progress from the coupler's log, waiting
-# for the three nodes (stopping all when one fails), and the post-processing at the end.
+# for the three nodes and forwarding Ctrl-C / SIGTERM to the coupler, and the post-processing at
+# the end. How the run ended is the nodes' word (exit codes, summary.json; build/bin/run_summary
+# prints it and gives the exit code, docs/exit_codes.md), never read from log text.
 # The sourcing script defines start_node NAME LOGFILE ARGS... (start one node in the background
 # and leave its pid in $!) and may define cleanup_extra (called on every exit).
 
@@ -19,6 +21,8 @@ launch_usage_options() {
   --no-postprocess    do not run scripts/postprocess.sh at the end
   AEROELASTIC_BIN     environment: folder of the executables (default build/bin; PREFIX/bin
                       when run from an installation, cmake --install build --prefix PREFIX)
+  Exit status: 0 completed (and post-processed); else the code of the node that failed, 128 + N
+  when stopped by signal N (Ctrl-C 130), or post-processing's code (docs/exit_codes.md)
 USAGE
 }
 
@@ -154,10 +158,14 @@ launch_cleanup() {
   if declare -F cleanup_extra >/dev/null; then cleanup_extra; fi
 }
 
-# Starts the three nodes (start_node of the sourcing script) and the live progress display.
+# Starts the three nodes (start_node of the sourcing script, each in a session of its own: a
+# Ctrl-C on the terminal reaches only this script, which forwards it to the coupler) and the live
+# progress display.
 launch_start() {
   echo "$script: case $case_file, run folder $out, DDS domain $domain, run id $run_id"
-  trap 'echo "$script: interrupted: stopping the nodes"; launch_cleanup; exit 130' INT TERM
+  interrupted=""
+  trap 'launch_forward 2' INT
+  trap 'launch_forward 15' TERM
   : >"$coupler_log"
   for n in "${nodes[@]}"; do
     start_node "$n" "$out/$n$log_suffix.log" "${common[@]}"
@@ -169,10 +177,10 @@ launch_start() {
   # the coupler's RUN_DIR/progress.txt; otherwise (a pipe, a log, CI) the coupler's progress lines
   # as it logs them (every [coupler] progress_interval steps), without the numerical detail that
   # the log keeps. The per-node logs stay whole; tail ends by itself once the coupler has exited.
-  local shown='\[coupler_node\] (INFO  (step [0-9]+ |restart|coupled run|mapping built)|WARN|ERROR)|^coupler_node: error:'
+  local shown='\[coupler_node\] (INFO  (step [0-9]+ |restart|coupled run|mapping built|stopped)|WARN|ERROR)'
   local lead=''
   if ((interactive)); then
-    shown='\[coupler_node\] (INFO  (restart|coupled run|mapping built)|WARN|ERROR)|^coupler_node: error:'
+    shown='\[coupler_node\] (INFO  (restart|coupled run|mapping built|stopped)|WARN|ERROR)'
     lead=$'\r\033[K'   # back to the start of the line and clear it: the updating line is there
   fi
   tail -n +1 -F --pid="${pid[coupler_node]}" "$coupler_log" 2>/dev/null > >(
@@ -202,79 +210,80 @@ launch_start() {
   fi
 }
 
-# The one-line reason of node $1 that exited with $2: its "...: error:" line, else the signal
-# or its last log line.
-node_message() {
-  local n=$1 rc=$2 msg
-  msg=$(grep -m1 -E "^[a-z_]+: error: " "$out/$n$log_suffix.log" 2>/dev/null || true)
-  if [ -z "$msg" ]; then
-    if ((rc > 128)); then msg="killed by signal $((rc - 128))"; else msg=$(tail -n 1 "$out/$n$log_suffix.log"); fi
-  fi
-  echo "$msg"
+# SIGINT / SIGTERM to this script: the coupler is told (it stops the run after the current step,
+# tells the nodes, writes summary.json "stopped"); launch_wait waits for it.
+launch_forward() {
+  if [ -n "$interrupted" ]; then return; fi
+  interrupted=$1
+  echo "$script: interrupted: stopping the run after the current step (the coupler tells the nodes)" >&2
+  [ -n "${pid[coupler_node]:-}" ] && kill -TERM "${pid[coupler_node]}" 2>/dev/null
 }
 
-# Waits for the nodes; on the first failure gives the others a liveliness lease to stop by
-# themselves, stops what is left, names the node that failed first (not one the coupler aborted
-# because of it) with its message and the coupler's reason, and exits with that node's code.
+# Waits for the coupler, whose exit and summary.json say how the run ended (docs/exit_codes.md).
+# A physics node that dies by itself first gives the coupler a liveliness lease and more to
+# notice; a coupler that does not end in time (or after a forwarded signal) is stopped. Then the
+# rest is stopped and build/bin/run_summary writes the final state if the coupler could not,
+# prints the outcome line and gives the exit code. No log text is read here.
 launch_wait() {
-  local remaining=("${nodes[@]}") still n m rc alive culprit
+  local n first="" deadline="" alive
   local -A code
-  while ((${#remaining[@]})); do
-    wait -n "${pid[@]}" 2>/dev/null
-    still=()
-    for n in "${remaining[@]}"; do
-      if kill -0 "${pid[$n]}" 2>/dev/null; then still+=("$n"); continue; fi
-      wait "${pid[$n]}"; rc=$?
-      code[$n]=$rc
-      ((rc != 0)) || continue
-      for _ in $(seq 80); do
-        alive=0
-        for m in "${nodes[@]}"; do kill -0 "${pid[$m]}" 2>/dev/null && alive=1; done
-        ((alive)) || break
-        sleep 0.1
-      done
-      for m in "${nodes[@]}"; do
-        [ -n "${code[$m]:-}" ] && continue
-        kill -0 "${pid[$m]}" 2>/dev/null && continue
-        wait "${pid[$m]}"; code[$m]=$?
-      done
-      launch_cleanup
-      # The first to fail: this node, unless it is the coupler or was aborted by the coupler;
-      # then a physics node that failed by itself (killed, or its own error), if there is one.
-      culprit=$n
-      if [ "$n" = coupler_node ] || node_message "$n" "$rc" | grep -q "the coupler aborted the run"; then
-        for m in fluid_node structure_node; do
-          [ "$m" = "$n" ] && continue
-          if [ -n "${code[$m]:-}" ] && ((code[$m] != 0)) &&
-            ! node_message "$m" "${code[$m]}" | grep -q "the coupler aborted the run"; then
-            culprit=$m
-            break
-          fi
-        done
-      fi
-      echo "$script: $culprit failed (exit ${code[$culprit]}): $(node_message "$culprit" "${code[$culprit]}")" >&2
-      # The coupler's reason (it names the node it stopped the run for).
-      if [ "$culprit" != coupler_node ]; then
-        local c; c=$(grep -m1 "^coupler_node: error:" "$coupler_log" || true)
-        [ -n "$c" ] && echo "$script: $c" >&2
-      fi
-      echo "$script: logs in $out" >&2
-      exit "${code[$culprit]}"
+  while :; do
+    if [ -z "$deadline" ]; then wait -n "${pid[@]}" 2>/dev/null; else sleep 0.2; fi
+    for n in "${nodes[@]}"; do
+      [ -n "${code[$n]:-}" ] && continue
+      kill -0 "${pid[$n]}" 2>/dev/null && continue
+      wait "${pid[$n]}"; code[$n]=$?
+      if ((code[$n] != 0)) && [ -z "$first" ] && [ -z "$interrupted" ]; then first=$n; fi
     done
-    remaining=("${still[@]}")
+    [ -n "${code[coupler_node]:-}" ] && break
+    if [ -n "$interrupted" ] && [ -z "$deadline" ]; then deadline=$((SECONDS + ${AERO_STOP_GRACE_S:-30})); fi
+    if [ -n "$first" ] && [ -z "$deadline" ]; then deadline=$((SECONDS + ${AERO_LAUNCH_GRACE_S:-10})); fi
+    if [ -n "$deadline" ] && ((SECONDS >= deadline)); then
+      kill -TERM "${pid[coupler_node]}" 2>/dev/null
+      for _ in $(seq 20); do kill -0 "${pid[coupler_node]}" 2>/dev/null || break; sleep 0.1; done
+      kill -KILL "${pid[coupler_node]}" 2>/dev/null
+    fi
+  done
+  # The physics nodes end by themselves (STOP, ABORT or the coupler's lost liveliness); a lease
+  # and a little more, then whatever is left is stopped.
+  for _ in $(seq 40); do
+    alive=0
+    for n in fluid_node structure_node; do kill -0 "${pid[$n]}" 2>/dev/null && alive=1; done
+    ((alive)) || break
+    sleep 0.1
+  done
+  for n in "${nodes[@]}"; do
+    if [ -z "${code[$n]:-}" ] && ! kill -0 "${pid[$n]}" 2>/dev/null; then wait "${pid[$n]}"; code[$n]=$?; fi
+  done
+  launch_stop_all
+  for n in "${nodes[@]}"; do
+    if [ -z "${code[$n]:-}" ]; then wait "${pid[$n]}" 2>/dev/null; code[$n]=$?; fi
   done
   launch_stop_progress
   trap - INT TERM
+  local args=("$out" --script "$script" --log-suffix "$log_suffix")
+  [ -n "$first" ] && args+=(--first "$first")
+  [ -n "$interrupted" ] && args+=(--interrupted "$interrupted")
+  for n in "${nodes[@]}"; do args+=("$n=${code[$n]}"); done
+  "$bin/run_summary" "${args[@]}"
+  run_code=$?
+  if ((run_code != 0)); then
+    if declare -F cleanup_extra >/dev/null; then cleanup_extra; fi
+    echo "$script: logs in $out" >&2
+    exit "$run_code"
+  fi
 }
 
 launch_finish() {
   if declare -F cleanup_extra >/dev/null; then cleanup_extra; fi
   echo "$script: all three nodes finished cleanly; logs and results in $out"
-  if grep -q '"status": "completed"' "$out/summary.json" 2>/dev/null; then
-    if ((postprocess)); then
-      echo "$script: post-processing (scripts/postprocess.sh $out)"
-      AEROELASTIC_BIN="$bin" "$here/scripts/postprocess.sh" "$out" ||
-        echo "$script: warning: scripts/postprocess.sh failed (exit $?); the run itself completed" >&2
+  if ((postprocess)); then
+    echo "$script: post-processing (scripts/postprocess.sh $out)"
+    local rc=0
+    AEROELASTIC_BIN="$bin" "$here/scripts/postprocess.sh" "$out" || rc=$?
+    if ((rc != 0)); then
+      echo "$script: scripts/postprocess.sh failed (exit $rc); the run itself completed (history.csv, summary.json)" >&2
+      exit "$rc"
     fi
   fi
   exit 0

@@ -18,12 +18,13 @@
 # Environment:
 #   AEROELASTIC_BIN          folder of the executables (default build/bin, or PREFIX/bin installed)
 #   AEROELASTIC_POSTPROCESS  the postprocess executable itself (overrides AEROELASTIC_BIN)
-# Exit status: 0 done; 2 bad arguments or a missing/malformed history.csv; 3 gnuplot failed.
+# Exit status: 0 done; 2 bad arguments or a missing/malformed history.csv; 3 gnuplot failed;
+# 6 an output could not be written (disk full: no PNG or summary.json is left half-written).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 if [ $# -lt 1 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-  sed -n '2,21p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
   [ $# -lt 1 ] && exit 2 || exit 0
 fi
 run_dir="$1"
@@ -57,13 +58,19 @@ case "$signal" in
   tip_uz_m) scale=1000; unit="TE tip z [mm]" ;;
   *_m) scale=1000; unit="${signal%_m} [mm]" ;;
 esac
+# The plots go to temporary files in the run folder and are renamed over the PNGs only when
+# complete (a PNG ends with its IEND chunk): a full disk leaves no truncated or empty PNG.
+tmp_history="$run_dir/.history.png.tmp.$$"
+tmp_subiterations="$run_dir/.subiterations.png.tmp.$$"
+trap 'rm -f "$tmp_history" "$tmp_subiterations"' EXIT
+complete_png() { [ -s "$1" ] && [ "$(tail -c 8 "$1" | od -An -tx1 | tr -d ' \n')" = "49454e44ae426082" ]; }
 gnuplot <<GNUPLOT || { echo "postprocess.sh: gnuplot failed" >&2; exit 3; }
 load "$run_dir/plot_labels.gp"
 set terminal pngcairo size 1200,700 noenhanced font ",11"
 set datafile separator ","
 set grid
 set key top right opaque box
-set output "$run_dir/history.png"
+set output "$tmp_history"
 set title sprintf("%s\ntrailing-edge tip displacement", case_title)
 set xlabel "time t [s]"
 set ylabel "$unit"
@@ -86,7 +93,7 @@ unset label 2
 unset arrow 1
 unset arrow 2
 set offsets 0, 0, 0, 0
-set output "$run_dir/subiterations.png"
+set output "$tmp_subiterations"
 set title sprintf("%s\ncoupling subiterations per step and interface residual", case_title)
 set ylabel "subiterations [-]"
 set y2label "relative residual |r|/|x~| [-]"
@@ -96,4 +103,14 @@ set key autotitle columnhead
 plot "$run_dir/history.csv" using "time_s":"subiterations" with steps title "subiterations", \
      "$run_dir/history.csv" using "time_s":(column("residual_rel") > 0 ? column("residual_rel") : 1/0) axes x1y2 with lines title "residual (last subiteration)"
 GNUPLOT
+for plot in history subiterations; do
+  tmp="$run_dir/.$plot.png.tmp.$$"
+  if ! complete_png "$tmp"; then
+    echo "postprocess.sh: $run_dir/$plot.png could not be written completely (disk full?); the previous plots, if any, are left as they were" >&2
+    exit 6
+  fi
+done
+sync "$tmp_history" "$tmp_subiterations" 2>/dev/null || true
+mv -f "$tmp_history" "$run_dir/history.png" && mv -f "$tmp_subiterations" "$run_dir/subiterations.png" ||
+  { echo "postprocess.sh: cannot rename the plots into $run_dir" >&2; exit 6; }
 echo "plots: $run_dir/history.png, $run_dir/subiterations.png"

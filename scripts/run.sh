@@ -7,11 +7,11 @@
 #
 # Every run gets a fresh DDS domain id and run id (the DDS partition), so runs side by side never
 # meet. The coupler's progress lines (every [coupler] progress_interval steps) show on the
-# terminal as the run goes; each node's full log is in the run folder. Ctrl-C stops all three;
-# when one node fails the others are stopped and this script exits non-zero with the failing
-# node's message (and the coupler's reason). When the coupler's summary.json says "completed",
-# scripts/postprocess.sh runs on the run folder (growth rate / LCO into summary.json, plots); a
-# post-processing failure is reported but leaves the exit status 0.
+# terminal as the run goes; each node's full log is in the run folder. Ctrl-C stops the run after
+# the current step (summary.json "stopped", exit 130); when one node fails the others are stopped
+# and this script exits with the failing node's code and message (summary.json "failed",
+# failed_node; docs/exit_codes.md). When the run completed, scripts/postprocess.sh runs on the run
+# folder (growth rate / LCO into summary.json, plots); its failure is the exit status.
 set -uo pipefail
 
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -31,7 +31,7 @@ launch_help() {
 start_node() {
   local n=$1 log=$2
   shift 2
-  "$bin/$n" "$@" >"$log" 2>&1 &
+  setsid "$bin/$n" "$@" >"$log" 2>&1 &
 }
 
 launch_parse "$@"

@@ -98,7 +98,7 @@ start_node() {
   local n=$1 log=$2 ns=$ns_b profile=$profile_b
   shift 2
   if [ "$n" = fluid_node ]; then ns=$ns_a; profile=$profile_a; fi
-  ip netns exec "$ns" "$bin/$n" "$@" --dds-profile "$profile" >"$log" 2>&1 &
+  setsid ip netns exec "$ns" "$bin/$n" "$@" --dds-profile "$profile" >"$log" 2>&1 &
 }
 
 launch_start

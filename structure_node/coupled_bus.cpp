@@ -28,6 +28,8 @@
 #include <sstream>
 
 #include "io/atomic_file.hpp"
+#include "error/failure.hpp"
+#include "error/stop_signal.hpp"
 #include "initial_condition.hpp"
 #include "log/log.hpp"
 #include "model_setup.hpp"
@@ -48,12 +50,8 @@ inline constexpr const char* kMode = "coupled";
 inline constexpr int kModeShapes = 6;  ///< mode shapes written at INIT (structure_modes.vtu)
 
 /// An error of the command (step, subiteration) of this node, with its context.
-std::runtime_error failure(std::int32_t step, std::int32_t sub, const std::string& what) {
-  std::ostringstream o;
-  o << transport::kStructureNode << ": step " << step;
-  if (sub > 0) o << ", subiteration " << sub;
-  o << ": " << what;
-  return std::runtime_error(o.str());
+Failure failure(std::int32_t step, std::int32_t sub, const std::string& what, ExitCode kind = ExitCode::protocol) {
+  return Failure(kind, transport::kStructureNode, step, sub, what);
 }
 
 transport::InterfaceMesh interface_mesh(const ShellMesh& m) {
@@ -147,6 +145,12 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     timing::NodeTimer timer;
 
     for (;;) {
+      if (const int sig = stop_requested()) {  // between commands (error/stop_signal.hpp)
+        link.report_failure(std::string(kStructureNode) + ": stopped by " + signal_name(sig) + " after step " +
+                            std::to_string(committed));
+        log::error("stopped by ", signal_name(sig));
+        return 128 + sig;
+      }
       timer.begin_wait();
       const Command c = link.next_command();
       timer.work_started();  // SUBITERATE restarts it once its loads are in
@@ -173,7 +177,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
           try {
             restore_node_checkpoint(path, *st, want);
           } catch (const std::exception& e) {
-            throw failure(step, 0, std::string("RESTART: ") + e.what());
+            throw failure(step, 0, std::string("RESTART: ") + e.what(), ExitCode::input);
           }
           stepper = std::move(st);
           committed = step;
@@ -208,7 +212,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
             o << "the pressure jump from the coupler is not finite (" << pressure(bad) << " Pa) at structure node "
               << bad << " (" << x.x() << ", " << x.y() << ", " << x.z() << ") m and " << n_bad - 1
               << " other nodes: the fluid solution or the mapping produced NaN; look at the fluid_node log";
-            throw failure(step, sub, o.str());
+            throw failure(step, sub, o.str(), ExitCode::numerical);
           }
           StepStatus status;
           try {
@@ -217,7 +221,8 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
             throw failure(step, sub, std::string(e.what()) +
                                          ". Try a smaller [coupler] dt_s, [structure] follower_load_stiffness = true "
                                          "(the pressure's load stiffness in the tangent), or a larger "
-                                         "newton_max_iterations; check that the loads are physical");
+                                         "newton_max_iterations; check that the loads are physical",
+                          ExitCode::numerical);
           }
           stepper->nodal_motion(translation, rotation);
           for (Eigen::Index i = 0; i < 3 * n; ++i) {

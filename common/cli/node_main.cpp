@@ -11,6 +11,8 @@
 #include <CLI/CLI.hpp>
 
 #include "config/case_section.hpp"
+#include "error/failure.hpp"
+#include "error/stop_signal.hpp"
 #include "log/log.hpp"
 
 namespace aero::cli {
@@ -243,33 +245,51 @@ int node_main(const std::string& node, int argc, const char* const* argv, const 
     if (args.config_path.empty()) throw UsageError("--config FILE is required");
   } catch (const UsageError& e) {
     std::cerr << node << ": error: " << e.what() << "\n" << usage(node, extra);
-    return 2;
+    return code(ExitCode::usage);
+  } catch (...) {
+    return report_exception(node);
   }
   config::CaseConfig cfg;
   try {
     cfg = config::load_case_config(args.config_path, args.overrides);
-  } catch (const config::ConfigError& e) {
-    std::cerr << node << ": error: " << e.what() << "\n";
-    return 2;
+  } catch (...) {
+    return report_exception(node);
   }
   if (args.run_id.empty()) args.run_id = config::run_folder_name(cfg.case_.name);
+  install_stop_handlers();
   try {
     return body(args, cfg);
+  } catch (...) {
+    return report_exception(node);
+  }
+}
+
+int report_exception(const std::string& node) {
+  const auto line = [&](std::string what) {
+    const std::string prefix = node + ": ";
+    while (what.rfind(prefix, 0) == 0) what.erase(0, prefix.size());
+    log::error(what);
+  };
+  try {
+    throw;
   } catch (const UsageError& e) {
-    std::cerr << node << ": error: " << e.what() << "\n";
-    return 2;
+    line(e.what());
+    return code(ExitCode::usage);
   } catch (const config::ConfigError& e) {
-    std::cerr << node << ": error: " << e.what() << "\n";
-    return 2;
+    line(e.what());
+    return code(ExitCode::usage);
+  } catch (const Failure& e) {
+    line(e.located());
+    return code(e.kind());
   } catch (const std::bad_alloc&) {
-    log::error("out of memory");
-    std::cerr << node << ": error: out of memory: the case is too large for this machine (fewer grid points, "
-                 "[structure] mesh_target_elements or modes), or another program holds the memory\n";
-    return 1;
+    line("out of memory: the case is too large for this machine (fewer grid points, [structure] mesh_target_elements or modes), or another program holds the memory");
+    return code(ExitCode::internal);
   } catch (const std::exception& e) {
-    log::error(e.what());
-    std::cerr << node << ": error: " << e.what() << "\n";
-    return 1;
+    line(e.what());
+    return code(ExitCode::internal);
+  } catch (...) {
+    line("an exception of unknown type (a defect of the tool: please report it with the log)");
+    return code(ExitCode::internal);
   }
 }
 

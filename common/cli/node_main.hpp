@@ -74,10 +74,15 @@ NodeArgs parse_node_args(const std::string& node, int argc, const char* const* a
 
 using NodeBody = std::function<int(const NodeArgs&, const config::CaseConfig&)>;
 
-/// Parses, loads and validates the case file, sets up logging, runs `body`, and turns every
-/// exception into one "node: error: ..." line and a non-zero exit (2 for usage and configuration
-/// errors, 1 for everything else). Returns the process exit code.
+/// Parses, loads and validates the case file, sets up logging and the SIGTERM/SIGINT handlers
+/// (error/stop_signal.hpp), runs `body`, and turns every exception (any type) into one final
+/// log line "<time> [node] ERROR <what>" (the node named once) and the exit code of its kind
+/// (error/failure.hpp, docs/exit_codes.md). Returns the process exit code.
 int node_main(const std::string& node, int argc, const char* const* argv, const std::vector<FlagSpec>& extra,
               const NodeBody& body);
+
+/// The final line and exit code of the exception in flight (call inside a catch block): any
+/// main's catch-all. A leading "node: " of the message is dropped (the line names the node once).
+int report_exception(const std::string& node);
 
 }  // namespace aero::cli

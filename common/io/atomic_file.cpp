@@ -79,7 +79,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   fs::create_directories(dir, ec);
   tmp_ = path_ + ".tmp." + std::to_string(::getpid());
   fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd_ < 0) throw FileError(path_, "cannot create the temporary file " + tmp_ + ": " + reason(errno));
+  if (fd_ < 0) throw FileError(path_, "cannot create the temporary file " + tmp_ + ": " + reason(errno), ExitCode::output);
 }
 
 AtomicFile::~AtomicFile() {
@@ -92,11 +92,11 @@ void AtomicFile::fail(const std::string& what, int err) {
   fd_ = -1;
   ::unlink(tmp_.c_str());
   tmp_.clear();
-  throw FileError(path_, what + ": " + reason(err) + "; the file was left as it was");
+  throw FileError(path_, what + ": " + reason(err) + "; the file was left as it was", ExitCode::output);
 }
 
 void AtomicFile::write(const void* data, std::size_t bytes) {
-  if (fd_ < 0) throw FileError(path_, "written after a failure or after commit()");
+  if (fd_ < 0) throw FileError(path_, "written after a failure or after commit()", ExitCode::internal);
   const char* p = static_cast<const char*>(data);
   while (bytes > 0) {
     const ssize_t n = ::write(fd_, p, bytes);
@@ -123,7 +123,7 @@ void AtomicFile::commit() {
     buffer_->rethrow();
     if (!*stream_) fail("cannot write", EIO);
   }
-  if (fd_ < 0) throw FileError(path_, "committed after a failure or twice");
+  if (fd_ < 0) throw FileError(path_, "committed after a failure or twice", ExitCode::internal);
   if (::fsync(fd_) != 0) fail("cannot sync to the disk", errno);
   if (::close(fd_) != 0) {
     fd_ = -1;
@@ -134,10 +134,30 @@ void AtomicFile::commit() {
     const std::string what = "cannot rename " + tmp_ + " over it: " + reason(errno);
     ::unlink(tmp_.c_str());
     tmp_.clear();
-    throw FileError(path_, what);
+    throw FileError(path_, what, ExitCode::output);
   }
   tmp_.clear();
   sync_directory(folder_of(path_));
+}
+
+void overwrite_in_place(const std::string& path, std::string_view bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CLOEXEC);
+  if (fd < 0) throw FileError(path, std::string("cannot be opened to write its final state: ") + reason(errno), ExitCode::output);
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::pwrite(fd, bytes.data() + done, bytes.size() - done, static_cast<off_t>(done));
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      const int err = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      throw FileError(path, "cannot write its final state in place: " + reason(err), ExitCode::output);
+    }
+    done += static_cast<std::size_t>(n);
+  }
+  const bool ok = ::ftruncate(fd, static_cast<off_t>(bytes.size())) == 0 && ::fsync(fd) == 0;
+  const int err = errno;
+  ::close(fd);
+  if (!ok) throw FileError(path, "cannot finish its final state in place: " + reason(err), ExitCode::output);
 }
 
 void write_file_atomic(const std::string& path, std::string_view bytes) {

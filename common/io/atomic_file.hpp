@@ -15,13 +15,16 @@
 #include <string>
 #include <string_view>
 
+#include "error/failure.hpp"
+
 namespace aero::io {
 
 /// A file that could not be read or written, or whose content is wrong; what() names the file.
-class FileError : public std::runtime_error {
+/// Its kind: ExitCode::input for a file read, ExitCode::output for one written.
+class FileError : public Failure {
  public:
-  FileError(const std::string& path, const std::string& what)
-      : std::runtime_error(path + ": " + what), path_(path) {}
+  FileError(const std::string& path, const std::string& what, ExitCode kind = ExitCode::input)
+      : Failure(kind, path + ": " + what), path_(path) {}
   [[nodiscard]] const std::string& path() const { return path_; }
 
  private:
@@ -60,6 +63,11 @@ class AtomicFile {
 void write_file_atomic(const std::string& path, std::string_view bytes);
 /// Writes what `body` puts on the stream to `path` atomically. Throws FileError.
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& body);
+
+/// The fallback of a small status file when the atomic write fails for want of space: `bytes`
+/// written over the existing file from its start, the rest cut off, fsync. Not atomic, but it
+/// needs no new disk block while `bytes` fit in the blocks the file has. Throws FileError.
+void overwrite_in_place(const std::string& path, std::string_view bytes);
 
 /// fsync(2) of a folder, so that a rename or a new file in it is on the disk (error ignored
 /// where the filesystem cannot sync folders).

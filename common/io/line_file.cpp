@@ -20,7 +20,8 @@ LineFile::LineFile(const std::string& path, Mode mode) : path_(path) {
   fd_ = ::open(path.c_str(), flags, 0644);
   if (fd_ < 0)
     throw FileError(path, std::string("cannot be opened for writing: ") + std::strerror(errno) +
-                              " (does the run folder exist and is it writable?)");
+                              " (does the run folder exist and is it writable?)",
+                    ExitCode::output);
 }
 
 LineFile::~LineFile() {
@@ -53,7 +54,8 @@ void LineFile::flush() {
       throw FileError(path_, std::string("cannot write: ") + std::strerror(err) +
                                  (err == ENOSPC ? " (the disk is full: free space, then restart from the last "
                                                   "checkpoint)"
-                                                : ""));
+                                                : ""),
+                      ExitCode::output);
     }
     p += n;
     left -= static_cast<std::size_t>(n);

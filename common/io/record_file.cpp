@@ -145,8 +145,8 @@ RecordFile RecordFile::read(const std::string& path, std::string_view kind, std:
   std::memcpy(&length, d.data() + d.size() - 20, 8);
   std::memcpy(&stored_crc, d.data() + d.size() - 12, 4);
   if (order != kByteOrder) r.fail("written on a machine of the other byte order");
-  if (length != d.size() - 12)
-    r.fail("its length (" + std::to_string(d.size()) + " bytes) is not the one written (" + std::to_string(length + 12) +
+  if (length != d.size() - 20)
+    r.fail("its length (" + std::to_string(d.size()) + " bytes) is not the one written (" + std::to_string(length + 20) +
            "): bytes were added or removed");
   const std::uint32_t crc = crc32(d.data(), d.size() - 12);
   if (crc != stored_crc) {

@@ -142,7 +142,7 @@ CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::st
     if (cols < 0 || cols > 10000) f.fail(std::to_string(cols) + " IQN-ILS columns in one step (at most 10000)");
     for (const char* prefix : {"iqn_dr_", "iqn_dxt_"}) {
       const std::vector<double> all = f.reals(prefix + key, cols * n);
-      auto& set = prefix[4] == 'r' ? s.iqn.dr[static_cast<std::size_t>(k)] : s.iqn.dxt[static_cast<std::size_t>(k)];
+      auto& set = std::string(prefix) == "iqn_dr_" ? s.iqn.dr[static_cast<std::size_t>(k)] : s.iqn.dxt[static_cast<std::size_t>(k)];
       for (std::int64_t c = 0; c < cols; ++c) set.push_back(Eigen::Map<const Eigen::VectorXd>(all.data() + c * n, n));
     }
   }

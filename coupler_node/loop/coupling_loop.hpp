@@ -28,6 +28,7 @@
 #include "coupler_node/core/acceleration/predictor.hpp"
 #include "coupler_node/core/convergence/convergence_criterion.hpp"
 #include "coupler_node/core/mapping/interface_mapping.hpp"
+#include "error/failure.hpp"
 
 namespace aero::coupler {
 
@@ -126,9 +127,9 @@ struct CouplingLoopState {
 /// Thrown when the coupled solution diverged (non-finite residual) or, with on_max = kStop,
 /// when a step did not converge within max_subiterations. The message names the step and the
 /// residuals.
-class CouplingFailure : public std::runtime_error {
+class CouplingFailure : public Failure {
  public:
-  using std::runtime_error::runtime_error;
+  explicit CouplingFailure(const std::string& what) : Failure(ExitCode::numerical, what) {}
 };
 
 /// The acceleration named by `options` (throws std::invalid_argument on bad parameters).

@@ -4,7 +4,8 @@
 // created if absent); writes RUN_DIR/response.csv (the figures as one CSV row),
 // RUN_DIR/envelope.csv (time_s,value,upper: the turning points) and RUN_DIR/plot_labels.gp (gnuplot
 // definitions of the title and labels). Called by scripts/postprocess.sh, which draws the plots.
-// Exit status: 0 done, 2 bad arguments or a missing/malformed history.csv.
+// Exit status: 0 done, 2 bad arguments or a missing/malformed history.csv, 6 an output could not
+// be written (disk full; the files are left as they were), 1 an unexpected error.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -146,8 +147,14 @@ int main(int argc, char** argv) {
     std::printf("  written: %s (\"verdict\", \"postprocess\"), %s/response.csv, %s/envelope.csv\n", summary.c_str(),
                 dir.c_str(), dir.c_str());
     return 0;
+  } catch (const aero::io::FileError& e) {
+    std::fprintf(stderr, "postprocess: error: %s\n", e.what());
+    return e.kind() == aero::ExitCode::output ? aero::code(aero::ExitCode::output) : 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "postprocess: error: %s\n", e.what());
     return 2;
+  } catch (...) {
+    std::fprintf(stderr, "postprocess: error: an exception of unknown type (a defect of the tool: please report it)\n");
+    return 1;
   }
 }

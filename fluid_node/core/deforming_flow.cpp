@@ -1,5 +1,7 @@
 #include "deforming_flow.hpp"
 
+#include "error/assert.hpp"
+
 #include <algorithm>
 #include <stdexcept>
 
@@ -72,7 +74,14 @@ void DeformingGridFlow::commit() {
   std::swap(xnm1_, xn_);
   std::copy(solver_.grid().xyz.begin(), solver_.grid().xyz.end(), xn_.begin());
   std::swap(jinv_nm1_, jinv_n_);
-  for (std::size_t p = 0; p < jinv_n_.size(); ++p) jinv_n_[p] = solver_.metrics().at(p)[kJinv];
+  for (std::size_t p = 0; p < jinv_n_.size(); ++p) {
+    jinv_n_[p] = solver_.metrics().at(p)[kJinv];
+    // Invariants of a committed level (Debug builds): positive cell volume, density, pressure.
+    AERO_ASSERT(jinv_n_[p] > 0.0, "committed cell volume 1/J = " << jinv_n_[p] << " at node " << p);
+    AERO_ASSERT(solver_.state()[kNumCons * p + kRho] > 0.0 &&
+                    pressure(solver_.state().data() + kNumCons * p, solver_.parameters().gamma) > 0.0,
+                "committed density or pressure not positive at node " << p);
+  }
   time_ += dt_;
   ++step_;
   moved_ = false;

@@ -100,8 +100,8 @@ Status CouplerLink::await_status(const std::string& node, std::int32_t step, std
       node + "'s " + to_string(expected) + " status for step " + std::to_string(step) + " subiteration " +
           std::to_string(subiteration));
   if (got->state == NodeState::failed)
-    throw TransportError(got->node + " failed at step " + std::to_string(got->header.step) + " subiteration " +
-                         std::to_string(got->header.subiteration) + ": " + got->message);
+    throw NodeFailed(got->node, got->node + " failed at step " + std::to_string(got->header.step) + " subiteration " +
+                                    std::to_string(got->header.subiteration) + ": " + got->message);
   if (got->state != expected)
     throw TransportError(node + " answered " + to_string(got->state) + " where " + to_string(expected) +
                          " was expected (step " + std::to_string(step) + ", subiteration " +

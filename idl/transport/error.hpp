@@ -6,19 +6,23 @@
 
 #include <dds/dds.h>
 
+#include "error/failure.hpp"
+
 namespace aero::transport {
 
-/// Any failure of the DDS layer (creating entities, writing, waiting).
-class TransportError : public std::runtime_error {
+/// Any failure of the DDS layer (creating entities, writing, waiting); exit code "protocol"
+/// unless a subclass says otherwise (error/failure.hpp).
+class TransportError : public Failure {
  public:
-  using std::runtime_error::runtime_error;
+  explicit TransportError(const std::string& what, ExitCode kind = ExitCode::protocol) : Failure(kind, what) {}
 };
 
 /// A node that was part of the run is gone: its liveliness lease expired (killed, hung, or cut
 /// off) or it left without being told to stop.
 class PeerLost : public TransportError {
  public:
-  PeerLost(std::string node, const std::string& message) : TransportError(message), node_(std::move(node)) {}
+  PeerLost(std::string node, const std::string& message)
+      : TransportError(message, ExitCode::peer), node_(std::move(node)) {}
   [[nodiscard]] const std::string& node() const { return node_; }
 
  private:
@@ -34,7 +38,18 @@ class ConfigMismatch : public TransportError {
 /// The coupler ordered ABORT (another node failed); the message carries its reason.
 class RunAborted : public TransportError {
  public:
-  using TransportError::TransportError;
+  explicit RunAborted(const std::string& what) : TransportError(what, ExitCode::peer) {}
+};
+
+/// A node answered FAILED (coupler side): which node, and its message.
+class NodeFailed : public TransportError {
+ public:
+  NodeFailed(std::string node, const std::string& message)
+      : TransportError(message, ExitCode::peer), node_(std::move(node)) {}
+  [[nodiscard]] const std::string& node() const { return node_; }
+
+ private:
+  std::string node_;
 };
 
 /// Throws TransportError("<what>: <dds reason>") when `rc` is a DDS error (< 0); returns rc.

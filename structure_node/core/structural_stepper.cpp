@@ -1,5 +1,7 @@
 #include "structural_stepper.hpp"
 
+#include "error/assert.hpp"
+
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -31,7 +33,18 @@ StepStatus StructuralStepper::subiterate(double dt_s, const Eigen::VectorXd& p) 
   return {rep.iterations, rep.residual_n, rep.factorizations, rep.assembly_s, rep.factorization_s, rep.solve_s};
 }
 
-void StructuralStepper::commit() { committed_ = trial_; }
+void StructuralStepper::commit() {
+#ifndef NDEBUG
+  // Invariant of a committed state (Debug builds): orthonormal nodal frames, R^T R = I, det R = 1.
+  for (std::size_t v = 0; v < trial_.s.R.size(); ++v) {
+    const Eigen::Matrix3d& R = trial_.s.R[v];
+    AERO_ASSERT((R.transpose() * R - Eigen::Matrix3d::Identity()).norm() < 1e-9 && std::abs(R.determinant() - 1.0) < 1e-9,
+                "nodal rotation of node " << v << " is not orthonormal (|R^T R - I| = "
+                                          << (R.transpose() * R - Eigen::Matrix3d::Identity()).norm() << ")");
+  }
+#endif
+  committed_ = trial_;
+}
 
 void StructuralStepper::restore(const DynamicState& d) {
   const int n = model_.base().mesh().n_nodes();

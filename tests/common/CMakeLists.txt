@@ -1,5 +1,5 @@
 # Tests of common/: configuration, geometry, command line, files (io/).
-add_executable(test_common test_config.cpp test_wing_planform.cpp test_node_args.cpp test_io.cpp)
+add_executable(test_common test_config.cpp test_wing_planform.cpp test_node_args.cpp test_io.cpp test_assert.cpp)
 target_link_libraries(test_common PRIVATE aero_common GTest::gtest_main)
 target_compile_definitions(test_common PRIVATE AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
 gtest_discover_tests(test_common PROPERTIES LABELS unit)

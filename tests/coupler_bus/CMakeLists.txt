@@ -59,8 +59,9 @@ if(TARGET coupler_loop AND TARGET aero_transport)
     AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
     AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
     AERO_POSTPROCESS="$<TARGET_FILE:postprocess>"
+    AERO_RUN_SUMMARY="$<TARGET_FILE:run_summary>"
     AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_run_script coupler_node coupler_bus_standin postprocess)
+  add_dependencies(test_run_script coupler_node coupler_bus_standin postprocess run_summary)
   # The kill test asserts a detection time (lease + 1 s): RUN_SERIAL.
   gtest_discover_tests(test_run_script TEST_FILTER "-RunScript.Killed*" PROPERTIES LABELS integration TIMEOUT 400)
   gtest_discover_tests(test_run_script TEST_FILTER "RunScript.Killed*"
@@ -75,7 +76,7 @@ if(TARGET coupler_loop AND TARGET fluid_node AND TARGET structure_node)
   target_compile_definitions(test_real_nodes_coupled PRIVATE
     AERO_BIN_DIR="$<TARGET_FILE_DIR:coupler_node>"
     AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_real_nodes_coupled coupler_node fluid_node structure_node)
+  add_dependencies(test_real_nodes_coupled coupler_node fluid_node structure_node run_summary)
   # The kill test asserts a detection time (lease + 1 s): RUN_SERIAL.
   gtest_discover_tests(test_real_nodes_coupled TEST_FILTER "-RealNodeFaults.Killed*"
     PROPERTIES LABELS integration TIMEOUT 600)

@@ -165,7 +165,7 @@ TEST(RealNodeFaults, KilledStructureNodeStopsTheOthersWithinTheLease) {
   ::kill(victims.front(), SIGKILL);
   const int code = run->wait(lease_s + 30.0);
   EXPECT_NE(code, 0) << run->log();
-  EXPECT_NE(run->log().find("run.sh: structure_node failed (exit 137): killed by signal 9"), std::string::npos)
+  EXPECT_NE(run->log().find("run.sh: structure_node failed (exit 137): "), std::string::npos)
       << run->log();
   const std::string coupler = slurp(out / "coupler_node.log"), fluid = slurp(out / "fluid_node.log");
   EXPECT_NE(coupler.find("lost structure_node"), std::string::npos) << coupler;

@@ -12,12 +12,19 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
+#include <csignal>
+#include <functional>
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <sys/mount.h>
+#include <sys/statvfs.h>
+#include <thread>
 #include <unistd.h>
 
 #include "../integration/process.hpp"
@@ -42,6 +49,7 @@ class StandInBin {
     fs::create_directories(dir_);
     fs::create_symlink(AERO_COUPLER_NODE, dir_ / "coupler_node");
     fs::create_symlink(AERO_POSTPROCESS, dir_ / "postprocess");
+    fs::create_symlink(AERO_RUN_SUMMARY, dir_ / "run_summary");
     wrapper("fluid_node", "--role fluid $AERO_STANDIN_FLUID_ARGS");
     wrapper("structure_node", "--role structure --memory 0.5 $AERO_STANDIN_STRUCTURE_ARGS");
   }
@@ -112,6 +120,63 @@ std::vector<std::string> processes_naming(const std::string& needle) {
   }
   return found;
 }
+
+/// run.sh started in the background (for the signal tests).
+std::unique_ptr<Process> start_run_sh(const StandInBin& bin, const std::vector<std::string>& args) {
+  ::setenv("AEROELASTIC_BIN", bin.dir().c_str(), 1);
+  ::setenv("AERO_STANDIN_FLUID_ARGS", "", 1);
+  ::setenv("AERO_STANDIN_STRUCTURE_ARGS", "", 1);
+  std::vector<std::string> a = {AERO_SOURCE_DIR "/scripts/run.sh"};
+  a.insert(a.end(), args.begin(), args.end());
+  return std::make_unique<Process>("/bin/bash", a, (bin.dir() / ("terminal-" + std::to_string(std::rand()) + ".log")).string());
+}
+
+long lines_of(const fs::path& p) {
+  std::ifstream f(p);
+  return std::count(std::istreambuf_iterator<char>(f), {}, '\n');
+}
+
+bool wait_for(const std::function<bool()>& ok, double timeout_s) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  while (std::chrono::steady_clock::now() < end) {
+    if (ok()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return ok();
+}
+
+/// Every line of `text` ends with its newline and has `fields` space-separated fields ('#' lines aside).
+bool whole_lines(const std::string& text, int fields) {
+  if (text.empty() || text.back() != '\n') return false;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream l(line);
+    std::string w;
+    int n = 0;
+    while (l >> w) ++n;
+    if (n != fields) return false;
+  }
+  return true;
+}
+
+/// A tmpfs of `kib` KiB on `dir` for the life of the object (mounted() false where it cannot be).
+class SmallDisk {
+ public:
+  SmallDisk(const fs::path& dir, int kib) : dir_(dir) {
+    fs::create_directories(dir);
+    mounted_ = ::mount("tmpfs", dir.c_str(), "tmpfs", 0, ("size=" + std::to_string(kib) + "k").c_str()) == 0;
+  }
+  ~SmallDisk() {
+    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
+  }
+  [[nodiscard]] bool mounted() const { return mounted_; }
+
+ private:
+  fs::path dir_;
+  bool mounted_ = false;
+};
 
 }  // namespace
 
@@ -189,8 +254,8 @@ TEST(RunScript, KilledStructureNodeStopsTheOthersWithinTheLeaseAndNamesIt) {
   const ScriptRun r = run_sh(bin, case_args(out, {"coupler.steps=100000", "coupler.liveliness_lease_s=2.0"}), 120.0,
                              "", "--die-at-step 5");
   EXPECT_NE(r.code, 0) << r.output;
-  EXPECT_NE(r.output.find("run.sh: structure_node failed (exit 137): killed by signal 9"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("run.sh: structure_node failed (exit 137): "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("lost structure_node"), std::string::npos) << r.output;
   const std::string coupler = slurp(out / "coupler_node.log"), fluid = slurp(out / "fluid_node.log");
   EXPECT_NE(coupler.find("lost structure_node"), std::string::npos) << coupler;
   // Each of the others noticed by itself (exit before run.sh would stop it) within the lease + 1 s.
@@ -201,6 +266,7 @@ TEST(RunScript, KilledStructureNodeStopsTheOthersWithinTheLeaseAndNamesIt) {
   EXPECT_LE(t_fluid - t_kill, lease_s + 1.0) << fluid;
   const JsonObject s = JsonObject::read((out / "summary.json").string());
   EXPECT_EQ(*s.find("status"), "\"failed\"");
+  EXPECT_EQ(*s.find("failed_node"), "\"structure_node\"");
   EXPECT_NE(s.find("message")->find("lost structure_node"), std::string::npos) << *s.find("message");
   EXPECT_TRUE(processes_naming(out.string()).empty()) << processes_naming(out.string()).front();
   std::printf("structure_node killed: coupler noticed after %.2f s, fluid after %.2f s (lease %.1f s)\n",
@@ -224,6 +290,91 @@ TEST(RunScript, NodeReportingNaNStopsTheRunWithItsMessage) {
             std::string::npos)
       << *s.find("message");
   EXPECT_EQ(*s.find("steps_done"), "3");
+  EXPECT_EQ(*s.find("failed_node"), "\"fluid_node\"");
   EXPECT_TRUE(processes_naming(out.string()).empty()) << processes_naming(out.string()).front();
   if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
+
+// Ctrl-C / SIGTERM to run.sh: the coupler ends the run after the current step, the nodes stop,
+// summary.json says "stopped" with how to continue, exit 128 + 15, nothing left running.
+TEST(RunScript, SigtermStopsTheRunCleanlyAndSummarySaysStopped) {
+  StandInBin bin;
+  const fs::path out = fresh_out("sigterm");
+  auto args = case_args(out, {"coupler.steps=1000000", "coupler.checkpoint_interval=10"});
+  args.push_back("--no-postprocess");
+  auto run = start_run_sh(bin, args);
+  ASSERT_TRUE(wait_for([&] { return fs::exists(out / "checkpoints" / "coupler_node_step_000010.bin"); }, 90.0))
+      << run->log();
+  run->kill(SIGTERM);
+  EXPECT_EQ(run->wait(60.0), 128 + SIGTERM) << run->log();
+  const JsonObject s = JsonObject::read((out / "summary.json").string());
+  EXPECT_EQ(*s.find("status"), "\"stopped\"") << run->log();
+  EXPECT_NE(s.find("message")->find("stopped by SIGTERM after step"), std::string::npos) << *s.find("message");
+  EXPECT_NE(s.find("message")->find("--from-step"), std::string::npos) << *s.find("message");
+  EXPECT_NE(run->log().find("run.sh: the run was stopped: stopped by SIGTERM"), std::string::npos) << run->log();
+  EXPECT_TRUE(whole_lines(slurp(out / "iterations.log"), 10));
+  EXPECT_NO_THROW(read_history_csv((out / "history.csv").string()));
+  EXPECT_NE(slurp(out / "fluid_node.log").find("stand-in stopping"), std::string::npos) << "the nodes were told to stop";
+  EXPECT_TRUE(processes_naming(out.string()).empty()) << processes_naming(out.string()).front();
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
+
+// The coupler killed (SIGKILL): run.sh writes summary.json's final state (failed, failed_node
+// coupler_node), exits 137, and iterations.log / history.csv hold whole lines only.
+TEST(RunScript, KilledCouplerLeavesSummaryFailedAndWholeLines) {
+  StandInBin bin;
+  const fs::path out = fresh_out("killcoupler");
+  auto args = case_args(out, {"coupler.steps=1000000", "coupler.liveliness_lease_s=2.0"});
+  args.push_back("--no-postprocess");
+  auto run = start_run_sh(bin, args);
+  ASSERT_TRUE(wait_for([&] { return lines_of(out / "history.csv") > 30; }, 90.0)) << run->log();
+  pid_t coupler = -1;
+  for (const auto& p : processes_naming(out.string()))
+    if (p.find("/coupler_node ") != std::string::npos && p.find("bash") == std::string::npos)
+      coupler = std::stoi(p.substr(0, p.find(':')));
+  ASSERT_GT(coupler, 0);
+  ::kill(coupler, SIGKILL);
+  EXPECT_EQ(run->wait(60.0), 128 + SIGKILL) << run->log();
+  const JsonObject s = JsonObject::read((out / "summary.json").string());
+  EXPECT_EQ(*s.find("status"), "\"failed\"");
+  EXPECT_EQ(*s.find("failed_node"), "\"coupler_node\"");
+  EXPECT_NE(s.find("message")->find("coupler_node killed by signal 9 (SIGKILL)"), std::string::npos)
+      << *s.find("message");
+  EXPECT_NE(run->log().find("run.sh: coupler_node failed (exit 137): "), std::string::npos) << run->log();
+  EXPECT_TRUE(whole_lines(slurp(out / "iterations.log"), 10)) << "iterations.log cut mid-line";
+  EXPECT_NO_THROW(read_history_csv((out / "history.csv").string()));
+  EXPECT_TRUE(processes_naming(out.string()).empty()) << processes_naming(out.string()).front();
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
+
+// Post-processing on a disk that fills: no truncated or empty PNG is left, the exit is non-zero.
+TEST(PostprocessScript, AFullDiskLeavesNoPartialPlotAndFails) {
+  StandInBin bin;
+  const fs::path roomy = fresh_out("pp_roomy");
+  const ScriptRun a = run_sh(bin, case_args(roomy, {"coupler.steps=60"}), 180.0);
+  ASSERT_EQ(a.code, 0) << a.output;
+  ASSERT_TRUE(fs::exists(roomy / "history.png"));
+  const fs::path out = fresh_out("pp_full");
+  SmallDisk disk(out, 256);
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  for (const char* f : {"history.csv", "summary.json"}) fs::copy_file(roomy / f, out / f);
+  // Fill the disk but for room for envelope.csv and summary.json, not for the plots.
+  struct statvfs st {};
+  ASSERT_EQ(::statvfs(out.c_str(), &st), 0);
+  const auto free_b = static_cast<long long>(st.f_bavail) * static_cast<long long>(st.f_frsize);
+  const long long keep = static_cast<long long>(fs::file_size(roomy / "envelope.csv")) + 16 * 1024;
+  ASSERT_GT(free_b, keep);
+  std::ofstream(out / "filler", std::ios::binary) << std::string(static_cast<std::size_t>(free_b - keep), 'f');
+  ::setenv("AEROELASTIC_BIN", bin.dir().c_str(), 1);
+  Process p("/bin/bash", {AERO_SOURCE_DIR "/scripts/postprocess.sh", out.string()}, (bin.dir() / "pp.log").string());
+  const int code = p.wait(120.0);
+  EXPECT_NE(code, 0) << p.log();
+  EXPECT_NE(code, -1) << p.log();
+  for (const auto& e : fs::directory_iterator(out)) {
+    const std::string name = e.path().filename().string();
+    EXPECT_EQ(name.find(".png"), std::string::npos) << "left: " << name << "\n" << p.log();
+    EXPECT_EQ(name.find(".tmp"), std::string::npos) << "left: " << name;
+  }
+  std::printf("postprocess.sh on a full disk: exit %d: %s\n", code, p.log().c_str());
+  if (!::testing::Test::HasFailure()) fs::remove_all(roomy);
 }

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # tests/install/test_install.sh BUILD_DIR: cmake --install BUILD_DIR into a temporary prefix and
 # check, from a folder outside the source tree with AEROELASTIC_BIN unset, that
-#   - PREFIX/bin has the three nodes and postprocess; PREFIX/share/aeroelastic-lco has the
+#   - PREFIX/bin has the three nodes, postprocess and run_summary; PREFIX/share/aeroelastic-lco has the
 #     scripts, the case files, README.md and docs/;
 #   - the installed scripts/run.sh runs the installed default case with the installed
 #     executables (3 steps, short steady start) into ./runs of the current folder;
@@ -17,7 +17,7 @@ fail() { echo "FAILED: $*" >&2; exit 1; }
 
 cmake --install "$build" --prefix "$prefix" > "$work/install.log" 2>&1 || { cat "$work/install.log"; fail "cmake --install"; }
 share=$prefix/share/aeroelastic-lco
-for f in bin/fluid_node bin/structure_node bin/coupler_node bin/postprocess; do
+for f in bin/fluid_node bin/structure_node bin/coupler_node bin/postprocess bin/run_summary; do
   [ -x "$prefix/$f" ] || fail "$prefix/$f not installed"
 done
 for f in scripts/run.sh scripts/postprocess.sh scripts/flutter_sweep.sh scripts/locate.sh \

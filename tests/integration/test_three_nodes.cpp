@@ -64,7 +64,7 @@ void fault_and_expect_detection(const std::string& victim, int index, double sto
     std::printf("fault-detection: %s %s at %.3f (epoch s); %s exited %.3f s after\n", victim.c_str(), what,
                 t_fault_epoch_s, n.c_str(), after_s);
     const std::string log = run[n].log();
-    EXPECT_THAT(log, HasSubstr(n + ": error:")) << log;
+    EXPECT_THAT(log, HasSubstr("[" + n + "] ERROR")) << log;
     EXPECT_THAT(log, HasSubstr("lost " + victim)) << log;
   }
   if (stop_s > 0.0) {
@@ -79,9 +79,11 @@ void fault_and_expect_detection(const std::string& victim, int index, double sto
     EXPECT_NE(code, -1) << victim << " still runs " << after_s << " s after SIGCONT:\n" << log;
     EXPECT_NE(code, 0) << victim << " carried on after being stopped:\n" << log;
     EXPECT_LT(code, 128) << victim << " did not exit by itself (signal " << code - 128 << "):\n" << log;
-    EXPECT_THAT(log, HasSubstr(victim + ": error:")) << log;
+    const std::string final_line = "[" + victim + "] ERROR ";  // its one final line (docs/exit_codes.md)
+    EXPECT_THAT(log, HasSubstr(final_line)) << log;
     std::printf("fault-detection: %s continued after %.1f s stopped; exited %.3f s after SIGCONT with: %s\n",
-                victim.c_str(), stop_s, after_s, log.substr(log.find(victim + ": error:")).c_str());
+                victim.c_str(), stop_s, after_s,
+                log.find(final_line) == std::string::npos ? "" : log.substr(log.find(final_line)).c_str());
   }
   for (const auto& n : kNodes) EXPECT_FALSE(run[n].running()) << n << " left behind";
 }

@@ -293,7 +293,7 @@ TEST(StructureNodeCoupledBus, NewtonFailureAndNanPressureFailTheNodeWithContext)
     ScriptedCoupler c(193, dir, case_sets({"structure.newton_max_iterations=1"}), "newton");
     c.init();
     const std::string msg = failure_of([&] { c.subiterate(1, 1, uniform(c.n(), 1.0e5)); });
-    EXPECT_NE(msg.find("structure_node: step 1, subiteration 1: "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("structure_node failed at step 1 subiteration 1: "), std::string::npos) << msg;
     EXPECT_NE(msg.find("Newton failed"), std::string::npos) << msg;
     EXPECT_NE(msg.find("|r| = "), std::string::npos) << msg;
     EXPECT_NE(msg.find("smaller [coupler] dt_s"), std::string::npos) << msg;
@@ -306,7 +306,7 @@ TEST(StructureNodeCoupledBus, NewtonFailureAndNanPressureFailTheNodeWithContext)
     c.subiterate(1, 1, p);
     p[17] = std::nan("");
     const std::string msg = failure_of([&] { c.subiterate(1, 2, p); });
-    EXPECT_NE(msg.find("structure_node: step 1, subiteration 2: the pressure jump from the coupler is not finite"),
+    EXPECT_NE(msg.find("structure_node failed at step 1 subiteration 2: the pressure jump from the coupler is not finite"),
               std::string::npos) << msg;
     EXPECT_NE(msg.find("at structure node 17 ("), std::string::npos) << msg;
     EXPECT_NE(c.wait(), 0) << c.log();

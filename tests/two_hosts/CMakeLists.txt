@@ -8,6 +8,6 @@ if(TARGET coupler_node AND TARGET fluid_node AND TARGET structure_node AND TARGE
     AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
     AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
     AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_two_hosts fluid_node structure_node coupler_node coupler_bus_standin)
+  add_dependencies(test_two_hosts fluid_node structure_node coupler_node coupler_bus_standin run_summary)
   gtest_discover_tests(test_two_hosts PROPERTIES LABELS integration TIMEOUT 600)
 endif()

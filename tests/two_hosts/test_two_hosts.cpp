@@ -86,6 +86,7 @@ fs::path standin_bin() {
   fs::remove_all(d);
   fs::create_directories(d);
   fs::create_symlink(AERO_COUPLER_NODE, d / "coupler_node");
+  fs::create_symlink(fs::path(AERO_COUPLER_NODE).parent_path() / "run_summary", d / "run_summary");
   for (const auto& [name, args] : {std::pair<std::string, std::string>{"fluid_node", "--role fluid"},
                                    {"structure_node", "--role structure --memory 0.5"}}) {
     std::ofstream f(d / name);
