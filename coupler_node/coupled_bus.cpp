@@ -67,9 +67,9 @@ class StepOutputs final : public LoopObserver {
   void on_step(const StepRecord& r) override {
     outputs_.on_step(r);
     csv_.write(log_.close_step(r.step, r.subiterations, r.mapping_s));
+    csv_.flush();  // one write(2) of one line a step: a killed coupler loses no row
     if (const int sig = stop_requested()) {
       outputs_.flush();
-      csv_.flush();
       throw StopRequested{sig, r.step};
     }
   }
@@ -84,10 +84,10 @@ class StepOutputs final : public LoopObserver {
 /// running, completed, failed (failed_node: the node whose failure ended the run), stopped.
 /// Written atomically; when that fails (a full disk) the final state overwrites the file in place
 /// (io::overwrite_in_place), so that it never keeps saying "running".
-void write_summary(const std::string& path, const config::CaseConfig& cfg, const std::string& status,
-                   const std::string& message, const CouplingLoop* loop, const std::string& mapping, double wall_s,
-                   Eigen::Index nf, Eigen::Index ns, Eigen::Index tip, const StepTimingLog* timing = nullptr,
-                   const std::string& failed_node = "") {
+void write_summary(const std::string& path, const std::string& run_id, const config::CaseConfig& cfg,
+                   const std::string& status, const std::string& message, const CouplingLoop* loop,
+                   const std::string& mapping, double wall_s, Eigen::Index nf, Eigen::Index ns, Eigen::Index tip,
+                   const StepTimingLog* timing = nullptr, const std::string& failed_node = "") {
   JsonObject j;
   if (status != "running") {  // a fresh file at the start; later keep members written by others
     try {
@@ -96,6 +96,7 @@ void write_summary(const std::string& path, const config::CaseConfig& cfg, const
     }
   }
   j.set_string("case", cfg.case_.name);
+  j.set_string("run_id", run_id);  // which launch wrote it (build/bin/run_summary checks it)
   j.set_string("config_hash", cfg.hash_hex());
   j.set_string("status", status);
   j.set_string("message", message);
@@ -283,7 +284,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
               ", subiterations ", cfg.coupler.min_subiterations, "..", cfg.coupler.max_subiterations,
               ", tolerances relative ", cfg.coupler.relative_tolerance, ", absolute ", cfg.coupler.absolute_tolerance_m,
               " m; history in ", outputs->history_path());
-    write_summary(summary_path, cfg, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
+    write_summary(summary_path, args.run_id, cfg, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
     timing_log = StepTimingLog();  // the first step's time starts now
     outputs->start_progress(restart + 1, cfg.coupler.steps, wall);
     if (const int sig = stop_requested()) throw StopRequested{sig, restart};
@@ -298,7 +299,8 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     msg << ", mean subiterations "
         << (steps > 0 ? static_cast<double>(loop->total_subiterations()) / steps : 0.0) << ", "
         << loop->unconverged_steps() << " steps not converged";
-    write_summary(summary_path, cfg, "completed", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip, &timing_log);
+    write_summary(summary_path, args.run_id, cfg, "completed", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip,
+                  &timing_log);
     if (timing_log.steps_in_totals() > 0) {
       log::info("wall time per step (", timing_csv->path(), "; means over the steps after the first):");
       std::istringstream table(timing_table(timing_log.totals(), timing_log.steps_in_totals()));
@@ -323,7 +325,8 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       log::warn("while stopping: ", e.what());
       link.abort(std::string(kCouplerNode) + ": " + msg.str());
     }
-    write_summary(summary_path, cfg, "stopped", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip, &timing_log);
+    write_summary(summary_path, args.run_id, cfg, "stopped", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip,
+                  &timing_log);
     log::info(msg.str());
     return 128 + s.signal;
   } catch (...) {
@@ -349,8 +352,8 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     }
     link.abort(std::string(kCouplerNode) + " stopped the run: " + what);
     try {
-      write_summary(summary_path, cfg, "failed", what, loop.get(), mapping_text, wall(), nf, ns, tip, &timing_log,
-                    failed_node_of(e));
+      write_summary(summary_path, args.run_id, cfg, "failed", what, loop.get(), mapping_text, wall(), nf, ns, tip,
+                    &timing_log, failed_node_of(e));
     } catch (const std::exception& x) {
       log::warn("summary.json: ", x.what());
     }

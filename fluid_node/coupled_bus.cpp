@@ -184,12 +184,13 @@ class CoupledFluid {
       throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written for a case with restart hash '" +
                         ci.config_hash + "', this case has '" + h +
                         "': restart with the case file of that run (only [coupler] steps, restart_step, "
-                        "checkpoint_interval and [fluid] vtk_interval, steady_start_file may change)");
+                        "checkpoint_interval and [fluid] vtk_interval, steady_start_file may change)",
+                        ExitCode::input);
     if (s.step != k)
       throw StepFailure(where(k, 0) + "RESTART: '" + path + "' holds step " + std::to_string(s.step) + ", not " +
-                        std::to_string(k));
+                        std::to_string(k), ExitCode::input);
     if (s.dt != dt_)
-      throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written with another time step");
+      throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written with another time step", ExitCode::input);
     start_flow(k);
     flow_->restore(s);
     log::info("fluid: restarted from ", path, " (step ", k, ", t = ", flow_->time() * sc_.time_s, " s)");
@@ -315,13 +316,15 @@ class CoupledFluid {
       o << where(0, 0) << key << "computed at M = " << ci.mach << ", alpha = " << ci.alpha_deg
         << " deg, the case has M = " << cfg_.case_.mach << ", alpha = " << cfg_.case_.alpha_deg
         << " deg: the steady flow depends on both (leave steady_start_file empty to compute it)";
-      throw StepFailure(o.str());
+      throw StepFailure(o.str(), ExitCode::input);
     }
     if (ci.steady_flow_hash != steady_flow_hash(cfg_))
       throw StepFailure(where(0, 0) + key + "computed with other grid, geometry or scheme settings (steady-flow hash '" +
                         ci.steady_flow_hash + "', this case '" + steady_flow_hash(cfg_) +
-                        "'): compute it again (leave steady_start_file empty)");
-    if (s.step != 0) throw StepFailure(where(0, 0) + key + "a checkpoint of step " + std::to_string(s.step) + ", not a steady flow");
+                        "'): compute it again (leave steady_start_file empty)", ExitCode::input);
+    if (s.step != 0)
+      throw StepFailure(where(0, 0) + key + "a checkpoint of step " + std::to_string(s.step) + ", not a steady flow",
+                        ExitCode::input);
     solver_.state() = s.un;
     solver_.set_time_levels_from_state();
     log::info("fluid: steady flow read from ", path, ", CL ", integrate_forces(solver_, ref_).cl);

@@ -179,15 +179,15 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
     io::CheckpointInfo ci;
     restart = io::read_checkpoint(path, g0.n, &ci);  // throws naming the file
     if (ci.config_hash != forced_hash)
-      throw std::runtime_error("fluid: --restart '" + path + "': written by a run of another case (hash '" + ci.config_hash +
-                               "', this case '" + forced_hash + "'): use the case file of that run; only [fluid] "
-                               "forced_periods may change");
+      throw Failure(ExitCode::input, "fluid: --restart '" + path + "': written by a run of another case (hash '" + ci.config_hash +
+                    "', this case '" + forced_hash + "'): use the case file of that run; only [fluid] "
+                    "forced_periods may change");
     if (restart->dt != dt)
-      throw std::runtime_error("fluid: --restart '" + path + "': written with another time step");
+      throw Failure(ExitCode::input, "fluid: --restart '" + path + "': written with another time step");
     if (restart->step >= steps)
-      throw std::runtime_error("fluid: --restart '" + path + "' holds step " + std::to_string(restart->step) +
-                               ", forced_periods x forced_steps_per_period = " + std::to_string(steps) +
-                               " steps: raise [fluid] forced_periods to continue");
+      throw Failure(ExitCode::input, "fluid: --restart '" + path + "' holds step " + std::to_string(restart->step) +
+                    ", forced_periods x forced_steps_per_period = " + std::to_string(steps) +
+                    " steps: raise [fluid] forced_periods to continue");
   } else {
     // Steady start at the case's angle of attack (paper section 3).
     const SteadyStartResult st = converge_steady(solver, f, true);

@@ -261,11 +261,11 @@ launch_wait() {
   done
   launch_stop_progress
   trap - INT TERM
-  local args=("$out" --script "$script" --log-suffix "$log_suffix")
+  local args=("$out" --script "$script" --log-suffix "$log_suffix" --run-id "$run_id")
   [ -n "$first" ] && args+=(--first "$first")
   [ -n "$interrupted" ] && args+=(--interrupted "$interrupted")
   for n in "${nodes[@]}"; do args+=("$n=${code[$n]}"); done
-  "$bin/run_summary" "${args[@]}"
+  run_status=$("$bin/run_summary" "${args[@]}")
   run_code=$?
   if ((run_code != 0)); then
     if declare -F cleanup_extra >/dev/null; then cleanup_extra; fi
@@ -277,7 +277,9 @@ launch_wait() {
 launch_finish() {
   if declare -F cleanup_extra >/dev/null; then cleanup_extra; fi
   echo "$script: all three nodes finished cleanly; logs and results in $out"
-  if ((postprocess)); then
+  if [ "$run_status" != completed ]; then
+    echo "$script: no summary.json from this run (a transport check computes no physics): nothing to post-process"
+  elif ((postprocess)); then
     echo "$script: post-processing (scripts/postprocess.sh $out)"
     local rc=0
     AEROELASTIC_BIN="$bin" "$here/scripts/postprocess.sh" "$out" || rc=$?

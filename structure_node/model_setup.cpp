@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "error/failure.hpp"
 #include "gmsh_wing_mesher.hpp"
 #include "log/log.hpp"
 #include "mesh_quality.hpp"
@@ -59,14 +60,14 @@ void check_on_planform(const ShellMesh& m, const geometry::CroppedDeltaPlanform&
         << ") m is off the [case] planform (root chord " << pf.root_chord_m << " m, semispan " << pf.semispan_m
         << " m, root leading edge at the origin, the wing in z = 0; tolerance " << tol
         << " m): give a mesh of this wing, in metres";
-      throw std::runtime_error(o.str());
+      throw Failure(ExitCode::input, o.str());
     }
   }
   if (y_max < pf.semispan_m - tol) {
     std::ostringstream o;
     o << "mesh file " << file << ": the mesh reaches y = " << y_max << " m, short of the tip at " << pf.semispan_m
       << " m: give a mesh of the whole wing";
-    throw std::runtime_error(o.str());
+    throw Failure(ExitCode::input, o.str());
   }
 }
 
@@ -98,7 +99,7 @@ ShellMesh build_mesh(const config::CaseConfig& cfg, const std::string& run_dir) 
   check_on_planform(m, pf, p.string());
   m.clamped_nodes = nodes_on_root(m, 1e-9 * pf.root_chord_m);
   if (m.clamped_nodes.empty())
-    throw std::runtime_error("mesh file " + p.string() + " has no nodes on the root y = 0, so nothing is clamped");
+    throw Failure(ExitCode::input, "mesh file " + p.string() + " has no nodes on the root y = 0, so nothing is clamped");
   log::info("structural mesh: ", p.string(), ", ", m.n_elements(), " quads, ", m.n_nodes(), " nodes, ",
             m.clamped_nodes.size(), " clamped on the root");
   return m;

@@ -154,8 +154,8 @@ std::string NodeArgs::ensure_run_dir(const config::CaseConfig& cfg) const {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec)
-    throw std::runtime_error("cannot create the run folder " + dir + " (" + ec.message() +
-                             "): give a writable folder with --run-dir");
+    throw Failure(ExitCode::output, "cannot create the run folder " + dir + " (" + ec.message() +
+                  "): give a writable folder with --run-dir");
   return dir;
 }
 
@@ -243,9 +243,9 @@ int node_main(const std::string& node, int argc, const char* const* argv, const 
       else throw UsageError("--log-level " + l + ": give debug, info, warn or error");
     }
     if (args.config_path.empty()) throw UsageError("--config FILE is required");
-  } catch (const UsageError& e) {
-    std::cerr << node << ": error: " << e.what() << "\n" << usage(node, extra);
-    return code(ExitCode::usage);
+  } catch (const UsageError&) {
+    std::cerr << usage(node, extra);  // then the one final line, as for every failure
+    return report_exception(node);
   } catch (...) {
     return report_exception(node);
   }

@@ -90,21 +90,21 @@ CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::st
                                           Eigen::Index n) {
   if (!fs::exists(path)) {
     const fs::path dir = fs::path(path).parent_path();
-    throw std::runtime_error("restart from step " + std::to_string(step) + ": the coupler checkpoint " + path +
-                             " does not exist (coupler checkpoints in " + dir.string() + ": " +
-                             present_steps(dir, "coupler_node") +
-                             "). Restart from one of those steps in the run folder that wrote them, e.g. "
-                             "scripts/run.sh --restart RUN_DIR --from-step K; checkpoints are written every "
-                             "[coupler] checkpoint_interval steps");
+    throw Failure(ExitCode::input, "restart from step " + std::to_string(step) + ": the coupler checkpoint " + path +
+                  " does not exist (coupler checkpoints in " + dir.string() + ": " +
+                  present_steps(dir, "coupler_node") +
+                  "). Restart from one of those steps in the run folder that wrote them, e.g. "
+                  "scripts/run.sh --restart RUN_DIR --from-step K; checkpoints are written every "
+                  "[coupler] checkpoint_interval steps");
   }
   const auto f = io::RecordFile::read(path, kKind, kRemedy);
   const std::string hash = f.text("config_hash");
   if (hash != config_hash)
-    throw std::runtime_error(path + " was written with case configuration hash " + hash + ", this run has " +
-                             config_hash +
-                             ": the case or an override differs from the run that wrote it. Restart with the run "
-                             "folder's resolved configuration (scripts/run.sh --restart RUN_DIR --from-step K does; "
-                             "[coupler] restart_step itself is not part of the hash)");
+    throw Failure(ExitCode::input, path + " was written with case configuration hash " + hash + ", this run has " +
+                  config_hash +
+                  ": the case or an override differs from the run that wrote it. Restart with the run "
+                  "folder's resolved configuration (scripts/run.sh --restart RUN_DIR --from-step K does; "
+                  "[coupler] restart_step itself is not part of the hash)");
   CouplingLoopState s;
   s.step = static_cast<int>(f.integer("step"));
   if (s.step != step) f.fail("it holds step " + std::to_string(s.step) + ", its name says step " + std::to_string(step));
@@ -113,9 +113,9 @@ CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::st
   s.acceleration = static_cast<AccelerationKind>(kind);
   const auto size = f.integer("n");
   if (size != n)
-    throw std::runtime_error(path + ": interface vectors of " + std::to_string(size) + " entries, this run has " +
-                             std::to_string(n) + " (3 per structure node): the structure mesh differs from the run "
-                             "that wrote the checkpoint");
+    throw Failure(ExitCode::input, path + ": interface vectors of " + std::to_string(size) + " entries, this run has " +
+                  std::to_string(n) + " (3 per structure node): the structure mesh differs from the run "
+                  "that wrote the checkpoint");
   const auto vec = [&](const std::string& name) {
     Eigen::VectorXd v(n);
     f.reals_into(name, v.data(), static_cast<std::size_t>(n));
@@ -154,9 +154,9 @@ void check_checkpoint_set(const std::string& run_dir, const std::vector<std::str
     const std::string path = checkpoint_path(run_dir, node, step);
     if (!fs::exists(path)) {
       const fs::path dir = fs::path(path).parent_path();
-      throw std::runtime_error("restart from step " + std::to_string(step) + ": the " + node + " checkpoint " + path +
-                               " does not exist (" + node + " checkpoints in " + dir.string() + ": " +
-                               present_steps(dir, node) + "); restart from a step that has all three");
+      throw Failure(ExitCode::input, "restart from step " + std::to_string(step) + ": the " + node + " checkpoint " + path +
+                    " does not exist (" + node + " checkpoints in " + dir.string() + ": " +
+                    present_steps(dir, node) + "); restart from a step that has all three");
     }
     const auto f = io::RecordFile::read_any(path, kRemedy);
     const std::string& kind = f.kind();

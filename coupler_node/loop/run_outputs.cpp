@@ -27,13 +27,13 @@ void RunOutputs::check_restart(const std::string& run_dir, int restart_step) {
   const std::string path = run_dir + "/history.csv";
   const io::StepLines h = io::scan_to_step(path, restart_step);
   if (h.header != history_csv_header())
-    throw std::runtime_error(path + ": its header is not that of this coupler's history.csv ('" +
-                             std::string(history_csv_header()) + "'): not the history of a run of this tool");
+    throw Failure(ExitCode::input, path + ": its header is not that of this coupler's history.csv ('" +
+                  std::string(history_csv_header()) + "'): not the history of a run of this tool");
   if (h.last_step != restart_step || h.lines_kept != restart_step)
-    throw std::runtime_error(path + ": holds " + std::to_string(h.lines_kept) + " lines up to step " +
-                             std::to_string(h.last_step) + ", a restart from step " + std::to_string(restart_step) +
-                             " needs the lines of steps 1.." + std::to_string(restart_step) +
-                             " (was the history edited, or is this another run's folder?)");
+    throw Failure(ExitCode::input, path + ": holds " + std::to_string(h.lines_kept) + " lines up to step " +
+                  std::to_string(h.last_step) + ", a restart from step " + std::to_string(restart_step) +
+                  " needs the lines of steps 1.." + std::to_string(restart_step) +
+                  " (was the history edited, or is this another run's folder?)");
 }
 
 RunOutputs::RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval,
@@ -116,10 +116,9 @@ void RunOutputs::on_step(const StepRecord& r) {
     const std::string tmp = progress_path_ + ".tmp";
     if (std::FILE* f = std::fopen(tmp.c_str(), "w")) {
       const bool ok = std::fprintf(f, "%s\n", progress.c_str()) > 0;
-      if (std::fclose(f) == 0 && ok) {
-        std::error_code ignored;
-        std::filesystem::rename(tmp, progress_path_, ignored);
-      }
+      std::error_code ignored;
+      if (std::fclose(f) == 0 && ok) std::filesystem::rename(tmp, progress_path_, ignored);
+      else std::filesystem::remove(tmp, ignored);  // a full disk: no temporary file is left
     }
     progress += "  |  ";
   } else {

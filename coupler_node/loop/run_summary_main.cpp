@@ -2,10 +2,13 @@
 // a run, so that the shell only starts processes and forwards signals. Given the exit code of each
 // node, it reads RUN_DIR/summary.json (written by the coupler on every exit path it lives through)
 // and
-//  - when the coupler could not write the final state (killed, or stopped by the launcher after a
-//    node died before the coupler noticed), writes it: status "failed" with failed_node and a
-//    message, or "stopped" after --interrupted; so summary.json never stays "running";
-//  - prints the run's one outcome line on stderr ("run.sh: fluid_node failed (exit 4): ...");
+//  - when the coupler could not write the final state (killed, failed before it wrote summary.json,
+//    or stopped by the launcher after a node died before the coupler noticed), writes it: status
+//    "failed" with failed_node and a message (with the failed node's last log line when it ended
+//    by itself), or "stopped" after --interrupted; so summary.json never stays "running";
+//  - prints the run's one outcome line on stderr ("run.sh: fluid_node failed (exit 4): ...") and
+//    its final status on stdout: completed, failed, stopped, or none (a mode that writes no
+//    summary.json, the transport check, ended with exit 0);
 //  - exits with the run's exit code: that of the node that failed (docs/exit_codes.md), 128 +
 //    signal when stopped, 0 when completed.
 // Options:
@@ -14,6 +17,8 @@
 //                      any signal)
 //   --interrupted SIG  the launcher received signal SIG (2 INT, 15 TERM) and forwarded it
 //   --log-suffix S     the nodes' logs are RUN_DIR/<node>S.log (their last line is their final line)
+//   --run-id ID        this launch's run id: a summary.json of another run id (an earlier launch in
+//                      the same folder, e.g. before a restart) is not this launch's final state
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -75,12 +80,12 @@ int main(int argc, char** argv) {
   try {
     if (argc < 2) {
       std::fputs("usage: run_summary RUN_DIR [--script NAME] [--first NODE] [--interrupted SIG] [--log-suffix S] "
-                 "NODE=CODE...\n",
+                 "[--run-id ID] NODE=CODE...\n",
                  stderr);
       return 2;
     }
     const std::string dir = argv[1];
-    std::string script = "run", first, suffix;
+    std::string script = "run", first, suffix, run_id;
     int interrupted = 0;
     std::map<std::string, int> codes;
     for (int i = 2; i < argc; ++i) {
@@ -93,6 +98,7 @@ int main(int argc, char** argv) {
       else if (a == "--first") first = value();
       else if (a == "--interrupted") interrupted = std::stoi(value());
       else if (a == "--log-suffix") suffix = value();
+      else if (a == "--run-id") run_id = value();
       else if (const auto eq = a.find('='); eq != std::string::npos) codes[a.substr(0, eq)] = std::stoi(a.substr(eq + 1));
       else throw std::invalid_argument("unexpected argument '" + a + "'");
     }
@@ -108,8 +114,23 @@ int main(int argc, char** argv) {
     std::string status = unquote(j.find("status"));
     const auto code_of = [&](const std::string& n) { return codes.count(n) ? codes[n] : 0; };
     const int coupler_code = code_of("coupler_node");
+    if (!run_id.empty() && unquote(j.find("run_id")) != run_id) {
+      // An earlier launch's file (this coupler wrote none): keep what it says of the case, not its outcome.
+      JsonObject fresh;
+      for (const auto& [key, value] : j.members())
+        if (key != "status" && key != "message" && key != "failed_node") fresh.set_raw(key, value);
+      j = fresh;
+      j.set_string("run_id", run_id);
+      status = "";
+    }
     const bool coupler_final = (status == "completed" || status == "failed" || status == "stopped") &&
-                               !(coupler_code > 128 && status != "stopped");
+                               !(coupler_code > 128 && status != "stopped") &&
+                               !(status == "completed" && coupler_code != 0);
+    // A mode that writes no summary.json (the transport check): the coupler's exit 0 is the outcome.
+    if (status.empty() && coupler_code == 0 && first.empty() && !interrupted) {
+      std::puts("none");
+      return 0;
+    }
     if (!first.empty() && first != "coupler_node" && status != "failed") {
       // A node died by itself and the coupler did not record it (it had not noticed yet).
       const std::string line = last_line(dir + "/" + first + suffix + ".log");
@@ -124,13 +145,20 @@ int main(int argc, char** argv) {
         j.set_string("message", std::string("stopped by signal ") + std::to_string(interrupted) +
                                     "; the coupler did not write its final state in time (the files hold the "
                                     "steps it completed)");
-      } else {
+      } else if (coupler_code > 128) {  // killed
         j.set_string("status", "failed");
         j.set_string("failed_node", "coupler_node");
         j.set_string("message", "coupler_node " + meaning(coupler_code) +
                                     " before it wrote the run's final state; history.csv holds the steps it "
                                     "completed (restart from the last checkpoint: scripts/run.sh --restart " + dir +
                                     " --from-step K)");
+      } else {  // it ended by itself before its summary (e.g. a bad case file): its final line says why
+        const std::string line = last_line(dir + "/coupler_node" + suffix + ".log");
+        j.set_string("status", "failed");
+        j.set_string("failed_node", "coupler_node");
+        j.set_string("message", "coupler_node exited with code " + std::to_string(coupler_code) + " (" +
+                                    meaning(coupler_code) + ") before it wrote the run's final state" +
+                                    (line.empty() ? "" : ": " + line));
       }
     }
     if (unquote(j.find("status")) != status || !coupler_final) {
@@ -142,6 +170,7 @@ int main(int argc, char** argv) {
     }
     status = unquote(j.find("status"));
     const std::string message = unquote(j.find("message"));
+    std::puts(status.c_str());
     if (status == "completed") return 0;
     if (status == "stopped") {
       std::fprintf(stderr, "%s: the run was stopped: %s\n", script.c_str(), message.c_str());

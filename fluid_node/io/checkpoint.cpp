@@ -1,5 +1,6 @@
 #include "checkpoint.hpp"
 
+#include <cmath>
 #include <cstdint>
 
 #include "io/record_file.hpp"
@@ -60,6 +61,10 @@ CommittedState read_checkpoint(const std::string& path, const std::array<int, 3>
   s.have_previous = f.integer("have_previous") != 0;
   s.time = f.real("time");
   s.dt = f.real("dt");
+  // What the checksum cannot tell: values no run of this tool writes (a file edited and resealed).
+  if (s.step < 0) f.fail("step " + std::to_string(s.step) + " is negative");
+  if (!std::isfinite(s.time)) f.fail("its time is not a finite number");
+  if (!std::isfinite(s.dt) || s.dt < 0.0) f.fail("its time step is not a finite number >= 0");
   s.un = f.reals("U_n", static_cast<long long>(5 * np));
   s.unm1 = f.reals("U_nm1", static_cast<long long>(5 * np));
   s.xn = f.reals("x_n", static_cast<long long>(3 * np));

@@ -9,13 +9,14 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "error/failure.hpp"
 #include "io/atomic_file.hpp"
 
 namespace aero::fluid::io {
 namespace {
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
-  throw std::runtime_error("PLOT3D grid '" + path + "': " + what);
+  throw Failure(ExitCode::input, "PLOT3D grid '" + path + "': " + what);
 }
 
 /// At most this many nodes [-]: 20 million, ten times the baseline grid and about what the fluid

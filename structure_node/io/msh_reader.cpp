@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "error/failure.hpp"
 #include "io/atomic_file.hpp"
 
 namespace aero::structure::io {
@@ -28,7 +29,7 @@ class Lines {
     return l;
   }
   [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error(name_ + ":" + std::to_string(n_) + ": " + what);
+    throw Failure(ExitCode::input, name_ + ":" + std::to_string(n_) + ": " + what);
   }
 
  private:
@@ -153,13 +154,17 @@ ShellMesh read_msh(std::istream& in, const std::string& name) {
     for (int& v : q) v = used[v];
   mesh.nodes_m = std::move(kept);
   orient_quads_up(mesh);
-  mesh.validate();
+  try {
+    mesh.validate();
+  } catch (const std::invalid_argument& e) {
+    throw Failure(ExitCode::input, name + ": " + e.what());
+  }
   return mesh;
 }
 
 ShellMesh read_msh(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open mesh file " + path + ": check [structure] mesh_file");
+  if (!in) throw Failure(ExitCode::input, "cannot open mesh file " + path + ": check [structure] mesh_file");
   return read_msh(in, path);
 }
 

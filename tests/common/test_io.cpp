@@ -6,7 +6,6 @@
 // References: CRC-32 check value 0xCBF43926 of "123456789" (the CRC catalogue's CRC-32/ISO-HDLC);
 // the other expectations are the bytes and values written.
 #include <gtest/gtest.h>
-#include <sys/mount.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -20,9 +19,12 @@
 #include "io/line_file.hpp"
 #include "io/record_file.hpp"
 #include "io/step_lines.hpp"
+#include "file_faults.hpp"
 
 namespace fs = std::filesystem;
 using namespace aero::io;
+using aero::test::message_of;
+using aero::test::SmallDisk;
 
 namespace {
 
@@ -42,15 +44,6 @@ std::string slurp(const fs::path& p) {
 
 void spit(const fs::path& p, const std::string& b) { std::ofstream(p, std::ios::binary | std::ios::trunc) << b; }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no exception)";
-}
-
 void write_sample(const std::string& path) {
   RecordWriter w(path, "test_checkpoint");
   w.put("step", std::int64_t{42});
@@ -59,24 +52,6 @@ void write_sample(const std::string& path) {
   w.put_array("U", std::vector<double>{1.0, -2.5, 1e-300, 3.0});
   w.commit();
 }
-
-/// A tmpfs of `kib` KiB mounted on `dir` for the life of the object (mounted() false without root).
-class SmallDisk {
- public:
-  SmallDisk(const fs::path& dir, int kib) : dir_(dir) {
-    fs::create_directories(dir);
-    const std::string opt = "size=" + std::to_string(kib) + "k";
-    mounted_ = ::mount("tmpfs", dir.c_str(), "tmpfs", 0, opt.c_str()) == 0;
-  }
-  ~SmallDisk() {
-    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
-  }
-  [[nodiscard]] bool mounted() const { return mounted_; }
-
- private:
-  fs::path dir_;
-  bool mounted_ = false;
-};
 
 }  // namespace
 

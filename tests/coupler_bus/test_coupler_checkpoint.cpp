@@ -11,11 +11,13 @@
 #include <sstream>
 #include <unistd.h>
 
+#include "../common/file_faults.hpp"
 #include "coupler_node/loop/coupler_checkpoint.hpp"
 #include "coupler_node/loop/run_outputs.hpp"
 #include "io/record_file.hpp"
 
 using namespace aero::coupler;
+using aero::test::message_of;
 namespace fs = std::filesystem;
 
 namespace {
@@ -44,15 +46,6 @@ CouplingLoopState sample_state(Eigen::Index n) {
   s.unconverged_steps = 2;
   s.max_subiterations_used = 9;
   return s;
-}
-
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const std::exception& e) {
-    return e.what();
-  }
-  return "(no exception)";
 }
 
 std::string slurp(const fs::path& p) {

@@ -22,17 +22,18 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
-#include <sys/mount.h>
 #include <sys/statvfs.h>
 #include <thread>
 #include <unistd.h>
 
+#include "../common/file_faults.hpp"
 #include "../integration/process.hpp"
 #include "log_files.hpp"
 #include "coupler_node/loop/json_object.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
 
 using aero::test::Process;
+using aero::test::SmallDisk;
 using namespace aero::coupler;
 namespace fs = std::filesystem;
 using aero::test::slurp;
@@ -160,23 +161,6 @@ bool whole_lines(const std::string& text, int fields) {
   }
   return true;
 }
-
-/// A tmpfs of `kib` KiB on `dir` for the life of the object (mounted() false where it cannot be).
-class SmallDisk {
- public:
-  SmallDisk(const fs::path& dir, int kib) : dir_(dir) {
-    fs::create_directories(dir);
-    mounted_ = ::mount("tmpfs", dir.c_str(), "tmpfs", 0, ("size=" + std::to_string(kib) + "k").c_str()) == 0;
-  }
-  ~SmallDisk() {
-    if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
-  }
-  [[nodiscard]] bool mounted() const { return mounted_; }
-
- private:
-  fs::path dir_;
-  bool mounted_ = false;
-};
 
 }  // namespace
 
@@ -377,4 +361,74 @@ TEST(PostprocessScript, AFullDiskLeavesNoPartialPlotAndFails) {
   }
   std::printf("postprocess.sh on a full disk: exit %d: %s\n", code, p.log().c_str());
   if (!::testing::Test::HasFailure()) fs::remove_all(roomy);
+}
+
+// The run folder on a disk that fills during the coupled run (a 400 KiB tmpfs): the node that
+// cannot write stops the run with exit 6 (an output could not be written, docs/exit_codes.md),
+// summary.json says "failed" (not "running") naming the full disk, history.csv and
+// iterations.log end with whole lines, no temporary file and no process is left.
+TEST(RunScript, AFullDiskDuringTheRunEndsItFailedWithWholeLines) {
+  StandInBin bin;
+  const fs::path out = fresh_out("fulldisk");
+  SmallDisk disk(out, 400);
+  if (!disk.mounted()) GTEST_SKIP() << "cannot mount a tmpfs here (needs root)";
+  auto args = case_args(out, {"coupler.steps=1000000", "coupler.checkpoint_interval=5",
+                              "coupler.liveliness_lease_s=2.0"});
+  args.push_back("--no-postprocess");
+  const ScriptRun r = run_sh(bin, args, 180.0);
+  EXPECT_EQ(r.code, 6) << r.output;
+  EXPECT_NE(r.output.find("failed (exit 6): "), std::string::npos) << r.output;
+  const JsonObject s = JsonObject::read((out / "summary.json").string());
+  EXPECT_EQ(*s.find("status"), "\"failed\"") << r.output;
+  EXPECT_NE(s.find("message")->find("full"), std::string::npos) << *s.find("message");
+  EXPECT_NE(s.find("failed_node"), nullptr);
+  EXPECT_TRUE(whole_lines(slurp(out / "iterations.log"), 10)) << "iterations.log cut mid-line";
+  EXPECT_NO_THROW(read_history_csv((out / "history.csv").string()));
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << "left: " << e.path();
+  EXPECT_TRUE(processes_naming(out.string()).empty()) << processes_naming(out.string()).front();
+  std::printf("full disk during the run: exit %d, %s\n", r.code, s.find("message")->c_str());
+}
+
+// build/bin/run_summary, the launcher's last word: a summary.json left by an earlier launch in
+// the same folder (another run id) is not this launch's outcome. Here the coupler of a restart
+// launch failed on its case file before it wrote anything: the outcome is its failure, with its
+// final line, and exit 2, not the earlier launch's "completed" and exit 0.
+TEST(RunSummary, AnEarlierLaunchsSummaryIsNotThisLaunchsOutcome) {
+  const fs::path dir = fresh_out("stale_summary");
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << "{\n  \"case\": \"c\",\n  \"run_id\": \"first-1\",\n  \"status\": \"completed\","
+                                         "\n  \"message\": \"8 steps\",\n  \"steps_done\": 8\n}\n";
+  const std::string final_line = "2026-01-01T00:00:00.000Z [coupler_node] ERROR case.toml: [coupler] steps: bad value";
+  std::ofstream(dir / "coupler_node.restart-4.log") << "2026-01-01T00:00:00.000Z [coupler_node] INFO  start\n"
+                                                    << final_line << "\n";
+  const auto summary = [&](const std::string& run_id, int coupler_code, const std::string& tag) {
+    Process p(AERO_RUN_SUMMARY,
+              {dir.string(), "--script", "run.sh", "--log-suffix", ".restart-4", "--run-id", run_id,
+               "coupler_node=" + std::to_string(coupler_code), "fluid_node=143", "structure_node=143"},
+              (dir.string() + "." + tag + ".log"));
+    const int code = p.wait(30.0);
+    return std::make_pair(code, p.log());
+  };
+  // The same run id and exit 0: the coupler's own final state stands.
+  const auto same = summary("first-1", 0, "same");
+  EXPECT_EQ(same.first, 0) << same.second;
+  EXPECT_EQ(same.second, "completed\n");  // its status on stdout, nothing on stderr
+  EXPECT_EQ(*JsonObject::read((dir / "summary.json").string()).find("status"), "\"completed\"");
+  const auto other = summary("second-2", 2, "other");
+  EXPECT_EQ(other.first, 2) << other.second;
+  EXPECT_NE(other.second.find("run.sh: coupler_node failed (exit 2): coupler_node exited with code 2 (a bad command "
+                              "line or case file) before it wrote the run's final state: " + final_line),
+            std::string::npos)
+      << other.second;
+  const JsonObject s = JsonObject::read((dir / "summary.json").string());
+  EXPECT_EQ(*s.find("status"), "\"failed\"");
+  EXPECT_EQ(*s.find("failed_node"), "\"coupler_node\"");
+  EXPECT_EQ(*s.find("run_id"), "\"second-2\"");
+  EXPECT_EQ(*s.find("case"), "\"c\"");  // what the file says of the case is kept
+  if (!::testing::Test::HasFailure()) {
+    fs::remove_all(dir);
+    fs::remove(dir.string() + ".same.log");
+    fs::remove(dir.string() + ".other.log");
+  }
 }

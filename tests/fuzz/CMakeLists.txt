@@ -3,6 +3,8 @@
 # built with clang by scripts/fuzz.sh (a `long` test).
 add_executable(make_fuzz_grids make_fuzz_grids.cpp)
 target_link_libraries(make_fuzz_grids PRIVATE fluid_case)
+add_executable(make_fuzz_checkpoints make_fuzz_checkpoints.cpp)
+target_link_libraries(make_fuzz_checkpoints PRIVATE fluid_case fluid_io)
 
 add_test(NAME bad_input_corpus
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_CURRENT_BINARY_DIR}/corpus)

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # Feeds every case of corpus.tsv to the node that reads it and checks the outcome (README.md):
-#   clear        non-zero exit (no signal), one "<program>: error: ..." line containing the
-#                case's expected text, no raw library text, nothing half-written left behind
+#   clear        non-zero exit (no signal), a final line containing the case's expected text (a
+#                node's: its one "<time> [<node>] ERROR ..." log line, the only ERROR line of the
+#                output; run.sh's: its "run.sh: ..." line, before at most "run.sh: logs in DIR"),
+#                no raw library text, nothing half-written left behind
 #   accepted     exit 0 on bad input            signal   killed by a signal (crash, abort)
 #   hang         still running after the limit  unclear  non-zero exit but no such line, or raw text
 #   half-written an output left behind that looks valid (a --json file, a *.tmp* file)
+#   defect       exit 1, the code of an unexpected error (docs/exit_codes.md): bad input gets the
+#                code of its kind (2 command line or case file, 3 input file, 6 output, ...)
 # A case marked xfail is bad input whose fix belongs to another part (see its note); it is
 # reported as XFAIL while it fails and XPASS once it passes (then drop the mark).
 #
@@ -21,7 +25,9 @@ mkdir -p "$G"
 limit=${CORPUS_TIMEOUT_S:-60}
 
 # Generated inputs: grids of the base case (make_fuzz_grids), a checkpoint of a tiny forced-motion
-# run and corrupted copies, a case name and a run id longer than 65535 characters.
+# run, damaged copies of it (cut, one byte flipped: the checksum's part) and whole record files
+# that hold what the case cannot restart from (make_fuzz_checkpoints: another grid, a huge or
+# negative step, a steady-start file), a case name and a run id longer than 65535 characters.
 if [ -x "$bin/make_fuzz_grids" ]; then "$bin/make_fuzz_grids" "$CFG" "$G" > "$G/grids.log" 2>&1; fi
 FORCED=(--forced-motion --set 'fluid.forced_motion="pitch"' --set fluid.forced_amplitude=0.5
         --set fluid.forced_periods=0.25 --set fluid.forced_steps_per_period=16)
@@ -32,10 +38,7 @@ if [ -s "$CKPT" ]; then
   head -c $((size / 2)) "$CKPT" > "$G/ckpt_truncated.bin"
   cp "$CKPT" "$G/ckpt_flipped.bin"   # one payload byte flipped (a density deep in U^n)
   printf '\x55' | dd of="$G/ckpt_flipped.bin" bs=1 seek=$((size / 3)) conv=notrunc status=none
-  cp "$CKPT" "$G/ckpt_other_grid.bin"  # the grid sizes in the header changed
-  printf '\x1c\x00\x00\x00' | dd of="$G/ckpt_other_grid.bin" bs=1 seek=8 conv=notrunc status=none
-  cp "$CKPT" "$G/ckpt_huge_step.bin"
-  printf '\xff\xff\xff\xff\xff\xff\xff\x7f' | dd of="$G/ckpt_huge_step.bin" bs=1 seek=20 conv=notrunc status=none
+  "$bin/make_fuzz_checkpoints" "$CFG" "$CKPT" "$G" > "$G/checkpoints.log" 2>&1
 fi
 LONG=$(head -c 70000 /dev/zero | tr '\0' r)
 sed "s/^name = \"fuzz\"/name = \"$LONG\"/" "$CFG" > "$G/name_70000.toml"
@@ -58,13 +61,24 @@ while IFS=$'\t' read -r id mark expect cmd note; do
   rc=$?
   prog=$(printf '%s' "$cmd" | sed -n 's/^[^$]*\$\(FLUID\|STRUCT\|COUPLER\|RUN\).*/\1/p')
   case "$prog" in FLUID) p=fluid_node ;; STRUCT) p=structure_node ;; COUPLER) p=coupler_node ;; RUN) p=run.sh ;; *) p='[a-z_.]+' ;; esac
-  line=$(grep -E "^$p: " "$W/out.txt" | grep -m1 -F -- "$expect" || true)
-  # One error line from a node; run.sh relays the failing nodes' lines under its own.
-  nerr=0
-  [ "$p" != run.sh ] && nerr=$(grep -c -E "^(fluid_node|structure_node|coupler_node): error: " "$W/out.txt")
+  [[ "$cmd" == *'"$RUN"'* ]] && p=run.sh  # (AEROELASTIC_BIN="${FLUID%/*}" "$RUN" ...)
+  # The final line: a node's one ERROR log line (docs/exit_codes.md); run.sh's outcome line (it
+  # relays the failing node's line inside its own), which only "run.sh: logs in DIR" may follow.
+  final=$(grep -v -E '^[[:space:]]*$' "$W/out.txt" | tail -n 1)
+  if [ "$p" = run.sh ]; then
+    [[ "$final" == "run.sh: logs in "* ]] && final=$(grep -v -E '^[[:space:]]*$' "$W/out.txt" | tail -n 2 | head -n 1)
+    final_re='^run\.sh: '
+    nerr=$(grep -c -E '^run\.sh: [a-z_]+ failed \(exit ' "$W/out.txt")
+  else
+    final_re="^[0-9]{4}-[0-9]{2}-[0-9]{2}T[0-9]{2}:[0-9]{2}:[0-9]{2}\.[0-9]{3}Z \[$p\] ERROR "
+    nerr=$(grep -c -E '^[^ ]+ \[(fluid_node|structure_node|coupler_node)\] ERROR ' "$W/out.txt")
+  fi
+  line=""
+  if [[ "$final" =~ $final_re ]] && [[ "$final" == *"$expect"* ]]; then line=$final; fi
   if ((rc == 137)); then outcome=hang
   elif ((rc > 128)); then outcome=signal
   elif ((rc == 0)); then outcome=accepted
+  elif ((rc == 1)); then outcome=defect
   elif grep -q -E 'std::|bad_alloc|vector::|basic_string|filesystem error|terminate called|Assertion|CHOLMOD|cholmod|Segmentation' "$W/out.txt"; then outcome=unclear
   elif [ -z "$line" ] || ((nerr > 1)); then outcome=unclear
   elif [ -e "$W/out.json" ] || [ -n "$(find "$W" -name '*.tmp*' -print -quit)" ]; then outcome=half-written
@@ -79,7 +93,7 @@ while IFS=$'\t' read -r id mark expect cmd note; do
     if [ "$outcome" = clear ]; then verdict=XPASS; bad=$((bad + 1)); else verdict=XFAIL; fi
   elif [ "$outcome" != clear ]; then verdict=FAIL; bad=$((bad + 1))
   fi
-  shown=${line:-$(grep -v '^ \|^usage\|^$\|^Options' "$W/out.txt" | tail -n 1)}
+  shown=${line:-$final}
   printf '%-28s %-12s %-5s rc=%-3s %s\n' "$id" "$outcome" "$verdict" "$rc" "${shown:0:220}" | tee -a "$work/outcomes.txt"
 done < "$here/corpus.tsv"
 rm -rf "$src/runs/_._.._escape"-* 2>/dev/null  # the run.sh traversal case's folder (inside runs/)

@@ -10,6 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include "error/failure.hpp"
 #include "node_run.hpp"
 
 namespace aero::test {
@@ -111,7 +112,7 @@ TEST(IntegrationFaults, ANodeWithAnotherConfigurationIsRefused) {
   run.start("fluid_node", fluid_args);
   for (const auto& n : kNodes) EXPECT_NE(run[n].wait(20.0), 0) << n << " ran with a mismatched fluid_node";
   const std::string coupler = run["coupler_node"].log();
-  EXPECT_THAT(coupler, HasSubstr("coupler_node: refusing fluid_node (pid "));
+  EXPECT_THAT(coupler, HasSubstr("[coupler_node] ERROR refusing fluid_node (pid "));  // its final line
   EXPECT_THAT(coupler, HasSubstr("configuration hash is"));
   EXPECT_THAT(coupler, HasSubstr("same --config and --set"));
   EXPECT_THAT(run["fluid_node"].log(), HasSubstr("refusing coupler_node"));
@@ -127,7 +128,7 @@ TEST(IntegrationFaults, AMissingNodeIsNamedWithTheDomainAndProfile) {
   const auto args = sets({kTransportCheck, "coupler.node_timeout_s=1.5"});
   run.start("coupler_node", args);
   run.start("fluid_node", args);
-  EXPECT_EQ(run["coupler_node"].wait(20.0), 1);
+  EXPECT_EQ(run["coupler_node"].wait(20.0), code(ExitCode::protocol));  // a node did not answer (docs/exit_codes.md)
   EXPECT_NE(run["fluid_node"].wait(20.0), 0);
   const std::string coupler = run["coupler_node"].log();
   EXPECT_THAT(coupler, HasSubstr("structure_node did not appear within 1.5"));
