@@ -12,6 +12,7 @@
 namespace aero::test {
 
 /// A tmpfs of `kib` KiB mounted on `dir` for the life of the object (mounted() false without root).
+/// What was written on it goes with it; the mount point is removed too when it is left empty.
 class SmallDisk {
  public:
   SmallDisk(const std::filesystem::path& dir, int kib) : dir_(dir) {
@@ -21,6 +22,8 @@ class SmallDisk {
   }
   ~SmallDisk() {
     if (mounted_) ::umount2(dir_.c_str(), MNT_DETACH);
+    std::error_code ignored;
+    std::filesystem::remove(dir_, ignored);  // only if empty
   }
   SmallDisk(const SmallDisk&) = delete;
   SmallDisk& operator=(const SmallDisk&) = delete;
