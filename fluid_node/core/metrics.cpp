@@ -18,8 +18,9 @@ struct Ext {
   }
 };
 
-// Fill ghost layers of the extended coordinate array direction by direction.
-void fill_ghosts(const StructuredGrid& g, const Ext& x, std::vector<double>& c) {
+// Fill ghost layers of the extended coordinate array (component cc of node q at c[cc * ne + q])
+// direction by direction.
+void fill_ghosts(const StructuredGrid& g, const Ext& x, std::size_t ne, std::vector<double>& c) {
   for (int d = 0; d < 3; ++d) {
     const int nd = g.n[static_cast<std::size_t>(d)];
     // Transverse ranges: already-extended for earlier directions, real for later ones.
@@ -39,20 +40,20 @@ void fill_ghosts(const StructuredGrid& g, const Ext& x, std::vector<double>& c) 
             return x.idx(q[0], q[1], q[2]);
           };
           for (int gl = 1; gl <= G; ++gl)
-            for (int cc = 0; cc < 3; ++cc) {
+            for (std::size_t cc = 0; cc < 3; ++cc) {
               double lo_v, hi_v;
               if (g.periodic[static_cast<std::size_t>(d)]) {
-                const double off = g.period_offset[static_cast<std::size_t>(d)][static_cast<std::size_t>(cc)];
-                lo_v = c[3 * at(nd - gl) + static_cast<std::size_t>(cc)] - off;
-                hi_v = c[3 * at(gl - 1) + static_cast<std::size_t>(cc)] + off;
+                const double off = g.period_offset[static_cast<std::size_t>(d)][cc];
+                lo_v = c[cc * ne + at(nd - gl)] - off;
+                hi_v = c[cc * ne + at(gl - 1)] + off;
               } else {
-                const double a0 = c[3 * at(0) + static_cast<std::size_t>(cc)], a1 = c[3 * at(1) + static_cast<std::size_t>(cc)];
-                const double b0 = c[3 * at(nd - 1) + static_cast<std::size_t>(cc)], b1 = c[3 * at(nd - 2) + static_cast<std::size_t>(cc)];
+                const double a0 = c[cc * ne + at(0)], a1 = c[cc * ne + at(1)];
+                const double b0 = c[cc * ne + at(nd - 1)], b1 = c[cc * ne + at(nd - 2)];
                 lo_v = a0 - gl * (a1 - a0);
                 hi_v = b0 + gl * (b0 - b1);
               }
-              c[3 * at(-gl) + static_cast<std::size_t>(cc)] = lo_v;
-              c[3 * at(nd - 1 + gl) + static_cast<std::size_t>(cc)] = hi_v;
+              c[cc * ne + at(-gl)] = lo_v;
+              c[cc * ne + at(nd - 1 + gl)] = hi_v;
             }
         }
   }
@@ -73,16 +74,17 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < g.n[2]; ++k)
     for (int j = 0; j < g.n[1]; ++j) {
-      double* e = ws.ext.data() + 3 * x.idx(0, j, k);
+      const std::size_t e0 = x.idx(0, j, k);
       const double* src = g.xyz.data() + 3 * g.index(0, j, k);
-      for (int q = 0; q < 3 * g.n[0]; ++q) e[q] = src[q];
+      for (int i = 0; i < g.n[0]; ++i)
+        for (std::size_t c = 0; c < 3; ++c) ws.ext[c * ne + e0 + static_cast<std::size_t>(i)] = src[3 * i + static_cast<int>(c)];
       const std::size_t p0 = g.index(0, j, k);
       for (int c = kXiT; c < kNumMetric; ++c) {
         double* m = out.component(c) + p0;
         for (int i = 0; i < g.n[0]; ++i) m[i] = 0.0;
       }
     }
-  fill_ghosts(g, x, ws.ext);
+  fill_ghosts(g, x, ne, ws.ext);
 
   const int kl = g.slot ? g.slot->k_lower : -100;
   // Strides of the extended arrays; central difference 0.5 (f[q + s] - f[q - s]) everywhere (the
@@ -104,18 +106,16 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
     for (int j = 0; j < n1; ++j) {
       const std::ptrdiff_t q0 = static_cast<std::ptrdiff_t>(x.idx(0, j, k));
       double* mo = out.by_component.data() + g.index(0, j, k);
-      for (int i = 0; i < n0; ++i) {
-        const std::ptrdiff_t q = q0 + i;
-        for (int d = 0; d < 3; ++d) {
-          const std::ptrdiff_t se = st[static_cast<std::size_t>((d + 1) % 3)], sf = st[static_cast<std::size_t>((d + 2) % 3)];
-          for (int c = 0; c < 3; ++c) {
-            const int c1 = (c + 1) % 3, c2 = (c + 2) % 3;
-            // p1(r) = (x_c1)_e x_c2 at r, p2(r) = (x_c1)_f x_c2 at r.
-            auto p1 = [&](std::ptrdiff_t r) { return 0.5 * (X[3 * (r + se) + c1] - X[3 * (r - se) + c1]) * X[3 * r + c2]; };
-            auto p2 = [&](std::ptrdiff_t r) { return 0.5 * (X[3 * (r + sf) + c1] - X[3 * (r - sf) + c1]) * X[3 * r + c2]; };
-            mo[static_cast<std::size_t>(3 * d + c) * np + static_cast<std::size_t>(i)] =
-                0.5 * (p1(q + sf) - p1(q - sf)) - 0.5 * (p2(q + se) - p2(q - se));
-          }
+      for (int d = 0; d < 3; ++d) {
+        const std::ptrdiff_t se = st[static_cast<std::size_t>((d + 1) % 3)], sf = st[static_cast<std::size_t>((d + 2) % 3)];
+        for (int c = 0; c < 3; ++c) {
+          const double* X1 = X + static_cast<std::size_t>((c + 1) % 3) * ne + q0;  // x_c1 of the row
+          const double* X2 = X + static_cast<std::size_t>((c + 2) % 3) * ne + q0;  // x_c2
+          // p1(r) = (x_c1)_e x_c2 at r, p2(r) = (x_c1)_f x_c2 at r (r relative to the row start).
+          auto p1 = [&](std::ptrdiff_t r) { return 0.5 * (X1[r + se] - X1[r - se]) * X2[r]; };
+          auto p2 = [&](std::ptrdiff_t r) { return 0.5 * (X1[r + sf] - X1[r - sf]) * X2[r]; };
+          double* o = mo + static_cast<std::size_t>(3 * d + c) * np;
+          for (int i = 0; i < n0; ++i) o[i] = 0.5 * (p1(i + sf) - p1(i - sf)) - 0.5 * (p2(i + se) - p2(i - se));
         }
       }
     }
@@ -135,7 +135,10 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
             if (k == kl) hi = q; else lo = q;
             fac = 1.0;
           }
-          for (int c = 0; c < 3; ++c) t[d][c] = fac == 1.0 ? X[3 * hi + c] - X[3 * lo + c] : 0.5 * (X[3 * hi + c] - X[3 * lo + c]);
+          for (std::size_t c = 0; c < 3; ++c) {
+            const double* Xc = X + c * ne;
+            t[d][c] = fac == 1.0 ? Xc[hi] - Xc[lo] : 0.5 * (Xc[hi] - Xc[lo]);
+          }
         }
         const double jinv = t[0][0] * (t[1][1] * t[2][2] - t[1][2] * t[2][1]) -
                             t[0][1] * (t[1][0] * t[2][2] - t[1][2] * t[2][0]) +

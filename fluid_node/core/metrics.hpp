@@ -70,7 +70,7 @@ struct Metrics {
 
 /// Scratch buffers of the metric computation, allocated once per grid size.
 struct MetricWorkspace {
-  std::vector<double> ext;   ///< coordinates with 2 ghost layers, 3 per node
+  std::vector<double> ext;   ///< coordinates with 2 ghost layers, component by component (x of all nodes, then y, then z)
   std::vector<double> p1, p2;  ///< unused since the products are formed on the fly (kept empty)
 };
 
