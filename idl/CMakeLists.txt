@@ -11,6 +11,7 @@ find_package(CycloneDDS REQUIRED)
 idlc_generate(TARGET aero_bus_types FILES ${CMAKE_CURRENT_SOURCE_DIR}/aero_bus.idl DEFAULT_EXTENSIBILITY final)
 
 add_library(aero_dds
+  transport/dds_log.cpp
   transport/qos.cpp
   transport/participant.cpp
   transport/waitset.cpp

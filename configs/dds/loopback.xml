@@ -19,6 +19,9 @@
     acknowledgements explicitly).
   - LeaseDuration: the default participant lease; the nodes set theirs to the run's liveliness
     lease ([coupler] liveliness_lease_s), as the lease of every writer (docs/protocol.md, "Failures").
+  - Tracing: off. Cyclone's errors and warnings reach stderr (the node's log) through the nodes'
+    own log sink (idl/transport/dds_log.hpp), which also quotes them in the node's error line. To
+    trace, raise Verbosity (e.g. config, fine); errors and warnings then appear twice.
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
@@ -44,7 +47,7 @@
       <WriterLingerDuration>100ms</WriterLingerDuration>
     </Internal>
     <Tracing>
-      <Verbosity>warning</Verbosity>
+      <Verbosity>none</Verbosity>
       <OutputFile>stderr</OutputFile>
     </Tracing>
   </Domain>

@@ -58,8 +58,9 @@ class Writer final : public EndpointBase {
   Writer(Participant& p, const std::string& topic, QosKind kind, double lease_s, Expectation expects = {})
       : EndpointBase(topic, std::move(expects)), where_(p.where()) {
     const Qos q = make_qos(kind, lease_s);
-    entity_ = Entity(check_dds(dds_create_writer(p.publisher(), p.topic(topic, Wire<M>::descriptor()), q.get(), nullptr),
-                               p.options().node + ": cannot create a writer of topic '" + topic + "' on " + where_));
+    const dds_entity_t t = p.topic(topic, Wire<M>::descriptor());
+    const dds_log::Mark before = dds_log::mark();
+    entity_ = Entity(p.checked_endpoint(dds_create_writer(p.publisher(), t, q.get(), nullptr), true, topic, before));
   }
 
   /// Publishes `m` (blocks at most the reliability max_blocking_time when the readers lag).
@@ -109,8 +110,9 @@ class Reader final : public EndpointBase {
   Reader(Participant& p, const std::string& topic, QosKind kind, double lease_s, Expectation expects = {})
       : EndpointBase(topic, std::move(expects)), run_id_(p.options().run_id), where_(p.where()) {
     const Qos q = make_qos(kind, lease_s);
-    entity_ = Entity(check_dds(dds_create_reader(p.subscriber(), p.topic(topic, Wire<M>::descriptor()), q.get(), nullptr),
-                               p.options().node + ": cannot create a reader of topic '" + topic + "' on " + where_));
+    const dds_entity_t t = p.topic(topic, Wire<M>::descriptor());
+    const dds_log::Mark before = dds_log::mark();
+    entity_ = Entity(p.checked_endpoint(dds_create_reader(p.subscriber(), t, q.get(), nullptr), false, topic, before));
     condition_ = Entity(check_dds(dds_create_readcondition(entity_.get(), DDS_ANY_STATE),
                                   "cannot create a read condition on topic '" + topic + "'"));
   }

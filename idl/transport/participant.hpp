@@ -18,6 +18,7 @@
 #include <map>
 #include <string>
 
+#include "transport/dds_log.hpp"
 #include "transport/entity.hpp"
 
 namespace aero::transport {
@@ -26,7 +27,9 @@ struct ParticipantOptions {
   std::string node;          ///< this node's name (for messages)
   int domain = 0;            ///< DDS domain id [0, 230]
   std::string run_id;        ///< the run; also the DDS partition (no '*' or '?')
-  std::string dds_profile;   ///< Cyclone XML profile path; empty: default_dds_profile()
+  std::string dds_profile;   ///< Cyclone XML profile(s): FILE or FILE,FILE,... merged in order (e.g. a
+                             ///< network profile, then a node's DDS Security fragment); empty:
+                             ///< default_dds_profile()
   double lease_s = 3.0;      ///< participant lease = the writers' liveliness lease [s]
 };
 
@@ -43,13 +46,18 @@ class Participant {
   [[nodiscard]] dds_entity_t publisher() const { return publisher_.get(); }
   [[nodiscard]] dds_entity_t subscriber() const { return subscriber_.get(); }
   [[nodiscard]] const ParticipantOptions& options() const { return options_; }
-  /// Absolute path of the DDS profile in use.
+  /// Absolute path(s) of the DDS profile(s) in use, comma-separated.
   [[nodiscard]] const std::string& profile() const { return profile_; }
   /// "domain 7, partition 'run-12', DDS profile /path/loopback.xml", for messages.
   [[nodiscard]] std::string where() const;
 
   /// The topic `name` of type `descriptor`, created on first use.
   dds_entity_t topic(const std::string& name, const dds_topic_descriptor_t* descriptor);
+
+  /// `rc` of dds_create_writer (`writer`) or dds_create_reader on `topic`, checked: throws
+  /// TransportError naming the node, the topic and why (DDS Security's refusal, or Cyclone's
+  /// messages since `before`).
+  dds_entity_t checked_endpoint(dds_entity_t rc, bool writer, const std::string& topic, dds_log::Mark before) const;
 
  private:
   ParticipantOptions options_;

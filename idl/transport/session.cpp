@@ -6,6 +6,7 @@
 #include <thread>
 #include <unistd.h>
 
+#include "transport/dds_log.hpp"
 #include "transport/error.hpp"
 
 namespace aero::transport {
@@ -33,10 +34,11 @@ Session::Session(SessionOptions options)
       waitset_(participant_.get()) {
   const Qos q = make_qos(QosKind::latched, options_.lease_s);
   const dds_entity_t topic = participant_.topic(kAnnouncementTopic, Wire<Announcement>::descriptor());
-  announce_writer_ = Entity(check_dds(dds_create_writer(participant_.publisher(), topic, q.get(), nullptr),
-                                      options_.node + ": cannot create the announcement writer on " + where()));
-  announce_reader_ = Entity(check_dds(dds_create_reader(participant_.subscriber(), topic, q.get(), nullptr),
-                                      options_.node + ": cannot create the announcement reader on " + where()));
+  const dds_log::Mark before = dds_log::mark();
+  announce_writer_ = Entity(participant_.checked_endpoint(dds_create_writer(participant_.publisher(), topic, q.get(), nullptr),
+                                                          true, kAnnouncementTopic, before));
+  announce_reader_ = Entity(participant_.checked_endpoint(
+      dds_create_reader(participant_.subscriber(), topic, q.get(), nullptr), false, kAnnouncementTopic, before));
   check_dds(dds_set_status_mask(announce_reader_.get(), DDS_DATA_AVAILABLE_STATUS | DDS_LIVELINESS_CHANGED_STATUS),
             "cannot set the status mask of the announcement reader");
   waitset_.attach(announce_reader_.get());
@@ -86,6 +88,13 @@ void Session::scan_announcements() {
       gone_.insert(it->second);
 }
 
+std::string Session::security_refusals() const {
+  const std::string m = dds_log::security_messages_since(started_);
+  if (m.empty()) return "";
+  return "; meanwhile DDS Security refused a participant or a handshake (a node without a certificate and "
+         "permissions signed by this run's CA, or whose permissions do not allow it here): " + m;
+}
+
 std::string Session::describe(const std::string& node) const {
   if (auto it = announced_.find(node); it != announced_.end())
     return node + " (pid " + std::to_string(it->second.pid) + " on " + it->second.host + ")";
@@ -131,7 +140,8 @@ void Session::await_peers(const std::vector<std::string>& peers, double timeout_
     if (left <= 0)
       throw TransportError(options_.node + ": " + missing + (need_ready ? " did not become ready" : " did not appear") +
                            " within " + seconds(timeout_s) + " s on " + where() +
-                           " (start every node with the same --domain, --run-id and --dds-profile; see its log)");
+                           " (start every node with the same --domain, --run-id and --dds-profile; see its log)" +
+                           security_refusals());
     waitset_.wait(std::min(left, 0.1));
   }
 }
@@ -168,7 +178,7 @@ void Session::await_endpoints(double timeout_s) {
         throw TransportError(options_.node + ": topic '" + e->topic_name() + "': " + std::to_string(e->matched()) +
                              " of " + std::to_string(want) + (e->is_reader() ? " writer(s)" : " reader(s)") + " of " +
                              e->expects().names() + " matched within " + seconds(timeout_s) + " s on " +
-                             where() + " (incompatible QoS or a node of another version?)");
+                             where() + " (incompatible QoS or a node of another version?)" + security_refusals());
       waitset_.wait(0.002);
     }
   }
@@ -184,7 +194,8 @@ void Session::wait_until(const std::function<bool()>& ready, double timeout_s, c
     const double left = timeout_s - seconds_since(t0);
     if (left <= 0)
       throw TransportError(options_.node + ": timed out after " + seconds(timeout_s) + " s waiting for " + what +
-                           " on " + where() + " (raise [coupler] node_timeout_s if the node is merely slow)");
+                           " on " + where() + " (raise [coupler] node_timeout_s if the node is merely slow)" +
+                           security_refusals());
     waitset_.wait(left);
   }
 }

@@ -116,12 +116,16 @@ class Session {
   /// Reads the announcement reader's instances: records new announcements and which ones are gone.
   void scan_announcements();
   [[nodiscard]] std::string describe(const std::string& node) const;
+  /// For timeout messages: "; DDS Security refused ...: <Cyclone's reasons>" when the security
+  /// plugins refused a remote participant or handshake since this session started, else "".
+  [[nodiscard]] std::string security_refusals() const;
   /// Before refusing a peer: wait for `peers` to appear and make sure they received this node's
   /// announcement, so that they refuse it too (by hash) or notice it leave, instead of waiting
   /// for it to appear. At most `timeout_s` [s].
   void deliver_announcement(const std::vector<std::string>& peers, double timeout_s);
 
   SessionOptions options_;
+  dds_log::Mark started_ = dds_log::mark();  // before the participant: its DDS Security messages count
   Participant participant_;  // first: destroyed last
   WaitSet waitset_;
   Entity announce_writer_;

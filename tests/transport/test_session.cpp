@@ -143,6 +143,51 @@ TEST(TransportProfile, AMissingProfileIsAnActionableError) {
   }
 }
 
+TEST(TransportProfile, SeveralProfilesAreMergedInOrderAndAMissingOneIsNamed) {
+  // FILE,FILE: e.g. a host's network profile, then a node's DDS Security fragment.
+  const std::filesystem::path extra = std::filesystem::temp_directory_path() / (test::unique_run_id() + ".xml");
+  {
+    std::ofstream f(extra);
+    f << "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><Internal>"
+         "<WriterLingerDuration>50ms</WriterLingerDuration></Internal></Domain></CycloneDDS>\n";
+  }
+  SessionOptions o = test::options("fluid_node");
+  o.dds_profile = default_dds_profile() + "," + extra.string();
+  {
+    Session s(o);
+    EXPECT_THAT(s.where(), HasSubstr("loopback.xml," + extra.string()));
+  }
+  o.dds_profile = default_dds_profile() + ",/nonexistent/security.xml";
+  try {
+    Session s(o);
+    FAIL() << "a missing second profile was accepted";
+  } catch (const TransportError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("DDS profile '/nonexistent/security.xml' (of '"));
+    EXPECT_THAT(e.what(), HasSubstr("--dds-profile FILE[,FILE...]"));
+  }
+  std::filesystem::remove(extra);
+}
+
+TEST(TransportProfile, CyclonesOwnReasonIsInTheError) {
+  // Cyclone refuses a profile with an element it does not know; its message is quoted.
+  const std::filesystem::path bad = std::filesystem::temp_directory_path() / (test::unique_run_id() + ".xml");
+  {
+    std::ofstream f(bad);
+    f << "<CycloneDDS xmlns=\"https://cdds.io/config\"><Domain Id=\"any\"><General>"
+         "<NoSuchSetting>1</NoSuchSetting></General></Domain></CycloneDDS>\n";
+  }
+  SessionOptions o = test::options("fluid_node");
+  o.dds_profile = bad.string();
+  try {
+    Session s(o);
+    FAIL() << "a profile Cyclone cannot read was accepted";
+  } catch (const TransportError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("fluid_node: cannot create a DDS participant on domain"));
+    EXPECT_THAT(e.what(), HasSubstr("NoSuchSetting"));
+  }
+  std::filesystem::remove(bad);
+}
+
 TEST(TransportProfile, ARunIdThatIsNotAPartitionNameIsRefused) {
   SessionOptions o = test::options("fluid_node");
   o.run_id = "run*";
