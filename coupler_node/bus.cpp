@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
 #include "log/log.hpp"
 #include "support/bus_setup.hpp"
@@ -117,13 +118,22 @@ int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       for (const auto& node : link.nodes()) link.await_status(node, step, 0, NodeState::committed);
       if (step % 50 == 0 || step == steps) log::info("step ", step, " of ", steps, " committed");
     }
+    // Nothing duplicated or reordered (a lost sample would have timed out above).
+    for (const EndpointBase* r : std::initializer_list<const EndpointBase*>{&from_fluid, &from_structure})
+      if (r->dropped() != 0 || r->repeated() != 0)
+        throw std::runtime_error("transport check: topic '" + r->topic_name() + "': " + std::to_string(r->dropped()) +
+                                 " sample(s) dropped (foreign or stale), " + std::to_string(r->repeated()) +
+                                 " repeated or out of order");
     link.stop(steps, steps * dt, "transport check complete");
     const double wall_s = std::chrono::duration<double>(Clock::now() - t_start).count();
     const std::size_t exchanges = round_trip_ms.size();
-    const double median = quantile(round_trip_ms, 0.5), p95 = quantile(round_trip_ms, 0.95);
+    const double median = quantile(round_trip_ms, 0.5), p95 = quantile(round_trip_ms, 0.95),
+                 p999 = quantile(round_trip_ms, 0.999), worst = quantile(round_trip_ms, 1.0);
     log::info("transport check passed: ", exchanges, " exchanges (", steps, " steps x ", subs,
-              " subiterations), every value checked; fluid round trip (", 6 * nf, " displacement values out, ", nf,
-              " pressures back) median ", median, " ms, 95th percentile ", p95, " ms; ", wall_s, " s in all");
+              " subiterations), every value checked, none lost, duplicated or reordered; fluid round trip (", 6 * nf,
+              " displacement values out, ", nf, " pressures back) median ", median, " ms, 95th percentile ", p95,
+              " ms, 99.9th percentile ", p999, " ms, max ", worst, " ms; ", wall_s, " s in all, ",
+              static_cast<double>(exchanges) / wall_s, " exchanges/s");
     return 0;
   } catch (const std::exception& e) {
     link.abort(std::string(kCouplerNode) + " stopped the run: " + e.what());

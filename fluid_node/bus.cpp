@@ -39,7 +39,8 @@ int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
 
     SurfacePressure pressure;
     pressure.pressure_jump_pa.resize(n);
-    return check::answer_commands(link, setup.timeout_s, n, {"displacements", "points"}, [&](const Command& c) {
+    return check::answer_commands(link, setup.timeout_s, n, {"displacements", "points"}, displacement_in,
+                                  [&](const Command& c) {
       const std::int32_t step = c.header.step, sub = c.header.subiteration;
       const Displacement d = session.await(displacement_in, {step, sub, kCouplerNode}, setup.timeout_s,
                                            "the displacement of the fluid points");

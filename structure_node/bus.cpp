@@ -46,7 +46,7 @@ int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     Displacement displacement;
     displacement.translation_m.resize(3 * n);
     displacement.rotation_rad.resize(3 * n);
-    return check::answer_commands(link, setup.timeout_s, n, {"loads", "nodes"}, [&](const Command& c) {
+    return check::answer_commands(link, setup.timeout_s, n, {"loads", "nodes"}, loads_in, [&](const Command& c) {
       const std::int32_t step = c.header.step, sub = c.header.subiteration;
       const StructuralLoads loads =
           session.await(loads_in, {step, sub, kCouplerNode}, setup.timeout_s, "the loads on the structure nodes");

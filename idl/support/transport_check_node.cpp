@@ -8,6 +8,7 @@
 namespace aero::bus::check {
 
 int answer_commands(transport::NodeLink& link, double timeout_s, std::size_t n_points, const NodeLabels& labels,
+                    const transport::EndpointBase& data_in,
                     const std::function<void(const transport::Command&)>& subiterate) {
   using transport::CommandKind;
   using transport::NodeState;
@@ -27,12 +28,17 @@ int answer_commands(transport::NodeLink& link, double timeout_s, std::size_t n_p
         link.report(c, NodeState::committed);
         break;
       case CommandKind::stop:
+        if (data_in.dropped() != 0 || data_in.repeated() != 0)
+          throw std::runtime_error("transport check: topic '" + data_in.topic_name() + "': " +
+                                   std::to_string(data_in.dropped()) + " sample(s) dropped (foreign or stale), " +
+                                   std::to_string(data_in.repeated()) + " repeated or out of order");
         link.report(c, NodeState::stopped, "transport check: " + std::to_string(book.subiterations()) + " " +
                                                labels.received + " checked, " +
                                                std::to_string(book.committed_step()) + " steps committed");
         link.flush(timeout_s);
         log::info("transport check passed: ", book.subiterations(), " ", labels.received, " of ", n_points, " ",
-                  labels.points, " checked over ", book.committed_step(), " steps; stopping (", c.reason, ")");
+                  labels.points, " checked over ", book.committed_step(), " steps, none dropped, repeated or out of ",
+                  "order; stopping (", c.reason, ")");
         return 0;
       default:
         throw std::runtime_error(std::string("the transport check mode does not implement ") +

@@ -20,8 +20,11 @@ struct NodeLabels {
 /// Answers the coupler's commands until STOP, checking their order (Bookkeeping): INIT -> READY,
 /// SUBITERATE -> `subiterate(command)` (receive, verify, send) then SUBITERATED, COMMIT ->
 /// COMMITTED, STOP -> STOPPED with what was checked, then returns 0. Any other command is an
-/// error; exceptions propagate to the caller (who reports the failure).
+/// error; exceptions propagate to the caller (who reports the failure). At STOP, a sample of
+/// `data_in` (the node's data reader) that was dropped (foreign or stale) or arrived repeated or
+/// out of order is an error too: nothing lost (a lost one times out), duplicated or reordered.
 int answer_commands(transport::NodeLink& link, double timeout_s, std::size_t n_points, const NodeLabels& labels,
+                    const transport::EndpointBase& data_in,
                     const std::function<void(const transport::Command&)>& subiterate);
 
 }  // namespace aero::bus::check

@@ -34,6 +34,7 @@ Command NodeLink::next_command() {
       timeout_s_, "the next command from " + std::string(kCouplerNode));
   if (got->kind == CommandKind::abort)
     throw RunAborted(me + ": the coupler aborted the run: " + (got->reason.empty() ? "(no reason given)" : got->reason));
+  session_.mark_running();
   last_ = *got;
   return *got;
 }
@@ -51,6 +52,7 @@ void NodeLink::report(const Command& c, NodeState state, const std::string& mess
 }
 
 void NodeLink::report_failure(const std::string& message) noexcept {
+  if (session_.refused()) return;  // the run's topics belong to another run
   try {
     report(last_, NodeState::failed, message);
     status_.wait_for_acks(1.0);
@@ -73,6 +75,7 @@ void CouplerLink::join() {
   session_.await_endpoints(timeout_s_);
   session_.await_peers(nodes_, timeout_s_, /*need_ready=*/true);
   session_.announce(true);
+  session_.mark_running();
 }
 
 void CouplerLink::command(CommandKind kind, const std::string& target, std::int32_t step, std::int32_t subiteration,
@@ -118,6 +121,7 @@ void CouplerLink::stop(std::int32_t step, double time_s, const std::string& reas
 }
 
 void CouplerLink::abort(const std::string& reason) noexcept {
+  if (session_.refused()) return;  // the nodes on this run id belong to another run
   try {
     // Early in the handshake a node's command reader may still be matching: give it a moment.
     // A node known lost is not waited for: its participant (readers included) is gone.

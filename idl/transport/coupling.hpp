@@ -46,7 +46,8 @@ class NodeLink {
               std::int32_t iterations = 0);
 
   /// Best-effort FAILED status (from the node's error handler), so that the coupler can stop
-  /// the others with this node's reason. Never throws.
+  /// the others with this node's reason. Never throws; writes nothing when the session refused
+  /// a run id in use (RunIdInUse): that run's coupler must not hear of this node.
   void report_failure(const std::string& message) noexcept;
 
   /// Waits until the coupler has every Status written (before exiting).
@@ -82,7 +83,9 @@ class CouplerLink {
   /// STOP to every node, wait for each STOPPED, and release them. Returns normally on a clean stop.
   void stop(std::int32_t step, double time_s, const std::string& reason);
 
-  /// Best-effort ABORT to every node with `reason` (from the coupler's error handler). Never throws.
+  /// Best-effort ABORT to every node with `reason` (from the coupler's error handler). Never
+  /// throws; writes nothing when the session refused a run id in use (the nodes there belong to
+  /// the other run).
   void abort(const std::string& reason) noexcept;
 
   [[nodiscard]] const std::vector<std::string>& nodes() const { return nodes_; }

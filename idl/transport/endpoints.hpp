@@ -5,11 +5,14 @@
 // the readers it expects have matched, with a timeout and a message naming who is missing.
 //
 // Reader<M>: on every wake-up drain() takes ALL samples out of DDS into its inbox, dropping those
-// of another run; take(step, subiteration, sender) then returns the current one and drops the
+// of another run (run id) and those of a process the node does not run with (a second run of the
+// same run id); take(step, subiteration, sender) then returns the current one and drops the
 // stale ones (earlier step or subiteration), so that nothing stale or foreign is ever used.
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <map>
+#include <type_traits>
 #include <optional>
 #include <string>
 #include <thread>
@@ -40,6 +43,12 @@ class EndpointBase {
   [[nodiscard]] virtual bool is_reader() const = 0;
   /// Takes every available sample into the inbox (readers); returns how many were kept.
   virtual std::size_t drain() { return 0; }
+  /// Readers: samples dropped so far as foreign (another run or process) or stale.
+  [[nodiscard]] virtual std::size_t dropped() const { return 0; }
+  /// Readers: samples that arrived with a (step, subiteration) not later than the previous one
+  /// from the same sender (a duplicate or a reordering; meaningful on data topics, where each
+  /// exchange writes one sample).
+  [[nodiscard]] virtual std::size_t repeated() const { return 0; }
   [[nodiscard]] const std::string& topic_name() const { return topic_name_; }
   [[nodiscard]] const Expectation& expects() const { return expects_; }
   [[nodiscard]] dds_entity_t entity() const { return entity_.get(); }
@@ -107,8 +116,11 @@ struct SampleKey {
 template <class M>
 class Reader final : public EndpointBase {
  public:
-  Reader(Participant& p, const std::string& topic, QosKind kind, double lease_s, Expectation expects = {})
-      : EndpointBase(topic, std::move(expects)), run_id_(p.options().run_id), where_(p.where()) {
+  /// `bound`: peer node -> the process this node runs with (Session's); a sample whose sender is
+  /// bound to another process is dropped as foreign. Null: no such filter.
+  Reader(Participant& p, const std::string& topic, QosKind kind, double lease_s, Expectation expects = {},
+         const std::map<std::string, NodeProcess>* bound = nullptr)
+      : EndpointBase(topic, std::move(expects)), run_id_(p.options().run_id), where_(p.where()), bound_(bound) {
     const Qos q = make_qos(kind, lease_s);
     const dds_entity_t t = p.topic(topic, Wire<M>::descriptor());
     const dds_log::Mark before = dds_log::mark();
@@ -139,10 +151,11 @@ class Reader final : public EndpointBase {
       for (dds_return_t i = 0; i < n; ++i) {
         if (!infos[i].valid_data) continue;
         M m = Wire<M>::from_c(*static_cast<const typename Wire<M>::C*>(samples[i]));
-        if (run_of(m) != run_id_) {
+        if (run_of(m) != run_id_ || !from_bound_process(m)) {
           ++dropped_;
           continue;
         }
+        count_arrival(m);
         inbox_.push_back(std::move(m));
         ++kept;
       }
@@ -194,10 +207,30 @@ class Reader final : public EndpointBase {
   }
 
   [[nodiscard]] std::size_t pending() const { return inbox_.size(); }
-  /// Samples dropped so far as foreign (other run) or stale.
-  [[nodiscard]] std::size_t dropped() const { return dropped_; }
+  [[nodiscard]] std::size_t dropped() const override { return dropped_; }
+  [[nodiscard]] std::size_t repeated() const override { return repeated_; }
 
  private:
+  /// False when the sample's sender is bound to another process (another run of this run id).
+  bool from_bound_process(const M& m) const {
+    if constexpr (std::is_same_v<M, Announcement>) {
+      return true;
+    } else {
+      if (!bound_) return true;
+      const auto it = bound_->find(m.header.sender);
+      return it == bound_->end() || (it->second.host == m.header.sender_host && it->second.pid == m.header.sender_pid);
+    }
+  }
+  void count_arrival(const M& m) {
+    if constexpr (!std::is_same_v<M, Announcement>) {
+      const std::pair<std::int32_t, std::int32_t> key{m.header.step, m.header.subiteration};
+      auto [it, first] = last_arrival_.try_emplace(m.header.sender, key);
+      if (!first) {
+        if (key <= it->second) ++repeated_;
+        it->second = key;
+      }
+    }
+  }
   static const std::string& run_of(const Announcement& a) { return a.run_id; }
   template <class T>
   static const std::string& run_of(const T& m) {
@@ -206,9 +239,12 @@ class Reader final : public EndpointBase {
 
   std::string run_id_;
   std::string where_;
+  const std::map<std::string, NodeProcess>* bound_;
   Entity condition_;
   std::deque<M> inbox_;
   std::size_t dropped_ = 0;
+  std::size_t repeated_ = 0;
+  std::map<std::string, std::pair<std::int32_t, std::int32_t>> last_arrival_;  // sender -> (step, subiteration)
 };
 
 }  // namespace aero::transport

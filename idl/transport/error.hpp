@@ -35,6 +35,13 @@ class ConfigMismatch : public TransportError {
   using TransportError::TransportError;
 };
 
+/// The run id is in use on this domain by another run (another process of this node's name, or
+/// peers that run with one): this node does not join.
+class RunIdInUse : public TransportError {
+ public:
+  using TransportError::TransportError;
+};
+
 /// The coupler ordered ABORT (another node failed); the message carries its reason.
 class RunAborted : public TransportError {
  public:

@@ -22,16 +22,31 @@ struct SampleHeader {
   std::int32_t subiteration = 0;  ///< global subiteration p, 1-based; 0 outside the loop
   double time_s = 0.0;       ///< physical time t(n+1) [s]
   std::string sender;        ///< node that wrote the sample
+  std::string sender_host;   ///< host of the writing process
+  std::int32_t sender_pid = 0;  ///< process id of the writing process
+};
+
+/// One node process of a run (who an announcement runs with; who a sample came from).
+struct NodeProcess {
+  std::string node;
+  std::string host;
+  std::int32_t pid = 0;
+  bool operator==(const NodeProcess& o) const { return node == o.node && host == o.host && pid == o.pid; }
+  bool operator<(const NodeProcess& o) const {
+    return node != o.node ? node < o.node : host != o.host ? host < o.host : pid < o.pid;
+  }
 };
 
 struct Announcement {
-  std::string node;          ///< key: fluid_node | structure_node | coupler_node
+  std::string node;          ///< key (with host, pid): fluid_node | structure_node | coupler_node
   std::string run_id;
   std::string config_hash;   ///< 16 hex digits (config::CaseConfig::hash_hex)
   std::string mode;          ///< e.g. "transport-check"
   std::int32_t pid = 0;
   std::string host;
   bool ready = false;        ///< endpoints matched: the node takes commands
+  std::vector<NodeProcess> peers;  ///< once ready: the processes it runs with
+  [[nodiscard]] NodeProcess process() const { return {node, host, pid}; }
 };
 
 struct InterfaceMesh {

@@ -30,6 +30,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 Session::Session(SessionOptions options)
     : options_(std::move(options)),
+      me_{options_.node, host_name(), static_cast<std::int32_t>(getpid())},
       participant_(ParticipantOptions{options_.node, options_.domain, options_.run_id, options_.dds_profile, options_.lease_s}),
       waitset_(participant_.get()) {
   const Qos q = make_qos(QosKind::latched, options_.lease_s);
@@ -50,42 +51,73 @@ Session::~Session() {
 }
 
 void Session::announce(bool ready) {
-  Announcement a{options_.node, options_.run_id, options_.config_hash, options_.mode,
-                 static_cast<std::int32_t>(getpid()), host_name(), ready};
-  const aero_bus_Announcement c = Wire<Announcement>::view(a);
+  Announcement a{options_.node, options_.run_id, options_.config_hash, options_.mode, me_.pid, me_.host, ready, {}};
+  for (const auto& [node, process] : bound_) a.peers.push_back(process);
+  std::vector<aero_bus_NodeProcess> storage;
+  const aero_bus_Announcement c = Wire<Announcement>::view(a, storage);
   check_dds(dds_write(announce_writer_.get(), &c), options_.node + ": cannot publish its announcement on " + where());
+  if (ready) ready_ = true;
 }
 
 void Session::scan_announcements() {
   dds_liveliness_changed_status_t lc{};
   dds_get_liveliness_changed_status(announce_reader_.get(), &lc);  // resets the status
-  constexpr int kBatch = 16;
-  void* samples[kBatch] = {};
-  dds_sample_info_t infos[kBatch];
+  constexpr int kBatch = 256;  // instances: the processes of this run id (3 a run; dead ones stay)
+  std::vector<void*> samples(kBatch, nullptr);
+  std::vector<dds_sample_info_t> infos(kBatch);
   // read, not take: the announcements stay, and their instance states say who is alive.
-  const dds_return_t n = dds_read(announce_reader_.get(), samples, infos, kBatch, kBatch);
+  const dds_return_t n = dds_read(announce_reader_.get(), samples.data(), infos.data(), kBatch, kBatch);
   check_dds(n, options_.node + ": cannot read announcements on " + where());
   for (dds_return_t i = 0; i < n; ++i) {
-    const auto* c = static_cast<const aero_bus_Announcement*>(samples[i]);
-    std::string node = c->node ? c->node : "";
-    if (node.empty()) {
-      if (auto it = writer_node_.find(infos[i].publication_handle); it != writer_node_.end()) node = it->second;
-    }
-    if (infos[i].valid_data) {
+    const auto* c = static_cast<const aero_bus_Announcement*>(samples[static_cast<std::size_t>(i)]);
+    const dds_sample_info_t& info = infos[static_cast<std::size_t>(i)];
+    // The key fields (node, host, pid) are set in invalid samples (instance state changes) too.
+    const NodeProcess key{c->node ? c->node : "", c->host ? c->host : "", c->pid};
+    if (info.valid_data) {
       Announcement a = Wire<Announcement>::from_c(*c);
       if (a.run_id != options_.run_id) continue;
-      writer_node_[infos[i].publication_handle] = a.node;
-      announced_[a.node] = std::move(a);
+      processes_[key].announcement = std::move(a);
+      writer_process_[info.publication_handle] = key;
     }
-    if (!node.empty() && node != options_.node && infos[i].instance_state != DDS_IST_ALIVE &&
-        announced_.count(node))
-      gone_.insert(node);
+    if (auto it = processes_.find(key); it != processes_.end()) it->second.alive = info.instance_state == DDS_IST_ALIVE;
   }
-  if (n > 0) dds_return_loan(announce_reader_.get(), samples, n);
+  if (n > 0) dds_return_loan(announce_reader_.get(), samples.data(), n);
   // The liveliness status names the writer whose liveliness changed last.
   if (lc.not_alive_count_change > 0)
-    if (auto it = writer_node_.find(lc.last_publication_handle); it != writer_node_.end() && it->second != options_.node)
-      gone_.insert(it->second);
+    if (auto it = writer_process_.find(lc.last_publication_handle); it != writer_process_.end())
+      processes_[it->second].alive = false;
+  for (const auto& [node, process] : bound_) {
+    const ProcessState& st = processes_[process];
+    announced_[node] = st.announcement;
+    if (!st.alive) gone_.insert(node);
+  }
+}
+
+std::vector<NodeProcess> Session::alive_processes(const std::string& node) const {
+  std::vector<NodeProcess> out;
+  for (const auto& [key, st] : processes_)
+    if (key.node == node && st.alive && !(key == me_)) out.push_back(key);
+  return out;
+}
+
+std::string Session::describe(const NodeProcess& p) {
+  return p.node + " (pid " + std::to_string(p.pid) + " on " + p.host + ")";
+}
+
+void Session::refuse_run(const std::string& why) {
+  refused_ = true;
+  throw RunIdInUse(options_.node + ": run id '" + options_.run_id + "' on DDS domain " +
+                   std::to_string(options_.domain) + " is in use: " + why +
+                   "; this node does not join it (give this run another --run-id or --domain: scripts/run.sh "
+                   "picks fresh ones for every run; or stop the other run first)");
+}
+
+void Session::check_rivals() {
+  if (ready_) return;  // a running node ignores a process that takes its name later: that one refuses itself
+  for (const NodeProcess& r : alive_processes(options_.node)) {
+    const Announcement& a = processes_.at(r).announcement;
+    refuse_run(describe(r) + (a.ready ? " is running it" : " is joining it at the same time"));
+  }
 }
 
 std::string Session::security_refusals() const {
@@ -96,42 +128,79 @@ std::string Session::security_refusals() const {
 }
 
 std::string Session::describe(const std::string& node) const {
-  if (auto it = announced_.find(node); it != announced_.end())
-    return node + " (pid " + std::to_string(it->second.pid) + " on " + it->second.host + ")";
+  if (auto it = bound_.find(node); it != bound_.end()) return describe(it->second);
   return node;
 }
 
 void Session::check_peers() {
   for (const auto& node : watched_)
-    if (gone_.count(node))
+    if (gone_.count(node)) {
+      // A peer that leaves before the run started may have refused a run id in use (the
+      // peer it joined with belongs to a second run started with a running run's id): look for
+      // a process of this node's name on the run id, for up to one lease (its discovery).
+      if (!running_) {
+        const auto t0 = std::chrono::steady_clock::now();
+        while (alive_processes(options_.node).empty() && seconds_since(t0) < options_.lease_s) {
+          waitset_.wait(0.05);
+          scan_announcements();
+        }
+        for (const NodeProcess& r : alive_processes(options_.node))
+          refuse_run(describe(r) + " is running it (and " + describe(node) + ", which this node joined, left)");
+      }
       throw PeerLost(node, options_.node + ": lost " + describe(node) + ": its DDS liveliness (lease " +
                                seconds(options_.lease_s) + " s) ended without a STOP on " + where() +
                                "; it was killed, crashed, hung or lost its network (or this node itself was stopped "
                                "or cut off for longer than the lease): see its log");
+    }
 }
 
 void Session::await_peers(const std::vector<std::string>& peers, double timeout_s, bool need_ready) {
   const auto t0 = std::chrono::steady_clock::now();
   for (;;) {
     scan_announcements();
+    check_rivals();
     std::string missing;
     for (const auto& p : peers) {
-      auto it = announced_.find(p);
-      if (it == announced_.end() || (need_ready && !it->second.ready)) {
+      NodeProcess chosen;
+      if (auto b = bound_.find(p); b != bound_.end()) {
+        chosen = b->second;
+      } else {
+        const std::vector<NodeProcess> candidates = alive_processes(p);
+        if (candidates.empty()) {
+          missing += (missing.empty() ? "" : ", ") + p;
+          continue;
+        }
+        if (candidates.size() > 1) {
+          std::string list;
+          for (const auto& c : candidates) list += (list.empty() ? "" : ", ") + describe(c);
+          refuse_run(std::to_string(candidates.size()) + " " + p + " processes announce it: " + list);
+        }
+        chosen = candidates.front();
+      }
+      const Announcement& a = processes_.at(chosen).announcement;
+      // A peer that runs with another process of my name belongs to another run of this id.
+      if (!a.peers.empty() && std::find(a.peers.begin(), a.peers.end(), me_) == a.peers.end()) {
+        std::string with;
+        for (const auto& q : a.peers) with += (with.empty() ? "" : ", ") + describe(q);
+        refuse_run(describe(chosen) + " runs it with " + with);
+      }
+      if (need_ready && !a.ready) {
         missing += (missing.empty() ? "" : ", ") + p;
         continue;
       }
-      const Announcement& a = it->second;
       if (a.config_hash != options_.config_hash || a.mode != options_.mode) deliver_announcement(peers, 2.0);
       if (a.config_hash != options_.config_hash)
-        throw ConfigMismatch(options_.node + ": refusing " + describe(p) + ": its configuration hash is " +
+        throw ConfigMismatch(options_.node + ": refusing " + describe(chosen) + ": its configuration hash is " +
                              a.config_hash + ", mine is " + options_.config_hash +
                              " (the nodes were started with different case files or --set overrides; "
                              "start all three with the same --config and --set; each writes its resolved "
                              "configuration to the run folder)");
       if (a.mode != options_.mode)
-        throw ConfigMismatch(options_.node + ": refusing " + describe(p) + ": it runs '" + a.mode +
+        throw ConfigMismatch(options_.node + ": refusing " + describe(chosen) + ": it runs '" + a.mode +
                              "' on the bus, I run '" + options_.mode + "'");
+      // From here on this node takes p's samples only from this process, and watches it.
+      bound_[p] = chosen;
+      announced_[p] = a;
       watched_.insert(p);
     }
     check_peers();
@@ -151,7 +220,8 @@ void Session::deliver_announcement(const std::vector<std::string>& peers, double
   // Wait (briefly) for the peers that have not announced yet, so that they hear of this node.
   for (;;) {
     scan_announcements();
-    const bool all = std::all_of(peers.begin(), peers.end(), [&](const std::string& p) { return announced_.count(p) > 0; });
+    const bool all = std::all_of(peers.begin(), peers.end(),
+                                 [&](const std::string& p) { return bound_.count(p) > 0 || !alive_processes(p).empty(); });
     if (all || seconds_since(t0) >= timeout_s) break;
     waitset_.wait(std::min(0.05, timeout_s - seconds_since(t0)));
   }
@@ -160,8 +230,10 @@ void Session::deliver_announcement(const std::vector<std::string>& peers, double
   const double ack_s = 1.0;
   dds_publication_matched_status_t st{};
   // (this node's own reader counts: it matches locally and is among the announced)
+  std::size_t announced = 1;  // this node's own reader
+  for (const auto& [key, state] : processes_) announced += state.alive && !(key == me_) ? 1 : 0;
   while (dds_get_publication_matched_status(announce_writer_.get(), &st) == DDS_RETCODE_OK &&
-         st.current_count < announced_.size() && seconds_since(t1) < ack_s)
+         st.current_count < announced && seconds_since(t1) < ack_s)
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
   const double left = std::max(0.0, ack_s - seconds_since(t1));
   dds_wait_for_acks(announce_writer_.get(), static_cast<dds_duration_t>(left * 1e9));

@@ -59,24 +59,28 @@ class Session {
 
   template <class M>
   Reader<M>& reader(const std::string& topic, QosKind kind, Expectation expects = {}) {
-    auto r = std::make_unique<Reader<M>>(participant_, topic, kind, options_.lease_s, std::move(expects));
+    auto r = std::make_unique<Reader<M>>(participant_, topic, kind, options_.lease_s, std::move(expects), &bound_);
     Reader<M>& ref = *r;
     waitset_.attach(r->condition());
     endpoints_.push_back(std::move(r));
     return ref;
   }
 
-  /// A header with this run's id and this node as sender.
+  /// A header with this run's id and this node's process as sender.
   [[nodiscard]] SampleHeader header(std::int32_t step, std::int32_t subiteration, double time_s) const {
-    return {options_.run_id, step, subiteration, time_s, options_.node};
+    return {options_.run_id, step, subiteration, time_s, options_.node, me_.host, me_.pid};
   }
 
   /// Publishes (or republishes) this node's announcement; `ready` once its endpoints matched.
   void announce(bool ready);
 
   /// Waits until every node of `peers` has announced (ready or, with `need_ready` false, not);
-  /// checks that each announced this node's configuration hash and mode. From then on the peers
-  /// are watched. Throws TransportError naming the missing nodes on timeout, ConfigMismatch.
+  /// checks that each announced this node's configuration hash and mode. Each peer is then bound
+  /// to the process that announced it: this node takes that peer's samples only from it, and
+  /// watches it. Throws TransportError naming the missing nodes on timeout, ConfigMismatch, and
+  /// RunIdInUse when the run id is taken on this domain: another process of this node's name is
+  /// there (while this node is not yet ready), two processes announce one peer, or a peer already
+  /// runs with another process of this node's name.
   void await_peers(const std::vector<std::string>& peers, double timeout_s, bool need_ready = false);
 
   /// Waits until every endpoint matched as many remote endpoints as the peers it expects.
@@ -105,17 +109,37 @@ class Session {
   /// Stops watching `peer` (it was told to stop and answered).
   void release(const std::string& peer) { watched_.erase(peer); }
 
-  /// Announcements seen, by node.
+  /// The announcements of the peers this node is bound to, by node.
   [[nodiscard]] const std::map<std::string, Announcement>& peers() const { return announced_; }
+
+  /// The run has started for this node (a physics node took its first command; the coupler
+  /// joined): from then on a lost peer is lost, not a sign of a run id in use.
+  void mark_running() { running_ = true; }
+
+  /// True once this node refused to join a run id in use (RunIdInUse): it must then write nothing
+  /// on the run's topics (no FAILED status, no ABORT), which belong to the other run.
+  [[nodiscard]] bool refused() const { return refused_; }
+
+  /// This node's process.
+  [[nodiscard]] const NodeProcess& process() const { return me_; }
 
   [[nodiscard]] const SessionOptions& options() const { return options_; }
   [[nodiscard]] const Participant& participant() const { return participant_; }
   [[nodiscard]] std::string where() const { return participant_.where(); }
 
  private:
-  /// Reads the announcement reader's instances: records new announcements and which ones are gone.
+  /// Reads the announcement reader's instances (one a process): records new announcements and
+  /// which processes are gone; a bound peer whose process is gone is lost.
   void scan_announcements();
+  /// The live processes of `node` on this run id, this node's own process excepted.
+  [[nodiscard]] std::vector<NodeProcess> alive_processes(const std::string& node) const;
+  /// RunIdInUse when another process of this node's name is on this run id and this node is not
+  /// yet ready (a ready node ignores later ones: they refuse themselves).
+  void check_rivals();
+  /// Marks this node refused and throws RunIdInUse naming the run id, the domain and `why`.
+  [[noreturn]] void refuse_run(const std::string& why);
   [[nodiscard]] std::string describe(const std::string& node) const;
+  [[nodiscard]] static std::string describe(const NodeProcess& p);
   /// For timeout messages: "; DDS Security refused ...: <Cyclone's reasons>" when the security
   /// plugins refused a remote participant or handshake since this session started, else "".
   [[nodiscard]] std::string security_refusals() const;
@@ -125,14 +149,24 @@ class Session {
   void deliver_announcement(const std::vector<std::string>& peers, double timeout_s);
 
   SessionOptions options_;
+  NodeProcess me_;           // this node's process (node, host, pid)
   dds_log::Mark started_ = dds_log::mark();  // before the participant: its DDS Security messages count
   Participant participant_;  // first: destroyed last
   WaitSet waitset_;
   Entity announce_writer_;
   Entity announce_reader_;
   std::vector<std::unique_ptr<EndpointBase>> endpoints_;
-  std::map<std::string, Announcement> announced_;
-  std::map<dds_instance_handle_t, std::string> writer_node_;  // publication handle -> node
+  struct ProcessState {
+    Announcement announcement;
+    bool alive = true;
+  };
+  std::map<NodeProcess, ProcessState> processes_;             // every process announced on this run id
+  std::map<dds_instance_handle_t, NodeProcess> writer_process_;  // announcement writer -> process
+  std::map<std::string, NodeProcess> bound_;                  // peer node -> the process this node runs with
+  std::map<std::string, Announcement> announced_;             // peer node -> its bound process's announcement
+  bool ready_ = false;     // announced ready: a running node
+  bool refused_ = false;   // refused a run id in use
+  bool running_ = false;   // the run started (mark_running)
   std::set<std::string> gone_;     // announced, then lost its live writers
   std::set<std::string> watched_;  // peers whose loss ends the run
 };

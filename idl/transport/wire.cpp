@@ -23,10 +23,10 @@ std::vector<double> copy(const dds_sequence_double& s) { return {s._buffer, s._b
 std::vector<std::int32_t> copy(const dds_sequence_long& s) { return {s._buffer, s._buffer + s._length}; }
 
 aero_bus_SampleHeader view_header(const SampleHeader& h) {
-  return {str(h.run_id), h.step, h.subiteration, h.time_s, str(h.sender)};
+  return {str(h.run_id), h.step, h.subiteration, h.time_s, str(h.sender), str(h.sender_host), h.sender_pid};
 }
 SampleHeader copy_header(const aero_bus_SampleHeader& h) {
-  return {copy(h.run_id), h.step, h.subiteration, h.time_s, copy(h.sender)};
+  return {copy(h.run_id), h.step, h.subiteration, h.time_s, copy(h.sender), copy(h.sender_host), h.sender_pid};
 }
 
 }  // namespace
@@ -60,11 +60,18 @@ const char* to_string(NodeState s) {
 static_assert(static_cast<int>(CommandKind::abort) == aero_bus_CMD_ABORT);
 static_assert(static_cast<int>(NodeState::failed) == aero_bus_STATE_FAILED);
 
-aero_bus_Announcement Wire<Announcement>::view(const Announcement& m) {
-  return {str(m.node), str(m.run_id), str(m.config_hash), str(m.mode), m.pid, str(m.host), m.ready};
+aero_bus_Announcement Wire<Announcement>::view(const Announcement& m, std::vector<aero_bus_NodeProcess>& peers) {
+  peers.clear();
+  for (const NodeProcess& p : m.peers) peers.push_back({str(p.node), str(p.host), p.pid});
+  const dds_sequence_aero_bus_NodeProcess seq_peers{static_cast<uint32_t>(peers.size()),
+                                                    static_cast<uint32_t>(peers.size()), peers.data(), false};
+  return {str(m.node), str(m.run_id), str(m.config_hash), str(m.mode), m.pid, str(m.host), m.ready, seq_peers};
 }
 Announcement Wire<Announcement>::from_c(const C& c) {
-  return {copy(c.node), copy(c.run_id), copy(c.config_hash), copy(c.mode), c.pid, copy(c.host), c.ready};
+  Announcement a{copy(c.node), copy(c.run_id), copy(c.config_hash), copy(c.mode), c.pid, copy(c.host), c.ready, {}};
+  for (uint32_t k = 0; k < c.peers._length; ++k)
+    a.peers.push_back({copy(c.peers._buffer[k].node), copy(c.peers._buffer[k].host), c.peers._buffer[k].pid});
+  return a;
 }
 
 aero_bus_InterfaceMesh Wire<InterfaceMesh>::view(const InterfaceMesh& m) {

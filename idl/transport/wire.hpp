@@ -23,7 +23,6 @@ struct Wire;
     static Msg from_c(const C& c);                          \
   };
 
-AERO_TRANSPORT_WIRE(Announcement, aero_bus_Announcement)
 AERO_TRANSPORT_WIRE(InterfaceMesh, aero_bus_InterfaceMesh)
 AERO_TRANSPORT_WIRE(Displacement, aero_bus_Displacement)
 AERO_TRANSPORT_WIRE(SurfacePressure, aero_bus_SurfacePressure)
@@ -32,6 +31,16 @@ AERO_TRANSPORT_WIRE(Command, aero_bus_Command)
 AERO_TRANSPORT_WIRE(Status, aero_bus_Status)
 
 #undef AERO_TRANSPORT_WIRE
+
+/// The announcement's view needs storage for its sequence of structs (peers).
+template <>
+struct Wire<Announcement> {
+  using C = aero_bus_Announcement;
+  static const dds_topic_descriptor_t* descriptor() { return &aero_bus_Announcement_desc; }
+  /// `peers` holds the C peers the view points to; it must outlive the view.
+  static C view(const Announcement& m, std::vector<aero_bus_NodeProcess>& peers);
+  static Announcement from_c(const C& c);
+};
 
 /// The header of a message (for the run/step/subiteration filter); Announcement has none.
 inline const SampleHeader* header_of(const Announcement&) { return nullptr; }

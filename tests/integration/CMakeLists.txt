@@ -28,3 +28,30 @@ target_compile_definitions(coupled_run_tests PRIVATE
 add_dependencies(coupled_run_tests fluid_node structure_node coupler_node)
 gtest_discover_tests(coupled_run_tests PROPERTIES LABELS integration TIMEOUT 600
   ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
+
+# Runs on one machine never cross: a second run with a running run's domain and run id is
+# refused; two coupled runs side by side (stand-ins of tests/coupler_bus) equal each run alone.
+if(TARGET coupler_bus_standin)
+  add_executable(run_isolation_tests test_run_isolation.cpp)
+  target_link_libraries(run_isolation_tests PRIVATE GTest::gmock GTest::gtest_main Threads::Threads)
+  target_compile_definitions(run_isolation_tests PRIVATE
+    AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
+    AERO_STRUCTURE_NODE="$<TARGET_FILE:structure_node>"
+    AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+    AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
+    AERO_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+  add_dependencies(run_isolation_tests fluid_node structure_node coupler_node coupler_bus_standin)
+  gtest_discover_tests(run_isolation_tests PROPERTIES LABELS integration TIMEOUT 300)
+endif()
+
+# Soak (label long: about 3 minutes on a loaded 2-core machine): 100,000 baseline-size exchanges in the transport-check mode.
+add_executable(integration_soak_tests test_soak.cpp)
+target_link_libraries(integration_soak_tests PRIVATE GTest::gmock GTest::gtest_main Threads::Threads)
+target_compile_definitions(integration_soak_tests PRIVATE
+  AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
+  AERO_STRUCTURE_NODE="$<TARGET_FILE:structure_node>"
+  AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+  AERO_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+add_dependencies(integration_soak_tests fluid_node structure_node coupler_node)
+gtest_discover_tests(integration_soak_tests PROPERTIES LABELS long TIMEOUT 3600 RUN_SERIAL TRUE)
+

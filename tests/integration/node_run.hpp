@@ -2,7 +2,7 @@
 // One run of the three real executables for the integration tests: its folder, DDS domain and
 // run id (partition), and the node processes. Each test has its own domain id (150 + index),
 // so ctest -j runs them side by side; indices 0..9 are the transport-check tests
-// (test_three_nodes.cpp), 10..29 the coupled runs (test_coupled_run.cpp).
+// (test_three_nodes.cpp, test_run_isolation.cpp), 10..29 the coupled runs (test_coupled_run.cpp).
 #include <chrono>
 #include <filesystem>
 #include <initializer_list>
@@ -23,12 +23,14 @@ inline const char* const kCase = AERO_SOURCE_DIR "/configs/delta_wing_coarse.tom
 
 class NodeRun {
  public:
-  /// `tag` distinguishes several runs inside one test (its run id and folder).
-  explicit NodeRun(int index, const std::string& tag = "") {
+  /// `tag` distinguishes several runs inside one test (its run id and folder); a non-empty
+  /// `run_id` is used instead of the test's (e.g. a second run that claims a first one's id).
+  explicit NodeRun(int index, const std::string& tag = "", const std::string& run_id = "") {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    run_id_ = std::string("it-") + info->name() + tag + "-" + std::to_string(getpid());
+    run_id_ = run_id.empty() ? std::string("it-") + info->name() + tag + "-" + std::to_string(getpid()) : run_id;
     domain_ = 150 + index;
-    dir_ = std::filesystem::temp_directory_path() / ("aero_" + run_id_);
+    dir_ = std::filesystem::temp_directory_path() /
+           ("aero_it-" + std::string(info->name()) + tag + "-" + std::to_string(getpid()));
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
   }
@@ -53,6 +55,7 @@ class NodeRun {
 
   Process& operator[](const std::string& node) { return *nodes_.at(node); }
   [[nodiscard]] int domain() const { return domain_; }
+  [[nodiscard]] const std::string& run_id() const { return run_id_; }
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
 
   /// Waits until `node`'s log contains `text`; false after `timeout_s`.

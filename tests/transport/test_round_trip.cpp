@@ -40,6 +40,10 @@ void expect_header(const SampleHeader& got, const SampleHeader& sent) {
   EXPECT_EQ(got.subiteration, sent.subiteration);
   EXPECT_EQ(got.time_s, sent.time_s);
   EXPECT_EQ(got.sender, sent.sender);
+  EXPECT_EQ(got.sender_host, sent.sender_host);
+  EXPECT_EQ(got.sender_pid, sent.sender_pid);
+  EXPECT_FALSE(got.sender_host.empty());
+  EXPECT_EQ(got.sender_pid, static_cast<std::int32_t>(getpid()));
 }
 
 std::vector<double> ramp(std::size_t n, double scale) {
@@ -182,6 +186,13 @@ TEST_F(TransportRoundTrip, AnnouncementThroughTheHandshake) {
   EXPECT_EQ(a.pid, static_cast<std::int32_t>(getpid()));
   EXPECT_FALSE(a.host.empty());
   EXPECT_TRUE(a.ready);
+  EXPECT_TRUE(a.peers.empty()) << "the peer runs with nobody";
+  // Once bound, this session's ready announcement names the peer's process.
+  session.announce(true);
+  peer.await_peers({"round_trip"}, 10.0, /*need_ready=*/true);
+  const Announcement& b = peer.peers().at("round_trip");
+  ASSERT_EQ(b.peers.size(), 1u);
+  EXPECT_EQ(b.peers[0], peer.process());
 }
 
 }  // namespace

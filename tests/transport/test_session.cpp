@@ -23,7 +23,7 @@ TEST(TransportReader, KeepsOnlyTheCurrentRunStepAndSubiteration) {
   w.wait_for_readers(1, 10.0);
   auto send = [&](const std::string& run, std::int32_t step, std::int32_t sub, const std::string& sender) {
     SurfacePressure p;
-    p.header = {run, step, sub, 0.0, sender};
+    p.header = {run, step, sub, 0.0, sender, "", 0};
     p.pressure_jump_pa = {static_cast<double>(100 * step + sub)};
     w.write(p);
   };
@@ -41,6 +41,35 @@ TEST(TransportReader, KeepsOnlyTheCurrentRunStepAndSubiteration) {
   EXPECT_EQ(r.pending(), 1u);
   EXPECT_EQ(r.take({3, 2, "structure_node"})->header.sender, "structure_node");
   EXPECT_FALSE(r.take({3, 2, "fluid_node"}).has_value());
+}
+
+TEST(TransportReader, TakesABoundPeersSamplesOnlyFromItsProcess) {
+  // The coupler binds fluid_node to the process that announced it (here: this one); a sample
+  // that claims to come from fluid_node but from another process (a second run started with the
+  // same domain and run id) is foreign.
+  Session coupler(test::options("coupler_node"));
+  Session fluid(test::options("fluid_node"));
+  auto& w = fluid.writer<SurfacePressure>("t_bound", QosKind::bulk);
+  auto& r = coupler.reader<SurfacePressure>("t_bound", QosKind::bulk);
+  fluid.announce(false);
+  coupler.announce(false);
+  coupler.await_peers({"fluid_node"}, 10.0);
+  ASSERT_EQ(coupler.peers().at("fluid_node").pid, fluid.process().pid);
+  w.wait_for_readers(1, 10.0);
+  SurfacePressure p;
+  p.header = fluid.header(1, 1, 0.0);
+  p.header.sender_pid = fluid.process().pid + 1;  // another process of the same name
+  p.pressure_jump_pa = {1.0};
+  w.write(p);
+  p.header = fluid.header(1, 1, 0.0);
+  p.pressure_jump_pa = {2.0};
+  w.write(p);
+  coupler.wait_until([&] { return r.pending() + r.dropped() == 2; }, 10.0, "both samples");
+  EXPECT_EQ(r.dropped(), 1u);
+  const auto got = r.take({1, 1, "fluid_node"});
+  ASSERT_TRUE(got.has_value());
+  EXPECT_EQ(got->pressure_jump_pa, std::vector<double>{2.0});
+  EXPECT_EQ(got->header.sender_host, fluid.process().host);
 }
 
 TEST(TransportHandshake, RefusesAPeerWithAnotherConfigurationHash) {
