@@ -6,7 +6,15 @@
 # Each namespace has only its loopback and its end of the veth pair, so DDS traffic can only take
 # the veth pair (and loopback); the profiles name the veth addresses only. Needs root (ip netns).
 #
-#   scripts/run_two_hosts.sh [the options of scripts/run.sh]
+#   scripts/run_two_hosts.sh [--secure] [--capture] [the options of scripts/run.sh]
+#   --secure             the "secure" profile: DDS Security between the hosts (a throwaway CA,
+#                        an identity certificate and permissions per node, signed governance:
+#                        participants authenticated, discovery, liveliness and data encrypted,
+#                        messages signed), made by scripts/make_security.sh into RUN_DIR/security
+#                        for this run's domain and run id; each node gets its host's profile and
+#                        its own security fragment (--dds-profile HOST.xml,security/NODE/security.xml)
+#   --capture            record the veth traffic of host A (tcpdump, UDP) into
+#                        RUN_DIR/veth-host-a.pcap
 #   AERO_TWO_HOSTS_NET   environment: the /24 prefix of the pair (default 10.201.0)
 #
 # The run folder also gets the two profiles made from the template (dds-host-a.xml,
@@ -27,7 +35,21 @@ launch_help() {
   launch_usage_options
 }
 
-launch_parse "$@"
+secure=0
+capture=0
+launch_args=()
+for a in "$@"; do
+  case "$a" in
+    --secure) secure=1 ;;
+    --capture) capture=1 ;;
+    *) launch_args+=("$a") ;;
+  esac
+done
+launch_parse "${launch_args[@]}"
+if ((capture)) && ! command -v tcpdump >/dev/null 2>&1; then
+  echo "$script: --capture needs tcpdump (scripts/setup.sh installs it)" >&2
+  exit 77
+fi
 
 if [ "$(id -u)" != 0 ]; then
   echo "$script: needs root to create network namespaces (ip netns); run it as root or use scripts/run.sh" >&2
@@ -60,7 +82,17 @@ report_veth() {
     printf "%s: veth pair (host A end): %s bytes / %s packets received, %s bytes / %s packets sent\n", s, rx[1], rx[2], tx[1], tx[2] }'
 }
 
+capture_pid=""
+stop_capture() {
+  [ -n "$capture_pid" ] || return 0
+  sleep 0.2  # the last packets
+  kill -INT "$capture_pid" 2>/dev/null
+  wait "$capture_pid" 2>/dev/null
+  capture_pid=""
+}
+
 cleanup_extra() {
+  stop_capture
   report_veth
   ip netns del "$ns_a" 2>/dev/null
   ip netns del "$ns_b" 2>/dev/null
@@ -93,11 +125,28 @@ sed -e "s/@LOCAL_ADDRESS@/$addr_a/g" -e "s/@PEER_ADDRESS@/$addr_b/g" "$template"
   { echo "$script: cannot write the DDS profiles into $out" >&2; exit 1; }
 echo "$script: host A = namespace $ns_a ($addr_a): fluid_node; host B = namespace $ns_b ($addr_b): structure_node, coupler_node"
 
+if ((secure)); then
+  "$here/scripts/make_security.sh" "$out" --domain "$domain" --run-id "$run_id" --days 1 >"$out/make_security.log" 2>&1
+  rc=$?
+  if ((rc != 0)); then
+    echo "$script: --secure: cannot make the DDS Security material: $(tail -n 1 "$out/make_security.log")" >&2
+    exit "$rc"
+  fi
+  echo "$script: secure profile: DDS Security (run CA, identity and permissions per node) in $out/security"
+fi
+if ((capture)); then
+  ip netns exec "$ns_a" tcpdump -i "$veth_a" -U -n -w "$out/veth-host-a.pcap" udp >"$out/tcpdump.log" 2>&1 &
+  capture_pid=$!
+  for _ in $(seq 50); do grep -q "listening on" "$out/tcpdump.log" 2>/dev/null && break; sleep 0.1; done
+  echo "$script: capturing host A's veth traffic into $out/veth-host-a.pcap"
+fi
+
 # fluid_node on host A, the others on host B, each with its host's profile.
 start_node() {
   local n=$1 log=$2 ns=$ns_b profile=$profile_b
   shift 2
   if [ "$n" = fluid_node ]; then ns=$ns_a; profile=$profile_a; fi
+  if ((secure)); then profile="$profile,$out/security/$n/security.xml"; fi
   setsid ip netns exec "$ns" "$bin/$n" "$@" --dds-profile "$profile" >"$log" 2>&1 &
 }
 

@@ -26,8 +26,15 @@ Store& store() {
   return s;
 }
 
+// One line: the message without surrounding blanks, inner line breaks (e.g. OpenSSL's error
+// stack in a certificate error) as spaces.
 std::string trimmed(const char* text, std::size_t n) {
-  std::string s(text, n);
+  std::string s;
+  s.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const char c = text[i] == '\n' || text[i] == '\r' || text[i] == '\t' ? ' ' : text[i];
+    if (c != ' ' || s.empty() || s.back() != ' ') s.push_back(c);
+  }
   while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
   std::size_t b = 0;
   while (b < s.size() && std::isspace(static_cast<unsigned char>(s[b]))) ++b;

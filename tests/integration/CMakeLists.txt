@@ -55,3 +55,13 @@ target_compile_definitions(integration_soak_tests PRIVATE
 add_dependencies(integration_soak_tests fluid_node structure_node coupler_node)
 gtest_discover_tests(integration_soak_tests PROPERTIES LABELS long TIMEOUT 3600 RUN_SERIAL TRUE)
 
+# DDS Security: the material of scripts/make_security.sh, refusals, permissions.
+add_executable(security_tests test_security.cpp)
+target_link_libraries(security_tests PRIVATE aero_transport GTest::gmock GTest::gtest_main Threads::Threads)
+target_compile_definitions(security_tests PRIVATE
+  AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
+  AERO_STRUCTURE_NODE="$<TARGET_FILE:structure_node>"
+  AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+  AERO_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+add_dependencies(security_tests fluid_node structure_node coupler_node)
+gtest_discover_tests(security_tests PROPERTIES LABELS integration TIMEOUT 180)

@@ -2,7 +2,8 @@
 // One run of the three real executables for the integration tests: its folder, DDS domain and
 // run id (partition), and the node processes. Each test has its own domain id (150 + index),
 // so ctest -j runs them side by side; indices 0..9 are the transport-check tests
-// (test_three_nodes.cpp, test_run_isolation.cpp), 10..29 the coupled runs (test_coupled_run.cpp).
+// (test_three_nodes.cpp, test_run_isolation.cpp), 10..29 the coupled runs (test_coupled_run.cpp),
+// 40..45 the secure runs (test_security.cpp).
 #include <chrono>
 #include <filesystem>
 #include <initializer_list>

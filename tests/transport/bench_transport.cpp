@@ -2,8 +2,12 @@
 // writes a Displacement of 141 x 109 points (translation + rotation, 6 doubles a point) and waits
 // for the SurfacePressure (1 double a point) that the fluid side, a separate process, answers.
 // Prints the median and the 95th percentile. Run by scripts/bench_transport.sh.
+// The two sides are coupler_node and fluid_node on the bus's own topics, so that with
+// --security DIR (scripts/make_security.sh DIR --domain D --run-id R) each side runs with that
+// node's DDS Security identity and permissions: the cost of authentication and encryption.
 //
-//   bench_transport [--exchanges N] [--warmup N] [--points N] [--domain D] [--dds-profile FILE]
+//   bench_transport [--exchanges N] [--warmup N] [--points N] [--domain D] [--run-id R]
+//                   [--dds-profile FILE] [--security DIR]
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -14,7 +18,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "transport/session.hpp"
+#include "transport/coupling.hpp"
 
 using namespace aero::transport;
 
@@ -25,7 +29,9 @@ struct Options {
   int warmup = 50;
   std::size_t points = 141 * 109;
   int domain = 200 + static_cast<int>(getpid() % 30);
+  std::string run_id = "bench-" + std::to_string(getpid());
   std::string profile;
+  std::string security;  ///< a folder of scripts/make_security.sh: DIR/<node>/security.xml
 };
 
 SessionOptions session_options(const Options& o, const std::string& node, const std::string& run_id) {
@@ -34,6 +40,8 @@ SessionOptions session_options(const Options& o, const std::string& node, const 
   s.run_id = run_id;
   s.domain = o.domain;
   s.dds_profile = o.profile;
+  if (!o.security.empty())
+    s.dds_profile = (o.profile.empty() ? default_dds_profile() : o.profile) + "," + o.security + "/" + node + "/security.xml";
   s.config_hash = "bench";
   s.mode = "bench";
   s.lease_s = 3.0;
@@ -43,11 +51,11 @@ SessionOptions session_options(const Options& o, const std::string& node, const 
 /// The fluid side: answers every Displacement with a SurfacePressure of the same step; a
 /// Displacement of step -1 ends it.
 int echo(const Options& o, const std::string& run_id) {
-  Session s(session_options(o, "bench_fluid", run_id));
-  auto& in = s.reader<Displacement>("bench_displacement", QosKind::bulk, {{"bench_coupler"}});
-  auto& out = s.writer<SurfacePressure>("bench_pressure", QosKind::bulk, {{"bench_coupler"}});
+  Session s(session_options(o, kFluidNode, run_id));
+  auto& in = s.reader<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kCouplerNode}});
+  auto& out = s.writer<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kCouplerNode}});
   s.announce(false);
-  s.await_peers({"bench_coupler"}, 30.0);
+  s.await_peers({kCouplerNode}, 30.0);
   s.await_endpoints(30.0);
   s.announce(true);
   SurfacePressure p;
@@ -69,13 +77,13 @@ double quantile(std::vector<double> v, double q) {
 }
 
 int measure(const Options& o, const std::string& run_id) {
-  Session s(session_options(o, "bench_coupler", run_id));
-  auto& out = s.writer<Displacement>("bench_displacement", QosKind::bulk, {{"bench_fluid"}});
-  auto& in = s.reader<SurfacePressure>("bench_pressure", QosKind::bulk, {{"bench_fluid"}});
+  Session s(session_options(o, kCouplerNode, run_id));
+  auto& out = s.writer<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kFluidNode}});
+  auto& in = s.reader<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kFluidNode}});
   s.announce(false);
-  s.await_peers({"bench_fluid"}, 30.0);
+  s.await_peers({kFluidNode}, 30.0);
   s.await_endpoints(30.0);
-  s.await_peers({"bench_fluid"}, 30.0, true);
+  s.await_peers({kFluidNode}, 30.0, true);
   Displacement d;
   d.translation_m.assign(3 * o.points, 0.0);
   d.rotation_rad.assign(3 * o.points, 0.0);
@@ -86,7 +94,7 @@ int measure(const Options& o, const std::string& run_id) {
     d.translation_m[0] = k;
     const auto t0 = std::chrono::steady_clock::now();
     out.write(d);
-    const SurfacePressure p = s.await(in, {k, 1, "bench_fluid"}, 30.0, "the pressure");
+    const SurfacePressure p = s.await(in, {k, 1, kFluidNode}, 30.0, "the pressure");
     const double dt = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (p.pressure_jump_pa.size() != o.points || p.pressure_jump_pa[0] != k) {
       std::fprintf(stderr, "bench_transport: wrong answer at exchange %d\n", k);
@@ -98,8 +106,9 @@ int measure(const Options& o, const std::string& run_id) {
   out.write(d);
   out.wait_for_acks(5.0);
   const double mb_out = 6.0 * 8.0 * static_cast<double>(o.points) / 1e6, mb_back = 8.0 * static_cast<double>(o.points) / 1e6;
-  std::printf("bench_transport: %d exchanges over loopback DDS (%s), domain %d\n", o.exchanges,
-              s.participant().profile().c_str(), o.domain);
+  std::printf("bench_transport: %d exchanges over loopback DDS (%s), domain %d%s\n", o.exchanges,
+              s.participant().profile().c_str(), o.domain,
+              o.security.empty() ? "" : ", DDS Security (authenticated, encrypted and signed)");
   std::printf("  one exchange: Displacement of %zu points out (%.3f MB), SurfacePressure back (%.3f MB)\n", o.points,
               mb_out, mb_back);
   std::printf("  round trip [ms]: median %.3f   95th percentile %.3f   min %.3f   max %.3f\n", quantile(ms, 0.5),
@@ -124,9 +133,13 @@ int main(int argc, char** argv) {
     else if (a == "--warmup") o.warmup = std::stoi(next());
     else if (a == "--points") o.points = static_cast<std::size_t>(std::stoul(next()));
     else if (a == "--domain") o.domain = std::stoi(next());
+    else if (a == "--run-id") o.run_id = next();
     else if (a == "--dds-profile") o.profile = next();
+    else if (a == "--security") o.security = next();
     else {
-      std::fprintf(stderr, "usage: bench_transport [--exchanges N] [--warmup N] [--points N] [--domain D] [--dds-profile FILE]\n");
+      std::fprintf(stderr,
+                   "usage: bench_transport [--exchanges N] [--warmup N] [--points N] [--domain D] [--run-id R] "
+                   "[--dds-profile FILE] [--security DIR]\n");
       return 2;
     }
   }
@@ -134,7 +147,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "bench_transport: --exchanges and --points must be positive\n");
     return 2;
   }
-  const std::string run_id = "bench-" + std::to_string(getpid());
+  const std::string run_id = o.run_id;
   // Fork before any DDS entity exists: the child is the fluid side, in its own process.
   const pid_t child = fork();
   if (child == 0) {

@@ -7,11 +7,17 @@
 //    the one-host run; the numerics do not depend on the transport): with the analytic stand-ins
 //    of tests/coupler_bus (NOT solvers) behind the node names, and with the real nodes on a
 //    short coarse case.
+//  - with the "secure" profile (run_two_hosts.sh --secure: DDS Security, scripts/make_security.sh)
+//    the coupled stand-in run gives the same history.csv as the plain run, and a capture of host
+//    A's veth (tcpdump) holds the bytes of known pressure values (the transport check's, exact
+//    doubles) in the plain run and none of them in the secure run.
 // Skipped (with the reason) when not root or when network namespaces cannot be made; the
-// coupled comparison is skipped while the physics nodes do not run the coupled mode.
+// coupled comparison is skipped while the physics nodes do not run the coupled mode; the secure
+// ones when openssl, the Cyclone security plugins or tcpdump are missing (the scripts exit 77).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstring>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +25,7 @@
 #include <unistd.h>
 
 #include "../integration/process.hpp"
+#include "support/transport_check.hpp"
 
 using aero::test::Process;
 namespace fs = std::filesystem;
@@ -185,4 +192,91 @@ TEST(TwoHosts, CoupledRunGivesTheSameHistoryOnTwoHostsAsOnOne) {
     fs::remove_all(one);
     fs::remove_all(two);
   }
+}
+
+namespace {
+
+const std::vector<std::string> kStandInSets = {"--set", "coupler.mode=\"coupled\"", "--set", "coupler.steps=30",
+                                               "--set", "coupler.dt_s=1.0e-3", "--set", "coupler.max_subiterations=30"};
+
+/// How many of the known pressure values (transport check: exact doubles of every exchange of
+/// steps 1..`steps`, subiterations 1..`subs`, every 37th of `n` points) appear, as their 8 bytes,
+/// in `pcap`; `total` gets how many were looked for.
+std::size_t pressures_in_clear(const std::string& pcap, int steps, int subs, std::size_t n, std::size_t& total) {
+  std::size_t found = 0;
+  total = 0;
+  for (int step = 1; step <= steps; step += 4)
+    for (int sub = 1; sub <= subs; ++sub)
+      for (std::size_t k = 0; k < n; k += 37) {
+        const double v = aero::bus::check::value(aero::bus::check::Field::pressure_jump, step, sub, k);
+        char bytes[sizeof v];
+        std::memcpy(bytes, &v, sizeof v);  // the wire's little-endian CDR is the host's layout here
+        ++total;
+        if (pcap.find(std::string(bytes, sizeof v)) != std::string::npos) ++found;
+      }
+  return found;
+}
+
+}  // namespace
+
+TEST(TwoHosts, SecureProfileGivesTheSameHistoryAsThePlainOne) {
+  skip_unless_namespaces();
+  const fs::path bin = standin_bin();
+  const fs::path plain = fresh_dir("plain"), secure = fresh_dir("secure");
+  const ScriptRun a = run_script("run_two_hosts.sh", plain, kStandInSets, 120.0, bin.string());
+  if (a.code == kSkipped) GTEST_SKIP() << a.output;
+  ASSERT_EQ(a.code, 0) << a.output;
+  std::vector<std::string> secure_args = {"--secure"};
+  secure_args.insert(secure_args.end(), kStandInSets.begin(), kStandInSets.end());
+  const ScriptRun b = run_script("run_two_hosts.sh", secure, secure_args, 180.0, bin.string());
+  if (b.code == kSkipped) GTEST_SKIP() << b.output;
+  ASSERT_EQ(b.code, 0) << b.output << "\n" << slurp(secure / "coupler_node.log");
+  EXPECT_NE(b.output.find("secure profile: DDS Security"), std::string::npos) << b.output;
+  // Each node ran with its host's profile and its own identity.
+  for (const char* n : {"fluid_node", "structure_node", "coupler_node"})
+    EXPECT_NE(slurp(secure / (std::string(n) + ".log")).find("security/" + std::string(n) + "/security.xml"),
+              std::string::npos)
+        << n;
+  const std::string h1 = slurp(plain / "history.csv"), h2 = slurp(secure / "history.csv");
+  EXPECT_EQ(std::count(h1.begin(), h1.end(), '\n'), 31);
+  EXPECT_EQ(h1, h2) << "plain:\n" << h1 << "secure:\n" << h2;
+  EXPECT_EQ(slurp(plain / "iterations.log"), slurp(secure / "iterations.log"));
+  std::printf("two hosts, plain and secure: history.csv of %zu bytes, identical: %s\n", h1.size(), h1 == h2 ? "yes" : "no");
+  fs::remove_all(bin);
+  if (!::testing::Test::HasFailure()) {
+    fs::remove_all(plain);
+    fs::remove_all(secure);
+  }
+}
+
+TEST(TwoHosts, SecurePayloadIsNotInClearOnTheVethWhileThePlainOneIs) {
+  skip_unless_namespaces();
+  const int steps = 20, subs = 3;
+  const std::vector<std::string> sets = {"--capture", "--set", "coupler.mode=\"transport-check\"", "--set",
+                                         "coupler.steps=" + std::to_string(steps), "--set",
+                                         "coupler.max_subiterations=" + std::to_string(subs)};
+  std::size_t found[2] = {0, 0}, total = 0, bytes[2] = {0, 0};
+  for (int secure = 0; secure < 2; ++secure) {
+    const fs::path out = fresh_dir(secure ? "capture_secure" : "capture_plain");
+    std::vector<std::string> args = sets;
+    if (secure) args.insert(args.begin(), "--secure");
+    const ScriptRun r = run_script("run_two_hosts.sh", out, args, 180.0);
+    if (r.code == kSkipped) GTEST_SKIP() << r.output;
+    ASSERT_EQ(r.code, 0) << r.output;
+    const std::string coupler = slurp(out / "coupler_node.log");
+    ASSERT_NE(coupler.find("transport check passed: 60 exchanges"), std::string::npos) << coupler;
+    const auto at = coupler.find("fluid mesh ");
+    ASSERT_NE(at, std::string::npos) << coupler;
+    const std::size_t n = std::stoul(coupler.substr(at + 11));
+    const std::string pcap = slurp(out / "veth-host-a.pcap");
+    bytes[secure] = pcap.size();
+    ASSERT_GT(pcap.size(), 100000u) << "the capture is (nearly) empty:\n" << slurp(out / "tcpdump.log");
+    found[secure] = pressures_in_clear(pcap, steps, subs, n, total);
+    if (!::testing::Test::HasFailure()) fs::remove_all(out);
+  }
+  // Plain: the doubles travel as they are (a few may straddle two UDP fragments).
+  EXPECT_GE(found[0], total * 9 / 10) << found[0] << " of " << total << " known pressure values in the plain capture";
+  EXPECT_EQ(found[1], 0u) << found[1] << " of " << total << " known pressure values in clear in the secure capture";
+  std::printf("veth capture of host A: plain %zu bytes, %zu of %zu known pressure values in clear; secure %zu bytes, %zu of %zu\n",
+              bytes[0], found[0], total, bytes[1], found[1], total);
 }
