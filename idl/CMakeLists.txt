@@ -17,6 +17,7 @@ add_library(aero_dds
   transport/waitset.cpp
   transport/wire.cpp
   transport/session.cpp
+  transport/watchdog.cpp
   transport/coupling.cpp)
 target_include_directories(aero_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aero_dds PUBLIC aero_bus_types aero_error CycloneDDS::ddsc)

@@ -10,30 +10,40 @@ NodeLink::NodeLink(Session& session, double timeout_s)
     : session_(session),
       timeout_s_(timeout_s),
       commands_(session.reader<Command>(topics::kCommand, QosKind::bulk, {{kCouplerNode}})),
-      status_(session.writer<Status>(topics::kStatus, QosKind::bulk, {{kCouplerNode}})) {}
+      status_(session.writer<Status>(topics::kStatus, QosKind::bulk, {{kCouplerNode}})),
+      watchdog_(session.participant(), session.options().node, session.options().lease_s) {}
 
 void NodeLink::join() {
   session_.announce(false);
   session_.await_peers({kCouplerNode}, timeout_s_);
   session_.await_endpoints(timeout_s_);
   session_.announce(true);
+  watchdog_.arm(session_.peers().at(kCouplerNode).process(), session_.wait_entries(), session_.waiting());
 }
 
 Command NodeLink::next_command() {
   const std::string& me = session_.options().node;
   std::optional<Command> got;
-  session_.wait_until(
-      [&] {
-        while (auto c = commands_.take_next())
-          if (c->is_for(me)) {
-            got = std::move(c);
-            return true;
-          }
-        return false;
-      },
-      timeout_s_, "the next command from " + std::string(kCouplerNode));
-  if (got->kind == CommandKind::abort)
+  try {
+    session_.wait_until(
+        [&] {
+          while (auto c = commands_.take_next())
+            if (c->is_for(me)) {
+              got = std::move(c);
+              return true;
+            }
+          return false;
+        },
+        timeout_s_, "the next command from " + std::string(kCouplerNode));
+  } catch (...) {
+    watchdog_.disarm();  // the node stops by itself (a lost coupler, a timeout)
+    throw;
+  }
+  if (got->kind == CommandKind::abort) {
+    watchdog_.disarm();
     throw RunAborted(me + ": the coupler aborted the run: " + (got->reason.empty() ? "(no reason given)" : got->reason));
+  }
+  if (got->kind == CommandKind::stop) watchdog_.disarm();  // its peers leave after the STOP
   session_.mark_running();
   last_ = *got;
   return *got;
@@ -52,6 +62,7 @@ void NodeLink::report(const Command& c, NodeState state, const std::string& mess
 }
 
 void NodeLink::report_failure(const std::string& message) noexcept {
+  watchdog_.disarm();  // the node stops with its own message
   if (session_.refused()) return;  // the run's topics belong to another run
   try {
     report(last_, NodeState::failed, message);

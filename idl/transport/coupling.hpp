@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "transport/session.hpp"
+#include "transport/watchdog.hpp"
 
 namespace aero::transport {
 
@@ -34,7 +35,8 @@ class NodeLink {
   NodeLink(Session& session, double timeout_s);
 
   /// Handshake: announce (joining), wait for the coupler (same hash), wait until every endpoint
-  /// of the session matched, announce ready. Create the data endpoints before calling it.
+  /// of the session matched, announce ready. Create the data endpoints before calling it. Then
+  /// the watchdog (transport/watchdog.hpp) watches the coupler while the node computes.
   void join();
 
   /// The next command for this node. Throws RunAborted on ABORT (with the coupler's reason),
@@ -61,6 +63,7 @@ class NodeLink {
   Reader<Command>& commands_;
   Writer<Status>& status_;
   Command last_;  // the last command taken (for report_failure's header)
+  Watchdog watchdog_;  // armed once joined: an ABORT or the coupler's loss while the node computes
 };
 
 /// The coupler side: orders the nodes, collects their answers.

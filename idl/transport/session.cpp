@@ -257,6 +257,12 @@ void Session::await_endpoints(double timeout_s) {
 }
 
 void Session::wait_until(const std::function<bool()>& ready, double timeout_s, const std::string& what) {
+  struct Waiting {
+    std::atomic<bool>& flag;
+    explicit Waiting(std::atomic<bool>& f) : flag(f) { flag = true; }
+    ~Waiting() { flag = false; }
+  } waiting(waiting_);
+  ++wait_entries_;
   const auto t0 = std::chrono::steady_clock::now();
   for (;;) {
     for (const auto& e : endpoints_) e->drain();

@@ -16,6 +16,7 @@
 // Liveliness: every writer offers AUTOMATIC liveliness with the run's lease. A watched peer
 // whose announcement loses its last live writer (lease expired: killed, hung, cut off; or the
 // participant deleted) makes wait_until / check_peers throw PeerLost naming it.
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -123,8 +124,14 @@ class Session {
   /// This node's process.
   [[nodiscard]] const NodeProcess& process() const { return me_; }
 
+  /// How many times wait_until was entered, and whether it runs now (for the Watchdog: a node
+  /// that waits on the bus notices an ABORT or a lost peer itself).
+  [[nodiscard]] const std::atomic<std::uint64_t>& wait_entries() const { return wait_entries_; }
+  [[nodiscard]] const std::atomic<bool>& waiting() const { return waiting_; }
+
   [[nodiscard]] const SessionOptions& options() const { return options_; }
   [[nodiscard]] const Participant& participant() const { return participant_; }
+  [[nodiscard]] Participant& participant() { return participant_; }
   [[nodiscard]] std::string where() const { return participant_.where(); }
 
  private:
@@ -164,6 +171,8 @@ class Session {
   std::map<dds_instance_handle_t, NodeProcess> writer_process_;  // announcement writer -> process
   std::map<std::string, NodeProcess> bound_;                  // peer node -> the process this node runs with
   std::map<std::string, Announcement> announced_;             // peer node -> its bound process's announcement
+  std::atomic<std::uint64_t> wait_entries_{0};
+  std::atomic<bool> waiting_{false};
   bool ready_ = false;     // announced ready: a running node
   bool refused_ = false;   // refused a run id in use
   bool running_ = false;   // the run started (mark_running)

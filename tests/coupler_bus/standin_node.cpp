@@ -19,7 +19,8 @@
 // at step N, which the stand-in detects and reports as FAILED naming the step, subiteration and
 // point (as the real fluid node must); --die-at-step N kills the stand-in (SIGKILL, no goodbye)
 // at its first SUBITERATE of step N. --delay-ms N sleeps N ms at each SUBITERATE (a run that
-// lasts long enough to watch its progress).
+// lasts long enough to watch its progress); --busy-s S computes (spins on the CPU, off the
+// bus) for S seconds in every SUBITERATE, like a node with a long step.
 // The structure node publishes the shared wing-surface points (transport check's structure mesh);
 // the fluid node publishes the transport check's placeholder plane (not coincident: TPS mapping)
 // or, with --coincident, the structure's points in reverse order (identity mapping).
@@ -120,6 +121,7 @@ int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
     const int nan_at = fluid && args.has("nan-at-step") ? args.integer("nan-at-step") : -1;
     const int die_at = args.has("die-at-step") ? args.integer("die-at-step") : -1;
     const int delay_ms = args.has("delay-ms") ? args.integer("delay-ms") : 0;
+    const double busy_s = args.has("busy-s") ? std::stod(args.value("busy-s")) : 0.0;
     for (;;) {
       const Command c = link.next_command();
       const std::int32_t step = c.header.step, sub = c.header.subiteration;
@@ -136,6 +138,12 @@ int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
             std::raise(SIGKILL);
           }
           if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
+          if (busy_s > 0.0) {
+            log::info("stand-in computing step ", step, " subiteration ", sub, " for ", busy_s, " s (--busy-s)");
+            volatile double x = 1.0;
+            const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(busy_s);
+            while (std::chrono::steady_clock::now() < until) x = x * 1.0000001 + 1e-9;
+          }
           if (fluid) {
             const Displacement d = session.await(*d_in, {step, sub, kCouplerNode}, setup.timeout_s, "displacement");
             if (d.translation_m.size() != 3 * n) throw std::runtime_error("displacement of the wrong size");
@@ -206,6 +214,7 @@ int main(int argc, char** argv) {
                                {"memory", true, "structure: u_z = c p + b u_z(committed), this b (default 0)"},
                                {"nan-at-step", true, "fluid: a NaN pressure at step N (reported as FAILED)"},
                                {"die-at-step", true, "SIGKILL itself at step N"},
-                               {"delay-ms", true, "sleep N ms at each SUBITERATE"}},
+                               {"delay-ms", true, "sleep N ms at each SUBITERATE"},
+                               {"busy-s", true, "compute (off the bus) S seconds in every SUBITERATE"}},
                               run);
 }

@@ -42,6 +42,17 @@ if(TARGET coupler_bus_standin)
     AERO_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
   add_dependencies(run_isolation_tests fluid_node structure_node coupler_node coupler_bus_standin)
   gtest_discover_tests(run_isolation_tests PROPERTIES LABELS integration TIMEOUT 300)
+
+  # A node that computes when its coupler goes still stops within the lease + 1 s (its watchdog):
+  # a detection time, RUN_SERIAL.
+  add_executable(busy_node_tests test_busy_node.cpp)
+  target_link_libraries(busy_node_tests PRIVATE GTest::gmock GTest::gtest_main Threads::Threads)
+  target_compile_definitions(busy_node_tests PRIVATE
+    AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+    AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
+    AERO_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+  add_dependencies(busy_node_tests coupler_node coupler_bus_standin)
+  gtest_discover_tests(busy_node_tests PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
 endif()
 
 # Soak (label long: about 3 minutes on a loaded 2-core machine): 100,000 baseline-size exchanges in the transport-check mode.
