@@ -1,7 +1,5 @@
 #include "support/bus_setup.hpp"
 
-#include <cstdio>
-
 #include "log/log.hpp"
 #include "transport/watchdog.hpp"
 
@@ -10,11 +8,8 @@ namespace aero::bus {
 BusSetup bus_setup(const cli::NodeArgs& args, const config::CaseConfig& cfg, const std::string& node,
                    const std::string& mode) {
   // A node stopped by its watchdog (transport/watchdog.hpp) ends as node_main's error handler
-  // would: the message in the log, then the one error line.
-  transport::set_last_words([](const std::string& n, const std::string& message) {
-    log::error(message);
-    std::fprintf(stderr, "%s: error: %s\n", n.c_str(), message.c_str());
-  });
+  // would: its one final line, the log line at level ERROR (docs/exit_codes.md).
+  transport::set_last_words([](const std::string&, const std::string& message) { log::error(message); });
   BusSetup s;
   s.run_dir = args.ensure_run_dir(cfg);
   s.timeout_s = cfg.coupler.node_timeout_s;

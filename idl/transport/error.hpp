@@ -36,10 +36,10 @@ class ConfigMismatch : public TransportError {
 };
 
 /// The run id is in use on this domain by another run (another process of this node's name, or
-/// peers that run with one): this node does not join.
+/// peers that run with one): this node does not join. Exit code "usage": give another --run-id.
 class RunIdInUse : public TransportError {
  public:
-  using TransportError::TransportError;
+  explicit RunIdInUse(const std::string& what) : TransportError(what, ExitCode::usage) {}
 };
 
 /// The coupler ordered ABORT (another node failed); the message carries its reason.

@@ -24,7 +24,7 @@ void say_last_words(const std::string& node, const std::string& message) {
   if (g_last_words) {
     g_last_words(node, message);
   } else {
-    std::fprintf(stderr, "%s: error: %s\n", node.c_str(), message.c_str());
+    std::fprintf(stderr, "[%s] ERROR %s\n", node.c_str(), message.c_str());
   }
   std::fflush(stderr);
 }
@@ -132,8 +132,8 @@ void Watchdog::run() {
     }
     if (std::chrono::duration<double>(std::chrono::steady_clock::now() - seen).count() < grace_s_) continue;
     if (disarmed_) break;
-    say_last_words(node_, node_ + ": " + why + " (" + node_ + " was computing: stopped without finishing it)");
-    std::_Exit(1);
+    say_last_words(node_, why + " (" + node_ + " was computing: stopped without finishing it)");
+    std::_Exit(code(ExitCode::peer));
   }
 }
 

@@ -6,9 +6,10 @@
 // any step on a loaded machine) the coupler's ABORT, or the coupler's loss, would be noticed only
 // when that computation ends: seconds to minutes after the lease. The watchdog is a thread with
 // its own command reader and announcement reader: it notices them at once and, when the node has
-// not come back to the bus for `grace_s` since (it is still computing), writes the node's error
-// line (as the node would: last_words) and ends the process with exit code 1. Nothing the node is
-// computing can be used any more: the coupler has stopped the run or is gone.
+// not come back to the bus for `grace_s` since (it is still computing), writes the node's final
+// line (as the node would: last_words) and ends the process with exit code 5, "another node failed
+// or vanished" (docs/exit_codes.md). Nothing the node is computing can be used any more: the
+// coupler has stopped the run or is gone.
 //
 // Disarmed for good when the node stops by itself (STOP, an ABORT or a lost coupler it noticed,
 // its own failure): then the node's own exit path runs undisturbed.
@@ -23,8 +24,8 @@
 
 namespace aero::transport {
 
-/// How a process says its last words: by default "<node>: error: <message>" on stderr. The node
-/// mains' logging sets one that logs the message too (idl/support/bus_setup.cpp).
+/// How a process says its last words: by default "[<node>] ERROR <message>" on stderr. The node
+/// mains set one that writes the final line through their log (idl/support/bus_setup.cpp).
 void set_last_words(std::function<void(const std::string& node, const std::string& message)> f);
 
 class Watchdog {

@@ -50,9 +50,11 @@ TEST(IntegrationRuns, ASecondRunWithTheSameDomainAndRunIdIsRefusedAndTheFirstGoe
     const std::string log = second[n].log();
     EXPECT_NE(code, -1) << n << " of the second run still runs:\n" << log;
     EXPECT_NE(code, 0) << n << " of the second run joined a run id in use:\n" << log;
-    EXPECT_THAT(log, HasSubstr(n + ": error: " + n + ": run id '" + first.run_id() + "' on DDS domain " +
+    // Its one final line (docs/exit_codes.md), and the code of a bad command line.
+    EXPECT_THAT(log, HasSubstr("[" + n + "] ERROR run id '" + first.run_id() + "' on DDS domain " +
                                std::to_string(first.domain()) + " is in use: "))
         << log;
+    EXPECT_EQ(code, 2) << log;
   }
   const double refused_after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The first run was still running when the second had given up, and it ends normally.
@@ -64,7 +66,8 @@ TEST(IntegrationRuns, ASecondRunWithTheSameDomainAndRunIdIsRefusedAndTheFirstGoe
   std::printf("second run refused after %.2f s:\n", refused_after_s);
   for (const auto& n : kNodes) {
     const std::string log = second[n].log();
-    if (const auto at = log.find(n + ": error:"); at != std::string::npos) std::printf("  %s", log.substr(at).c_str());
+    if (const auto at = log.find("[" + n + "] ERROR"); at != std::string::npos)
+      std::printf("  %s", log.substr(at, log.find('\n', at) - at + 1).c_str());
   }
 }
 

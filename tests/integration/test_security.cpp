@@ -95,7 +95,7 @@ void expect_refused(NodeRun& run, const std::map<std::string, int>& code, const 
     EXPECT_THAT(run[n].log(), ::testing::Not(HasSubstr("transport check passed"))) << n;
   }
   const std::string log = run[node].log();
-  const auto at = log.find(node + ": error: " + node + ": ");
+  const auto at = log.find("[" + node + "] ERROR ");  // its one final line (docs/exit_codes.md)
   ASSERT_NE(at, std::string::npos) << log;
   const std::string line = log.substr(at, log.find('\n', at) - at);
   EXPECT_THAT(line, HasSubstr(reason)) << line;
