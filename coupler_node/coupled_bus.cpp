@@ -118,6 +118,10 @@ void write_summary(const std::string& path, const std::string& run_id, const con
     j.set("mean_subiterations", n > 0 ? static_cast<double>(loop->total_subiterations()) / n : 0.0);
     j.set("max_subiterations_used", loop->max_subiterations_used());
     j.set("unconverged_steps", loop->unconverged_steps());
+    // Inner iterations per step over the steps this process ran (a restart starts them again).
+    const int m = loop->steps_run();
+    j.set("mean_fluid_subiterations", m > 0 ? static_cast<double>(loop->fluid_iterations_run()) / m : 0.0);
+    j.set("mean_newton_iterations", m > 0 ? static_cast<double>(loop->newton_iterations_run()) / m : 0.0);
   }
   j.set("wall_time_s", wall_s);
   if (timing && timing->steps_in_totals() > 0)
@@ -277,13 +281,16 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
                                            cfg.coupler.progress_interval, restart);
     timing_csv = std::make_unique<TimingCsv>(setup.run_dir, restart);
     observer = std::make_unique<StepOutputs>(*outputs, *timing_csv, timing_log);
-    loop = std::make_unique<CouplingLoop>(loop_options(cfg.coupler), s2f, f2s, tip, Eigen::VectorXd::Zero(3 * ns),
-                                          std::move(solvers), observer.get());
+    LoopOptions options = loop_options(cfg.coupler);
+    // A step commits only once the fluid's surface load has converged to its tolerance too.
+    options.criterion.fluid_tolerance = cfg.fluid.subiteration_tolerance;
+    loop = std::make_unique<CouplingLoop>(options, s2f, f2s, tip, Eigen::VectorXd::Zero(3 * ns), std::move(solvers),
+                                          observer.get());
     if (restart > 0) loop->restore(restored);
     log::info("coupled run: ", cfg.coupler.steps, " steps of ", dt, " s, acceleration ", loop->acceleration().name(),
               ", subiterations ", cfg.coupler.min_subiterations, "..", cfg.coupler.max_subiterations,
               ", tolerances relative ", cfg.coupler.relative_tolerance, ", absolute ", cfg.coupler.absolute_tolerance_m,
-              " m; history in ", outputs->history_path());
+              " m, fluid ", cfg.fluid.subiteration_tolerance, "; history in ", outputs->history_path());
     write_summary(summary_path, args.run_id, cfg, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
     timing_log = StepTimingLog();  // the first step's time starts now
     outputs->start_progress(restart + 1, cfg.coupler.steps, wall);

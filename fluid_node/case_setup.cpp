@@ -73,6 +73,9 @@ SchemeParameters make_scheme_parameters(const config::CaseConfig& cfg) {
   p.k4 = cfg.fluid.dissipation_k4;
   p.implicit_dissipation = cfg.fluid.implicit_dissipation;
   p.phi = cfg.fluid.phi;
+  p.pseudo_cfl = cfg.fluid.subiteration_cfl;
+  p.extrapolate_first_iterate = cfg.fluid.extrapolate_first_iterate;
+  p.update_limit = cfg.fluid.update_limit;
   return p;
 }
 
@@ -96,6 +99,38 @@ ForceReference wing_force_reference(const StructuredGrid& g) {
   ref.length = 1.0;
   ref.moment_point = {0.25, 0.0, 0.0};
   return ref;
+}
+
+double surface_load_change(const std::vector<double>& p, const std::vector<double>& p_prev, double q_inf_pa) {
+  if (p.size() != p_prev.size()) throw std::invalid_argument("surface_load_change: sizes differ");
+  double d2 = 0.0, p2 = 0.0;
+  for (std::size_t q = 0; q < p.size(); ++q) {
+    d2 += (p[q] - p_prev[q]) * (p[q] - p_prev[q]);
+    p2 += p[q] * p[q];
+  }
+  const double floor = 1e-6 * q_inf_pa * std::sqrt(static_cast<double>(p.size()));
+  return std::sqrt(d2) / std::max(std::sqrt(p2), floor);
+}
+
+DeformationOptions deformation_options(const config::CaseConfig& cfg) {
+  DeformationOptions o;
+  o.kind = cfg.fluid.grid_deformation == "turn" ? DeformationKind::kTurn : DeformationKind::kTranslate;
+  o.edge_length = cfg.fluid.deformation_edge_length_c;
+  o.turn_length = cfg.fluid.deformation_turn_length_c;
+  return o;
+}
+
+void log_courant_numbers(const EulerSolver& solver, double dt) {
+  std::array<CourantStatistics, 3> cs;
+  const double all3 = solver.directional_courant_numbers(dt, cs);
+  const auto& g = solver.grid();
+  auto at = [&](std::size_t p) {
+    const std::size_t ni = static_cast<std::size_t>(g.n[0]), nj = static_cast<std::size_t>(g.n[1]);
+    return "(" + std::to_string(p % ni) + "," + std::to_string((p / ni) % nj) + "," + std::to_string(p / (ni * nj)) + ")";
+  };
+  log::info("fluid: directional Courant numbers dt J sigma at dt = ", dt, " c_r/U_inf: largest xi ", cs[0].max, " at ",
+            at(cs[0].at), ", eta ", cs[1].max, " at ", at(cs[1].at), ", zeta ", cs[2].max, " at ", at(cs[2].at),
+            "; all three above 1 at ", 100.0 * all3, " % of the nodes");
 }
 
 SteadyStartResult converge_steady(EulerSolver& solver, const config::FluidSection& f, bool progress) {

@@ -13,6 +13,7 @@
 #include "config/case_config.hpp"
 #include "euler_solver.hpp"
 #include "forces.hpp"
+#include "grid_motion.hpp"
 
 namespace aero::fluid {
 
@@ -49,6 +50,19 @@ struct SteadyStartResult {
 /// steady_max_iterations; a
 /// progress line every 100 iterations when `progress` is set. Throws std::runtime_error on a
 /// non-finite residual (naming the iteration).
+/// The within-step convergence measure of the fluid: |p - p_prev|_2 / max(|p|_2, 1e-6 q_inf sqrt(N))
+/// of the wing-surface pressure jump (p_lower - p_upper [Pa], N points) after a subiteration
+/// against the one before it. The floor makes loads below a millionth of q_inf count as settled.
+double surface_load_change(const std::vector<double>& p, const std::vector<double>& p_prev, double q_inf_pa);
+
+/// The grid deformation of the case's [fluid] grid_deformation keys.
+DeformationOptions deformation_options(const config::CaseConfig& cfg);
+
+/// Logs the largest directional Courant numbers dt J sigma_d of the solver's state at the
+/// physical step dt (non-dimensional) and where they are; the subiteration settings depend on them
+/// (docs/fluid.md, "Subiterations at the coupled time step").
+void log_courant_numbers(const EulerSolver& solver, double dt);
+
 SteadyStartResult converge_steady(EulerSolver& solver, const config::FluidSection& f, bool progress);
 
 /// Pressure jump p_lower - p_upper [Pa] at each wing-surface point (wing_surface_points order),

@@ -137,6 +137,10 @@ class CoupledFluid {
   [[nodiscard]] std::size_t n_points() const { return points_.size(); }
   [[nodiscard]] std::int64_t committed_step() const { return flow_ ? flow_->step() : 0; }
   [[nodiscard]] long subiterations_done() const { return subiterations_done_; }
+  /// Committed steps in which the update limit acted.
+  [[nodiscard]] long limited_steps() const { return limited_steps_; }
+  /// Fluid subiterations of the last exchange.
+  [[nodiscard]] int subiterations_used() const { return used_; }
 
   void check_dt(const Command& c) const {
     if (c.dt_s != cfg_.coupler.dt_s)
@@ -208,7 +212,8 @@ class CoupledFluid {
     check_displacement(d, step, sub);
     auto& u = flow_->solver().state();
     if (sub == 1) {
-      flow_->begin_step();  // U^p = U^n
+      flow_->begin_step();  // U^p = U^n (or extrapolated)
+      limited_ = false;
     } else if (step == step_ && sub == sub_ + 1) {
       std::copy(u.begin(), u.end(), u_before_.begin());  // the iterate after p - 1, kept for repeats
     } else if (step == step_ && sub == sub_) {
@@ -231,20 +236,36 @@ class CoupledFluid {
     }
     timer.stage("grid_s", timing::seconds_since(t0));
     t0 = timing::Clock::now();
-    double res = 0.0;
+    // Up to subiterations_per_exchange Newton-like subiterations, fewer once the surface load has
+    // converged: the change of the pressure jump over the wing in the last subiteration, relative
+    // to the jump itself (surface_load_change), at or below [fluid] subiteration_tolerance. That
+    // change is the residual the coupler tests (ConvergenceCriterion::fluid_tolerance), the
+    // measure of what the fluid passes on.
+    const double tol = cfg_.fluid.subiteration_tolerance;
+    double rel = 0.0;
+    used_ = 0;
+    surface_pressure_jump_pa(flow_->solver(), sc_, previous_);
     for (int q = 1; q <= cfg_.fluid.subiterations_per_exchange; ++q) {
+      double res = 0.0;
       try {
         res = flow_->subiteration(dt_s_);
       } catch (const PositivityError& e) {
         throw StepFailure(where(step, sub) + "fluid subiteration " + std::to_string(q) + ": " + first_bad_node() + " (" +
-                          e.what() + "); lower [coupler] dt_s or [fluid] dt_subiteration_ratio",
+                          e.what() + "); lower [coupler] dt_s or [fluid] subiteration_cfl",
                           ExitCode::numerical);
       }
       ++subiterations_done_;
+      ++used_;
       check_finite(res, step, sub, q);
+      if (flow_->solver().last_update_norm().limited_nodes > 0) limited_ = true;
+      surface_pressure_jump_pa(flow_->solver(), sc_, pressure);
+      rel = surface_load_change(pressure, previous_, sc_.dynamic_pressure_pa());
+      std::swap(pressure, previous_);
+      if (tol > 0.0 && rel <= tol) break;
     }
+    std::swap(pressure, previous_);  // the jump of the last subiteration
     timer.stage("flow_s", timing::seconds_since(t0));
-    surface_pressure_jump_pa(flow_->solver(), sc_, pressure);
+    const double res = rel;
     residual_ = res;
     min_ratio_ = chk.min_jinv_ratio;
     sub_valid_ = true;
@@ -256,6 +277,11 @@ class CoupledFluid {
       throw StepFailure(where(step, 0) + "COMMIT of step " + std::to_string(step) + " without a completed SUBITERATE of it");
     flow_->commit();
     sub_valid_ = false;
+    if (limited_) {
+      ++limited_steps_;
+      log::warn("fluid: step ", flow_->step(), ": the update limit ([fluid] update_limit) scaled down the updates of some "
+                "nodes: the subiterations were running away (", limited_steps_, " such steps so far)");
+    }
     const ForceCoefficients fc = integrate_forces(flow_->solver(), ref_);
     if (!history_) history_.emplace(run_dir_ + "/fluid_history.csv", history_from_);
     history_->row(flow_->step(), flow_->time() * sc_.time_s, fc, residual_, min_ratio_);
@@ -331,7 +357,8 @@ class CoupledFluid {
   }
 
   void start_flow(std::int64_t restart_step) {
-    flow_.emplace(std::move(solver_), AlgebraicGridMotion(g0_, *g0_.slot, sc_.length_m), dt_);
+    log_courant_numbers(solver_, dt_);
+    flow_.emplace(std::move(solver_), AlgebraicGridMotion(g0_, *g0_.slot, sc_.length_m, deformation_options(cfg_)), dt_);
     u_before_.assign(flow_->solver().state().size(), 0.0);
     history_from_ = restart_step;  // the file is opened (a restart: cut back) at the first COMMIT
     log::info("fluid: time stepping with dt = ", cfg_.coupler.dt_s, " s (", dt_, " c_r/U_inf), dt_s/dt = ",
@@ -411,10 +438,14 @@ class CoupledFluid {
   std::optional<History> history_;
   std::int64_t history_from_ = 0;  // the restart step whose history the first COMMIT keeps
   std::vector<double> u_before_;  // the iterate before the current global subiteration (p > 1)
+  std::vector<double> previous_;  // pressure jump of the previous fluid subiteration [Pa]
+  bool limited_ = false;          // the update limit acted in this step
+  long limited_steps_ = 0;
   std::int32_t step_ = 0, sub_ = 0;
   bool sub_valid_ = false;
   double residual_ = 0.0, min_ratio_ = 0.0;
   long subiterations_done_ = 0;
+  int used_ = 0;
 };
 
 }  // namespace
@@ -473,7 +504,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
           const std::string record = timer.record();
           pressure.header = session.header(step, sub, c.header.time_s);
           pressure_out.write(pressure);
-          link.report(c, NodeState::subiterated, record, res, cfg.fluid.subiterations_per_exchange);
+          link.report(c, NodeState::subiterated, record, res, node->subiterations_used());
           break;
         }
         case CommandKind::commit:
@@ -487,7 +518,8 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
         case CommandKind::stop: {
           node->flush();
           const std::string msg = "fluid: " + std::to_string(node->committed_step()) + " steps committed, " +
-                                  std::to_string(node->subiterations_done()) + " fluid subiterations";
+                                  std::to_string(node->subiterations_done()) + " fluid subiterations, " +
+                                  std::to_string(node->limited_steps()) + " steps with limited updates";
           link.report(c, NodeState::stopped, msg);
           link.flush(setup.timeout_s);
           log::info(msg, "; stopping (", c.reason, ")");

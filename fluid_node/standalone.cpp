@@ -197,7 +197,8 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
   }
   log::info("fluid: forced ", f.forced_motion, " amplitude ", f.forced_amplitude, " at ", f.forced_frequency_hz, " Hz (k = ",
             0.5 * fm.omega, " on the root chord), ", steps, " steps of ", dt * t_scale, " s, ", f.subiterations, " subiterations");
-  DeformingGridFlow flow(std::move(solver), AlgebraicGridMotion(g0, *g0.slot, cr), dt);
+  log_courant_numbers(solver, dt);
+  DeformingGridFlow flow(std::move(solver), AlgebraicGridMotion(g0, *g0.slot, cr, deformation_options(cfg)), dt);
   const int first = restart ? static_cast<int>(restart->step) : 0;
   if (restart) {
     flow.restore(*restart);
@@ -209,24 +210,85 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
   // Mode motion: the generalized aerodynamic force of the mode (forces.hpp) [N m per unit modal amplitude].
   const bool gaf = fm.kind == ForcedKind::mode;
   const double gaf_scale = sc.pressure_pa * cr * cr;  // non-dimensional force -> N (rho U^2 c_r^2)
-  hist << "step,time_s,q,cl,cd,cm,subiteration_residual,min_volume_ratio" << (gaf ? ",generalized_force_nm" : "") << '\n'
+  hist << "step,time_s,q,cl,cd,cm,subiteration_residual,min_volume_ratio,subiterations,load_change"
+       << (gaf ? ",generalized_force_nm" : "") << '\n'
        << std::setprecision(10);
+  // Every subiteration: its update norms (euler_solver.hpp UpdateNorm) and the lift, to judge
+  // the within-step convergence.
+  std::ostringstream subs;
+  subs << "step,subiteration,density_residual,update_rms,update_max,step_change_rms,update_relative,load_change,cl\n"
+       << std::setprecision(8);
+  std::vector<double> load, load_prev;
+  long total_subiterations = 0;
+  // Grid quality at the largest deflection of the run (smallest volume ratio, largest skew).
+  double worst_ratio = 1e300, worst_skew = 0.0, worst_q = 0.0;
+  std::array<int, 3> ratio_at{0, 0, 0}, skew_at{0, 0, 0};
+  long limited_steps = 0;
+  try {
   for (int n = first; n < steps; ++n) {
     const double t = (n + 1) * dt;
     flow.begin_step();
     fm.displacement(t, pts, cr, d);
     const auto chk = flow.move_grid(d);
+    if (chk.min_jinv_ratio < worst_ratio) {
+      worst_ratio = chk.min_jinv_ratio;
+      ratio_at = chk.at;
+    }
+    if (std::abs(fm.q(t)) >= std::abs(worst_q)) {
+      worst_q = fm.q(t);
+      std::array<int, 3> at;
+      const double sk = max_skew_deg(flow.solver().grid(), at);
+      if (sk > worst_skew) {
+        worst_skew = sk;
+        skew_at = at;
+      }
+    }
     double res = 0.0;
-    for (int p = 0; p < f.subiterations; ++p) res = flow.subiteration(dt * f.dt_subiteration_ratio);
+    int used = 0;
+    bool limited = false;
+    double change = 0.0;
+    surface_pressure_jump_pa(flow.solver(), sc, load_prev);
+    for (int p = 1; p <= f.subiterations; ++p) {
+      res = flow.subiteration(dt * f.dt_subiteration_ratio);
+      used = p;
+      const UpdateNorm& un = flow.solver().last_update_norm();
+      limited = limited || un.limited_nodes > 0;
+      surface_pressure_jump_pa(flow.solver(), sc, load);
+      change = surface_load_change(load, load_prev, sc.dynamic_pressure_pa());
+      std::swap(load, load_prev);
+      subs << n + 1 << ',' << p << ',' << res << ',' << un.rms << ',' << un.max << ',' << un.step_change_rms << ','
+           << un.relative() << ',' << change << ',' << integrate_forces(flow.solver(), ref).cl << '\n';
+      // Stop once the surface load has converged (the coupled mode's measure, coupled_bus.cpp).
+      if (f.subiteration_tolerance > 0.0 && change <= f.subiteration_tolerance) break;
+    }
+    total_subiterations += used;
+    if (limited) {
+      ++limited_steps;
+      log::warn("fluid: step ", n + 1, ": the update limit ([fluid] update_limit) scaled down updates");
+    }
     flow.commit();
     const auto fc = integrate_forces(flow.solver(), ref);
     hist << n + 1 << ',' << t * t_scale << ',' << fm.q(t) << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << ',' << res << ','
-         << chk.min_jinv_ratio;
+         << chk.min_jinv_ratio << ',' << used << ',' << change;
     if (gaf) hist << ',' << generalized_force(flow.solver(), fm.mode_shape) * gaf_scale;
     hist << '\n';
     if ((n + 1) % 50 == 0) log::info("fluid: step ", n + 1, " t = ", t * t_scale, " s, CL ", fc.cl, ", residual ", res);
   }
+  } catch (...) {
+    // Keep what the failed run computed, under names that say it did not finish.
+    ::aero::io::write_file_atomic(run_dir + "/force_history.partial.csv", [&](std::ostream& o) { o << hist.str(); });
+    ::aero::io::write_file_atomic(run_dir + "/subiterations.partial.csv", [&](std::ostream& o) { o << subs.str(); });
+    log::warn("fluid: the run failed; its history up to the failure is in force_history.partial.csv");
+    throw;
+  }
   ::aero::io::write_file_atomic(run_dir + "/force_history.csv", [&](std::ostream& o) { o << hist.str(); });
+  ::aero::io::write_file_atomic(run_dir + "/subiterations.csv", [&](std::ostream& o) { o << subs.str(); });
+  if (steps > first)
+    log::info("fluid: ", total_subiterations, " subiterations in ", steps - first, " steps (",
+              static_cast<double>(total_subiterations) / (steps - first), " a step), ", limited_steps,
+              " steps with limited updates; grid quality: smallest volume ratio ", worst_ratio, " at (", ratio_at[0], ",",
+              ratio_at[1], ",", ratio_at[2], "), largest skew ", worst_skew, " deg at (", skew_at[0], ",", skew_at[1], ",",
+              skew_at[2], ") at q = ", worst_q);
   io::CheckpointInfo info;
   info.mach = c.mach;
   info.alpha_deg = c.alpha_deg;

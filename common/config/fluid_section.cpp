@@ -20,6 +20,10 @@ FluidSection read_fluid_section(SectionReader& r) {
   f.phi = r.get_double("phi", f.phi, Range::closed(0.0, 1.0));
   f.subiterations = static_cast<int>(r.get_int("subiterations", f.subiterations, Range::closed(1, 100)));
   f.dt_subiteration_ratio = r.get_double("dt_subiteration_ratio", f.dt_subiteration_ratio, {0.0, 100.0, true, false});
+  f.subiteration_cfl = r.get_double("subiteration_cfl", f.subiteration_cfl, Range::closed(0.0, 1e6));
+  f.extrapolate_first_iterate = r.get_bool("extrapolate_first_iterate", f.extrapolate_first_iterate);
+  f.update_limit = r.get_double("update_limit", f.update_limit, {0.0, 1.0, false, true});
+  f.subiteration_tolerance = r.get_double("subiteration_tolerance", f.subiteration_tolerance, {0.0, 1.0, false, true});
   f.steady_cfl = r.get_double("steady_cfl", f.steady_cfl, {0.0, 1000.0, true, false});
   f.steady_max_iterations = static_cast<int>(r.get_int("steady_max_iterations", f.steady_max_iterations, Range::closed(1, 1000000)));
   f.steady_residual_drop_orders = r.get_double("steady_residual_drop_orders", f.steady_residual_drop_orders, {0.0, 16.0, true, false});
@@ -30,6 +34,9 @@ FluidSection read_fluid_section(SectionReader& r) {
       static_cast<int>(r.get_int("subiterations_per_exchange", f.subiterations_per_exchange, Range::closed(1, 100)));
   f.steady_start_file = r.get_string("steady_start_file", f.steady_start_file);
   f.vtk_interval = static_cast<int>(r.get_int("vtk_interval", f.vtk_interval, Range::closed(0, 1000000)));
+  f.grid_deformation = r.get_choice("grid_deformation", f.grid_deformation, {"translate", "turn"});
+  f.deformation_edge_length_c = r.get_double("deformation_edge_length_c", f.deformation_edge_length_c, Range::closed(0.0, 10.0));
+  f.deformation_turn_length_c = r.get_double("deformation_turn_length_c", f.deformation_turn_length_c, Range::closed(0.0, 10.0));
   f.forced_motion = r.get_choice("forced_motion", f.forced_motion, {"plunge", "pitch", "mode"});
   f.forced_history = r.get_choice("forced_history", f.forced_history, {"sine", "smooth_start"});
   f.forced_amplitude = r.get_double("forced_amplitude", f.forced_amplitude, Range::closed(-1e3, 1e3));

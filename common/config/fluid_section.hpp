@@ -23,6 +23,10 @@ struct FluidSection {
   double phi = 0.5;                 ///< time scheme (paper Eq. 3): 0.5 second order, 0 first order [-], [0, 1]
   int subiterations = 3;            ///< Newton-like subiterations per time step [-], [1, 100]
   double dt_subiteration_ratio = 1.0;  ///< dt_s / dt (paper: chosen independently) [-], (0, 100]
+  double subiteration_cfl = 0.0;    ///< pseudo-time Courant number CFL_tau bounding the subiteration step, 0 = none [-], [0, 1e6]
+  bool extrapolate_first_iterate = false;  ///< first iterate of a step 2 U^n - U^{n-1} instead of U^n
+  double update_limit = 0.0;        ///< safety net: largest relative drop of rho or p at a node in one subiteration, 0 = off [-], [0, 1)
+  double subiteration_tolerance = 0.0;  ///< stop a step's subiterations once |dU| <= this x |dU| of its first one, 0 = never [-], [0, 1)
   double steady_cfl = 10.0;         ///< local-time-step Courant number of steady runs [-], (0, 1000]
   int steady_max_iterations = 3000; ///< iteration limit of steady runs [-], [1, 1000000]
   double steady_residual_drop_orders = 8.0;  ///< steady runs stop after this residual drop [orders], (0, 16]
@@ -33,6 +37,10 @@ struct FluidSection {
   int subiterations_per_exchange = 1;  ///< fluid Newton-like subiterations per global subiteration [-], [1, 100]
   std::string steady_start_file;    ///< steady flow written by an earlier run (steady_flow.bin); "" = compute it
   int vtk_interval = 0;             ///< flow .vts every this many committed steps, 0 = never [-], [0, 1000000]
+  // Grid deformation (fluid_node/core/grid_motion.hpp).
+  std::string grid_deformation = "translate";  ///< translate (Melville: Hermite extension, lines translated) | turn
+  double deformation_edge_length_c = 0.05;  ///< turn: slope continuation length beyond the wing edges [root chords], [0, 10]
+  double deformation_turn_length_c = 0.3;   ///< turn: distance from the wing plane over which grid lines turn with it [root chords], [0, 10]
   // Forced motion (fluid_node --forced-motion): prescribed wing-surface motion after a steady start.
   std::string forced_motion = "plunge";  ///< plunge | pitch | mode
   std::string forced_history = "sine";   ///< sine: A sin(w t) | smooth_start: A (1 - cos w t)^2 / 4

@@ -103,7 +103,7 @@ StepRecord CouplingLoop::run_step(int step) {
                                " translations, expected " + std::to_string(3 * ns));
     x_tilde = std::move(sa.translation_m);
     const ResidualNorms norms = residual_norms(x, x_tilde);
-    decision = decide(crit, k, norms);
+    decision = decide(crit, k, norms, fa.residual);
 
     SubiterationRecord sr{step, k, t, norms, decision, fa.residual, fa.iterations, sa.residual, sa.newton_iterations};
     if (observer_) observer_->on_subiteration(sr);
@@ -111,6 +111,7 @@ StepRecord CouplingLoop::run_step(int step) {
     rec.norms = norms;
     rec.fluid_residual = fa.residual;
     rec.newton_iterations += sa.newton_iterations;
+    rec.fluid_iterations += fa.iterations;
     if (decision != SubiterationDecision::kContinue) break;
     x = acceleration_->next(x, x_tilde);
   }
@@ -137,6 +138,9 @@ StepRecord CouplingLoop::run_step(int step) {
   rec.tip_displacement_m = committed_.segment<3>(3 * tip_);
   total_subiterations_ += rec.subiterations;
   max_used_ = std::max(max_used_, rec.subiterations);
+  fluid_iterations_run_ += rec.fluid_iterations;
+  newton_iterations_run_ += rec.newton_iterations;
+  ++steps_run_;
   ++steps_done_;
   last_step_ = step;
   // The history line first, then the checkpoint: a checkpoint of step n implies history up to n.

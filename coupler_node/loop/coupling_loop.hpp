@@ -100,6 +100,7 @@ struct StepRecord {
   ResidualNorms norms;                         ///< of the last subiteration
   double fluid_residual = 0.0;                 ///< of the last subiteration
   int newton_iterations = 0;                   ///< sum over the step's subiterations
+  int fluid_iterations = 0;                    ///< the fluid's Newton-like subiterations, summed over the step
   bool checkpointed = false;
   double mapping_s = 0.0;                      ///< wall time of the step's mappings [s] (step_timing.hpp)
 };
@@ -167,6 +168,11 @@ class CouplingLoop {
   [[nodiscard]] int steps_done() const { return steps_done_; }
   [[nodiscard]] int unconverged_steps() const { return unconverged_steps_; }
   [[nodiscard]] int max_subiterations_used() const { return max_used_; }
+  /// The fluid's and the structure's inner iterations summed over the steps run by this loop
+  /// object (not carried across a restart) [-].
+  [[nodiscard]] long fluid_iterations_run() const { return fluid_iterations_run_; }
+  [[nodiscard]] long newton_iterations_run() const { return newton_iterations_run_; }
+  [[nodiscard]] int steps_run() const { return steps_run_; }
   /// The committed interface translations of the last step (3 ns) [m].
   [[nodiscard]] const Eigen::VectorXd& committed() const { return committed_; }
 
@@ -183,6 +189,8 @@ class CouplingLoop {
   long total_subiterations_ = 0;
   int steps_done_ = 0, unconverged_steps_ = 0, max_used_ = 0;
   int last_step_ = 0;
+  long fluid_iterations_run_ = 0, newton_iterations_run_ = 0;
+  int steps_run_ = 0;
 };
 
 const char* to_string(SubiterationDecision d);

@@ -12,7 +12,7 @@ namespace aero::coupler {
 
 const char* history_csv_header() {
   return "step,time_s,tip_ux_m,tip_uy_m,tip_uz_m,subiterations,converged,residual_abs_m,residual_rel,"
-         "fluid_residual,newton_iterations";
+         "fluid_residual,newton_iterations,fluid_subiterations";
 }
 
 namespace {
@@ -99,9 +99,10 @@ void RunOutputs::on_subiteration(const SubiterationRecord& r) {
 
 void RunOutputs::on_step(const StepRecord& r) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%.17g,%d", r.step, r.time_s,
+  std::snprintf(buf, sizeof buf, "%d,%.17g,%.17g,%.17g,%.17g,%d,%d,%.17g,%.17g,%.17g,%d,%d", r.step, r.time_s,
                 r.tip_displacement_m.x(), r.tip_displacement_m.y(), r.tip_displacement_m.z(), r.subiterations,
-                r.converged ? 1 : 0, r.norms.absolute_rms, r.norms.relative, r.fluid_residual, r.newton_iterations);
+                r.converged ? 1 : 0, r.norms.absolute_rms, r.norms.relative, r.fluid_residual, r.newton_iterations,
+                r.fluid_iterations);
   history_->line(buf);
   if (r.step % flush_interval_ == 0) flush();
   if (!r.converged)
@@ -128,7 +129,7 @@ void RunOutputs::on_step(const StepRecord& r) {
     log::info(progress, "t = ", r.time_s, " s  TE tip (", r.tip_displacement_m.x(), ", ", r.tip_displacement_m.y(), ", ",
               r.tip_displacement_m.z(), ") m  subiterations ", r.subiterations, "  |r|_rms ", r.norms.absolute_rms,
               " m  rel ", r.norms.relative, "  fluid res ", r.fluid_residual, "  Newton ", r.newton_iterations,
-              r.checkpointed ? "  [checkpoint]" : "");
+              "  fluid ", r.fluid_iterations, r.checkpointed ? "  [checkpoint]" : "");
 }
 
 }  // namespace aero::coupler

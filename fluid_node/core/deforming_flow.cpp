@@ -59,6 +59,9 @@ DeformationCheck DeformingGridFlow::move_grid(const std::vector<double>& d) {
   chk.min_jinv_ratio = rmin;
   chk.at = {static_cast<int>(at % static_cast<std::size_t>(g.n[0])), static_cast<int>((at / static_cast<std::size_t>(g.n[0])) % static_cast<std::size_t>(g.n[1])),
             static_cast<int>(at / (static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1])))};
+  // The boundary values of the iterate belong to the new grid at once (moving slip walls take
+  // the new wall speed; far field, symmetry relative to the new faces).
+  solver_.apply_boundary_conditions();
   moved_ = true;
   return chk;
 }

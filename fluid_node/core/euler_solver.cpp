@@ -83,7 +83,26 @@ void EulerSolver::restore_levels(const std::vector<double>& un, const std::vecto
   have_previous_level_ = have_previous;
 }
 
-void EulerSolver::begin_step() { std::copy(Un_.begin(), Un_.end(), U_.begin()); }
+void EulerSolver::begin_step() {
+  if (!(par_.extrapolate_first_iterate && have_previous_level_)) {
+    std::copy(Un_.begin(), Un_.end(), U_.begin());
+    return;
+  }
+  // U^{p=1} = 2 U^n - U^{n-1}: linear extrapolation in time, an O(dt^2) first error instead of
+  // O(dt). The converged answer is that of Eq. 3 whatever the first iterate; a node whose
+  // extrapolated density or pressure is not positive starts from U^n.
+  const std::size_t np = grid_.points();
+  const double gamma = par_.gamma;
+#pragma omp parallel for schedule(static)
+  for (std::size_t p = 0; p < np; ++p) {
+    double* u = U_.data() + NC * p;
+    const double* a = Un_.data() + NC * p;
+    const double* b = Unm1_.data() + NC * p;
+    for (int c = 0; c < NC; ++c) u[c] = 2.0 * a[c] - b[c];
+    if (!(u[kRho] > 0.0) || !(pressure(u, gamma) > 0.0))
+      for (int c = 0; c < NC; ++c) u[c] = a[c];
+  }
+}
 
 void EulerSolver::commit() {
   std::swap(Unm1_, Un_);
@@ -197,6 +216,12 @@ void EulerSolver::scale_nodes(std::size_t p0, std::size_t p1, double cfl, double
       hj = cfl / (kernels::spectral_radius(u, m0.x[p], m0.y[p], m0.z[p], m0.t[p], gamma) +
                   kernels::spectral_radius(u, m1.x[p], m1.y[p], m1.z[p], m1.t[p], gamma) +
                   kernels::spectral_radius(u, m2.x[p], m2.y[p], m2.z[p], m2.t[p], gamma));
+    } else if (par_.pseudo_cfl > 0.0) {
+      const double* u = U_.data() + NC * p;
+      const double ssum = kernels::spectral_radius(u, m0.x[p], m0.y[p], m0.z[p], m0.t[p], gamma) +
+                          kernels::spectral_radius(u, m1.x[p], m1.y[p], m1.z[p], m1.t[p], gamma) +
+                          kernels::spectral_radius(u, m2.x[p], m2.y[p], m2.z[p], m2.t[p], gamma);
+      hj = pseudo_time_step(phii * dt_s * J, ssum, par_.pseudo_cfl);
     } else {
       hj = phii * dt_s * J;
     }
@@ -258,13 +283,76 @@ double EulerSolver::implicit_side(double cfl, double dt_s, double phi) {
   return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
 }
 
-void EulerSolver::update() {
+void EulerSolver::update(bool limited_update) {
   const std::size_t np = grid_.points();
-#pragma omp parallel for schedule(static)
+  const double f = limited_update ? par_.update_limit : 0.0, gamma = par_.gamma;
+  double sum = 0.0, mx = 0.0, change = 0.0;
+  std::size_t count = 0, limited = 0;
+#pragma omp parallel for schedule(static) reduction(+ : sum, change, count, limited) reduction(max : mx)
   for (std::size_t p = 0; p < np; ++p) {
     if (bc_[p]) continue;
-    for (int c = 0; c < NC; ++c) U_[NC * p + static_cast<std::size_t>(c)] += R_[NC * p + static_cast<std::size_t>(c)];
+    double* u = U_.data() + NC * p;
+    double* du = R_.data() + NC * p;
+    const double* un = Un_.data() + NC * p;
+    if (f > 0.0) {
+      // Safety net: an update that would lower rho or p by more than the fraction f in one
+      // subiteration is scaled down (halved until it does not); converged subiterations
+      // (Delta U -> 0) are never limited, so the converged answer is unchanged.
+      const double rho0 = u[kRho], p0 = pressure(u, gamma);
+      double alpha = 1.0;
+      for (int tries = 0; tries < 30; ++tries) {
+        double v[NC];
+        for (int c = 0; c < NC; ++c) v[c] = u[c] + alpha * du[c];
+        if (v[kRho] >= (1.0 - f) * rho0 && pressure(v, gamma) >= (1.0 - f) * p0) break;
+        alpha *= 0.5;
+      }
+      if (alpha < 1.0) {
+        for (int c = 0; c < NC; ++c) du[c] *= alpha;
+        ++limited;
+      }
+    }
+    double s2 = 0.0, c2 = 0.0;
+    for (int c = 0; c < NC; ++c) {
+      u[c] += du[c];
+      s2 += du[c] * du[c];
+      c2 += (u[c] - un[c]) * (u[c] - un[c]);
+    }
+    sum += s2;
+    change += c2;
+    mx = std::max(mx, s2);
+    ++count;
   }
+  const double n = count ? static_cast<double>(count) : 1.0;
+  update_norm_ = {std::sqrt(sum / n), std::sqrt(mx), std::sqrt(change / n), limited};
+}
+
+double EulerSolver::directional_courant_numbers(double dt, std::array<CourantStatistics, 3>& out) const {
+  const std::size_t np = grid_.points();
+  const double* jinv = metrics_.component(kJinv);
+  const std::array<DirectionMetrics, 3> md{metrics_.direction(0), metrics_.direction(1), metrics_.direction(2)};
+  for (auto& o : out) o = {};
+  std::size_t all3 = 0, count = 0;
+  for (std::size_t p = 0; p < np; ++p) {
+    if (bc_[p]) continue;
+    const double* u = U_.data() + NC * p;
+    const double J = 1.0 / jinv[p];
+    bool above = true;
+    for (int d = 0; d < 3; ++d) {
+      const DirectionMetrics& m = md[static_cast<std::size_t>(d)];
+      const double nu = dt * J * kernels::spectral_radius(u, m.x[p], m.y[p], m.z[p], m.t[p], par_.gamma);
+      auto& o = out[static_cast<std::size_t>(d)];
+      if (nu > o.max) {
+        o.max = nu;
+        o.at = p;
+      }
+      if (nu > 1.0) ++o.above_one;
+      above = above && nu > 1.0;
+    }
+    all3 += above ? 1 : 0;
+    ++count;
+  }
+  for (auto& o : out) o.fraction_above_one = count ? static_cast<double>(o.above_one) / static_cast<double>(count) : 0.0;
+  return count ? static_cast<double>(all3) / static_cast<double>(count) : 0.0;
 }
 
 void EulerSolver::check_positivity() const {
@@ -302,7 +390,7 @@ double EulerSolver::subiteration(double dt, double dt_s) {
   const double phi = step_phi();
   compute_residual(dt, phi);
   const double res = implicit_side(0.0, dt_s, phi);
-  update();
+  update(true);
   apply_boundary_conditions();
   check_positivity();
   return res;

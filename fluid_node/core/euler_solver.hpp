@@ -32,7 +32,49 @@ struct SchemeParameters {
   double k4 = 1.0 / 32.0;                 ///< JST fourth-difference coefficient kappa_4 [-]
   double implicit_dissipation = 2.0;      ///< implicit/explicit dissipation ratio on the left-hand side [-]
   double phi = 0.5;                       ///< time scheme of Eq. 3: 0.5 second order, 0 first order [-]
+  /// Local pseudo-time Courant number CFL_tau that bounds the subiteration step (dual time
+  /// stepping, pseudo_time_step below); 0 = the paper's uniform phi_i dt_s [-].
+  double pseudo_cfl = 0.0;
+  /// First iterate of a step: U^{p=1} = 2 U^n - U^{n-1} (true) or U^n (false, the paper's).
+  bool extrapolate_first_iterate = false;
+  /// Safety net against a subiteration that runs away: a node's update may lower rho or p by at
+  /// most this fraction (it is halved until it does); 0 = no limit [-], [0, 1).
+  double update_limit = 0.0;
 };
+
+/// Norms of the last subiteration's update Delta U = U^{p+1} - U^p over the updated nodes, in
+/// the non-dimensional conserved variables (rho_inf, rho_inf U_inf, rho_inf U_inf^2) [-].
+struct UpdateNorm {
+  double rms = 0.0;  ///< sqrt(sum over nodes and the 5 components of Delta U^2 / nodes)
+  double max = 0.0;  ///< largest |Delta U| (2-norm over the 5 components) of a node
+  double step_change_rms = 0.0;  ///< RMS of U^{p+1} - U^n: how far the step has moved (steady: 0-based on U^n too)
+  std::size_t limited_nodes = 0; ///< nodes whose update the safety net (SchemeParameters::update_limit) scaled down
+  /// rms / step_change_rms: the size of the last correction relative to the step's change
+  /// (0 when the step has not moved at all).
+  [[nodiscard]] double relative() const { return step_change_rms > 0.0 ? rms / step_change_rms : 0.0; }
+};
+
+/// Directional Courant numbers nu_d = dt J sigma_d of one direction over the updated nodes.
+struct CourantStatistics {
+  double max = 0.0;
+  std::size_t at = 0;           ///< node index of the largest
+  std::size_t above_one = 0;    ///< nodes with nu_d > 1
+  double fraction_above_one = 0.0;
+};
+
+/// The subiteration step h J of one node in the implicit operator [I + h J delta(A)] of Eq. 3.
+/// The paper's is hJ = phi_i dt_s J (Eq. 4). With a pseudo-time Courant number CFL_tau > 0 it is
+/// the dual-time step (Jameson, AIAA 91-1596): adding J^-1 dU/dtau with the local pseudo-time
+/// step dtau = CFL_tau / (J sum_d sigma_d) to Eq. 3 and dividing the implicit operator by its
+/// diagonal gives
+///   1 / (h J) = 1 / (phi_i dt_s J) + sum_d sigma_d / CFL_tau,
+/// so no directional Courant number h J sigma_d exceeds CFL_tau while the right-hand side, and
+/// with it the converged answer, is unchanged. `hj_paper` = phi_i dt_s J, `sum_sigma` = the sum
+/// of the three spectral radii |U| + a |grad xi| / J (metrics divided by J).
+inline double pseudo_time_step(double hj_paper, double sum_sigma, double cfl_tau) {
+  if (!(cfl_tau > 0.0)) return hj_paper;
+  return 1.0 / (1.0 / hj_paper + sum_sigma / cfl_tau);
+}
 
 /// Free stream: Mach number and angle of attack [rad]; primitive state from free_stream().
 struct FreeStream {
@@ -82,7 +124,8 @@ class EulerSolver {
   /// radii). Returns the RMS of the density residual J R_rho over the updated nodes (before update).
   double steady_iteration(double cfl);
 
-  /// Starts time level n+1 from the committed levels: U^p = U^n.
+  /// Starts time level n+1 from the committed levels: U^p = U^n, or 2 U^n - U^{n-1} with
+  /// SchemeParameters::extrapolate_first_iterate once U^{n-1} is a real level.
   void begin_step();
   /// One Newton-like subiteration of Eq. 3 with physical step dt and subiteration step dt_s
   /// (non-dimensional). Returns the RMS of the density residual of Eq. 3 (before update).
@@ -109,11 +152,19 @@ class EulerSolver {
   /// and the xi and eta factors run plane by plane while the plane is in cache. Returns the RMS
   /// of J R_rho, as scale_residual.
   double implicit_side(double cfl_or_zero, double dt_s, double phi);
-  /// U += Delta U on the nodes not set by boundary conditions.
-  void update();
+  /// U += Delta U on the nodes not set by boundary conditions; with `limited_update` the safety
+  /// net of SchemeParameters::update_limit applies (subiterations; steady iterations do not use it).
+  void update(bool limited_update = false);
   void apply_boundary_conditions();
   /// Throws PositivityError naming the first node with rho <= 0 or p <= 0 and its values.
   void check_positivity() const;
+
+  /// Norms of the update of the last steady iteration or subiteration.
+  [[nodiscard]] const UpdateNorm& last_update_norm() const { return update_norm_; }
+  /// Directional Courant numbers dt J sigma_d (the physical step dt, non-dimensional) of the
+  /// current state and metrics, per direction; returns the fraction of the updated nodes where
+  /// all three exceed 1.
+  double directional_courant_numbers(double dt, std::array<CourantStatistics, 3>& out) const;
 
   /// The residual array (5 per node) after compute_residual / the sweeps.
   [[nodiscard]] const std::vector<double>& residual() const { return R_; }
@@ -151,6 +202,7 @@ class EulerSolver {
   std::array<LineBundles, 3> lines_;
   std::vector<std::vector<LanePack>> scratch_;  ///< per thread, for the line passes
   bool have_previous_level_ = false;  ///< U^{n-1} valid; the first step after a start is phi = 0
+  UpdateNorm update_norm_;
 };
 
 }  // namespace aero::fluid

@@ -68,6 +68,37 @@ double node_volume(const StructuredGrid& g, int i, int j, int k) {
          t[0][2] * (t[1][0] * t[2][1] - t[1][1] * t[2][0]);
 }
 
+double max_skew_deg(const StructuredGrid& g, std::array<int, 3>& at) {
+  double best = 0.0;
+  std::size_t best_p = 0;
+#pragma omp parallel
+  {
+    double lb = 0.0;
+    std::size_t lp = 0;
+#pragma omp for schedule(static) nowait
+    for (int k = 0; k < g.n[2]; ++k)
+      for (int j = 0; j < g.n[1]; ++j)
+        for (int i = 0; i < g.n[0]; ++i) {
+          double t[3][3];
+          for (int d = 0; d < 3; ++d) tangent(g, d, i, j, k, t[d]);
+          const double n[3] = {t[0][1] * t[1][2] - t[0][2] * t[1][1], t[0][2] * t[1][0] - t[0][0] * t[1][2],
+                               t[0][0] * t[1][1] - t[0][1] * t[1][0]};
+          const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+          const double tz = std::sqrt(t[2][0] * t[2][0] + t[2][1] * t[2][1] + t[2][2] * t[2][2]);
+          if (!(nn > 0.0) || !(tz > 0.0)) continue;
+          const double c = std::min(1.0, std::abs(n[0] * t[2][0] + n[1] * t[2][1] + n[2] * t[2][2]) / (nn * tz));
+          const double a = std::acos(c) * 180.0 / 3.14159265358979323846;
+          if (a > lb) { lb = a; lp = g.index(i, j, k); }
+        }
+#pragma omp critical
+    if (lb > best || (lb == best && lp < best_p)) { best = lb; best_p = lp; }
+  }
+  at = {static_cast<int>(best_p % static_cast<std::size_t>(g.n[0])),
+        static_cast<int>((best_p / static_cast<std::size_t>(g.n[0])) % static_cast<std::size_t>(g.n[1])),
+        static_cast<int>(best_p / (static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1])))};
+  return best;
+}
+
 double min_node_volume(const StructuredGrid& g, std::array<int, 3>& at) {
   double best = 1e300;
   std::size_t best_p = 0;
@@ -91,9 +122,12 @@ double min_node_volume(const StructuredGrid& g, std::array<int, 3>& at) {
   return best;
 }
 
-AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane plane, double root_chord_m)
-    : n_(ref.n), plane_(plane), cr_(root_chord_m), x0_(ref.xyz) {
+AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane plane, double root_chord_m,
+                                         DeformationOptions options)
+    : n_(ref.n), plane_(plane), opt_(options), cr_(root_chord_m), x0_(ref.xyz) {
   if (!(root_chord_m > 0.0)) throw std::invalid_argument("grid motion: root chord must be positive [m]");
+  if (opt_.kind == DeformationKind::kTurn && (!(opt_.edge_length >= 0.0) || !(opt_.turn_length >= 0.0)))
+    throw std::invalid_argument("grid motion: the edge and turn lengths must be >= 0 [root chords]");
   const int n0 = n_[0], n1 = n_[1], n2 = n_[2], kl = plane.k_lower;
   if (plane.i0 < 1 || plane.i1 > n0 - 2 || plane.i1 - plane.i0 < 1 || plane.j0 < 0 || plane.j1 > n1 - 1 ||
       plane.j1 - plane.j0 < 1 || kl < 1 || kl + 2 > n2 - 1)
@@ -116,11 +150,19 @@ AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane pl
     const auto e = node_of(edge), in = node_of(inner);
     const double he = dist(X(e[0], e[1], kl), X(in[0], in[1], kl));
     double arc = 0.0;
+    const double le = opt_.edge_length;
     for (int s = edge + step;; s += step) {
       const auto a = node_of(s - step), b = node_of(s);
       arc += dist(X(a[0], a[1], kl), X(b[0], b[1], kl));
       const double sv = std::min(1.0, arc / L);
-      out.push_back({P(b[0], b[1]), P(e[0], e[1]), P(in[0], in[1]), h00(sv), h10(sv) * L / he});
+      // d = a d_e + b (d_e - d_inner), (d_e - d_inner) / he the outward slope at the edge.
+      double bcoef;
+      if (opt_.kind == DeformationKind::kTranslate)
+        bcoef = h10(sv) * L / he;  // Hermite: h10(s) L (dd/ds)_e
+      else
+        bcoef = le > 0.0 ? h00(sv) * le * (1.0 - std::exp(-arc / le)) / he : 0.0;  // bounded slope
+      const double rw = opt_.turn_length > 0.0 ? h00(std::min(1.0, arc / opt_.turn_length)) : 0.0;
+      out.push_back({P(b[0], b[1]), P(e[0], e[1]), P(in[0], in[1]), h00(sv), bcoef, rw});
       if (s == last) break;
     }
   };
@@ -135,8 +177,8 @@ AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane pl
     if (plane.j1 < n1 - 1) add_line(ext_j_, on_j, plane.j1, plane.j1 - 1, n1 - 1);
     if (plane.j0 > 0) add_line(ext_j_, on_j, plane.j0, plane.j0 + 1, 0);
   }
-  // Zeta blending weights along each column.
-  wz_.assign(ref.points(), 0.0);
+  // Arc-length fraction of each node along its zeta line (0 on the slot planes, 1 at the boundary).
+  sz_.assign(ref.points(), 0.0);
   for (int j = 0; j < n1; ++j)
     for (int i = 0; i < n0; ++i)
       for (int side = 0; side < 2; ++side) {
@@ -144,13 +186,17 @@ AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane pl
         double L = 0.0;
         for (int k = k0; k != k_end; k += step) L += dist(X(i, j, k), X(i, j, k + step));
         double arc = 0.0;
-        wz_[ref.index(i, j, k0)] = 1.0;
+        sz_[ref.index(i, j, k0)] = 0.0;
         for (int k = k0 + step;; k += step) {
           arc += dist(X(i, j, k - step), X(i, j, k));
-          wz_[ref.index(i, j, k)] = h00(std::min(1.0, arc / L));
+          sz_[ref.index(i, j, k)] = std::min(1.0, arc / L);
           if (k == k_end) break;
         }
       }
+  if (opt_.kind == DeformationKind::kTurn) {
+    rot_.assign(9 * static_cast<std::size_t>(n0) * static_cast<std::size_t>(n1), 0.0);
+    omega_.assign(3 * static_cast<std::size_t>(n0) * static_cast<std::size_t>(n1), 0.0);
+  }
   jinv0_.assign(ref.points(), 0.0);
   for (int k = 0; k < n2; ++k)
     for (int j = 0; j < n1; ++j)
@@ -199,17 +245,101 @@ DeformationCheck AlgebraicGridMotion::deform_unchecked(const std::vector<double>
     for (int i = 0; i < n0; ++i) dplane_[3 * static_cast<std::size_t>(i) + 1] = 0.0;
   if (symmetry_side_)  // the far spanwise face is a symmetry plane too (quasi-2D): nodes stay in it
     for (int i = 0; i < n0; ++i) dplane_[3 * static_cast<std::size_t>(i + n0 * (n1 - 1)) + 1] = 0.0;
-  // 2. Blend along the zeta lines.
+  // 2. Blend along the zeta lines (and, kTurn, turn the offsets from the plane with its normal).
+  const bool turn = opt_.kind == DeformationKind::kTurn && opt_.turn_length > 0.0;
+  if (turn) plane_rotations();
+  const int kl = plane_.k_lower;
+  const double ilr = turn ? 1.0 / opt_.turn_length : 0.0;
 #pragma omp parallel for schedule(static)
   for (int k = 0; k < n2; ++k)
     for (int j = 0; j < n1; ++j)
       for (int i = 0; i < n0; ++i) {
         const std::size_t p = out.index(i, j, k);
-        const double w = wz_[p];
-        const double* d = dplane_.data() + 3 * static_cast<std::size_t>(i + n0 * j);
-        for (int c = 0; c < 3; ++c) out.xyz[3 * p + static_cast<std::size_t>(c)] = x0_[3 * p + static_cast<std::size_t>(c)] + w * d[c];
+        const double w = h00(sz_[p]);
+        const std::size_t q = static_cast<std::size_t>(i + n0 * j);
+        const double* d = dplane_.data() + 3 * q;
+        const double* x0 = x0_.data() + 3 * p;
+        double* x = out.xyz.data() + 3 * p;
+        for (int c = 0; c < 3; ++c) x[c] = x0[c] + w * d[c];
+        if (!turn) continue;
+        const double* x0p = x0_.data() + 3 * out.index(i, j, k <= kl ? kl : kl + 1);
+        const double o[3] = {x0[0] - x0p[0], x0[1] - x0p[1], x0[2] - x0p[2]};
+        const double wr = h00(std::min(1.0, std::sqrt(o[0] * o[0] + o[1] * o[1] + o[2] * o[2]) * ilr));
+        if (wr == 0.0) continue;
+        const double* r = rot_.data() + 9 * q;  // R - I
+        for (int c = 0; c < 3; ++c) x[c] += wr * (r[3 * c] * o[0] + r[3 * c + 1] * o[1] + r[3 * c + 2] * o[2]);
       }
   return chk;
+}
+
+void AlgebraicGridMotion::plane_rotations() {
+  // 1. On the planform: the rotation vector (axis x angle) that takes the reference normal of the
+  //    wing surface to the deformed one, the normals from central differences of the surface
+  //    positions (one-sided at the wing's edges: only wing nodes enter).
+  const int n0 = n_[0], n1 = n_[1], kl = plane_.k_lower;
+  auto pos = [&](int i, int j, int c, bool deformed) {
+    const std::size_t q = static_cast<std::size_t>(i + n0 * j);
+    const std::size_t p = static_cast<std::size_t>(i) + static_cast<std::size_t>(n0) * (static_cast<std::size_t>(j) + static_cast<std::size_t>(n1) * static_cast<std::size_t>(kl));
+    return x0_[3 * p + static_cast<std::size_t>(c)] + (deformed ? dplane_[3 * q + static_cast<std::size_t>(c)] : 0.0);
+  };
+  auto normal = [&](int i, int j, bool deformed, double* n) {
+    const int ia = std::max(plane_.i0, i - 1), ib = std::min(plane_.i1, i + 1);
+    const int ja = std::max(plane_.j0, j - 1), jb = std::min(plane_.j1, j + 1);
+    double ti[3], tj[3];
+    for (int c = 0; c < 3; ++c) {
+      ti[c] = pos(ib, j, c, deformed) - pos(ia, j, c, deformed);
+      tj[c] = pos(i, jb, c, deformed) - pos(i, ja, c, deformed);
+    }
+    n[0] = ti[1] * tj[2] - ti[2] * tj[1];
+    n[1] = ti[2] * tj[0] - ti[0] * tj[2];
+    n[2] = ti[0] * tj[1] - ti[1] * tj[0];
+    const double m = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (int c = 0; c < 3; ++c) n[c] /= m;
+  };
+  for (int j = plane_.j0; j <= plane_.j1; ++j)
+    for (int i = plane_.i0; i <= plane_.i1; ++i) {
+      double a[3], b[3];
+      normal(i, j, false, a);
+      normal(i, j, true, b);
+      const double v[3] = {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+      const double sn = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+      const double angle = std::atan2(sn, a[0] * b[0] + a[1] * b[1] + a[2] * b[2]);
+      double* w = omega_.data() + 3 * static_cast<std::size_t>(i + n0 * j);
+      for (int c = 0; c < 3; ++c) w[c] = sn > 0.0 ? v[c] / sn * angle : 0.0;
+    }
+  // 2. Beyond the edges: decay along the extension lines (i lines, then j lines).
+  auto extend = [&](const std::vector<Extension>& ext) {
+    for (const auto& e : ext) {
+      double* w = omega_.data() + 3 * static_cast<std::size_t>(e.node);
+      const double* we = omega_.data() + 3 * static_cast<std::size_t>(e.edge);
+      for (int c = 0; c < 3; ++c) w[c] = e.r * we[c];
+    }
+  };
+  extend(ext_i_);
+  extend(ext_j_);
+  // 3. R - I from the rotation vector (Rodrigues: R = I + sin(t) K + (1 - cos t) K^2, K = [k]x).
+#pragma omp parallel for schedule(static)
+  for (int j = 0; j < n1; ++j)
+    for (int i = 0; i < n0; ++i) {
+      const double* w = omega_.data() + 3 * static_cast<std::size_t>(i + n0 * j);
+      double* r = rot_.data() + 9 * static_cast<std::size_t>(i + n0 * j);
+      const double t = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+      for (int c = 0; c < 9; ++c) r[c] = 0.0;
+      if (t > 0.0) {
+        const double k[3] = {w[0] / t, w[1] / t, w[2] / t};
+        const double K[9] = {0, -k[2], k[1], k[2], 0, -k[0], -k[1], k[0], 0};
+        const double st = std::sin(t), ct = 1.0 - std::cos(t);
+        for (int row = 0; row < 3; ++row)
+          for (int col = 0; col < 3; ++col) {
+            double k2 = 0.0;
+            for (int m = 0; m < 3; ++m) k2 += K[3 * row + m] * K[3 * m + col];
+            r[3 * row + col] = st * K[3 * row + col] + ct * k2;
+          }
+      }
+      // Symmetry planes keep their nodes in the plane: no y component from the turn there.
+      if ((symmetry_root_ && j == 0) || (symmetry_side_ && j == n1 - 1))
+        for (int col = 0; col < 3; ++col) r[3 + col] = 0.0;
+    }
 }
 
 DeformationCheck AlgebraicGridMotion::check(const StructuredGrid& out) const {
@@ -250,12 +380,11 @@ DeformationCheck AlgebraicGridMotion::check(const StructuredGrid& out) const {
   if (!(best > 0.0)) {
     const auto [i, j, k] = chk.at;
     const double* x = out.xyz.data() + 3 * best_p;
-    const double* d = dplane_.data() + 3 * static_cast<std::size_t>(i + n0 * j);
-    const double w = wz_[best_p];
+    const double* x0 = x0_.data() + 3 * best_p;
     std::ostringstream m;
     m << "grid motion: the deformation folds the grid at node (" << i << "," << j << "," << k << "), x = (" << x[0]
       << "," << x[1] << "," << x[2] << ") [root chords]: volume ratio " << best << " (1/J = " << bestv
-      << "), node displacement = (" << w * d[0] * cr_ << "," << w * d[1] * cr_ << "," << w * d[2] * cr_
+      << "), node displacement = (" << (x[0] - x0[0]) * cr_ << "," << (x[1] - x0[1]) * cr_ << "," << (x[2] - x0[2]) * cr_
       << ") m, largest wing-surface displacement " << chk.max_surface_displacement * cr_
       << " m; reduce the displacement or use a finer grid";
     throw GridFoldError(m.str());

@@ -43,6 +43,29 @@ class GridFoldError : public std::runtime_error {
 /// grid's Slot; a grid without wing can name the same rectangle to be deformed like one).
 using WingPlane = Slot;
 
+/// How the wing-plane displacement is spread into the grid (see the file comment). kTranslate is
+/// the scheme described above (Melville et al. 1997): Hermite extension beyond the edges, every
+/// zeta line translated by its wing-plane node's displacement. kTurn keeps the near-wall cells
+/// attached to the deformed surface at large slopes:
+///  - beyond the edges, a monotone decay with a bounded slope continuation instead of the
+///    Hermite slope term (which lifts the planes outboard of the tip to about 1.5 times the tip
+///    deflection): d(x) = h00(s) [d_e + (dd/dx)_e l_e (1 - exp(-x / l_e))], x the arc length from
+///    the edge, so d stays C1 at the edge and exceeds d_e by at most |dd/dx|_e l_e;
+///  - along each zeta line the offset from its wing-plane node is also turned with the wing:
+///    x = x_ref + h00(s) d_plane + h00(min(1, z / l_r)) (R - I)(x_ref - x_plane,ref), z the
+///    distance from the plane, so grid lines leave the wall along its normal and blend back into
+///    pure translation at the distance l_r. On the planform R is the smallest rotation that takes
+///    the reference normal of the wing surface to the deformed one; beyond the edges its rotation
+///    vector decays as h00(min(1, x / l_r)) along the same lines as the displacement, so that the
+///    turn varies no faster than over l_r (a faster change folds the turned lines).
+enum class DeformationKind { kTranslate, kTurn };
+
+struct DeformationOptions {
+  DeformationKind kind = DeformationKind::kTranslate;
+  double edge_length = 0.05;   ///< l_e [root chords], kTurn: slope continuation length beyond the edges
+  double turn_length = 0.3;    ///< l_r [root chords], kTurn: distance over which the grid lines turn
+};
+
 /// Result of one deformation check.
 struct DeformationCheck {
   double min_jinv = 0.0;            ///< smallest node volume 1/J of the deformed grid [root chord^3]
@@ -55,12 +78,17 @@ struct DeformationCheck {
 double min_node_volume(const StructuredGrid& g, std::array<int, 3>& at);
 /// Node volume 1/J at (i, j, k) with the differences of metrics.cpp.
 double node_volume(const StructuredGrid& g, int i, int j, int k);
+/// Largest skew of `g` [deg]: at each node the angle between the zeta grid line and the normal
+/// of the xi-eta grid surface through it (0 for the undeformed H-H grid, whose zeta lines are
+/// normal to the wing plane), and its node.
+double max_skew_deg(const StructuredGrid& g, std::array<int, 3>& at);
 
 class AlgebraicGridMotion {
  public:
   /// `reference`: the undeformed grid (coordinates in root chords); `plane`: the wing plane;
   /// `root_chord_m`: the length scale [m] of the incoming displacements.
-  AlgebraicGridMotion(const StructuredGrid& reference, WingPlane plane, double root_chord_m);
+  AlgebraicGridMotion(const StructuredGrid& reference, WingPlane plane, double root_chord_m,
+                      DeformationOptions options = {});
 
   [[nodiscard]] int surface_points() const { return nc_ * ns_; }
   [[nodiscard]] int n_chord() const { return nc_; }
@@ -68,6 +96,7 @@ class AlgebraicGridMotion {
   [[nodiscard]] const WingPlane& plane() const { return plane_; }
   [[nodiscard]] const std::vector<double>& reference_coordinates() const { return x0_; }
   [[nodiscard]] double root_chord_m() const { return cr_; }
+  [[nodiscard]] const DeformationOptions& options() const { return opt_; }
 
   /// Sets out.xyz = reference + blended displacement of `surface_displacement_m` (3 per surface
   /// point [m]) and checks the result. Throws std::invalid_argument on a wrong size and
@@ -87,17 +116,23 @@ class AlgebraicGridMotion {
   [[nodiscard]] const std::vector<double>& plane_displacement() const { return dplane_; }
 
  private:
-  struct Extension {   ///< d(node) = a d(edge) + b (d(edge) - d(inner))
+  struct Extension {   ///< d(node) = a d(edge) + b (d(edge) - d(inner)); kTurn: omega(node) = r omega(edge)
     int node = 0, edge = 0, inner = 0;  // plane indices i + n0 j
-    double a = 0.0, b = 0.0;
+    double a = 0.0, b = 0.0, r = 0.0;
   };
+  /// The rotation of each wing-plane node (kTurn): 9 per plane node (row-major R - I).
+  void plane_rotations();
+
   std::array<int, 3> n_{0, 0, 0};
   WingPlane plane_;
+  DeformationOptions opt_;
   double cr_ = 1.0;
   int nc_ = 0, ns_ = 0;
   std::vector<double> x0_;      ///< reference coordinates, 3 per node
   std::vector<double> jinv0_;   ///< reference node volumes
-  std::vector<double> wz_;      ///< zeta blending weight h00(s) per node
+  std::vector<double> sz_;      ///< arc-length fraction s of each node along its zeta line
+  std::vector<double> omega_;   ///< kTurn: rotation vector (axis x angle) per plane node [rad]
+  std::vector<double> rot_;     ///< kTurn: R - I per plane node (9, row-major)
   std::vector<Extension> ext_i_, ext_j_;
   std::vector<double> dplane_;  ///< 3 per plane node
   bool symmetry_root_ = false;  ///< symmetry plane at j = 0: no y displacement there

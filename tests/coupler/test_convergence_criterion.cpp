@@ -39,6 +39,23 @@ TEST(ConvergenceCriterion, MinMaxAndEitherTolerance) {
   EXPECT_EQ(decide(c, 3, small_abs), SubiterationDecision::kContinue);
 }
 
+TEST(ConvergenceCriterion, FluidMustAlsoBeConvergedWhenItsToleranceIsSet) {
+  ConvergenceCriterion c;
+  c.relative_tolerance = 1e-4;
+  c.min_subiterations = 1;
+  c.max_subiterations = 5;
+  const ResidualNorms small{1e-12, 1e-6};
+  EXPECT_EQ(decide(c, 1, small, 0.5), SubiterationDecision::kConverged);  // fluid not tested
+  c.fluid_tolerance = 1e-3;
+  c.validate();
+  EXPECT_EQ(decide(c, 1, small, 2e-3), SubiterationDecision::kContinue);
+  EXPECT_EQ(decide(c, 1, small, 1e-3), SubiterationDecision::kConverged);
+  EXPECT_EQ(decide(c, 5, small, 2e-3), SubiterationDecision::kMaxReached);
+  EXPECT_EQ(decide(c, 2, small, std::numeric_limits<double>::infinity()), SubiterationDecision::kNotFinite);
+  c.fluid_tolerance = -1.0;
+  EXPECT_THROW(c.validate(), std::invalid_argument);
+}
+
 TEST(ConvergenceCriterion, InvalidSettingsAreNamed) {
   auto message = [](ConvergenceCriterion c) -> std::string {
     try {

@@ -1,8 +1,8 @@
 # Fluid core tests. Labels: unit (fast), verification (physics, default run), long (excluded from
 # the default run: ctest -L long).
 add_executable(fluid_unit_tests test_grid.cpp test_grid_check.cpp test_line_bundles.cpp test_diagonal_sweep.cpp test_io.cpp test_grid_motion.cpp
-  test_theodorsen_unit.cpp test_generalized_force.cpp test_flow_diagnostics.cpp)
-target_link_libraries(fluid_unit_tests PRIVATE fluid_core fluid_io GTest::gtest_main)
+  test_theodorsen_unit.cpp test_generalized_force.cpp test_flow_diagnostics.cpp test_von_neumann.cpp)
+target_link_libraries(fluid_unit_tests PRIVATE fluid_core fluid_io Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
 
 add_executable(fluid_verification_tests test_free_stream.cpp test_vortex.cpp test_delta_wing.cpp)
@@ -66,3 +66,7 @@ add_test(NAME fluid_cli_steady_floor
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/steady_floor.sh $<TARGET_FILE:fluid_node>
                  ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_steady_floor)
 set_tests_properties(fluid_cli_steady_floor PROPERTIES LABELS "unit" TIMEOUT 120)
+
+# Von Neumann analysis of the subiterations (von_neumann.hpp): tables of docs/fluid.md.
+add_executable(fluid_von_neumann von_neumann_table.cpp)
+target_link_libraries(fluid_von_neumann PRIVATE fluid_core Eigen3::Eigen)

@@ -126,5 +126,131 @@ TEST(GridMotion, FoldingDisplacementThrowsWithNodeAndDisplacement) {
   EXPECT_THROW(mo.deform(std::vector<double>(7, 0.0), out), std::invalid_argument);
 }
 
+DeformationOptions turn_options() {
+  DeformationOptions o;
+  o.kind = DeformationKind::kTurn;
+  o.edge_length = 0.05;
+  o.turn_length = 0.3;
+  return o;
+}
+
+/// Surface displacement of a rigid rotation by `theta` about the spanwise axis through x = xa
+/// (root chords), [m]: the exact field of a pitching flat plate.
+std::vector<double> rigid_pitch(const StructuredGrid& g, const AlgebraicGridMotion& mo, double theta, double xa) {
+  const Slot s = *g.slot;
+  std::vector<double> d(3 * static_cast<std::size_t>(mo.surface_points()), 0.0);
+  for (int j = s.j0; j <= s.j1; ++j)
+    for (int i = s.i0; i <= s.i1; ++i) {
+      const double x = g.xyz[3 * g.index(i, j, s.k_lower)] - xa;
+      const std::size_t q = 3 * static_cast<std::size_t>((i - s.i0) + mo.n_chord() * (j - s.j0));
+      d[q + 0] = (x * std::cos(theta) - x) * kRootChordM;
+      d[q + 2] = -x * std::sin(theta) * kRootChordM;
+    }
+  return d;
+}
+
+TEST(GridMotionTurn, ZeroDisplacementAndRigidPlungeAreAsWithTranslation) {
+  const auto g = make_delta_wing_grid(small_spec());
+  AlgebraicGridMotion turn(g, *g.slot, kRootChordM, turn_options()), tr(g, *g.slot, kRootChordM);
+  StructuredGrid a = g, b = g;
+  turn.deform(std::vector<double>(3 * static_cast<std::size_t>(turn.surface_points()), 0.0), a);
+  EXPECT_EQ(a.xyz, g.xyz);
+  // A rigid plunge has the reference normal everywhere: no turn; and no slope at the edges.
+  std::vector<double> d(3 * static_cast<std::size_t>(turn.surface_points()), 0.0);
+  for (int p = 0; p < turn.surface_points(); ++p) d[3 * static_cast<std::size_t>(p) + 2] = 0.05 * kRootChordM;
+  turn.deform(d, a);
+  tr.deform(d, b);
+  // On the planform the plane stays flat (no turn); off it the extension decays and tilts.
+  const Slot s = *g.slot;
+  for (int k = 0; k < g.n[2]; ++k)
+    for (int j = s.j0; j < s.j1; ++j)
+      for (int i = s.i0 + 1; i < s.i1; ++i)
+        for (int c = 0; c < 3; ++c) {
+          const std::size_t q = 3 * g.index(i, j, k) + static_cast<std::size_t>(c);
+          ASSERT_NEAR(a.xyz[q], b.xyz[q], 1e-14) << i << "," << j << "," << k;
+        }
+}
+
+TEST(GridMotionTurn, GridLinesLeaveARotatedWingAlongItsNormal) {
+  // Rigid pitch by 30 deg (a tip slope of the size the large-amplitude LCO reaches): with kTurn
+  // the zeta line through the mid-chord leaves the wing along the rotated normal, so the first
+  // cell keeps its shape; with kTranslate it stays vertical and the cell shears by 30 deg.
+  const auto g = make_delta_wing_grid(small_spec());
+  const Slot s = *g.slot;
+  const double theta = 30.0 * 3.14159265358979323846 / 180.0;
+  AlgebraicGridMotion turn(g, s, kRootChordM, turn_options()), tr(g, s, kRootChordM);
+  const auto d = rigid_pitch(g, turn, theta, 0.5);
+  StructuredGrid a = g, b = g;
+  turn.deform(d, a);
+  tr.deform(d, b);
+  const int i = (s.i0 + s.i1) / 2, j = (s.j0 + s.j1) / 2, k0 = s.k_lower + 1, k1 = s.k_lower + 2;
+  auto line = [&](const StructuredGrid& G) {
+    std::array<double, 3> t;
+    for (int c = 0; c < 3; ++c) t[static_cast<std::size_t>(c)] = G.xyz[3 * G.index(i, j, k1) + static_cast<std::size_t>(c)] - G.xyz[3 * G.index(i, j, k0) + static_cast<std::size_t>(c)];
+    const double m = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    for (auto& v : t) v /= m;
+    return t;
+  };
+  // Rotated normal of the upper face: (sin theta, 0, cos theta) for dz = -x sin(theta).
+  const auto ta = line(a), tb = line(b);
+  EXPECT_NEAR(ta[0], std::sin(theta), 1e-3);
+  EXPECT_NEAR(ta[2], std::cos(theta), 1e-3);
+  EXPECT_NEAR(tb[0], 0.0, 1e-3);  // vertical up to the O(s^2) decay of the blend
+  std::array<int, 3> at;
+  EXPECT_LT(max_skew_deg(g, at), 1e-9);  // the undeformed H-H grid: zeta lines normal to the plane
+  // Near the wing the turned grid keeps the cells orthogonal; the translated one is sheared by theta.
+  auto skew_near_wing = [&](const StructuredGrid& G) {
+    double t[3][3];
+    auto X = [&](int ii, int jj, int kk, int c) { return G.xyz[3 * G.index(ii, jj, kk) + static_cast<std::size_t>(c)]; };
+    for (int c = 0; c < 3; ++c) {
+      t[0][c] = X(i + 1, j, k1, c) - X(i - 1, j, k1, c);
+      t[1][c] = X(i, j + 1, k1, c) - X(i, j - 1, k1, c);
+      t[2][c] = X(i, j, k1 + 1, c) - X(i, j, k1 - 1, c);
+    }
+    const double n[3] = {t[0][1] * t[1][2] - t[0][2] * t[1][1], t[0][2] * t[1][0] - t[0][0] * t[1][2], t[0][0] * t[1][1] - t[0][1] * t[1][0]};
+    const double c = std::abs(n[0] * t[2][0] + n[1] * t[2][1] + n[2] * t[2][2]) /
+                     (std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]) * std::sqrt(t[2][0] * t[2][0] + t[2][1] * t[2][1] + t[2][2] * t[2][2]));
+    return std::acos(std::min(1.0, c)) * 180.0 / 3.14159265358979323846;
+  };
+  EXPECT_LT(skew_near_wing(a), 2.0);
+  EXPECT_NEAR(skew_near_wing(b), 30.0, 1.0);
+}
+
+TEST(GridMotionTurn, ExtensionBeyondTheTipDoesNotOvershoot) {
+  // Bending w = c y^2 (tip slope 2 w_tip / b): the Hermite extension lifts the planes beyond the
+  // tip above the tip deflection; the bounded extension exceeds it by at most slope x l_e.
+  const auto g = make_delta_wing_grid(small_spec());
+  const Slot s = *g.slot;
+  const double b = g.xyz[3 * g.index(s.i1, s.j1, s.k_lower) + 1];  // semispan [root chords]
+  const double wtip = 0.2;                                          // [root chords]
+  auto field = [&](const AlgebraicGridMotion& mo) {
+    std::vector<double> d(3 * static_cast<std::size_t>(mo.surface_points()), 0.0);
+    for (int j = s.j0; j <= s.j1; ++j)
+      for (int i = s.i0; i <= s.i1; ++i) {
+        const double y = g.xyz[3 * g.index(i, j, s.k_lower) + 1];
+        d[3 * static_cast<std::size_t>((i - s.i0) + mo.n_chord() * (j - s.j0)) + 2] = wtip * (y / b) * (y / b) * kRootChordM;
+      }
+    return d;
+  };
+  AlgebraicGridMotion turn(g, s, kRootChordM, turn_options()), tr(g, s, kRootChordM);
+  StructuredGrid a = g, c = g;
+  turn.deform(field(turn), a);
+  tr.deform(field(tr), c);
+  double max_turn = 0.0, max_hermite = 0.0;
+  const int i = (s.i0 + s.i1) / 2;
+  for (int j = s.j1 + 1; j < g.n[1]; ++j) {
+    max_turn = std::max(max_turn, turn.plane_displacement()[3 * static_cast<std::size_t>(i + g.n[0] * j) + 2]);
+    max_hermite = std::max(max_hermite, tr.plane_displacement()[3 * static_cast<std::size_t>(i + g.n[0] * j) + 2]);
+  }
+  EXPECT_GT(max_hermite, 1.2 * wtip);  // the defect of the Hermite slope term
+  const double slope = 2.0 * wtip / b;
+  EXPECT_LE(max_turn, wtip + slope * turn_options().edge_length * 1.05);
+  // Still C1 at the tip: the first node beyond it continues the slope to O(h^2).
+  const double y1 = g.xyz[3 * g.index(i, s.j1, s.k_lower) + 1], y2 = g.xyz[3 * g.index(i, s.j1 + 1, s.k_lower) + 1];
+  const double h = y2 - y1;
+  const double next = turn.plane_displacement()[3 * static_cast<std::size_t>(i + g.n[0] * (s.j1 + 1)) + 2];
+  EXPECT_NEAR(next, wtip + slope * h, 0.5 * slope * h);
+}
+
 }  // namespace
 }  // namespace aero::fluid

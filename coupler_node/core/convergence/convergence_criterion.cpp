@@ -26,6 +26,10 @@ void ConvergenceCriterion::validate() const {
     throw std::invalid_argument("min_subiterations = " + std::to_string(min_subiterations) +
                                 ": must be at least 1");
   }
+  if (bad_tol(fluid_tolerance)) {
+    throw std::invalid_argument("fluid_tolerance = " + std::to_string(fluid_tolerance) +
+                                ": must be a finite number >= 0 (0: not tested)");
+  }
   if (max_subiterations < min_subiterations) {
     throw std::invalid_argument("max_subiterations = " + std::to_string(max_subiterations) +
                                 " is below min_subiterations = " +
@@ -47,10 +51,12 @@ ResidualNorms residual_norms(const Eigen::VectorXd& x, const Eigen::VectorXd& x_
 }
 
 SubiterationDecision decide(const ConvergenceCriterion& c, int subiteration,
-                            const ResidualNorms& norms) {
-  if (!std::isfinite(norms.absolute_rms)) return SubiterationDecision::kNotFinite;
-  const bool small = (c.relative_tolerance > 0.0 && norms.relative <= c.relative_tolerance) ||
-                     (c.absolute_tolerance_m > 0.0 && norms.absolute_rms <= c.absolute_tolerance_m);
+                            const ResidualNorms& norms, double fluid_residual) {
+  if (!std::isfinite(norms.absolute_rms) || !std::isfinite(fluid_residual)) return SubiterationDecision::kNotFinite;
+  const bool fluid_ok = !(c.fluid_tolerance > 0.0) || fluid_residual <= c.fluid_tolerance;
+  const bool small = fluid_ok &&
+                     ((c.relative_tolerance > 0.0 && norms.relative <= c.relative_tolerance) ||
+                      (c.absolute_tolerance_m > 0.0 && norms.absolute_rms <= c.absolute_tolerance_m));
   if (subiteration >= c.min_subiterations && small) return SubiterationDecision::kConverged;
   if (subiteration >= c.max_subiterations) return SubiterationDecision::kMaxReached;
   return SubiterationDecision::kContinue;

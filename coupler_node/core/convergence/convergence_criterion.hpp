@@ -11,6 +11,9 @@
 //   relative <= relative_tolerance  OR  absolute <= absolute_tolerance_m.
 // The absolute test decides where the displacement itself is near zero (the first steps from
 // the undeformed wing), the relative one elsewhere. A tolerance of 0 disables that measure.
+// With fluid_tolerance > 0 the fluid must also report a residual (its own within-step measure:
+// the relative update of its last Newton-like subiteration) at or below it, so that a step is
+// never committed on a fluid that has not converged its Eq. 3; 0 disables the test.
 // At k = max_subiterations without convergence the decision is kMaxReached; what follows
 // (continue with a warning, or stop) is the caller's choice. A NaN or infinite residual gives
 // kNotFinite at once.
@@ -23,6 +26,7 @@ struct ConvergenceCriterion {
   double absolute_tolerance_m = 0.0;   ///< on |r|_rms [m]
   int min_subiterations = 1;           ///< never converged before this subiteration [-]
   int max_subiterations = 10;          ///< at most this many subiterations [-]
+  double fluid_tolerance = 0.0;        ///< on the fluid's reported residual [-]; 0 = not tested
 
   /// Throws std::invalid_argument naming the field and value when a tolerance is negative or not
   /// finite, both tolerances are 0, min < 1, or max < min.
@@ -44,8 +48,9 @@ enum class SubiterationDecision {
   kNotFinite    ///< the residual is NaN or infinite: the coupled solution diverged; stop
 };
 
-/// The decision after subiteration k (1-based) with the given residual norms.
+/// The decision after subiteration k (1-based) with the given residual norms and the fluid's
+/// reported residual of that subiteration (only tested with fluid_tolerance > 0).
 [[nodiscard]] SubiterationDecision decide(const ConvergenceCriterion& criterion, int subiteration,
-                                          const ResidualNorms& norms);
+                                          const ResidualNorms& norms, double fluid_residual = 0.0);
 
 }  // namespace aero::coupler
