@@ -67,12 +67,14 @@ TEST(RunOutputs, HistoryRoundTripsExactlyAndIterationsLogHasOneLineASubiteration
       r.converged = true;
       r.norms = {1e-3 / s, 0.1 / s};
       r.newton_iterations = 2 * s;
+      r.fluid_iterations = 5 * s;
       out.on_step(r);
     }
   }
   const History h = read_history_csv((d / "history.csv").string());
   ASSERT_EQ(h.rows(), 3u);
-  EXPECT_EQ(h.columns.size(), 11u);
+  EXPECT_EQ(h.columns.size(), 12u);
+  EXPECT_EQ(h.column("fluid_subiterations")[2], 15.0);
   EXPECT_EQ(h.column("tip_ux_m")[0], 1.0 / 3.0);  // 17 significant digits: exact
   EXPECT_EQ(h.column("tip_uy_m")[1], -2e-17);
   EXPECT_EQ(h.column("tip_uz_m")[2], std::sqrt(2.0) * 3);

@@ -92,11 +92,21 @@ class ReferenceFlow {
   std::vector<double> subiterate(int p, const std::vector<double>& d) {
     if (p == 1) flow_->begin_step();
     flow_->move_grid(d);
-    for (int q = 0; q < cfg_.fluid.subiterations_per_exchange; ++q)
-      residual_ = flow_->subiteration(dt_ * cfg_.fluid.dt_subiteration_ratio);
-    const auto sp = fluid::slot_surface_pressure(flow_->solver());
-    std::vector<double> jump(sp.cp_lower.size());
-    for (std::size_t k = 0; k < jump.size(); ++k) jump[k] = (sp.cp_lower[k] - sp.cp_upper[k]) * q_pa_;
+    auto jump_now = [&] {
+      const auto sp = fluid::slot_surface_pressure(flow_->solver());
+      std::vector<double> jump(sp.cp_lower.size());
+      for (std::size_t k = 0; k < jump.size(); ++k) jump[k] = (sp.cp_lower[k] - sp.cp_upper[k]) * q_pa_;
+      return jump;
+    };
+    // The node's residual: the change of the surface load in the last subiteration relative to
+    // the load (fluid::surface_load_change).
+    std::vector<double> before = jump_now(), jump = before;
+    for (int q = 0; q < cfg_.fluid.subiterations_per_exchange; ++q) {
+      flow_->subiteration(dt_ * cfg_.fluid.dt_subiteration_ratio);
+      before = jump;
+      jump = jump_now();
+    }
+    residual_ = fluid::surface_load_change(jump, before, q_pa_);
     return jump;
   }
   void commit() { flow_->commit(); }
