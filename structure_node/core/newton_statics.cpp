@@ -50,8 +50,13 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     // round-off too), and a starting point within the force tolerance is taken as it is.
     // Modified Newton converges linearly, so a residual just inside the (floor-dominated) force
     // tolerance still leaves a sizeable error: it is held to both tests, and a starting point is
-    // only taken when it meets the force test without the floor.
-    const bool done = reuse ? force_ok && (energy_ok || (it == 0 && rn <= opt_.force_tol * sc.external))
+    // only taken when it meets the force test without the floor. The exception is a state at rest
+    // to round-off: when the forces that drive the step (external and inertial, sc.external) are
+    // themselves below the floor, as in the first steps of a run released from rest in a uniform
+    // flow, the energy norm is round-off that no iteration reduces, and a residual at the floor is
+    // all that can be had (full Newton accepts it too).
+    const bool at_rest = sc.external <= floor && rn <= floor;
+    const bool done = reuse ? force_ok && (energy_ok || at_rest || (it == 0 && rn <= opt_.force_tol * sc.external))
                             : force_ok && (it == 0 || energy_ok || rn <= floor);
     if (done) {
       rep.converged = true;

@@ -19,8 +19,10 @@
 // an increment leaves |r| above refresh_ratio times the |r| before it while the force test is not
 // met. A solve that fails drops it. Modified Newton converges linearly, so it is held to both
 // tests (force and energy norm) without full Newton's shortcuts (a starting point within the
-// force tolerance, the round-off floor); the converged state then differs from full Newton's by
-// no more than the tolerances allow. The result depends on which factorization the solve
+// force tolerance, the round-off floor), except where the external and inertial forces are
+// themselves below the round-off floor (a wing at rest in a uniform flow: the residual at the
+// floor is accepted); the converged state then differs from full Newton's by no more than the
+// tolerances allow. The result depends on which factorization the solve
 // started from (drop_factorization() makes a solve start afresh).
 #include <functional>
 #include <memory>

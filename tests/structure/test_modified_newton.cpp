@@ -240,3 +240,34 @@ TEST(ModifiedNewton, RefreshReformsAStaleTangentAndFindsFullNewtonsAnswer) {
                 2.0 * tau / lambda_min);
   }
 }
+
+TEST(ModifiedNewton, AWingAtRestUnderRoundOffLoadsStaysAtRest) {
+  // A run released from rest (initial_condition = "rest") sees at its first steps the pressure
+  // jump of a uniform flow: round-off, here 1e-12 of the coupled loads' shape (1e-12 Pa). Every
+  // force of the step (external, inertial, internal) is then below the round-off floor of the
+  // force test, so there is nothing for Newton to resolve: modified Newton accepts the state as
+  // full Newton does (in at most a few iterations) and the wing stays at rest to round-off.
+  const LinearShellModel base = coarse_wing();
+  const NonlinearShellModel model(base, ModelKind::corotational);
+  SparseMatrix M = base.make_matrix();
+  base.assemble_mass(M);
+  const CoupledLoads loads(base);
+  for (const bool reuse : {false, true}) {
+    NewtonOptions o;
+    o.reuse_factorization = reuse;
+    o.warm_start = reuse;
+    StructuralStepper stepper(model, M, 0.0, 0.0, o);
+    Eigen::VectorXd t, r;
+    for (int step = 1; step <= 3; ++step) {
+      for (int k = 1; k <= CoupledLoads::kSubiterations; ++k) {
+        StepStatus s;
+        ASSERT_NO_THROW(s = stepper.subiterate(CoupledLoads::kDt, 1e-12 * loads.shape))
+            << (reuse ? "modified" : "full") << " Newton, step " << step << ", subiteration " << k;
+        EXPECT_LE(s.newton_iterations, 3) << (reuse ? "modified" : "full") << " Newton, step " << step;
+      }
+      stepper.commit();
+      stepper.nodal_motion(t, r);
+      EXPECT_LT(t.cwiseAbs().maxCoeff(), 1e-15) << "step " << step << ": the wing stays at rest [m]";
+    }
+  }
+}
