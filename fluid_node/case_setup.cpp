@@ -230,15 +230,6 @@ std::string config_hash_without(const config::CaseConfig& cfg, const std::vector
   return buf;
 }
 
-std::string steady_flow_hash(const config::CaseConfig& cfg) {
-  return config_hash_without(
-      cfg, {"case.name", "case.static_temperature_k", "case.dynamic_pressure*", "case.gas_constant", "case.dds_domain",
-            "fluid.phi", "fluid.subiterations", "fluid.subiterations_per_exchange", "fluid.dt_subiteration_ratio",
-            "fluid.subiteration_method", "fluid.krylov_dimension", "fluid.subiteration_cfl",
-            "fluid.extrapolate_first_iterate", "fluid.update_limit", "fluid.subiteration_tolerance",
-            "fluid.grid_deformation", "fluid.deformation_*",
-            "fluid.threads", "fluid.write_vtk", "fluid.vtk_interval", "fluid.steady_start_file", "fluid.forced_*",
-            "structure.*", "coupler.*"});
-}
+std::string steady_flow_hash(const config::CaseConfig& cfg) { return cfg.steady_flow_hash_hex(); }
 
 }  // namespace aero::fluid

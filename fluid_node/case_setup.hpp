@@ -83,11 +83,12 @@ void write_flow_collection(const std::string& run_dir, long step, const config::
 /// 16 hex digits: FNV-1a of the resolved configuration's "section.key = value" lines without
 /// those named in `skipped` ("section.key", "section.prefix*" or "section.*").
 std::string config_hash_without(const config::CaseConfig& cfg, const std::vector<std::string>& skipped);
-/// 16 hex digits identifying the settings that define the non-dimensional steady flow: the
-/// resolved [case] and [fluid] keys except those that cannot change it (the dimensional free
-/// stream: static temperature, dynamic pressure, gas constant; the unsteady scheme; outputs;
-/// threads; forced motion; the steady-start file itself). Two cases with the same hash have the
-/// same non-dimensional steady flow, whatever their dynamic pressure or structure.
+/// 16 hex digits identifying the settings that define the non-dimensional steady flow
+/// (CaseConfig::steady_flow_hash: the [case] and [fluid] keys declared SteadyFlow::defines, the
+/// "steady flow" column of docs/configuration.md; not the dimensional free stream, the unsteady
+/// scheme, the subiterations, the grid deformation, outputs, threads, forced motion or the
+/// steady-start file itself). Two cases with the same hash have the same non-dimensional steady
+/// flow, whatever their dynamic pressure or structure.
 std::string steady_flow_hash(const config::CaseConfig& cfg);
 
 }  // namespace aero::fluid

@@ -58,23 +58,37 @@ std::string hex16(std::uint64_t h) {
 
 std::string CaseConfig::hash_hex() const { return hex16(hash); }
 std::string CaseConfig::restart_hash_hex() const { return hex16(restart_hash); }
+std::string CaseConfig::steady_flow_hash_hex() const { return hex16(steady_flow_hash); }
 
 std::vector<DeclaredSection> declared_sections() {
-  return {{"case", case_keys().docs()}, {"coupler", coupler_keys().docs()}};
+  return {{"case", case_keys().docs()},
+          {"fluid", fluid_keys().docs()},
+          {"structure", structure_keys().docs()},
+          {"coupler", coupler_keys().docs()}};
 }
 
-bool may_change_on_restart(const std::string& section, const std::string& key) {
+namespace {
+
+const KeyDoc* declared_key(const std::string& section, const std::string& key) {
   static const std::vector<DeclaredSection> declared = declared_sections();
   for (const auto& s : declared) {
     if (s.section != section) continue;
     for (const KeyDoc& d : s.keys)
-      if (d.name == key) return d.restart == Restart::may_change;
-    return false;
+      if (d.name == key) return &d;
   }
-  // The sections not yet declared in a KeyTable: their output keys.
-  static const std::vector<std::string> kOutputs = {"fluid.vtk_interval", "fluid.write_vtk", "fluid.steady_start_file",
-                                                    "structure.vtk_interval"};
-  return std::find(kOutputs.begin(), kOutputs.end(), section + "." + key) != kOutputs.end();
+  return nullptr;
+}
+
+}  // namespace
+
+bool may_change_on_restart(const std::string& section, const std::string& key) {
+  const KeyDoc* d = declared_key(section, key);
+  return d && d->restart == Restart::may_change;
+}
+
+bool enters_steady_flow_hash(const std::string& section, const std::string& key) {
+  const KeyDoc* d = declared_key(section, key);
+  return d && d->steady_flow == SteadyFlow::defines;
 }
 
 std::uint64_t fnv1a64(const std::string& text) {
@@ -148,11 +162,17 @@ CaseConfig load_case_config(const std::string& path, const std::vector<std::stri
   if (const auto at = hashed.find("\n" + restart_line, hashed.find("[coupler]")); at != std::string::npos)
     hashed.erase(at + 1, restart_line.size());
   cfg.hash = fnv1a64(hashed);
-  std::string restart_hashed;
+  // The restart and steady-flow hashes: "section.key = value" lines of the keys each rule takes,
+  // in the order read.
+  std::string restart_hashed, steady_hashed;
   for (const SectionReader* r : {&rc, &rf, &rs, &rk})
-    for (const auto& [k, v] : r->resolved())
-      if (!may_change_on_restart(r->section(), k)) restart_hashed += r->section() + "." + k + " = " + v + "\n";
+    for (const auto& [k, v] : r->resolved()) {
+      const std::string line = r->section() + "." + k + " = " + v + "\n";
+      if (!may_change_on_restart(r->section(), k)) restart_hashed += line;
+      if (enters_steady_flow_hash(r->section(), k)) steady_hashed += line;
+    }
   cfg.restart_hash = fnv1a64(restart_hashed);
+  cfg.steady_flow_hash = fnv1a64(steady_hashed);
   return cfg;
 }
 

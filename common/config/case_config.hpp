@@ -8,7 +8,10 @@
 //   restart_hash  every key but those declared Restart::may_change (config/key_table.hpp; the
 //                 "restart" column of docs/configuration.md): what every node's checkpoint carries
 //                 and checks on RESTART, so that a restart may lengthen the run or change its
-//                 outputs but nothing the checkpointed state depends on.
+//                 outputs but nothing the checkpointed state depends on;
+//   steady_flow_hash  only the keys declared SteadyFlow::defines (the "steady flow" column): what
+//                 the fluid's steady-start file (steady_flow.bin) carries and checks, so that one
+//                 steady flow serves every dynamic pressure, structure and unsteady scheme.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -29,22 +32,27 @@ struct CaseConfig {
   std::string resolved_toml;   ///< every key with its resolved value, as TOML
   std::uint64_t hash = 0;      ///< FNV-1a 64 of resolved_toml (without restart_step)
   std::uint64_t restart_hash = 0;  ///< FNV-1a 64 of the keys that enter the restart hash
+  std::uint64_t steady_flow_hash = 0;  ///< FNV-1a 64 of the keys that define the steady flow
 
   /// The hash as 16 hex digits.
   [[nodiscard]] std::string hash_hex() const;
   /// The restart hash as 16 hex digits (the checkpoints' config_hash).
   [[nodiscard]] std::string restart_hash_hex() const;
+  /// The steady-flow hash as 16 hex digits (the steady-start file's steady_flow_hash).
+  [[nodiscard]] std::string steady_flow_hash_hex() const;
 };
 
 /// Whether `section`.`key` may differ between a run and its restart (Restart::may_change).
 bool may_change_on_restart(const std::string& section, const std::string& key);
+/// Whether `section`.`key` defines the non-dimensional steady flow (SteadyFlow::defines).
+bool enters_steady_flow_hash(const std::string& section, const std::string& key);
 
-/// A section whose keys are declared in a KeyTable, with their documentation.
+/// A section with its keys as declared in its KeyTable.
 struct DeclaredSection {
   std::string section;  ///< e.g. "coupler"
   std::vector<KeyDoc> keys;
 };
-/// Every section declared so (the others are read key by key in their reader).
+/// The four sections, in the order of the file and of docs/configuration.md.
 std::vector<DeclaredSection> declared_sections();
 
 /// Reads and validates `path`. `overrides` are "section.key=value" with a TOML value

@@ -56,6 +56,9 @@ void read_dynamic_pressure(SectionReader& r, CaseSection& c) {
 
 const KeyTable<CaseSection>& case_keys() {
   using S = CaseSection;
+  // The non-dimensional steady flow depends on the geometry, Mach, alpha and gamma, not on the
+  // dimensional free stream (temperature, dynamic pressure, gas constant): SteadyFlow::defines.
+  constexpr SteadyFlow steady = SteadyFlow::defines;
   static const KeyTable<S> t = [] {
     KeyTable<S> k("case");
     k.custom({"name", "string", "required", "1..128 characters, one line", "",
@@ -64,33 +67,35 @@ const KeyTable<CaseSection>& case_keys() {
               "`runs/_._.._escape`)"},
              read_name);
     k.real("root_chord_m", [](S& s) -> double& { return s.planform.root_chord_m; }, Range::positive(), "m",
-           "root chord (15 in, a working value: docs/references.md)");
+           "root chord (15 in, a working value: docs/references.md)", steady);
     k.real("semispan_m", [](S& s) -> double& { return s.planform.semispan_m; }, Range::positive(), "m",
-           "semispan (9 in, a working value: docs/references.md)");
+           "semispan (9 in, a working value: docs/references.md)", steady);
     k.real("le_sweep_deg", [](S& s) -> double& { return s.planform.le_sweep_deg; }, Range::open(-89.0, 89.0), "deg",
-           "leading-edge sweep");
+           "leading-edge sweep", steady);
     k.real("te_sweep_deg", [](S& s) -> double& { return s.planform.te_sweep_deg; }, Range::open(-89.0, 89.0), "deg",
-           "trailing-edge sweep (negative: sweeps forward); the planform is checked as a whole (a positive tip chord)");
+           "trailing-edge sweep (negative: sweeps forward); the planform is checked as a whole (a positive tip chord)",
+           steady);
     k.integer("surface_points_chord", [](S& s) -> int& { return s.surface.n_chord; }, Range::closed(2, 10000), "-",
-              "wing-surface points from LE to TE (fluid surface = matched structural mesh)");
+              "wing-surface points from LE to TE (fluid surface = matched structural mesh)", steady);
     k.integer("surface_points_span", [](S& s) -> int& { return s.surface.n_span; }, Range::closed(2, 10000), "-",
-              "wing-surface points from root to tip");
+              "wing-surface points from root to tip", steady);
     k.real("chord_clustering", [](S& s) -> double& { return s.surface.chord_clustering; }, Range::closed(0.0, 1.0), "-",
-           "0 uniform, 1 full cosine clustering at LE and TE");
+           "0 uniform, 1 full cosine clustering at LE and TE", steady);
     k.real("span_clustering", [](S& s) -> double& { return s.surface.span_clustering; }, Range::closed(0.0, 1.0), "-",
-           "0 uniform, 1 full sine clustering toward the tip");
+           "0 uniform, 1 full sine clustering toward the tip", steady);
     // The compressible scheme has no low-Mach preconditioning: below M = 0.05 the acoustic speed is
     // over 20 times the flow speed, and such solvers lose accuracy as M -> 0 (Volpe 1993; Guillard &
     // Viozat 1999), so a smaller Mach number is refused rather than run.
     k.real("mach", &S::mach, Range{0.05, 10.0, false, true}, "-",
            "free-stream Mach number (the scheme has no low-Mach preconditioning: below 0.05 the acoustic speed is "
-           "over 20 times the flow speed)");
+           "over 20 times the flow speed)",
+           steady);
     // A perfect gas with constant gamma: from near absolute zero to well above where air
     // dissociates; the bounds only keep the speed of sound finite and nonzero.
     k.real("static_temperature_k", &S::static_temperature_k, Range::closed(1.0, 1e4), "K",
            "free-stream static temperature");
-    k.real("alpha_deg", &S::alpha_deg, Range::closed(-30.0, 30.0), "deg", "angle of attack");
-    k.real("gamma", &S::gamma, Range::open(1.0, 2.0), "-", "ratio of specific heats");
+    k.real("alpha_deg", &S::alpha_deg, Range::closed(-30.0, 30.0), "deg", "angle of attack", steady);
+    k.real("gamma", &S::gamma, Range::open(1.0, 2.0), "-", "ratio of specific heats", steady);
     k.real("gas_constant", &S::gas_constant, Range::positive(), "J/(kg K)", "specific gas constant");
     k.custom({"dynamic_pressure_pa", "number", "", "> 0", "Pa",
               "free-stream dynamic pressure q; give this or `dynamic_pressure_psi`, not both"},

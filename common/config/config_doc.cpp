@@ -15,12 +15,19 @@ std::string end_marker(const std::string& section) { return "<!-- end of the gen
 }  // namespace
 
 std::string markdown_table(const std::vector<KeyDoc>& keys) {
-  std::string t = "| key | type | default | range | restart | meaning |\n|---|---|---|---|---|---|\n";
+  // The steady-flow column only where a key of the section defines the steady flow ([case], [fluid]).
+  bool steady_column = false;
+  for (const KeyDoc& k : keys) steady_column = steady_column || k.steady_flow == SteadyFlow::defines;
+  std::string t = steady_column ? "| key | type | default | range | restart | steady flow | meaning |\n"
+                                  "|---|---|---|---|---|---|---|\n"
+                                : "| key | type | default | range | restart | meaning |\n|---|---|---|---|---|---|\n";
   for (const KeyDoc& k : keys) {
     std::string meaning = k.doc;
     if (!k.unit.empty()) meaning += " [" + k.unit + "]";
     t += "| `" + k.name + "` | " + k.type + " | " + k.default_text + " | " + k.range_text + " | " +
-         (k.restart == Restart::may_change ? "may change" : "fixed") + " | " + meaning + " |\n";
+         (k.restart == Restart::may_change ? "may change" : "fixed") + " | ";
+    if (steady_column) t += std::string(k.steady_flow == SteadyFlow::defines ? "yes" : "no") + " | ";
+    t += meaning + " |\n";
   }
   return t;
 }

@@ -14,7 +14,8 @@
 
 namespace aero::config {
 
-/// The Markdown table of `keys`: key, type, default, range, restart, meaning [unit].
+/// The Markdown table of `keys`: key, type, default, range, restart, [steady flow,] meaning [unit]
+/// (the steady-flow column where a key of the section enters that hash).
 std::string markdown_table(const std::vector<KeyDoc>& keys);
 
 /// `doc` with every generated table rewritten from `sections` (config::declared_sections());

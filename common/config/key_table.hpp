@@ -7,8 +7,11 @@
 //   - the section's table in docs/configuration.md (KeyTable::docs; build/bin/config_doc writes
 //     it, ctest ConfigurationDocIsGenerated fails when the file is stale),
 //   - the restart hash (CaseConfig::restart_hash: every key enters it unless declared
-//     Restart::may_change, config/restart_hash.hpp).
+//     Restart::may_change),
+//   - the fluid's steady-flow hash (config::steady_flow_hash: only the keys declared
+//     SteadyFlow::defines enter it).
 // Rules between keys (max >= min, ...) stay code after read(), and name the key they check.
+#include <cstdint>
 #include <functional>
 #include <type_traits>
 #include <utility>
@@ -24,15 +27,33 @@ namespace aero::config {
 /// transport settings, nothing the state at a checkpoint depends on) may differ.
 enum class Restart { fixed, may_change };
 
+/// Whether a key enters the steady-flow hash (config::steady_flow_hash), which a steady-start file
+/// (the fluid's steady_flow.bin) carries: `defines` the keys the non-dimensional steady flow
+/// depends on (geometry, grid, Mach, alpha, gamma, the spatial scheme, the steady iteration);
+/// `independent` the others (the dimensional free stream, the unsteady scheme, outputs, the
+/// structure, the coupler).
+enum class SteadyFlow { independent, defines };
+
+/// The hash rules of a key: a Restart, a SteadyFlow, or both ({Restart::may_change, steady}).
+struct Hashes {
+  Restart restart = Restart::fixed;
+  SteadyFlow steady_flow = SteadyFlow::independent;
+  Hashes() = default;
+  Hashes(Restart r) : restart(r) {}        // NOLINT: a rule converts implicitly
+  Hashes(SteadyFlow s) : steady_flow(s) {}  // NOLINT: a rule converts implicitly
+  Hashes(Restart r, SteadyFlow s) : restart(r), steady_flow(s) {}
+};
+
 /// One key as documented: what docs/configuration.md shows and the restart-hash rule reads.
 struct KeyDoc {
   std::string name;
-  std::string type;     ///< number | integer | boolean | string
+  std::string type;     ///< number | integer | boolean | string | number[2] | integer[3]
   std::string default_text;
   std::string range_text;  ///< "[0, 1e8]", "> 0", "`a`, `b`", "" (none)
   std::string unit;     ///< "s", "m", "-", "steps", "" (none: booleans, choices, paths)
   std::string doc;
   Restart restart = Restart::fixed;
+  SteadyFlow steady_flow = SteadyFlow::independent;
 };
 
 /// A number as the docs write it: 6 significant digits, exponents without padding (1e-4, 1e8).
@@ -49,16 +70,16 @@ class KeyTable {
 
   template <class F>
   KeyTable& real(const char* name, F field, Range range, const char* unit, const char* doc,
-                 Restart restart = Restart::fixed, const char* range_text = nullptr) {
-    add({name, "number", "", range_text ? range_text : doc_range(range), unit, doc, restart},
+                 Hashes hashes = {}, const char* range_text = nullptr) {
+    add({name, "number", "", range_text ? range_text : doc_range(range), unit, doc, hashes.restart, hashes.steady_flow},
         [=](S& s) { return doc_number(std::invoke(field, s)); },
         [=](SectionReader& r, S& s) { std::invoke(field, s) = r.get_double(name, std::invoke(field, s), range); });
     return *this;
   }
   template <class F>
   KeyTable& integer(const char* name, F field, Range range, const char* unit, const char* doc,
-                    Restart restart = Restart::fixed, const char* range_text = nullptr) {
-    add({name, "integer", "", range_text ? range_text : doc_range(range), unit, doc, restart},
+                    Hashes hashes = {}, const char* range_text = nullptr) {
+    add({name, "integer", "", range_text ? range_text : doc_range(range), unit, doc, hashes.restart, hashes.steady_flow},
         [=](S& s) { return std::to_string(std::invoke(field, s)); },
         [=](SectionReader& r, S& s) {
           auto& v = std::invoke(field, s);
@@ -66,25 +87,43 @@ class KeyTable {
         });
     return *this;
   }
+  /// A fixed-length array of integers (`std::array<int, N>`), each in `range`.
   template <class F>
-  KeyTable& boolean(const char* name, F field, const char* doc, Restart restart = Restart::fixed) {
-    add({name, "boolean", "", "", "", doc, restart},
+  KeyTable& integers(const char* name, F field, Range range, const char* unit, const char* doc, Hashes hashes = {}) {
+    S probe{};
+    const std::size_t n = std::invoke(field, probe).size();
+    add({name, "integer[" + std::to_string(n) + "]", "", doc_range(range), unit, doc, hashes.restart, hashes.steady_flow},
+        [=](S& s) {
+          std::string t = "[";
+          for (const int v : std::invoke(field, s)) t += (t.size() > 1 ? ", " : "") + std::to_string(v);
+          return t + "]";
+        },
+        [=](SectionReader& r, S& s) {
+          auto& a = std::invoke(field, s);
+          const auto v = r.get_int_array(name, std::vector<std::int64_t>(a.begin(), a.end()), range, a.size());
+          for (std::size_t i = 0; i < a.size(); ++i) a[i] = static_cast<int>(v[i]);
+        });
+    return *this;
+  }
+  template <class F>
+  KeyTable& boolean(const char* name, F field, const char* doc, Hashes hashes = {}) {
+    add({name, "boolean", "", "", "", doc, hashes.restart, hashes.steady_flow},
         [=](S& s) { return std::string(std::invoke(field, s) ? "true" : "false"); },
         [=](SectionReader& r, S& s) { std::invoke(field, s) = r.get_bool(name, std::invoke(field, s)); });
     return *this;
   }
   template <class F>
   KeyTable& choice(const char* name, F field, std::vector<std::string> choices, const char* doc,
-                   Restart restart = Restart::fixed) {
+                   Hashes hashes = {}) {
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "`" : ", `") + c + "`";
-    add({name, "string", "", list, "", doc, restart}, [=](S& s) { return "`\"" + std::invoke(field, s) + "\"`"; },
+    add({name, "string", "", list, "", doc, hashes.restart, hashes.steady_flow}, [=](S& s) { return "`\"" + std::invoke(field, s) + "\"`"; },
         [=](SectionReader& r, S& s) { std::invoke(field, s) = r.get_choice(name, std::invoke(field, s), choices); });
     return *this;
   }
   template <class F>
-  KeyTable& string(const char* name, F field, const char* doc, Restart restart = Restart::fixed) {
-    add({name, "string", "", "", "", doc, restart}, [=](S& s) { return "`\"" + std::invoke(field, s) + "\"`"; },
+  KeyTable& string(const char* name, F field, const char* doc, Hashes hashes = {}) {
+    add({name, "string", "", "", "", doc, hashes.restart, hashes.steady_flow}, [=](S& s) { return "`\"" + std::invoke(field, s) + "\"`"; },
         [=](SectionReader& r, S& s) { std::invoke(field, s) = r.get_string(name, std::invoke(field, s)); });
     return *this;
   }

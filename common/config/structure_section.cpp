@@ -2,43 +2,102 @@
 
 namespace aero::config {
 
+namespace {
+
+// Rayleigh damping from two damping ratios at two frequencies: both arrays or neither.
+void read_damping_ratios(SectionReader& r, StructureSection& s) {
+  if (!r.has("damping_ratios") && !r.has("damping_frequencies_hz")) return;
+  if (!r.has("damping_ratios") || !r.has("damping_frequencies_hz"))
+    throw ConfigError(r.where("damping_ratios") +
+                      ": give both damping_ratios = [zeta1, zeta2] and damping_frequencies_hz = [f1, f2], or neither");
+  s.damping_ratios = r.get_double_array("damping_ratios", {}, Range::closed(0.0, 1.0), 2);
+  s.damping_frequencies_hz = r.get_double_array("damping_frequencies_hz", {}, Range::positive(), 2);
+  if (s.damping_frequencies_hz[0] == s.damping_frequencies_hz[1])
+    throw ConfigError(r.where("damping_frequencies_hz") + ": give two different frequencies [Hz]");
+}
+
+}  // namespace
+
+const KeyTable<StructureSection>& structure_keys() {
+  using S = StructureSection;
+  static const KeyTable<S> t = [] {
+    KeyTable<S> k("structure");
+    // --- model, material, mesh
+    k.choice("model", &S::model, {"corotational", "von-karman", "linear"},
+             "structural model (docs/structure.md \"Models\"; `--model` overrides)");
+    k.real("youngs_modulus_pa", &S::youngs_modulus_pa, Range::positive(), "Pa", "Young's modulus E (30e6 lbf/in^2)");
+    k.real("poisson_ratio", &S::poisson_ratio, Range::open(-1.0, 0.5), "-", "Poisson's ratio nu");
+    k.real("thickness_m", &S::thickness_m, Range::positive(), "m", "plate thickness t (0.035 in)");
+    k.real("density_kg_m3", &S::density_kg_m3, Range::positive(), "kg/m^3", "density rho (0.283 lbm/in^3)");
+    k.real("drilling_stiffness_factor", &S::drilling_stiffness_factor, Range{0.0, 1.0, true, false}, "-",
+           "drilling penalty factor alpha in gamma = alpha G t of the Hughes-Brezzi term (small)");
+    k.choice("mass_matrix", &S::mass_matrix, {"consistent", "lumped"},
+             "`consistent` (with rotary inertia) or `lumped` (diagonal) mass matrix");
+    k.choice("mesh", &S::mesh, {"matched", "gmsh", "file"},
+             "structural mesh: `matched` (nodes = the [case] wing-surface points, index j n_chord + i, root j = 0 "
+             "clamped), `gmsh` (unstructured quads of about `mesh_target_elements` elements), `file` (`mesh_file`)");
+    // At most 100000 quads, 28 times the paper's 3600 (up to 12 Gmsh tries are made for a count;
+    // 10^6 ran for minutes).
+    k.integer("mesh_target_elements", &S::mesh_target_elements, Range::closed(4, 1e5), "-",
+              "`mesh = \"gmsh\"`: requested element count (the paper used 262 and 1260)");
+    k.string("mesh_file", &S::mesh_file,
+             "`mesh = \"file\"`: Gmsh MSH 4.1 ASCII file of quads in z = 0, root on y = 0; a relative path is taken "
+             "relative to the case file's folder");
+    // --- nonlinear solution
+    k.boolean("follower_load_stiffness", &S::follower_load_stiffness,
+              "follower pressure: include the (unsymmetric) load stiffness in the Newton tangent; the solves then use "
+              "UMFPACK instead of CHOLMOD");
+    k.real("newton_force_tolerance", &S::newton_force_tolerance, Range::positive(), "-",
+           "Newton: relative force-residual tolerance \\|r\\| / \\|f_ext\\|");
+    k.real("newton_energy_tolerance", &S::newton_energy_tolerance, Range::positive(), "-",
+           "Newton: relative energy-norm tolerance \\|dq.r\\| / \\|dq_0.r_0\\|");
+    k.integer("newton_max_iterations", &S::newton_max_iterations, Range::closed(1, 1000), "-",
+              "Newton: iterations before the load step is cut (statics) or the time step fails (dynamics)");
+    k.boolean("newton_reuse_factorization", &S::newton_reuse_factorization,
+              "modified Newton: keep the factored tangent across iterations, subiterations and steps, refresh it when "
+              "the residual falls too slowly (docs/structure.md \"Modified Newton\"); false: full Newton, a "
+              "factorization every iteration");
+    k.real("newton_refresh_ratio", &S::newton_refresh_ratio, Range::open(0.0, 1.0), "-",
+           "modified Newton: refresh the tangent when, from the second increment of a solve on, an increment leaves "
+           "\\|r\\| above this fraction of the \\|r\\| before it (force test not yet met)");
+    k.boolean("subiteration_warm_start", &S::subiteration_warm_start,
+              "coupled mode: start Newton in each global subiteration after the first of a step from the previous "
+              "subiteration's answer; false: from the committed state (with full Newton, identical loads then give "
+              "bitwise identical answers)");
+    k.real("static_load_increment", &S::static_load_increment, Range{0.0, 1.0, true, false}, "-",
+           "statics: largest load-factor increment of a load step, as a fraction of the largest load (halved on "
+           "failure)");
+    // --- dynamics
+    k.real("rayleigh_alpha_per_s", &S::rayleigh_alpha_per_s, Range::closed(0.0, 1e9), "1/s",
+           "Rayleigh damping C = alpha M + beta K_0: alpha (used when `damping_ratios` is not given)");
+    k.real("rayleigh_beta_s", &S::rayleigh_beta_s, Range::closed(0.0, 1e9), "s",
+           "Rayleigh damping: beta (used when `damping_ratios` is not given)");
+    k.custom({"damping_ratios", "number[2]", "not given", "[0, 1] each", "-",
+              "two damping ratios zeta_1, zeta_2 at the two `damping_frequencies_hz`: alpha and beta from "
+              "zeta_i = alpha / (2 omega_i) + beta omega_i / 2 (instead of `rayleigh_*`); give both keys or neither"},
+             read_damping_ratios);
+    k.custom({"damping_frequencies_hz", "number[2]", "not given", "> 0 each, different", "Hz",
+              "the two frequencies of `damping_ratios`"},
+             [](SectionReader&, S&) {});  // read with damping_ratios
+    k.choice("initial_condition", &S::initial_condition, {"rest", "first_bending_mode"},
+             "`rest`, or `first_bending_mode`: a velocity in the shape of the lowest mode of the linear model, scaled "
+             "so that the largest nodal transverse velocity is `initial_velocity_m_s`");
+    k.real("initial_velocity_m_s", &S::initial_velocity_m_s, Range::closed(0.0, 1e6), "m/s",
+           "`first_bending_mode`: the largest nodal transverse velocity of the initial field");
+    // --- output
+    k.integer("vtk_interval", &S::vtk_interval, Range::closed(0, 1000000), "steps",
+              "coupled mode: write the deformed wing `RUN_DIR/structure_step_<n, 6 digits>.vtu` every this many "
+              "committed steps, collected in `RUN_DIR/wing.pvd`; 0: never",
+              Restart::may_change);
+    return k;
+  }();
+  return t;
+}
+
 StructureSection read_structure_section(SectionReader& r) {
   StructureSection s;
-  s.model = r.get_choice("model", s.model, {"corotational", "von-karman", "linear"});
-  s.youngs_modulus_pa = r.get_double("youngs_modulus_pa", s.youngs_modulus_pa, Range::positive());
-  s.poisson_ratio = r.get_double("poisson_ratio", s.poisson_ratio, Range::open(-1.0, 0.5));
-  s.thickness_m = r.get_double("thickness_m", s.thickness_m, Range::positive());
-  s.density_kg_m3 = r.get_double("density_kg_m3", s.density_kg_m3, Range::positive());
-  s.drilling_stiffness_factor =
-      r.get_double("drilling_stiffness_factor", s.drilling_stiffness_factor, Range{0.0, 1.0, true, false});
-  s.mass_matrix = r.get_choice("mass_matrix", s.mass_matrix, {"consistent", "lumped"});
-  s.mesh = r.get_choice("mesh", s.mesh, {"matched", "gmsh", "file"});
-  // At most 100000 quads, 28 times the paper's 3600 (up to 12 Gmsh tries are made for a count;
-  // 10^6 ran for minutes).
-  s.mesh_target_elements = static_cast<int>(r.get_int("mesh_target_elements", s.mesh_target_elements, Range::closed(4, 1e5)));
-  s.mesh_file = r.get_string("mesh_file", s.mesh_file);
-  s.follower_load_stiffness = r.get_bool("follower_load_stiffness", s.follower_load_stiffness);
-  s.newton_force_tolerance = r.get_double("newton_force_tolerance", s.newton_force_tolerance, Range::positive());
-  s.newton_energy_tolerance = r.get_double("newton_energy_tolerance", s.newton_energy_tolerance, Range::positive());
-  s.newton_max_iterations = static_cast<int>(r.get_int("newton_max_iterations", s.newton_max_iterations, Range::closed(1, 1000)));
-  s.newton_reuse_factorization = r.get_bool("newton_reuse_factorization", s.newton_reuse_factorization);
-  s.newton_refresh_ratio = r.get_double("newton_refresh_ratio", s.newton_refresh_ratio, Range::open(0.0, 1.0));
-  s.subiteration_warm_start = r.get_bool("subiteration_warm_start", s.subiteration_warm_start);
-  s.static_load_increment = r.get_double("static_load_increment", s.static_load_increment, Range{0.0, 1.0, true, false});
-  s.rayleigh_alpha_per_s = r.get_double("rayleigh_alpha_per_s", s.rayleigh_alpha_per_s, Range::closed(0.0, 1e9));
-  s.rayleigh_beta_s = r.get_double("rayleigh_beta_s", s.rayleigh_beta_s, Range::closed(0.0, 1e9));
-  if (r.has("damping_ratios") || r.has("damping_frequencies_hz")) {
-    if (!r.has("damping_ratios") || !r.has("damping_frequencies_hz"))
-      throw ConfigError(r.where("damping_ratios") +
-                        ": give both damping_ratios = [zeta1, zeta2] and damping_frequencies_hz = [f1, f2], or neither");
-    s.damping_ratios = r.get_double_array("damping_ratios", {}, Range::closed(0.0, 1.0), 2);
-    s.damping_frequencies_hz = r.get_double_array("damping_frequencies_hz", {}, Range::positive(), 2);
-    if (s.damping_frequencies_hz[0] == s.damping_frequencies_hz[1])
-      throw ConfigError(r.where("damping_frequencies_hz") + ": give two different frequencies [Hz]");
-  }
-  s.initial_condition = r.get_choice("initial_condition", s.initial_condition, {"rest", "first_bending_mode"});
-  s.initial_velocity_m_s = r.get_double("initial_velocity_m_s", s.initial_velocity_m_s, Range::closed(0.0, 1e6));
-  s.vtk_interval = static_cast<int>(r.get_int("vtk_interval", s.vtk_interval, Range::closed(0, 1000000)));
+  structure_keys().read(r, s);
+  // Rules between keys.
   if (s.mesh == "file" && s.mesh_file.empty())
     throw ConfigError(r.where("mesh_file") + ": mesh = \"file\" needs mesh_file = \"PATH.msh\" (a Gmsh MSH 4.1 ASCII file)");
   return s;
