@@ -25,23 +25,56 @@ NewtonReport NewtonSolver::solve(ShellState& s, const Residual& residual, Eigen:
 
 NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eigen::VectorXd* accumulated) {
   NewtonReport rep;
-  Eigen::VectorXd r(model_.n_free()), dq;
+  Eigen::VectorXd& r = r_;
+  Eigen::VectorXd& dq = dq_;
+  r.resize(model_.n_free());
   double e0 = 0.0, e_last = 0.0, rn_prev = std::numeric_limits<double>::infinity();
   const bool reuse = opt_.reuse_factorization;
-  for (int it = 0;; ++it) {
-    // Full Newton, or no factorization kept: the tangent is assembled with the residual.
-    bool refresh = !reuse || !factor_.held();
-    auto t0 = Clock::now();
-    NewtonSolver::Scale sc = residual(s, r, refresh ? &K_ : nullptr);
+  NewtonSolver::Scale sc;
+  // One residual evaluation at `at` (with the tangent into K_ when asked). The starting point is
+  // the caller's: an element failure there propagates. A trial iterate that an element cannot
+  // evaluate (a deformational rotation beyond 90 degrees) or whose residual is not finite is
+  // reported through `invalid` instead, for the safeguard below.
+  const auto evaluate = [&](const ShellState& at, bool with_tangent, bool trial, std::string& invalid) {
+    const auto t0 = Clock::now();
+    invalid.clear();
+    try {
+      sc = residual(at, r, with_tangent ? &K_ : nullptr);
+    } catch (const std::runtime_error& e) {
+      if (!trial) throw;
+      invalid = e.what();
+    }
     rep.assembly_s += seconds_since(t0);
+    const double rn = invalid.empty() ? r.norm() : std::numeric_limits<double>::infinity();
+    if (invalid.empty() && !std::isfinite(rn)) invalid = "the residual is not finite (NaN or Inf)";
+    return rn;
+  };
+  const auto factorize = [&]() {
+    const auto t0 = Clock::now();
+    ++rep.factorizations;
+    const bool ok = factor_.factorize(K_, opt_.tangent == TangentKind::symmetric);
+    rep.factorization_s += seconds_since(t0);
+    return ok;
+  };
+  const auto newton_increment = [&]() {
+    const auto t0 = Clock::now();
+    factor_.solve(r, dq);
+    dq = -dq;
+    rep.solve_s += seconds_since(t0);
+  };
+
+  std::string invalid;
+  bool full_newton = false;  // modified Newton gave up on its kept tangent in this solve (safeguard)
+  bool refresh = !reuse || !factor_.held();  // K_ holds the tangent at s (to be factored)
+  double rn = evaluate(s, refresh, false, invalid);
+  for (int it = 0;; ++it) {
     const double floor = opt_.roundoff_factor * std::numeric_limits<double>::epsilon() * sc.magnitude;
     const double scale = opt_.force_tol * sc.external + floor;
-    const double rn = r.norm();
     rep.iterations = it;
     rep.residual_n = rn;
     rep.force_scale = sc.external;
-    if (!std::isfinite(rn)) {
-      rep.failure = "the residual is not finite (NaN or Inf)";
+    if (!invalid.empty()) {
+      rep.failure = invalid;
       return rep;
     }
     const bool force_ok = rn <= scale;
@@ -86,33 +119,81 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     // BM_CoupledStructureStep).
     if (!refresh && it >= 2 && !force_ok && rn > opt_.refresh_ratio * rn_prev) {
       refresh = true;
-      t0 = Clock::now();
-      sc = residual(s, r, &K_);  // the same residual, now with its tangent
-      rep.assembly_s += seconds_since(t0);
+      rn = evaluate(s, true, false, invalid);  // the same residual, now with its tangent
     }
-    rn_prev = rn;
-    if (refresh) {
-      t0 = Clock::now();
-      ++rep.factorizations;
-      const bool ok = factor_.factorize(K_, opt_.tangent == TangentKind::symmetric);
-      rep.factorization_s += seconds_since(t0);
-      if (!ok) {
-        rep.failure = "UMFPACK factorization of the tangent failed (singular?)";
+    if (refresh && !factorize()) {
+      rep.failure = "UMFPACK factorization of the tangent failed (singular?)";
+      return rep;
+    }
+    newton_increment();
+    double dq_r = std::abs(dq.dot(r));
+
+    // The safeguard (a backtracking line search on |r|; Crisfield 1991, Sec. 9.5; Dennis &
+    // Schnabel, "Numerical Methods for Unconstrained Optimization and Nonlinear Equations", 1983,
+    // Sec. 6.3): a trial iterate that the elements cannot evaluate, or, from a kept tangent, one
+    // that raises |r| above backtrack_ratio times the |r| before it, is taken back. A kept tangent is then re-formed at the iterate before it
+    // and the full Newton increment taken from there; an increment of a fresh tangent is halved,
+    // at most max_backtracks times. After a kept tangent's increment is taken back, and after a
+    // first increment that raised |r| above backtrack_ratio times its value, the rest of the
+    // solve is full Newton: a step this nonlinear is past what a kept tangent can do (at
+    // 5.46 psi a kept tangent's next increment, accepted at a contraction of 0.92, left an iterate
+    // with an indefinite tangent). Far from the answer, the linearised increment of a large
+    // rotation step can carry an element beyond the range of its co-rotational frame (and a
+    // stale tangent's increment can diverge outright: the 5.46 psi wing, docs/structure.md).
+    bool from_kept = !refresh;
+    double fraction = 1.0;
+    for (;;) {
+      trial_ = s;
+      model_.apply_increment(trial_, fraction == 1.0 ? dq : (fraction * dq).eval());
+      if (accumulated) {
+        accumulated_before_ = *accumulated;
+        *accumulated += fraction * dq;
+      }
+      const bool next_tangent = !reuse || full_newton;  // full Newton assembles the tangent with every residual
+      const double rn_trial = evaluate(trial_, next_tangent, true, invalid);
+      const bool diverging = invalid.empty() && from_kept && rn_trial > opt_.backtrack_ratio * rn;
+      if (invalid.empty() && !diverging) {
+        // A fresh tangent's first increment of a solve that raises |r| this much is accepted
+        // (full Newton's does, in a strongly nonlinear step: the linearised step from the
+        // predictor stretches the membrane), but a kept tangent would not get far from there
+        // (5.46 psi: the next increment accepted at a contraction of 1.27, then an indefinite
+        // tangent), so the rest of the solve is full Newton.
+        if (it == 0 && rn_trial > opt_.backtrack_ratio * rn) full_newton = true;
+        std::swap(s, trial_);
+        rn_prev = rn;
+        rn = rn_trial;
+        break;
+      }
+      if (accumulated) *accumulated = accumulated_before_;
+      if (rep.backtracks == opt_.max_backtracks) {
+        std::ostringstream o;
+        o << (invalid.empty() ? "the residual grows" : invalid) << " (after " << rep.backtracks
+          << " backtracking steps of iteration " << it + 1 << ")";
+        rep.failure = o.str();
         return rep;
       }
+      ++rep.backtracks;
+      if (from_kept) {
+        rn = evaluate(s, true, false, invalid);  // re-form the tangent where the iterate was good
+        if (!factorize()) {
+          rep.failure = "UMFPACK factorization of the tangent failed (singular?)";
+          return rep;
+        }
+        newton_increment();
+        dq_r = std::abs(dq.dot(r));
+        from_kept = false;
+        full_newton = true;
+        continue;
+      }
+      fraction *= 0.5;
     }
-    t0 = Clock::now();
-    factor_.solve(r, dq);
-    dq = -dq;
-    rep.solve_s += seconds_since(t0);
-    const double e = std::abs(dq.dot(r));
+    const double e = fraction * dq_r;
     if (it == 0) {
       e0 = e;
       e_scale_ = std::max(e_scale_, e);
     }
     e_last = e;
-    model_.apply_increment(s, dq);
-    if (accumulated) *accumulated += dq;
+    refresh = !reuse || full_newton;
   }
 }
 

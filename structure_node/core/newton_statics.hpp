@@ -24,6 +24,13 @@
 // floor is accepted); the converged state then differs from full Newton's by no more than the
 // tolerances allow. The result depends on which factorization the solve
 // started from (drop_factorization() makes a solve start afresh).
+//
+// Safeguard (both variants; a backtracking line search on |r|, Crisfield 1991, Sec. 9.5): a trial
+// iterate that an element cannot evaluate (a co-rotational deformational rotation beyond 90
+// degrees) or whose residual is not finite is taken back and the increment halved (at most
+// max_backtracks times); a kept tangent whose increment raises |r| above backtrack_ratio times
+// the |r| before it is re-formed at the iterate before the increment. After that, or after a
+// solve's first increment raised |r| that much, the rest of the solve is full Newton.
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -50,6 +57,14 @@ struct NewtonOptions {
   /// StructuralStepper: start each subiteration after the first of a time step from the answer
   /// of the one before (else every subiteration starts from the committed state).
   bool warm_start = false;
+  /// Safeguard (newton_statics.cpp): at most this many times an iteration's trial iterate is
+  /// taken back (a kept tangent re-formed, a fresh tangent's increment halved) [-].
+  int max_backtracks = 6;
+  /// Safeguard: a kept tangent's trial iterate with |r| above this multiple of the |r| before it
+  /// is taken back and the tangent re-formed there [-], > 1. Measured: at most 1.76 on the
+  /// coarse wing's 2 psi steps (ModifiedNewton.CoupledWingSteps...), which converge anyway; 7.2 to
+  /// 7.8 in the first increments of the 5.46 psi steps at 20 mm, which then diverged.
+  double backtrack_ratio = 2.0;
 };
 
 struct NewtonReport {
@@ -60,6 +75,9 @@ struct NewtonReport {
   /// Converged by stagnation at round-off: energy norm below its tolerance, |r| no longer
   /// decreasing and within 10 times the force tolerance (newton_statics.cpp).
   bool stagnated = false;
+  /// Trial iterates taken back by the safeguard (invalid element state, or |r| raised by a kept
+  /// tangent's increment) [-].
+  int backtracks = 0;
   std::string failure;       ///< why it did not converge
   // Where the solve's wall time went (steady clock) and how often the tangent was factored.
   int factorizations = 0;        ///< numeric factorizations of the tangent [-]
@@ -103,6 +121,9 @@ class NewtonSolver {
 
   TangentFactorization factor_;
   double e_scale_ = 0.0;  // largest first-iteration energy norm so far [J]
+  // Work space of iterate(), kept between solves (no allocation per iteration).
+  Eigen::VectorXd r_, dq_, accumulated_before_;
+  ShellState trial_;
 };
 
 /// Reference load: f_ext(lambda, s) = lambda (nodal + pressure(p_ref, s)).

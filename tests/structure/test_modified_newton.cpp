@@ -157,32 +157,32 @@ TEST(ModifiedNewton, RestartFromACheckpointRepeatsTheUninterruptedRunBitwise) {
     EXPECT_TRUE(tail_a[i] == tail_b[i]) << "step " << 7 + i << ": max |diff| " << (tail_a[i] - tail_b[i]).cwiseAbs().maxCoeff();
 }
 
-TEST(ModifiedNewton, RefreshReformsAStaleTangentAndFindsFullNewtonsAnswer) {
-  // A hardening spring field on a small plate: r(q) = K0 q + beta q^3 (component-wise) - lambda f,
-  // tangent K0 + 3 beta diag(q^2). Solved at lambda = 1, then at lambda = 4 from that solution:
-  // the tangent kept from lambda = 1 is too soft for lambda = 4, modified Newton's contraction
-  // falls below the refresh ratio and the tangent is re-formed; the answer is full Newton's to
-  // within the tolerance.
-  ShellMesh mesh = rectangle_mesh(0.3, 0.2, 6, 4);
-  for (int j = 0; j <= 4; ++j) mesh.clamped_nodes.push_back(j * 7);
-  const LinearShellModel base = LinearShellModel::clamped(mesh, ShellMaterial{2.07e11, 0.25, 8.89e-4, 7833.0}, {});
-  const NonlinearShellModel model(base, ModelKind::linear);
-  SparseMatrix K0 = base.make_matrix();
-  base.assemble_stiffness(K0);
-  const int n = model.n_free();
-  const Eigen::VectorXd f = base.pressure_load(1000.0);
-  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(n);
-  {
-    // beta so that the cubic term is comparable with the linear one at the lambda = 1 deflection.
+namespace {
+
+// A hardening spring field on a small clamped plate: r(q) = K0 q + beta q^3 (component-wise) -
+// lambda f, tangent K0 + 3 beta diag(q^2), f the load of a 1000 Pa pressure; beta scaled so that
+// the cubic term is `cubic` times the linear one at the linear deflection of lambda = 1. An
+// iterate with some |q_i| above q_limit cannot be evaluated (it throws, as a co-rotational element
+// beyond 90 degrees does).
+struct HardeningSprings {
+  explicit HardeningSprings(double cubic) : base(plate()), model(base, ModelKind::linear), K0(base.make_matrix()) {
+    base.assemble_stiffness(K0);
+    n = model.n_free();
+    f = base.pressure_load(1000.0);
     SpdSolver lin;
     lin.analyze(K0);
     lin.factorize(K0);
-    q0 = lin.solve(f);
+    q_linear = lin.solve(f);
+    const double qmax = q_linear.cwiseAbs().maxCoeff();
+    beta = cubic * (K0 * q_linear).cwiseAbs().maxCoeff() / (qmax * qmax * qmax);
   }
-  const double qmax = q0.cwiseAbs().maxCoeff();
-  const double beta = 1.0 * (K0 * q0).cwiseAbs().maxCoeff() / (qmax * qmax * qmax);
-  double lambda = 1.0;
-  const auto residual = [&](const Eigen::VectorXd& q, Eigen::VectorXd& r, SparseMatrix* K) {
+  static LinearShellModel plate() {
+    ShellMesh mesh = rectangle_mesh(0.3, 0.2, 6, 4);
+    for (int j = 0; j <= 4; ++j) mesh.clamped_nodes.push_back(j * 7);
+    return LinearShellModel::clamped(mesh, ShellMaterial{2.07e11, 0.25, 8.89e-4, 7833.0}, {});
+  }
+  NewtonSolver::Scale residual(const Eigen::VectorXd& q, Eigen::VectorXd& r, SparseMatrix* K) const {
+    if (q.cwiseAbs().maxCoeff() > q_limit) throw std::runtime_error("spring field: an iterate beyond its range");
     r = K0 * q + beta * q.array().cube().matrix() - lambda * f;
     if (K) {
       *K = K0;
@@ -190,30 +190,59 @@ TEST(ModifiedNewton, RefreshReformsAStaleTangentAndFindsFullNewtonsAnswer) {
     }
     // Round-off scale of r: the sum of the magnitudes of its terms.
     return NewtonSolver::Scale{lambda * f.norm(), (K0 * q).cwiseAbs().sum() + beta * q.array().cube().abs().sum()};
-  };
+  }
   struct Result {
     Eigen::VectorXd q;
     NewtonReport rep;
   };
-  const auto solve_at = [&](NewtonSolver& solver, Eigen::VectorXd& q, double lam) {
+  /// Solves at load factor `lam` from q (updated).
+  Result solve_at(NewtonSolver& solver, Eigen::VectorXd& q, double lam) {
     lambda = lam;
     ShellState s = model.initial_state();
     const NewtonReport rep = solver.solve(
         s, [&](const ShellState&, Eigen::VectorXd& r, SparseMatrix* K) { return residual(q, r, K); }, &q);
     return Result{q, rep};
-  };
+  }
+  /// The force tolerance at q: tau = 1e-8 |lambda f| + 1e3 eps sum|terms|, and the bound
+  /// 2 tau / lambda_min(K_t) on the distance of two answers that meet it.
+  std::pair<double, double> tolerance_at(const Eigen::VectorXd& q) const {
+    Eigen::VectorXd r;
+    SparseMatrix Kt = K0;
+    const NewtonSolver::Scale sc = residual(q, r, &Kt);
+    const double tau = 1e-8 * sc.external + 1e3 * std::numeric_limits<double>::epsilon() * sc.magnitude;
+    const double lambda_min = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(Kt)).eigenvalues().minCoeff();
+    return {tau, 2.0 * tau / lambda_min};
+  }
+
+  LinearShellModel base;
+  NonlinearShellModel model;
+  SparseMatrix K0;
+  int n = 0;
+  Eigen::VectorXd f, q_linear;
+  double beta = 0.0, lambda = 1.0;
+  double q_limit = std::numeric_limits<double>::infinity();
+};
+
+}  // namespace
+
+TEST(ModifiedNewton, RefreshReformsAStaleTangentAndFindsFullNewtonsAnswer) {
+  // The hardening springs (cubic term equal to the linear one at lambda = 1), solved at lambda =
+  // 1, then at lambda = 4 from that solution: the tangent kept from lambda = 1 is too soft for
+  // lambda = 4, modified Newton's contraction falls below the refresh ratio and the tangent is
+  // re-formed; the answer is full Newton's to within the tolerance.
+  HardeningSprings p(1.0);
   NewtonOptions o;
-  NewtonSolver full(model, o);
+  NewtonSolver full(p.model, o);
   o.reuse_factorization = true;
-  NewtonSolver modified(model, o);
-  o.refresh_ratio = 0.999999;  // refresh only when |r| grows
+  NewtonSolver modified(p.model, o);
+  o.refresh_ratio = 0.999999;  // the ratio rule refreshes only when |r| grows (the safeguard once)
   o.max_iterations = 200;
-  NewtonSolver never(model, o);
-  Eigen::VectorXd qf = Eigen::VectorXd::Zero(n), qm = qf, qn = qf;
-  solve_at(full, qf, 1.0);
-  solve_at(modified, qm, 1.0);
-  solve_at(never, qn, 1.0);
-  const Result rf = solve_at(full, qf, 4.0), rm = solve_at(modified, qm, 4.0), rn = solve_at(never, qn, 4.0);
+  NewtonSolver never(p.model, o);
+  Eigen::VectorXd qf = Eigen::VectorXd::Zero(p.n), qm = qf, qn = qf;
+  p.solve_at(full, qf, 1.0);
+  p.solve_at(modified, qm, 1.0);
+  p.solve_at(never, qn, 1.0);
+  const auto rf = p.solve_at(full, qf, 4.0), rm = p.solve_at(modified, qm, 4.0), rn = p.solve_at(never, qn, 4.0);
   ASSERT_TRUE(rf.rep.converged && rm.rep.converged && rn.rep.converged) << rm.rep.failure << rn.rep.failure;
   std::printf("lambda 4 from lambda 1: full Newton %d iterations, %d factorizations; modified %d, %d; "
               "never refreshed %d, %d\n",
@@ -224,21 +253,82 @@ TEST(ModifiedNewton, RefreshReformsAStaleTangentAndFindsFullNewtonsAnswer) {
   // The ratio trades factorizations for iterations: near 1 only a growing residual refreshes.
   EXPECT_LT(rn.rep.factorizations, rm.rep.factorizations);
   EXPECT_GT(rn.rep.iterations, rm.rep.iterations);
-  // Converged to the same tolerance tau = 1e-8 |lambda f| + 1e3 eps sum|terms|: each answer's
-  // residual, evaluated afresh, meets it, and two answers with |r| <= tau differ by at most
-  // 2 tau / lambda_min(K_t).
+  // Converged to the same tolerance: each answer's residual, evaluated afresh, meets it, and two
+  // answers with |r| <= tau differ by at most 2 tau / lambda_min(K_t).
+  const auto [tau, bound] = p.tolerance_at(rf.q);
   Eigen::VectorXd r;
-  SparseMatrix Kt = K0;
-  const NewtonSolver::Scale sc = residual(rf.q, r, &Kt);
-  const double tau = 1e-8 * sc.external + 1e3 * std::numeric_limits<double>::epsilon() * sc.magnitude;
-  const double lambda_min = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(Eigen::MatrixXd(Kt)).eigenvalues().minCoeff();
-  for (const Result* x : {&rm, &rn}) {
-    residual(x->q, r, nullptr);
+  for (const HardeningSprings::Result* x : {&rm, &rn}) {
+    p.residual(x->q, r, nullptr);
     EXPECT_LE(r.norm(), tau);
-    EXPECT_LE((x->q - rf.q).norm(), 2.0 * tau / lambda_min);
+    EXPECT_LE((x->q - rf.q).norm(), bound);
     std::printf("|r| = %.3e N (tau %.3e), |q - q_full| = %.3e m (bound %.3e)\n", r.norm(), tau, (x->q - rf.q).norm(),
-                2.0 * tau / lambda_min);
+                bound);
   }
+}
+
+TEST(ModifiedNewton, SafeguardHalvesAnIncrementThatLeavesTheElementsRange) {
+  // Strongly hardening springs (cubic term 10 times the linear one at the linear deflection):
+  // full Newton's first increment from rest is the linear deflection q_lin, 4.7 times the
+  // answer's largest component. With the springs' range limited to 0.6 q_lin the first trial
+  // cannot be evaluated (as a co-rotational element beyond 90 degrees); the safeguard halves it
+  // and Newton goes on to the answer of the unlimited springs (within the tolerance bound).
+  HardeningSprings p(10.0);
+  NewtonOptions o;
+  NewtonSolver unlimited(p.model, o);
+  Eigen::VectorXd q_ref = Eigen::VectorXd::Zero(p.n);
+  const auto ref = p.solve_at(unlimited, q_ref, 1.0);
+  ASSERT_TRUE(ref.rep.converged) << ref.rep.failure;
+  const double qmax_lin = p.q_linear.cwiseAbs().maxCoeff(), qmax = q_ref.cwiseAbs().maxCoeff();
+  std::printf("largest |q|: linear %.4e m, answer %.4e m (ratio %.2f)\n", qmax_lin, qmax, qmax_lin / qmax);
+  ASSERT_GT(0.6 * qmax_lin, 1.2 * qmax) << "the range limit must lie between the answer and the first increment";
+  p.q_limit = 0.6 * qmax_lin;
+
+  NewtonOptions none = o;
+  none.max_backtracks = 0;
+  NewtonSolver without(p.model, none), with(p.model, o);
+  Eigen::VectorXd q0 = Eigen::VectorXd::Zero(p.n), q1 = q0;
+  const auto r0 = p.solve_at(without, q0, 1.0);
+  EXPECT_FALSE(r0.rep.converged);
+  EXPECT_NE(r0.rep.failure.find("beyond its range"), std::string::npos) << r0.rep.failure;
+  const auto r1 = p.solve_at(with, q1, 1.0);
+  ASSERT_TRUE(r1.rep.converged) << r1.rep.failure;
+  std::printf("with the safeguard: %d iterations, %d backtracks (reference %d iterations)\n", r1.rep.iterations,
+              r1.rep.backtracks, ref.rep.iterations);
+  EXPECT_GE(r1.rep.backtracks, 1);
+  EXPECT_LE((q1 - q_ref).norm(), p.tolerance_at(q_ref).second);
+}
+
+TEST(ModifiedNewton, SafeguardReformsAKeptTangentWhoseIncrementDiverges) {
+  // The strongly hardening springs solved at lambda = 0.05 (nearly linear: the kept tangent is
+  // about K0), then at lambda = 1 from there. The kept tangent's first increment is about the
+  // linear deflection, 4.7 times the answer, where the cubic term raises |r| to far above its
+  // starting value: the safeguard takes it back and re-forms the tangent at the starting point.
+  // Without it (backtrack_ratio infinite) modified Newton takes the overshoot; both end at full
+  // Newton's answer, the safeguarded solve (full Newton after the backtrack) with fewer
+  // iterations (measured: 9 iterations with 1 backtrack and 9 factorizations, against 35 and 11).
+  HardeningSprings p(10.0);
+  NewtonOptions o;
+  NewtonSolver full(p.model, o);
+  o.reuse_factorization = true;
+  NewtonSolver guarded(p.model, o);
+  NewtonOptions loose = o;
+  loose.backtrack_ratio = std::numeric_limits<double>::infinity();
+  loose.max_iterations = 200;
+  NewtonSolver unguarded(p.model, loose);
+  Eigen::VectorXd qf = Eigen::VectorXd::Zero(p.n), qg = qf, qu = qf;
+  p.solve_at(full, qf, 0.05);
+  p.solve_at(guarded, qg, 0.05);
+  p.solve_at(unguarded, qu, 0.05);
+  const auto rf = p.solve_at(full, qf, 1.0), rg = p.solve_at(guarded, qg, 1.0), ru = p.solve_at(unguarded, qu, 1.0);
+  ASSERT_TRUE(rf.rep.converged && rg.rep.converged) << rg.rep.failure;
+  std::printf("lambda 1 from lambda 0.05: full %d iterations; safeguarded %d iterations, %d backtracks, %d "
+              "factorizations; unguarded %s, %d iterations, %d factorizations\n",
+              rf.rep.iterations, rg.rep.iterations, rg.rep.backtracks, rg.rep.factorizations,
+              ru.rep.converged ? "converged" : "failed", ru.rep.iterations, ru.rep.factorizations);
+  EXPECT_GE(rg.rep.backtracks, 1);
+  EXPECT_EQ(ru.rep.backtracks, 0);
+  EXPECT_LE((qg - qf).norm(), p.tolerance_at(qf).second);
+  if (ru.rep.converged) EXPECT_LT(rg.rep.iterations, ru.rep.iterations);
 }
 
 TEST(ModifiedNewton, AWingAtRestUnderRoundOffLoadsStaysAtRest) {
