@@ -86,9 +86,12 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     // only taken when it meets the force test without the floor. The exception is a state at rest
     // to round-off: when the forces that drive the step (external and inertial, sc.external) are
     // themselves below the floor, as in the first steps of a run released from rest in a uniform
-    // flow, the energy norm is round-off that no iteration reduces, and a residual at the floor is
-    // all that can be had (full Newton accepts it too).
-    const bool at_rest = sc.external <= floor && rn <= floor;
+    // flow, the energy norm is round-off that no iteration reduces; a residual within the floor
+    // that has stopped falling (from the second increment on) is then all that can be had. (A
+    // small but real motion also has its forces below the floor here, 0.02 N against 0.01 N for
+    // 4 um of the integration tests' wing, but its residual still falls linearly: it is held to
+    // the energy test, CoupledRun.StructuralModelsAgreeAtSmallAmplitude.)
+    const bool at_rest = sc.external <= floor && rn <= floor && it >= 2 && rn >= 0.5 * rn_prev;
     const bool done = reuse ? force_ok && (energy_ok || at_rest || (it == 0 && rn <= opt_.force_tol * sc.external))
                             : force_ok && (it == 0 || energy_ok || rn <= floor);
     if (done) {
