@@ -46,6 +46,7 @@ packages=(
   clang libclang-rt-dev    # libFuzzer targets (tests/fuzz, scripts/fuzz.sh; -fsanitize=fuzzer)
   iproute2 procps          # two-host test (network namespaces), process control
   tcpdump                  # two-host test: the secure run's veth traffic carries no payload in clear
+  clang-format             # scripts/format.sh: the C++ style (.clang-format)
 )
 # Optional (--paraview): ParaView for the VTK output (flow.pvd, wing.pvd, structure_modes.vtu);
 # pvpython renders offscreen under the virtual X server (xvfb-run).
