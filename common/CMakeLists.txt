@@ -29,10 +29,13 @@ add_library(aero_common
   config/config_doc.cpp
   log/log.cpp
   timing/timing_record.cpp
+  cli/command_line.cpp
   cli/node_main.cpp
   vtk/pvd_collection.cpp)
 target_include_directories(aero_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aero_common PUBLIC aero_geometry aero_io tomlplusplus::tomlplusplus PRIVATE CLI11::CLI11)
+# CLI11 is public: the tools' mains (postprocess, run_summary) declare their options with it
+# (cli/command_line.hpp).
+target_link_libraries(aero_common PUBLIC aero_geometry aero_io tomlplusplus::tomlplusplus CLI11::CLI11)
 
 # config_doc: docs/configuration.md's key tables from the keys' declarations (config/config_doc.hpp).
 add_executable(config_doc config/config_doc_main.cpp)

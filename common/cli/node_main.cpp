@@ -1,12 +1,9 @@
 #include "cli/node_main.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <memory>
-#include <sstream>
 
 #include <CLI/CLI.hpp>
 
@@ -61,36 +58,9 @@ struct Parser {
   }
 };
 
-[[nodiscard]] std::string flag_name(const std::string& arg) {
-  std::string name = arg.substr(2);
-  if (const auto eq = name.find('='); eq != std::string::npos) name.resize(eq);
-  return name;
-}
-
-/// CLI11's "--domain: 1 required TEXT missing" and the like, in this tool's words.
-[[noreturn]] void rethrow_parse_error(const CLI::ParseError& e) {
-  const std::string what = e.what();
-  const std::string name = what.rfind("--", 0) == 0 ? what.substr(0, what.find(':')) : "";
-  if (dynamic_cast<const CLI::ConversionError*>(&e) && what.find("Could not convert: --") != std::string::npos) {
-    const std::string flag = what.substr(what.find("--"), what.find(" =") - what.find("--"));
-    throw UsageError(flag + " takes no value");
-  }
-  if (dynamic_cast<const CLI::ArgumentMismatch*>(&e) && !name.empty()) throw UsageError(name + " needs a value");
-  throw UsageError(what);
-}
-
 [[nodiscard]] std::string usage(const std::string& node, const std::vector<FlagSpec>& extra) {
   Parser p(node, extra);
-  return "usage: " + node + " --config FILE [options]\n" + p.app.help("", CLI::AppFormatMode::Normal);
-}
-
-/// The whole of `text` as a number: from_chars, no leading or trailing characters; nullopt else.
-std::optional<double> whole_double(const std::string& text) {
-  double v = 0.0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec != std::errc() || ptr != end) return std::nullopt;
-  return v;
+  return help_text(p.app, node + " --config FILE [options]");
 }
 
 }  // namespace
@@ -127,27 +97,10 @@ std::vector<double> NodeArgs::doubles(const std::string& flag) const {
 }
 
 double NodeArgs::number(const std::string& flag, const config::Range& range) const {
-  const std::string text = value(flag);
-  const auto v = whole_double(text);
-  if (!v) throw UsageError("--" + flag + " " + text + ": not a number (give one number, e.g. 0.8 or 1e-3)");
-  if (!range.contains(*v)) {
-    std::ostringstream o;
-    o << "--" << flag << " " << text << ": " << (std::isfinite(*v) ? "out of range" : "not a finite number")
-      << ": give a number in " << range.describe();
-    throw UsageError(o.str());
-  }
-  return *v;
+  return number_value("--" + flag, value(flag), range);
 }
 
-int NodeArgs::integer(const std::string& flag) const {
-  const std::string text = value(flag);
-  int v = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, v);
-  if (ec == std::errc::result_out_of_range) throw UsageError("--" + flag + " " + text + ": integer out of range");
-  if (ec != std::errc() || ptr != end) throw UsageError("--" + flag + " " + text + ": not an integer");
-  return v;
-}
+int NodeArgs::integer(const std::string& flag) const { return integer_value("--" + flag, value(flag)); }
 
 std::string NodeArgs::ensure_run_dir(const config::CaseConfig& cfg) const {
   const std::string dir = run_dir.empty() ? "runs/" + config::run_folder_name(cfg.case_.name) : run_dir;
@@ -173,33 +126,7 @@ void check_run_id(const std::string& run_id) {
 
 NodeArgs parse_node_args(const std::string& node, int argc, const char* const* argv, const std::vector<FlagSpec>& extra) {
   Parser p(node, extra);
-  std::vector<std::string> args;
-  for (int i = argc - 1; i >= 1; --i) args.emplace_back(argv[i]);  // CLI11 takes them reversed
-  try {
-    p.app.parse(args);
-  } catch (const CLI::ParseError& e) {
-    rethrow_parse_error(e);
-  }
-  // A value that is itself one of the flags: the flag before it lost its value ("--run-dir --config x");
-  // an empty value ("--mach ''") is no value either.
-  for (const auto& [name, text] : p.values) {
-    if (p.options[name]->count() == 0) continue;
-    if (text.empty()) throw UsageError("--" + name + " needs a value");
-    if (text.rfind("--", 0) == 0 && p.options.count(flag_name(text)))
-      throw UsageError("--" + name + " needs a value (got the flag " + text + ")");
-  }
-  // The first word CLI11 did not take: an unknown flag (with the closest known one) or a stray word.
-  const std::vector<std::string> rest = p.app.remaining();
-  if (!rest.empty()) {
-    const std::string& arg = rest.front();
-    if (arg.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + arg + "' (flags start with --)");
-    std::vector<std::string> names;
-    for (const auto& [n, o] : p.options) names.push_back(n);
-    const std::string name = flag_name(arg);
-    std::string hint;
-    if (auto m = config::closest_match(name, names); !m.empty()) hint = " (did you mean --" + m + "?)";
-    throw UsageError("unknown flag --" + name + hint);
-  }
+  parse_command_line(p.app, argc, argv);
   NodeArgs a;
   a.node = node;
   a.overrides = p.overrides;
@@ -209,9 +136,7 @@ NodeArgs parse_node_args(const std::string& node, int argc, const char* const* a
     const std::string text = opt->get_expected() == 0 ? std::string() : p.values[name];
     if (name == "config") a.config_path = text;
     else if (name == "domain") {
-      int d = 0;
-      const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), d);
-      if (ec != std::errc() || ptr != text.data() + text.size()) throw UsageError("--domain " + text + ": not an integer");
+      const int d = integer_value("--domain", text);
       if (d < 0 || d > 230) throw UsageError("--domain must lie in [0, 230]");
       a.domain = d;
     } else if (name == "run-id") {

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/command_line.hpp"
 #include "config/case_config.hpp"
 #include "config/config_reader.hpp"
 
@@ -26,12 +27,6 @@ struct FlagSpec {
   std::string name;         ///< without the leading "--"
   bool takes_value = false;
   std::string help;
-};
-
-/// Thrown for a bad command line; node_main prints it with the usage and exits 2.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
 };
 
 class NodeArgs {
@@ -69,7 +64,7 @@ inline constexpr std::size_t kMaxRunIdLength = 200;
 /// space or a DDS partition wildcard (* ? [ ] \).
 void check_run_id(const std::string& run_id);
 
-/// Parses the command line (common flags plus `extra`, with CLI11), throws UsageError.
+/// Parses the command line (common flags plus `extra`, with CLI11: command_line.hpp), throws UsageError.
 NodeArgs parse_node_args(const std::string& node, int argc, const char* const* argv, const std::vector<FlagSpec>& extra);
 
 using NodeBody = std::function<int(const NodeArgs&, const config::CaseConfig&)>;

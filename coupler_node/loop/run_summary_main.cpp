@@ -26,7 +26,11 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "cli/command_line.hpp"
 #include "error/failure.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
@@ -62,34 +66,83 @@ std::string meaning(int code) {
   }
 }
 
+/// The command line as CLI11 collects it (text, converted strictly by cli/command_line.hpp).
+struct Arguments {
+  CLI::App app{"", "run_summary"};
+  bool help = false;
+  std::string dir, script = "run", first, interrupted, suffix, run_id;
+  std::vector<std::string> node_codes;
+
+  Arguments() {
+    app.set_help_flag();
+    app.allow_extras();  // unknown flags get cli::parse_command_line's hints
+    app.get_formatter()->column_width(24);
+    app.add_option("RUN_DIR", dir, "the run folder (its summary.json)")->type_name("");
+    app.add_option("NODE=CODE", node_codes, "each node's exit code, e.g. fluid_node=0")->type_name("");
+    app.add_option("--script", script, "prefix of the outcome line (run.sh)")->type_name("NAME");
+    app.add_option("--first", first, "the first node that exited non-zero by itself")->type_name("NODE");
+    app.add_option("--interrupted", interrupted, "the launcher received signal SIG (2 INT, 15 TERM) and forwarded it")
+        ->type_name("SIG");
+    app.add_option("--log-suffix", suffix, "the nodes' logs are RUN_DIR/<node>S.log")->type_name("S");
+    app.add_option("--run-id", run_id, "this launch's run id")->type_name("ID");
+    app.add_flag("--help,-h", help, "print this help");
+  }
+
+  [[nodiscard]] std::string usage() const {
+    return aero::cli::help_text(app, "run_summary RUN_DIR [--script NAME] [--first NODE] [--interrupted SIG] "
+                                     "[--log-suffix S] [--run-id ID] NODE=CODE...");
+  }
+
+  /// --interrupted as a signal number (0: not given).
+  [[nodiscard]] int signal() const {
+    if (interrupted.empty()) return 0;
+    const int sig = aero::cli::integer_value("--interrupted", interrupted);
+    if (sig < 1 || sig > 64)
+      throw aero::cli::UsageError("--interrupted " + interrupted + ": give a signal number 1..64 (2 INT, 15 TERM)");
+    return sig;
+  }
+
+  /// The NODE=CODE words as a map; UsageError for a word without '=' or a code that is not 0..255.
+  [[nodiscard]] std::map<std::string, int> codes() const {
+    std::map<std::string, int> out;
+    for (const std::string& w : node_codes) {
+      const auto eq = w.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw aero::cli::UsageError("unexpected argument '" + w + "' (give each node's exit code as NODE=CODE, e.g. "
+                                    "fluid_node=4)");
+      const std::string node = w.substr(0, eq);
+      int code = -1;
+      try {
+        code = aero::cli::integer_value(node, w.substr(eq + 1));
+      } catch (const aero::cli::UsageError&) {
+      }
+      if (code < 0 || code > 255)
+        throw aero::cli::UsageError(w + ": the exit code must be an integer in 0..255 (give NODE=CODE, e.g. "
+                                    "fluid_node=4)");
+      out[node] = code;
+    }
+    return out;
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  Arguments args;
   try {
-    if (argc < 2) {
-      std::fputs("usage: run_summary RUN_DIR [--script NAME] [--first NODE] [--interrupted SIG] [--log-suffix S] "
-                 "[--run-id ID] NODE=CODE...\n",
-                 stderr);
-      return 2;
+    aero::cli::parse_command_line(args.app, argc, argv);
+    if (args.help) {
+      std::fputs(args.usage().c_str(), stdout);
+      return 0;
     }
-    const std::string dir = argv[1];
-    std::string script = "run", first, suffix, run_id;
-    int interrupted = 0;
-    std::map<std::string, int> codes;
-    for (int i = 2; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&] {
-        if (i + 1 >= argc) throw std::invalid_argument(a + " needs a value");
-        return std::string(argv[++i]);
-      };
-      if (a == "--script") script = value();
-      else if (a == "--first") first = value();
-      else if (a == "--interrupted") interrupted = std::stoi(value());
-      else if (a == "--log-suffix") suffix = value();
-      else if (a == "--run-id") run_id = value();
-      else if (const auto eq = a.find('='); eq != std::string::npos) codes[a.substr(0, eq)] = std::stoi(a.substr(eq + 1));
-      else throw std::invalid_argument("unexpected argument '" + a + "'");
-    }
+    if (args.dir.empty()) throw aero::cli::UsageError("give the run folder: run_summary RUN_DIR NODE=CODE...");
+    const std::string& dir = args.dir;
+    const std::string& script = args.script;
+    const std::string& first = args.first;
+    const std::string& suffix = args.suffix;
+    const std::string& run_id = args.run_id;
+    const int interrupted = args.signal();
+    std::map<std::string, int> codes = args.codes();
     const std::string path = dir + "/summary.json";
     Json j = Json::object();
     if (std::filesystem::exists(path)) {
@@ -166,6 +219,9 @@ int main(int argc, char** argv) {
     const int rc = code_of(node) != 0 ? code_of(node) : coupler_code != 0 ? coupler_code : 1;
     std::fprintf(stderr, "%s: %s failed (exit %d): %s\n", script.c_str(), node.c_str(), rc, message.c_str());
     return rc;
+  } catch (const aero::cli::UsageError& e) {
+    std::fprintf(stderr, "%srun_summary: error: %s\n", args.usage().c_str(), e.what());
+    return aero::code(aero::ExitCode::usage);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "run_summary: error: %s\n", e.what());
     return 1;

@@ -12,22 +12,79 @@
 #include <filesystem>
 #include <iostream>
 #include <string>
+#include <vector>
 
+#include <CLI/CLI.hpp>
+
+#include "cli/command_line.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
 #include "coupler_node/postprocess/response_report.hpp"
 
 namespace {
 
-const char* kUsage =
-    "usage: postprocess RUN_DIR [--signal COLUMN] [--window T0 T1] [--cycles N] [--settled-tolerance X]\n"
-    "                   [--max-samples N]\n"
-    "  --signal COLUMN          history.csv column to analyse (default tip_uz_m, the trailing-edge tip z [m])\n"
-    "  --window T0 T1           time window of the growth-rate fit [s] (default: the linear part of the history,\n"
-    "                           before the amplitude levels off)\n"
-    "  --cycles N               cycles at the end used for the LCO amplitude and frequency (default 5)\n"
-    "  --settled-tolerance X    largest relative amplitude drift over those cycles for 'settled' (default 0.02)\n"
-    "  --max-samples N          decimate the window to at most N samples for the matrix pencil (default 600)\n";
+/// The options as CLI11 collects them (text, converted strictly by cli/command_line.hpp).
+struct Options {
+  CLI::App app{"", "postprocess"};
+  bool help = false;
+  std::string dir, signal, cycles, settled_tolerance, max_samples;
+  std::vector<std::string> window;
+
+  Options() {
+    app.set_help_flag();  // --help is an ordinary switch, so that it needs no RUN_DIR
+    app.allow_extras();   // unknown flags and stray words get cli::parse_command_line's hints
+    app.get_formatter()->column_width(28);
+    app.add_option("RUN_DIR", dir, "the run folder (its history.csv is read)")->type_name("");
+    app.add_option("--signal", signal, "history.csv column to analyse (default tip_uz_m, the trailing-edge tip z [m])")
+        ->type_name("COLUMN");
+    app.add_option("--window", window,
+                   "time window of the growth-rate fit [s] (default: the linear part of the history, before the "
+                   "amplitude levels off)")
+        ->expected(2)
+        ->type_name("T0 T1");
+    app.add_option("--cycles", cycles, "cycles at the end used for the LCO amplitude and frequency (default 5)")
+        ->type_name("N");
+    app.add_option("--settled-tolerance", settled_tolerance,
+                   "largest relative amplitude drift over those cycles for 'settled' (default 0.02)")
+        ->type_name("X");
+    app.add_option("--max-samples", max_samples,
+                   "decimate the window to at most N samples for the matrix pencil (default 600)")
+        ->type_name("N");
+    app.add_flag("--help,-h", help, "print this help");
+  }
+
+  [[nodiscard]] std::string usage() const {
+    return aero::cli::help_text(app, "postprocess RUN_DIR [--signal COLUMN] [--window T0 T1] [--cycles N] "
+                                     "[--settled-tolerance X] [--max-samples N]");
+  }
+
+  /// The analysis options, every value checked.
+  [[nodiscard]] aero::coupler::ResponseOptions response_options() const {
+    using aero::cli::integer_value;
+    using aero::cli::number_value;
+    using aero::cli::UsageError;
+    using aero::config::Range;
+    aero::coupler::ResponseOptions o;
+    if (!signal.empty()) o.signal = signal;
+    if (!window.empty()) {
+      o.window_start_s = number_value("--window", window[0], Range::non_negative());
+      o.window_end_s = number_value("--window", window[1], Range::non_negative());
+      if (!(o.window_end_s > o.window_start_s))
+        throw UsageError("--window " + window[0] + " " + window[1] + ": T1 must be > T0");
+    }
+    if (!cycles.empty()) {
+      o.lco.cycles = integer_value("--cycles", cycles);
+      if (o.lco.cycles < 1) throw UsageError("--cycles " + cycles + ": give at least 1 cycle");
+    }
+    if (!settled_tolerance.empty())
+      o.lco.settled_tolerance = number_value("--settled-tolerance", settled_tolerance, Range::positive());
+    if (!max_samples.empty()) {
+      o.max_samples = integer_value("--max-samples", max_samples);
+      if (o.max_samples < 8) throw UsageError("--max-samples " + max_samples + ": give at least 8 samples");
+    }
+    return o;
+  }
+};
 
 /// A gnuplot single-quoted string ('' is a quote inside).
 std::string gp_quote(const std::string& s) {
@@ -36,40 +93,20 @@ std::string gp_quote(const std::string& s) {
   return o + "'";
 }
 
-double number(const std::string& flag, const char* text) {
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0') throw std::invalid_argument(flag + ": '" + text + "' is not a number");
-  return v;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace aero::coupler;
+  Options cli;
   try {
-    if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
-      std::fputs(kUsage, argc < 2 ? stderr : stdout);
-      return argc < 2 ? 2 : 0;
+    aero::cli::parse_command_line(cli.app, argc, argv);
+    if (cli.help) {
+      std::fputs(cli.usage().c_str(), stdout);
+      return 0;
     }
-    const std::string dir = argv[1];
-    ResponseOptions o;
-    for (int i = 2; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto need = [&](int n) {
-        if (i + n >= argc) throw std::invalid_argument(a + " needs " + std::to_string(n) + " value(s)");
-      };
-      if (a == "--signal") { need(1); o.signal = argv[++i]; }
-      else if (a == "--window") { need(2); o.window_start_s = number(a, argv[i + 1]); o.window_end_s = number(a, argv[i + 2]); i += 2; }
-      else if (a == "--cycles") { need(1); o.lco.cycles = static_cast<int>(number(a, argv[++i])); }
-      else if (a == "--settled-tolerance") { need(1); o.lco.settled_tolerance = number(a, argv[++i]); }
-      else if (a == "--max-samples") { need(1); o.max_samples = static_cast<int>(number(a, argv[++i])); }
-      else throw std::invalid_argument("unknown option '" + a + "'\n" + kUsage);
-    }
-    if (o.lco.cycles < 1) throw std::invalid_argument("--cycles must be >= 1");
-    if (o.max_samples < 8) throw std::invalid_argument("--max-samples must be >= 8");
-    if (std::isfinite(o.window_start_s) && !(o.window_end_s > o.window_start_s))
-      throw std::invalid_argument("--window: T1 must be > T0");
+    if (cli.dir.empty()) throw aero::cli::UsageError("give the run folder: postprocess RUN_DIR [options]");
+    const ResponseOptions o = cli.response_options();
+    const std::string dir = cli.dir;
     if (!std::filesystem::is_directory(dir)) throw std::invalid_argument(dir + ": not a folder (give the run folder)");
 
     const History h = read_history_csv(dir + "/history.csv");
@@ -141,6 +178,9 @@ int main(int argc, char** argv) {
     std::printf("  written: %s (\"verdict\", \"postprocess\"), %s/response.csv, %s/envelope.csv\n", summary.c_str(),
                 dir.c_str(), dir.c_str());
     return 0;
+  } catch (const aero::cli::UsageError& e) {
+    std::fprintf(stderr, "%spostprocess: error: %s\n", cli.usage().c_str(), e.what());
+    return 2;
   } catch (const aero::io::FileError& e) {
     std::fprintf(stderr, "postprocess: error: %s\n", e.what());
     return e.kind() == aero::ExitCode::output ? aero::code(aero::ExitCode::output) : 2;

@@ -106,7 +106,52 @@ TEST(PostprocessCli, MissingOrMalformedHistoryIsAClearErrorAndWritesNothing) {
   EXPECT_FALSE(fs::exists(d / "envelope.csv"));
   std::tie(rc, out) = run(std::string(AERO_POSTPROCESS) + " " + d.string() + " --cycles");
   EXPECT_EQ(rc, 2);
-  EXPECT_NE(out.find("--cycles needs 1 value"), std::string::npos) << out;
+  EXPECT_NE(out.find("--cycles needs a value"), std::string::npos) << out;
+  fs::remove_all(d);
+}
+
+// The options are parsed by CLI11 (cli/command_line.hpp) and converted strictly: a bad value is
+// refused with the flag and the word in the message, the usage first, exit 2, nothing written.
+TEST(PostprocessCli, BadOptionsAreRefusedWithAClearMessage) {
+  const fs::path d = fresh_dir();
+  write_cosine_history(d, 4e-3, 25.0, 5e-4, 400);
+  const std::string pp = std::string(AERO_POSTPROCESS) + " " + d.string();
+  const std::pair<const char*, const char*> cases[] = {
+      {" --cycles 5abc", "postprocess: error: --cycles 5abc: not an integer"},
+      {" --cycles 2.5", "postprocess: error: --cycles 2.5: not an integer"},
+      {" --cycles 0", "postprocess: error: --cycles 0: give at least 1 cycle"},
+      {" --max-samples 4", "postprocess: error: --max-samples 4: give at least 8 samples"},
+      {" --settled-tolerance 0.02x", "postprocess: error: --settled-tolerance 0.02x: not a number"},
+      {" --settled-tolerance inf", "postprocess: error: --settled-tolerance inf: not a finite number"},
+      {" --window 0.1", "postprocess: error: --window needs 2 values"},
+      {" --window 0.1 --cycles 3", "postprocess: error: --window needs 2 values"},
+      {" --window 0.2 0.1", "postprocess: error: --window 0.2 0.1: T1 must be > T0"},
+      {" --cycels 3", "postprocess: error: unknown flag --cycels (did you mean --cycles?)"},
+      {" --signal --cycles 3", "postprocess: error: --signal needs a value (got the flag --cycles)"},
+      {" extra", "postprocess: error: unexpected argument 'extra' (flags start with --)"},
+  };
+  for (const auto& [args, message] : cases) {
+    const auto [rc, out] = run(pp + args);
+    EXPECT_EQ(rc, 2) << args << "\n" << out;
+    EXPECT_EQ(out.rfind("usage: postprocess RUN_DIR", 0), 0u) << args << "\n" << out;  // the usage first
+    EXPECT_NE(out.find(message), std::string::npos) << args << "\n" << out;
+  }
+  EXPECT_FALSE(fs::exists(d / "summary.json"));
+  EXPECT_FALSE(fs::exists(d / "envelope.csv"));
+  // No run folder: the usage and what to give; --help lists the options on stdout, exit 0.
+  auto [rc, out] = run(AERO_POSTPROCESS);
+  EXPECT_EQ(rc, 2);
+  EXPECT_NE(out.find("postprocess: error: give the run folder: postprocess RUN_DIR [options]"), std::string::npos)
+      << out;
+  std::tie(rc, out) = run(std::string(AERO_POSTPROCESS) + " --help");
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("--settled-tolerance X"), std::string::npos) << out;
+  // The options that are given are used: a window named on the command line is the fit's.
+  std::tie(rc, out) = run(pp + " --window 0.01 0.15 --cycles 3 --settled-tolerance 0.05 --max-samples 100");
+  EXPECT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("growth-rate fit over [0.01, "), std::string::npos) << out;
+  EXPECT_NE(out.find("the window given (--window)"), std::string::npos) << out;
+  EXPECT_NE(out.find("last 3 cycles"), std::string::npos) << out;
   fs::remove_all(d);
 }
 

@@ -435,3 +435,37 @@ TEST(RunSummary, AnEarlierLaunchsSummaryIsNotThisLaunchsOutcome) {
     fs::remove(dir.string() + ".other.log");
   }
 }
+
+// run_summary's command line (CLI11, cli/command_line.hpp), converted strictly: a bad word from
+// the launcher is refused with exit 2 and a message naming it, and summary.json is left as it was
+// ("--interrupted 5abc" is not read as signal 5).
+TEST(RunSummary, ABadCommandLineIsRefusedAndLeavesSummaryJsonAsItWas) {
+  const fs::path dir = fresh_out("summary_cli");
+  fs::create_directories(dir);
+  const std::string before = "{\n  \"run_id\": \"r-1\",\n  \"status\": \"running\"\n}\n";
+  std::ofstream(dir / "summary.json") << before;
+  const std::pair<std::vector<std::string>, std::string> cases[] = {
+      {{"--interrupted", "5abc"}, "run_summary: error: --interrupted 5abc: not an integer"},
+      {{"--interrupted", "99"}, "run_summary: error: --interrupted 99: give a signal number 1..64 (2 INT, 15 TERM)"},
+      {{"--interrupted"}, "run_summary: error: --interrupted needs a value"},
+      {{"--interupted", "2"}, "run_summary: error: unknown flag --interupted (did you mean --interrupted?)"},
+      {{"--first", "--run-id", "r-1"}, "run_summary: error: --first needs a value (got the flag --run-id)"},
+      {{"fluid_node=4x"}, "run_summary: error: fluid_node=4x: the exit code must be an integer in 0..255"},
+      {{"fluid_node"}, "run_summary: error: unexpected argument 'fluid_node' (give each node's exit code as NODE=CODE"},
+  };
+  int i = 0;
+  for (const auto& [extra, message] : cases) {
+    std::vector<std::string> args = {dir.string(), "--run-id", "r-1", "coupler_node=0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const std::string log = dir.string() + ".cli" + std::to_string(i++) + ".log";
+    Process p(AERO_RUN_SUMMARY, args, log);
+    const int code = p.wait(30.0);
+    const std::string out = p.log();
+    EXPECT_EQ(code, 2) << extra.front() << "\n" << out;
+    EXPECT_EQ(out.rfind("usage: run_summary RUN_DIR", 0), 0u) << out;  // the usage first
+    EXPECT_NE(out.find(message), std::string::npos) << out;
+    EXPECT_EQ(slurp(dir / "summary.json"), before) << extra.front();
+    fs::remove(log);
+  }
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
