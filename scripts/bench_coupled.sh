@@ -36,6 +36,8 @@ while (($#)); do
   esac
   shift
 done
+command -v jq > /dev/null 2>&1 ||
+  { echo "bench_coupled.sh: jq not found: it reads summary.json (scripts/setup.sh installs it)" >&2; exit 2; }
 for v in "$steps" "$skip"; do
   [[ "$v" =~ ^[0-9]+$ ]] || { echo "bench_coupled.sh: '$v' is not a whole number (--steps, --skip)" >&2; exit 2; }
 done
@@ -46,8 +48,9 @@ table() {
     echo "bench_coupled.sh: $dir/timing.csv missing or empty (a coupled run of this tool writes it)" >&2
     return 2
   fi
-  grep -o '"\(case\|mapping\|fluid_points\|structure_nodes\|structure_model\|status\)": *[^,]*' "$dir/summary.json" 2>/dev/null |
-    sed 's/^/  /'
+  # The case's members of summary.json, as they are written there (jq: a JSON parser).
+  jq -r 'to_entries[] | select(.key | IN("case", "mapping", "fluid_points", "structure_nodes", "structure_model", "status"))
+         | "  \"\(.key)\": \(.value | tojson)"' "$dir/summary.json" 2>/dev/null
   awk -F, -v skip="$skip" '
     NR == 1 { for (i = 1; i <= NF; ++i) name[i] = $i; n = NF; next }
     $1 + 0 > skip { for (i = 2; i <= n; ++i) sum[i] += $i; ++rows }

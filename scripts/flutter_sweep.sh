@@ -49,6 +49,8 @@ while (($#)); do
   esac
   shift
 done
+command -v jq > /dev/null 2>&1 ||
+  { echo "flutter_sweep.sh: jq not found: it reads each run's summary.json (scripts/setup.sh installs it)" >&2; exit 2; }
 if [ -z "$q_list" ]; then
   echo "flutter_sweep.sh: give the dynamic pressures, e.g. --q-psi \"1.5 2.0 2.5\" (see --help)" >&2
   exit 2
@@ -106,11 +108,13 @@ while ((running > 0)); do
   running=$((running - 1))
 done
 
-# A top-level member of summary.json (one member a line, as the coupler writes it).
+# A top-level member of summary.json as text ("" when absent; "missing" without the file,
+# "unreadable" when it is not a JSON object).
 json_top() {
   local file=$1 key=$2
   [ -f "$file" ] || { echo "missing"; return; }
-  sed -n "s/^  \"$key\": *\"\{0,1\}\([^\",]*\)\"\{0,1\},\{0,1\}$/\1/p" "$file" | head -1
+  jq -r --arg k "$key" 'if type == "object" then (.[$k] // "" | tostring) else error("not an object") end' \
+    "$file" 2>/dev/null || echo "unreadable"
 }
 # The figures of a run: the second line of its response.csv (scripts/postprocess.sh).
 figures() {

@@ -33,7 +33,7 @@ cd "$work" || fail "cd $work"
   --set coupler.max_subiterations=3 > run.log 2>&1 || { cat run.log; fail "installed run.sh"; }
 run_dir=$(ls -d "$work"/runs/delta_wing_coarse-* 2>/dev/null | head -1)
 [ -n "$run_dir" ] || { cat run.log; fail "no run folder under ./runs"; }
-grep -q '"status": "completed"' "$run_dir/summary.json" || { cat run.log; fail "summary.json not completed"; }
+[ "$(jq -r .status "$run_dir/summary.json")" = completed ] || { cat run.log; fail "summary.json not completed"; }
 [ "$(wc -l < "$run_dir/history.csv")" -eq 4 ] || fail "history.csv does not hold 3 steps"
 grep -q "step 3 of 3 (100 %)" run.log || { cat run.log; fail "no progress line for step 3"; }
 
@@ -46,5 +46,6 @@ rc=$?
 # 3: gnuplot missing (the figures are written before the plots)
 ((rc == 0 || rc == 3)) || { cat post.log; fail "installed postprocess.sh exit $rc"; }
 grep -q '^limit cycle: 4.000 +- 0.000 mm at 25.00 Hz (settled)$' post.log || { cat post.log; fail "verdict"; }
-grep -q '"verdict": "limit cycle: 4.000' lco/summary.json || fail "summary.json has no verdict"
+[ "$(jq -r .verdict lco/summary.json)" = "limit cycle: 4.000 +- 0.000 mm at 25.00 Hz (settled)" ] ||
+  fail "summary.json has no verdict"
 echo "installed into $prefix: run.sh ran the default case (3 steps) with $prefix/bin; postprocess.sh: $(head -1 post.log)"

@@ -25,11 +25,13 @@ for spec in "1.5 -17.7 24.8" "1.75 1.85 31.4" "2.0 22.9 31.3"; do
       if (s > 10) a = A / sqrt(1 + (A * A / (a0 * a0) - 1) * exp(-2 * s * t));
       else if (s > 0) a = 1e-5 * exp(s * t); else a = 1e-4 * exp(s * t);
       printf "%d,%.17g,0,0,%.17g,5,1,1e-10,1e-5,1e-5,6\n", k, t, a * sin(2 * pi * f * t) } }' > "$run/history.csv"
-  printf '{\n  "case": "delta_wing_coarse",\n  "status": "completed",\n  "structure_model": "corotational",\n  "dynamic_pressure_pa": %s,\n  "wall_time_s": 600\n}\n' \
+  printf '{\n  "case": "delta_wing_coarse",\n  "status": "completed",\n  "structure_model": "corotational",\n  "dynamic_pressure_pa": %s,\n  "wall_time_s": 600.5\n}\n' \
     "$(awk -v q="$1" 'BEGIN { print q * 6894.757 }')" > "$run/summary.json"
   "$src/scripts/postprocess.sh" "$run" > "$run.post.log" 2>&1
   rc=$?
   ((rc == 0 || rc == 3)) || { cat "$run.post.log"; fail "postprocess.sh $run: exit $rc"; }
+  # q = 1.75: summary.json on one line (flutter_sweep.sh reads JSON, not the coupler's layout)
+  if [ "$1" = 1.75 ]; then jq -c . "$run/summary.json" > "$run/s.tmp" && mv "$run/s.tmp" "$run/summary.json"; fi
 done
 "$src/scripts/flutter_sweep.sh" --q-psi "1.5 1.75 2.0" --out "$dir" --table-only > "$dir/sweep.log" 2>&1 ||
   { cat "$dir/sweep.log"; fail "flutter_sweep.sh --table-only"; }
@@ -37,6 +39,10 @@ col() { awk -F, -v q="$1" -v c="$2" '$2 == q { print $c }' "$dir/sweep.csv"; }
 [ "$(col 1.5 4)" = stable ] || fail "q = 1.5: response '$(col 1.5 4)'"
 [ "$(col 1.75 4)" = flutter ] || fail "q = 1.75: response '$(col 1.75 4)'"
 [ "$(col 2.0 4)" = limit-cycle ] || fail "q = 2.0: response '$(col 2.0 4)'"
+for q in 1.5 1.75 2.0; do
+  [ "$(col $q 3)" = completed ] || fail "q = $q: status '$(col $q 3)' (summary.json's status)"
+  [ "$(col $q 14)" = 600.5 ] || fail "q = $q: wall_time_s '$(col $q 14)' (summary.json's wall_time_s)"
+done
 grep -q "^flutter onset q = 1.726 psi " "$dir/onset.txt" || { cat "$dir/onset.txt"; fail "onset"; }
 if command -v gnuplot > /dev/null 2>&1; then
   for p in amplitude_frequency.png growth_rate.png; do

@@ -13,7 +13,7 @@ OMP_NUM_THREADS=1 "$node" --config "$cfg" --forced-motion --run-dir "$work/run" 
 rows=$(wc -l < "$work/run/force_history.csv")
 [ "$rows" -eq 5 ] || { echo "force_history.csv has $rows lines, expected 5"; exit 1; }
 [ -s "$work/run/fluid_checkpoint.bin" ] || { echo "no checkpoint"; exit 1; }
-grep -q '"reduced_frequency"' "$work/out.json" || { echo "json incomplete"; exit 1; }
+jq -e 'has("reduced_frequency") and has("cl") and has("steps")' "$work/out.json" > /dev/null || { echo "json incomplete"; exit 1; }
 # shellcheck disable=SC2086
 if OMP_NUM_THREADS=1 "$node" --config "$cfg" --forced-motion --run-dir "$work/run2" $small \
    --set fluid.forced_motion=\"mode\" > "$work/err.txt" 2>&1; then
