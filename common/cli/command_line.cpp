@@ -1,5 +1,6 @@
 #include "cli/command_line.hpp"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <sstream>
@@ -44,7 +45,7 @@ namespace {
 
 }  // namespace
 
-void parse_command_line(CLI::App& app, int argc, const char* const* argv) {
+void parse_command_line(CLI::App& app, int argc, const char* const* argv, const std::vector<std::string>& may_be_empty) {
   std::vector<std::string> args;
   for (int i = argc - 1; i >= 1; --i) args.emplace_back(argv[i]);  // CLI11 takes them reversed
   try {
@@ -52,12 +53,13 @@ void parse_command_line(CLI::App& app, int argc, const char* const* argv) {
   } catch (const CLI::ParseError& e) {
     rethrow_parse_error(app, e);
   }
-  // A value that is empty, or is itself one of the flags: the flag before it lost its value.
+  // A value that is itself one of the flags (the flag before it lost its value), or is empty.
   for (const CLI::Option* o : app.get_options()) {
     if (o->count() == 0 || o->get_type_size_max() == 0 || o->get_lnames().empty()) continue;  // switches, positionals
     const std::string name = "--" + o->get_lnames().front();
     for (const std::string& text : o->results()) {
-      if (text.empty()) throw UsageError(name + " needs a value");
+      if (text.empty() && std::find(may_be_empty.begin(), may_be_empty.end(), name) == may_be_empty.end())
+        throw UsageError(name + " needs a value");
       if (long_option(app, flag_of(text)) != nullptr)
         throw UsageError(name + " needs a value (got the flag " + text + ")");
     }

@@ -6,6 +6,7 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "config/config_reader.hpp"
 
@@ -26,11 +27,13 @@ class UsageError : public std::runtime_error {
 /// give it allow_extras() so that unknown flags reach the hints below). Throws UsageError for:
 ///  - CLI11's own errors, reworded: "--cycles needs a value", "--window needs 2 values",
 ///    "--help takes no value";
-///  - a value that is empty or is itself a flag of `app` ("--run-dir --config x": the flag before
-///    it lost its value): "--run-dir needs a value (got the flag --config)";
+///  - a value that is itself a flag of `app` ("--run-dir --config x": the flag before it lost its
+///    value): "--run-dir needs a value (got the flag --config)", or is empty ("--mach ''"), except
+///    for the flags named in `may_be_empty` (e.g. run_summary's --log-suffix "");
 ///  - an unknown flag, with the closest known one: "unknown flag --cycels (did you mean --cycles?)";
 ///  - a stray word CLI11 did not take: "unexpected argument 'x' (flags start with --)".
-void parse_command_line(CLI::App& app, int argc, const char* const* argv);
+void parse_command_line(CLI::App& app, int argc, const char* const* argv,
+                        const std::vector<std::string>& may_be_empty = {});
 
 /// "usage: " + `usage` (e.g. "postprocess RUN_DIR [options]"), then CLI11's list of the options
 /// of `app` (without CLI11's own generic usage line).

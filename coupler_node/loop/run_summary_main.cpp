@@ -130,7 +130,7 @@ struct Arguments {
 int main(int argc, char** argv) {
   Arguments args;
   try {
-    aero::cli::parse_command_line(args.app, argc, argv);
+    aero::cli::parse_command_line(args.app, argc, argv, {"--log-suffix"});  // "": the first launch's logs
     if (args.help) {
       std::fputs(args.usage().c_str(), stdout);
       return 0;

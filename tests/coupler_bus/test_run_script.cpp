@@ -467,5 +467,12 @@ TEST(RunSummary, ABadCommandLineIsRefusedAndLeavesSummaryJsonAsItWas) {
     EXPECT_EQ(slurp(dir / "summary.json"), before) << extra.front();
     fs::remove(log);
   }
+  // An empty --log-suffix is the first launch's (its logs are RUN_DIR/<node>.log): not an error.
+  std::ofstream(dir / "summary.json") << "{\"run_id\": \"r-1\", \"status\": \"completed\"}\n";
+  Process p(AERO_RUN_SUMMARY, {dir.string(), "--log-suffix", "", "--run-id", "r-1", "coupler_node=0"},
+            dir.string() + ".cli_empty_suffix.log");
+  EXPECT_EQ(p.wait(30.0), 0) << p.log();
+  EXPECT_EQ(p.log(), "completed\n");
+  fs::remove(dir.string() + ".cli_empty_suffix.log");
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
