@@ -6,3 +6,10 @@ if(TARGET postprocess)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_table.sh $<TARGET_FILE_DIR:postprocess> ${PROJECT_SOURCE_DIR})
   set_tests_properties(sweep.TableOnsetAndPlotsFromSyntheticRuns PROPERTIES LABELS integration TIMEOUT 120)
 endif()
+
+# scripts/lco_study.sh resumes a study from its folder (label integration, about a minute): a
+# driver stopped by SIGTERM, a run continued from its checkpoint, a run of a lost machine
+# continued exactly, another plan and a second driver refused.
+add_test(NAME sweep.StudyResumesFromItsFolder
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_lco_study.sh $<TARGET_FILE_DIR:coupler_node> ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep.StudyResumesFromItsFolder PROPERTIES LABELS integration TIMEOUT 600)
