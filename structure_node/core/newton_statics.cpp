@@ -65,7 +65,8 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
 
   std::string invalid;
   bool full_newton = false;  // modified Newton gave up on its kept tangent in this solve (safeguard)
-  bool refresh = !reuse || !factor_.held();  // K_ holds the tangent at s (to be factored)
+  bool refresh = !reuse || !factor_.held();  // the tangent at s is to be factored
+  bool tangent_at_s = refresh;                 // K_ holds the tangent at s
   double rn = evaluate(s, refresh, false, invalid);
   for (int it = 0;; ++it) {
     const double floor = opt_.roundoff_factor * std::numeric_limits<double>::epsilon() * sc.magnitude;
@@ -120,9 +121,10 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     // step's predictor) the first increment's residual reflects the step's nonlinearity more than
     // the tangent's age (on the wing the next iteration converges either way:
     // BM_CoupledStructureStep).
-    if (!refresh && it >= 2 && !force_ok && rn > opt_.refresh_ratio * rn_prev) {
-      refresh = true;
+    if (!refresh && it >= 2 && !force_ok && rn > opt_.refresh_ratio * rn_prev) refresh = true;
+    if (refresh && !tangent_at_s) {
       rn = evaluate(s, true, false, invalid);  // the same residual, now with its tangent
+      tangent_at_s = true;
     }
     if (refresh && !factorize()) {
       rep.failure = "UMFPACK factorization of the tangent failed (singular?)";
@@ -145,6 +147,7 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     // stale tangent's increment can diverge outright: the 5.46 psi wing, docs/structure.md).
     bool from_kept = !refresh;
     double fraction = 1.0;
+    bool trial_tangent = false;
     for (;;) {
       trial_ = s;
       model_.apply_increment(trial_, fraction == 1.0 ? dq : (fraction * dq).eval());
@@ -152,8 +155,8 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
         accumulated_before_ = *accumulated;
         *accumulated += fraction * dq;
       }
-      const bool next_tangent = !reuse || full_newton;  // full Newton assembles the tangent with every residual
-      const double rn_trial = evaluate(trial_, next_tangent, true, invalid);
+      trial_tangent = !reuse || full_newton;  // full Newton assembles the tangent with every residual
+      const double rn_trial = evaluate(trial_, trial_tangent, true, invalid);
       const bool diverging = invalid.empty() && from_kept && rn_trial > opt_.backtrack_ratio * rn;
       if (invalid.empty() && !diverging) {
         // A fresh tangent's first increment of a solve that raises |r| this much is accepted
@@ -197,6 +200,7 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     }
     e_last = e;
     refresh = !reuse || full_newton;
+    tangent_at_s = trial_tangent;  // (a solve switched to full Newton at this increment assembles it next)
   }
 }
 

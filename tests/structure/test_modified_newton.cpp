@@ -12,6 +12,8 @@
 #include <Eigen/Eigenvalues>
 
 #include "geometry/wing_planform.hpp"
+#include "modal_analysis.hpp"
+#include "newmark.hpp"
 #include "structural_stepper.hpp"
 
 using namespace aero::structure;
@@ -360,4 +362,66 @@ TEST(ModifiedNewton, AWingAtRestUnderRoundOffLoadsStaysAtRest) {
       EXPECT_LT(t.cwiseAbs().maxCoeff(), 1e-15) << "step " << step << ": the wing stays at rest [m]";
     }
   }
+}
+
+TEST(ModifiedNewton, LargeAmplitudeFreeVibrationOfTheWing) {
+  // The coarse wing released in its first mode with a tip velocity that carries it to about
+  // 100 mm (43 % of the semispan) without loads, 0.4 ms steps (the coupled step) for 0.04 s, past
+  // the first extreme. The step's first increment from the committed state stretches the
+  // membrane (|r| grows 4-5 times): modified Newton switches to full Newton for the rest of such a
+  // solve, and the tangent it factors from then on is the one at the current iterate. (Before
+  // that was so, the switched solve factored the tangent of its starting point once more and
+  // diverged at step 1, an element beyond 90 degrees.) Both variants complete, agree within the
+  // Newton tolerance and conserve the energy as average-acceleration Newmark does (to 1 %).
+  const LinearShellModel base = coarse_wing();
+  const NonlinearShellModel model(base, ModelKind::corotational);
+  SparseMatrix M = base.make_matrix(), K = base.make_matrix();
+  base.assemble_mass(M);
+  base.assemble_stiffness(K);
+  const Modes modes = lowest_modes(K, M, 1, -1.0);
+  Eigen::VectorXd v0 = modes.phi.col(0);
+  v0 *= 80.0 / v0.cwiseAbs().maxCoeff();  // largest DOF velocity 80 (a rotation rate, rad/s)
+  const int tip = base.mesh().n_nodes() - 1;
+  const Eigen::VectorXd p = Eigen::VectorXd::Zero(base.mesh().n_nodes());
+  struct Run {
+    double z_max = 0.0, e_min = 1e300, e_max = 0.0;
+    std::vector<double> z;
+    long iterations = 0, factorizations = 0;
+  };
+  const auto run = [&](bool reuse) {
+    NewtonOptions o;
+    o.reuse_factorization = reuse;
+    o.warm_start = reuse;
+    StructuralStepper stepper(model, M, 0.0, 0.0, o, &v0);
+    NewmarkIntegrator energy(model, M, 0.0, 0.0, o);
+    Run out;
+    Eigen::VectorXd t, r;
+    for (int step = 1; step <= 100; ++step) {
+      StepStatus s;
+      EXPECT_NO_THROW(s = stepper.subiterate(4.0e-4, p)) << (reuse ? "modified" : "full") << " Newton, step " << step;
+      if (::testing::Test::HasFailure()) return out;
+      out.iterations += s.newton_iterations;
+      out.factorizations += s.factorizations;
+      stepper.commit();
+      stepper.nodal_motion(t, r);
+      out.z.push_back(t(3 * tip + 2));
+      out.z_max = std::max(out.z_max, std::abs(t(3 * tip + 2)));
+      const double e = energy.kinetic_energy(stepper.committed()) + energy.strain_energy(stepper.committed());
+      out.e_min = std::min(out.e_min, e);
+      out.e_max = std::max(out.e_max, e);
+    }
+    return out;
+  };
+  const Run full = run(false), modified = run(true);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  double diff = 0.0;
+  for (std::size_t i = 0; i < full.z.size(); ++i) diff = std::max(diff, std::abs(full.z[i] - modified.z[i]));
+  std::printf("largest tip z %.4f m; modified - full Newton: %.2e of it; energy %.5f .. %.5f J (full), "
+              "iterations / factorizations a step: full %.2f / %.2f, modified %.2f / %.2f\n",
+              full.z_max, diff / full.z_max, full.e_min, full.e_max, full.iterations / 100.0,
+              full.factorizations / 100.0, modified.iterations / 100.0, modified.factorizations / 100.0);
+  EXPECT_GT(full.z_max, 0.08);
+  EXPECT_LT(diff, 1e-5 * full.z_max);
+  EXPECT_LT(full.e_max - full.e_min, 0.01 * full.e_max);
+  EXPECT_LT(modified.e_max - modified.e_min, 0.01 * modified.e_max);
 }
