@@ -18,7 +18,22 @@ if(AEROELASTIC_NATIVE)
   string(APPEND CMAKE_CXX_FLAGS_RELEASE " -march=native")
 endif()
 
-add_compile_options(-Wall -Wextra -Wpedantic)
+# aero_warnings: the warning flags of the project, one interface target that every target of the
+# project links (link_libraries below, before any target is made; the libraries found with
+# find_package keep their own). GCC 12 with -march=native (AVX-512) reports "'__Y' is used
+# uninitialized" and "may be used uninitialized" inside its own avx512fintrin.h wherever Eigen's
+# vectorized kernels are inlined (about 1000 lines of a clean build): false positives of the
+# compiler (GCC bug 105593: the `__m256d __Y = __Y;` "undefined value" idiom of its intrinsics
+# headers; fixed in GCC 12.3), so GCC before 12.3 builds without those two warnings; later GCC
+# and clang keep them.
+add_library(aero_warnings INTERFACE)
+target_compile_options(aero_warnings INTERFACE -Wall -Wextra -Wpedantic
+  "$<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,12.3>>:-Wno-maybe-uninitialized;-Wno-uninitialized>")
+link_libraries(aero_warnings)
+
+# Without the tests (and without GoogleTest): cmake -DAEROELASTIC_BUILD_TESTS=OFF; the nodes, the
+# tools and the benchmarks are built as usual.
+option(AEROELASTIC_BUILD_TESTS "Build the tests (tests/, needs GoogleTest)" ON)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer for every target (the nodes, the unit and the
 # integration tests): cmake -B build-asan -DAEROELASTIC_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo.
@@ -47,7 +62,9 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(OpenMP REQUIRED)
 find_package(Threads REQUIRED)
-find_package(GTest REQUIRED)
+if(AEROELASTIC_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
 find_package(benchmark REQUIRED)
 
 enable_testing()
@@ -60,18 +77,16 @@ add_subdirectory(idl)
 add_subdirectory(structure_node)
 add_subdirectory(fluid_node)
 add_subdirectory(coupler_node)
-add_subdirectory(tests)
+if(AEROELASTIC_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()
 
 # cmake --install build --prefix PREFIX: the three nodes, postprocess and run_summary (the
 # launcher's last word on a run) into PREFIX/bin; the scripts, the case files, the README and the
 # docs into PREFIX/share/aeroelastic-lco, where the scripts find PREFIX/bin (scripts/locate.sh).
 include(GNUInstallDirs)
 set(AEROELASTIC_SHARE_DIR ${CMAKE_INSTALL_DATADIR}/aeroelastic-lco)
-foreach(_exe fluid_node structure_node coupler_node postprocess run_summary)
-  if(TARGET ${_exe})
-    install(TARGETS ${_exe} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-  endif()
-endforeach()
+install(TARGETS fluid_node structure_node coupler_node postprocess run_summary RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY scripts/ DESTINATION ${AEROELASTIC_SHARE_DIR}/scripts USE_SOURCE_PERMISSIONS)
 install(DIRECTORY configs/ DESTINATION ${AEROELASTIC_SHARE_DIR}/configs)
 install(DIRECTORY docs/ DESTINATION ${AEROELASTIC_SHARE_DIR}/docs)

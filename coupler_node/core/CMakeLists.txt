@@ -25,11 +25,6 @@ add_library(coupler_core
   analysis/growth_window.cpp)
 target_include_directories(coupler_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coupler_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
-# GCC 12 with -march=native (AVX-512) reports -Wmaybe-uninitialized inside Eigen's vectorized
-# kernels (avx512fintrin.h), false positives of the compiler; silence only that one warning.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  target_compile_options(coupler_core PUBLIC -Wno-maybe-uninitialized)
-endif()
 
 # Timing of the thin-plate-spline mapping (Google Benchmark; not a test). Run:
 #   build/bin/bench_tps_mapping

@@ -1,8 +1,8 @@
 # Tests of common/: configuration, geometry, command line, files (io/).
-add_executable(test_common test_config.cpp test_config_doc.cpp test_wing_planform.cpp test_node_args.cpp test_io.cpp test_assert.cpp)
-target_link_libraries(test_common PRIVATE aero_common GTest::gtest_main)
-target_compile_definitions(test_common PRIVATE AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
-gtest_discover_tests(test_common PROPERTIES LABELS unit)
+add_executable(common_tests test_config.cpp test_config_doc.cpp test_wing_planform.cpp test_node_args.cpp test_io.cpp test_assert.cpp)
+target_link_libraries(common_tests PRIVATE aero_common GTest::gtest_main)
+target_compile_definitions(common_tests PRIVATE AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+gtest_discover_tests(common_tests PROPERTIES LABELS unit)
 
 # docs/configuration.md's generated key tables are the ones the keys declare (a stale table fails).
 add_test(NAME ConfigurationDocIsGenerated COMMAND config_doc --check ${PROJECT_SOURCE_DIR}/docs/configuration.md)

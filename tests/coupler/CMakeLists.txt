@@ -1,6 +1,6 @@
 # Tests of coupler_core (coupler_node/core): mapping, convergence, acceleration, response analysis.
 # All fast (label unit); the TPS timing for 3600 points is the benchmark bench_tps_mapping.
-add_executable(test_coupler_core
+add_executable(coupler_core_tests
   test_thin_plate_spline.cpp
   test_partition_of_unity.cpp
   test_identity_mapping.cpp
@@ -12,8 +12,8 @@ add_executable(test_coupler_core
   test_lco_estimate.cpp
   test_growth_window.cpp
   test_coupled_time_stepping.cpp)
-target_link_libraries(test_coupler_core PRIVATE coupler_core aero_geometry GTest::gtest_main)
-gtest_discover_tests(test_coupler_core PROPERTIES LABELS unit)
+target_link_libraries(coupler_core_tests PRIVATE coupler_core aero_geometry GTest::gtest_main)
+gtest_discover_tests(coupler_core_tests PROPERTIES LABELS unit)
 
 # The mappings on the delta wing's mode shapes: Gmsh structural meshes (262, 1260 elements)
 # against the baseline's fluid wing-surface points, partition of unity against the dense TPS

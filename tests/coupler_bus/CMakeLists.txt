@@ -2,84 +2,74 @@
 # DDS: the time-step loop with analytic solver callbacks, history/summary writing and reading,
 # the response analysis on synthetic histories (label unit); the postprocess executable and
 # scripts/postprocess.sh as processes (label integration).
-if(TARGET coupler_loop)
-  add_executable(test_coupler_loop
-    test_coupling_loop.cpp
-    test_run_outputs.cpp
-    test_progress_meter.cpp
-    test_response_report.cpp
-    test_loop_config.cpp
-    test_coupler_checkpoint.cpp
-    test_step_timing.cpp)
-  target_link_libraries(test_coupler_loop PRIVATE coupler_loop GTest::gtest_main)
-  gtest_discover_tests(test_coupler_loop PROPERTIES LABELS unit)
+add_executable(coupler_loop_tests
+  test_coupling_loop.cpp
+  test_run_outputs.cpp
+  test_progress_meter.cpp
+  test_response_report.cpp
+  test_loop_config.cpp
+  test_coupler_checkpoint.cpp
+  test_step_timing.cpp)
+target_link_libraries(coupler_loop_tests PRIVATE coupler_loop GTest::gtest_main)
+gtest_discover_tests(coupler_loop_tests PROPERTIES LABELS unit)
 
-  add_executable(test_postprocess_cli test_postprocess_cli.cpp)
-  target_link_libraries(test_postprocess_cli PRIVATE coupler_loop GTest::gtest_main)
-  target_compile_definitions(test_postprocess_cli PRIVATE
-    AERO_POSTPROCESS="$<TARGET_FILE:postprocess>"
-    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_postprocess_cli postprocess)
-  gtest_discover_tests(test_postprocess_cli PROPERTIES LABELS integration TIMEOUT 60)
-endif()
+add_executable(postprocess_cli_tests test_postprocess_cli.cpp)
+target_link_libraries(postprocess_cli_tests PRIVATE coupler_loop GTest::gtest_main)
+target_compile_definitions(postprocess_cli_tests PRIVATE
+  AERO_POSTPROCESS="$<TARGET_FILE:postprocess>"
+  AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(postprocess_cli_tests postprocess)
+gtest_discover_tests(postprocess_cli_tests PROPERTIES LABELS integration TIMEOUT 60)
 
 # The coupler's "coupled" bus mode against analytic stand-ins of the two physics nodes (a test
 # of the coupler's DDS side, not physics), as processes over loopback DDS (label integration).
-if(TARGET coupler_loop AND TARGET aero_transport)
-  add_executable(coupler_bus_standin standin_node.cpp)
-  target_link_libraries(coupler_bus_standin PRIVATE aero_common aero_transport)
-  add_executable(test_coupled_mode test_coupled_mode.cpp)
-  target_link_libraries(test_coupled_mode PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
-  target_compile_definitions(test_coupled_mode PRIVATE
-    AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
-    AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
-    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_coupled_mode coupler_node coupler_bus_standin)
-  gtest_discover_tests(test_coupled_mode PROPERTIES LABELS integration TIMEOUT 120)
-endif()
+add_executable(coupler_bus_standin standin_node.cpp)
+target_link_libraries(coupler_bus_standin PRIVATE aero_common aero_transport)
+add_executable(coupled_mode_tests test_coupled_mode.cpp)
+target_link_libraries(coupled_mode_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+target_compile_definitions(coupled_mode_tests PRIVATE
+  AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+  AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
+  AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(coupled_mode_tests coupler_node coupler_bus_standin)
+gtest_discover_tests(coupled_mode_tests PROPERTIES LABELS integration TIMEOUT 120)
 
 # Restart of a coupled run ([coupler] restart_step) with the stand-ins (label integration).
-if(TARGET coupler_loop AND TARGET aero_transport)
-  add_executable(test_coupled_restart test_coupled_restart.cpp)
-  target_link_libraries(test_coupled_restart PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
-  target_compile_definitions(test_coupled_restart PRIVATE
-    AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
-    AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
-    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_coupled_restart coupler_node coupler_bus_standin)
-  gtest_discover_tests(test_coupled_restart PROPERTIES LABELS integration TIMEOUT 300)
-endif()
+add_executable(coupled_restart_tests test_coupled_restart.cpp)
+target_link_libraries(coupled_restart_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+target_compile_definitions(coupled_restart_tests PRIVATE
+  AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+  AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
+  AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(coupled_restart_tests coupler_node coupler_bus_standin)
+gtest_discover_tests(coupled_restart_tests PROPERTIES LABELS integration TIMEOUT 300)
 
 # scripts/run.sh with the stand-ins behind the node names: progress, postprocess, --restart,
 # and the faults (killed structure node, FAILED with NaN) (label integration).
-if(TARGET coupler_loop AND TARGET aero_transport)
-  add_executable(test_run_script test_run_script.cpp)
-  target_link_libraries(test_run_script PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
-  target_compile_definitions(test_run_script PRIVATE
-    AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
-    AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
-    AERO_POSTPROCESS="$<TARGET_FILE:postprocess>"
-    AERO_RUN_SUMMARY="$<TARGET_FILE:run_summary>"
-    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_run_script coupler_node coupler_bus_standin postprocess run_summary)
-  # The kill test asserts a detection time (lease + 1 s): RUN_SERIAL.
-  gtest_discover_tests(test_run_script TEST_FILTER "-RunScript.Killed*" PROPERTIES LABELS integration TIMEOUT 400)
-  gtest_discover_tests(test_run_script TEST_FILTER "RunScript.Killed*"
-    PROPERTIES LABELS integration TIMEOUT 400 RUN_SERIAL TRUE)
-endif()
+add_executable(run_script_tests test_run_script.cpp)
+target_link_libraries(run_script_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+target_compile_definitions(run_script_tests PRIVATE
+  AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
+  AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
+  AERO_POSTPROCESS="$<TARGET_FILE:postprocess>"
+  AERO_RUN_SUMMARY="$<TARGET_FILE:run_summary>"
+  AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(run_script_tests coupler_node coupler_bus_standin postprocess run_summary)
+# The kill test asserts a detection time (lease + 1 s): RUN_SERIAL.
+gtest_discover_tests(run_script_tests TEST_FILTER "-RunScript.Killed*" PROPERTIES LABELS integration TIMEOUT 400)
+gtest_discover_tests(run_script_tests TEST_FILTER "RunScript.Killed*"
+  PROPERTIES LABELS integration TIMEOUT 400 RUN_SERIAL TRUE)
 
 # The real physics nodes in the coupled mode through scripts/run.sh: restart and faults
 # (label integration; never skipped).
-if(TARGET coupler_loop AND TARGET fluid_node AND TARGET structure_node)
-  add_executable(test_real_nodes_coupled test_real_nodes_coupled.cpp)
-  target_link_libraries(test_real_nodes_coupled PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
-  target_compile_definitions(test_real_nodes_coupled PRIVATE
-    AERO_BIN_DIR="$<TARGET_FILE_DIR:coupler_node>"
-    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_real_nodes_coupled coupler_node fluid_node structure_node run_summary)
-  # The kill test asserts a detection time (lease + 1 s): RUN_SERIAL.
-  gtest_discover_tests(test_real_nodes_coupled TEST_FILTER "-RealNodeFaults.Killed*"
-    PROPERTIES LABELS integration TIMEOUT 600)
-  gtest_discover_tests(test_real_nodes_coupled TEST_FILTER "RealNodeFaults.Killed*"
-    PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)
-endif()
+add_executable(real_nodes_coupled_tests test_real_nodes_coupled.cpp)
+target_link_libraries(real_nodes_coupled_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+target_compile_definitions(real_nodes_coupled_tests PRIVATE
+  AERO_BIN_DIR="$<TARGET_FILE_DIR:coupler_node>"
+  AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(real_nodes_coupled_tests coupler_node fluid_node structure_node run_summary)
+# The kill test asserts a detection time (lease + 1 s): RUN_SERIAL.
+gtest_discover_tests(real_nodes_coupled_tests TEST_FILTER "-RealNodeFaults.Killed*"
+  PROPERTIES LABELS integration TIMEOUT 600)
+gtest_discover_tests(real_nodes_coupled_tests TEST_FILTER "RealNodeFaults.Killed*"
+  PROPERTIES LABELS integration TIMEOUT 600 RUN_SERIAL TRUE)

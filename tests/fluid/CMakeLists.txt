@@ -46,15 +46,13 @@ target_link_libraries(fluid_explore_plate PRIVATE fluid_core)
 
 # fluid_node in the "coupled" bus mode as a process over loopback DDS, driven by a scripted
 # coupler (CouplerLink) in the test; pressures compared with the in-process flow (label integration).
-if(TARGET aero_transport)
-  add_executable(test_fluid_bus test_fluid_bus.cpp)
-  target_link_libraries(test_fluid_bus PRIVATE fluid_case aero_transport GTest::gtest_main Threads::Threads)
-  target_compile_definitions(test_fluid_bus PRIVATE AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
-                                                    AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  add_dependencies(test_fluid_bus fluid_node)
-  gtest_discover_tests(test_fluid_bus PROPERTIES LABELS integration ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 60
-                       DISCOVERY_TIMEOUT 60)
-endif()
+add_executable(fluid_bus_tests test_fluid_bus.cpp)
+target_link_libraries(fluid_bus_tests PRIVATE fluid_case aero_transport GTest::gtest_main Threads::Threads)
+target_compile_definitions(fluid_bus_tests PRIVATE AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
+                                                  AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(fluid_bus_tests fluid_node)
+gtest_discover_tests(fluid_bus_tests PROPERTIES LABELS integration ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 60
+                     DISCOVERY_TIMEOUT 60)
 
 # fluid_node --forced-motion --restart: continuing from a checkpoint equals the uninterrupted run.
 add_test(NAME fluid_cli_forced_restart

@@ -525,7 +525,7 @@ TEST(FluidNodeCoupledMode, BlownUpFlowFailsNamingTheGridNodeAndPosition) {
     m = e.what();
   }
   ASSERT_FALSE(m.empty()) << "no failure in 10 steps";
-  for (const std::string w : {std::string("fluid_node"), "step " + std::to_string(n) + " subiteration 1",
+  for (const std::string& w : {std::string("fluid_node"), "step " + std::to_string(n) + " subiteration 1",
                               std::string("at grid node (i, j, k) = ("), std::string(") m")})
     EXPECT_NE(m.find(w), std::string::npos) << "'" << w << "' not in: " << m;
   std::printf("blown-up flow: %s\n", m.c_str());

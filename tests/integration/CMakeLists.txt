@@ -34,17 +34,15 @@ node_test_executable(coupled_run_tests SOURCES test_coupled_run.cpp)
 gtest_discover_tests(coupled_run_tests PROPERTIES LABELS integration TIMEOUT 600
   ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
 
-if(TARGET coupler_bus_standin)
-  # Runs on one machine never cross: a second run with a running run's domain and run id is
-  # refused; two coupled runs side by side (stand-ins) equal each run alone.
-  node_test_executable(run_isolation_tests STANDIN SOURCES test_run_isolation.cpp)
-  gtest_discover_tests(run_isolation_tests PROPERTIES LABELS integration TIMEOUT 300)
+# Runs on one machine never cross: a second run with a running run's domain and run id is
+# refused; two coupled runs side by side (stand-ins) equal each run alone.
+node_test_executable(run_isolation_tests STANDIN SOURCES test_run_isolation.cpp)
+gtest_discover_tests(run_isolation_tests PROPERTIES LABELS integration TIMEOUT 300)
 
-  # A node that computes when its coupler goes still stops within the lease + 1 s (its watchdog):
-  # a detection time, RUN_SERIAL.
-  node_test_executable(busy_node_tests STANDIN SOURCES test_busy_node.cpp)
-  gtest_discover_tests(busy_node_tests PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
-endif()
+# A node that computes when its coupler goes still stops within the lease + 1 s (its watchdog):
+# a detection time, RUN_SERIAL.
+node_test_executable(busy_node_tests STANDIN SOURCES test_busy_node.cpp)
+gtest_discover_tests(busy_node_tests PROPERTIES LABELS integration TIMEOUT 120 RUN_SERIAL TRUE)
 
 # Soak (label long: about 3 minutes on a loaded 2-core machine): 100,000 baseline-size exchanges
 # in the transport-check mode.

@@ -60,15 +60,6 @@ void sign(const fs::path& sec, const fs::path& xml, const fs::path& p7s) {
             0);
 }
 
-/// Replaces `from` by `to` in `file`.
-void replace_in(const fs::path& file, const std::string& from, const std::string& to) {
-  std::string s = slurp(file);
-  const auto at = s.find(from);
-  ASSERT_NE(at, std::string::npos) << from << " not in " << file;
-  s.replace(at, from.size(), to);
-  spit(file, s);
-}
-
 std::vector<std::string> args_with_security(const fs::path& sec, const std::string& node) {
   std::vector<std::string> a = sets({"coupler.mode=\"transport-check\"", "coupler.steps=10",
                                      "coupler.min_subiterations=2", "coupler.max_subiterations=2",

@@ -18,14 +18,12 @@ add_executable(structure_wing_tests test_wing_modes.cpp)
 target_link_libraries(structure_wing_tests PRIVATE structure_io GTest::gtest_main)
 gtest_discover_tests(structure_wing_tests PROPERTIES LABELS verification)
 
-if(TARGET structure_node)
-  add_executable(structure_cli_tests test_cli.cpp)
-  target_compile_definitions(structure_cli_tests PRIVATE STRUCTURE_NODE_EXE="$<TARGET_FILE:structure_node>"
-                             AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
-  target_link_libraries(structure_cli_tests PRIVATE aero_io GTest::gtest_main)
-  add_dependencies(structure_cli_tests structure_node)
-  gtest_discover_tests(structure_cli_tests PROPERTIES LABELS integration)
-endif()
+add_executable(structure_cli_tests test_cli.cpp)
+target_compile_definitions(structure_cli_tests PRIVATE STRUCTURE_NODE_EXE="$<TARGET_FILE:structure_node>"
+                           AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+target_link_libraries(structure_cli_tests PRIVATE aero_io GTest::gtest_main)
+add_dependencies(structure_cli_tests structure_node)
+gtest_discover_tests(structure_cli_tests PROPERTIES LABELS integration)
 
 add_executable(structure_dynamics_tests test_dynamics.cpp test_stepper.cpp test_modified_newton.cpp)
 target_link_libraries(structure_dynamics_tests PRIVATE structure_core GTest::gtest_main)
@@ -34,11 +32,9 @@ gtest_discover_tests(structure_dynamics_tests PROPERTIES LABELS verification)
 # structure_node's "coupled" bus mode as a process over loopback DDS, driven by a scripted coupler
 # in the test and compared with the in-process StructuralStepper; the --free-vibration command
 # line (label integration). DDS domains 190..197.
-if(TARGET structure_node AND TARGET structure_setup AND TARGET aero_transport)
-  add_executable(structure_bus_tests test_coupled_bus.cpp test_free_vibration_cli.cpp)
-  target_compile_definitions(structure_bus_tests PRIVATE STRUCTURE_NODE_EXE="$<TARGET_FILE:structure_node>"
-                             AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
-  target_link_libraries(structure_bus_tests PRIVATE structure_setup aero_transport GTest::gtest_main)
-  add_dependencies(structure_bus_tests structure_node)
-  gtest_discover_tests(structure_bus_tests PROPERTIES LABELS integration TIMEOUT 60)
-endif()
+add_executable(structure_bus_tests test_coupled_bus.cpp test_free_vibration_cli.cpp)
+target_compile_definitions(structure_bus_tests PRIVATE STRUCTURE_NODE_EXE="$<TARGET_FILE:structure_node>"
+                           AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
+target_link_libraries(structure_bus_tests PRIVATE structure_setup aero_transport GTest::gtest_main)
+add_dependencies(structure_bus_tests structure_node)
+gtest_discover_tests(structure_bus_tests PROPERTIES LABELS integration TIMEOUT 60)
