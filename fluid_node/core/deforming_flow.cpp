@@ -66,9 +66,9 @@ DeformationCheck DeformingGridFlow::move_grid(const std::vector<double>& d) {
   return chk;
 }
 
-double DeformingGridFlow::subiteration(double dt_s) {
+double DeformingGridFlow::subiteration(double dtau) {
   if (!moved_) throw std::logic_error("deforming flow: call move_grid() after begin_step() and before subiteration()");
-  return solver_.subiteration(dt_, dt_s);
+  return solver_.subiteration(dt_, dtau);
 }
 
 void DeformingGridFlow::commit() {

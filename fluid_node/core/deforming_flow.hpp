@@ -17,7 +17,7 @@
 // solution of Eq. 3 on any deforming grid.
 //
 // Step protocol (also the coupler's): begin_step(); then, per subiteration, move_grid(d) and
-// subiteration(dt_s); finally commit(). begin_step() restores U^p = U^n, so a step can be
+// subiteration(dtau); finally commit(). begin_step() restores U^p = U^n, so a step can be
 // repeated from the committed state any number of times: identical displacements give bitwise
 // identical results.
 #include <cstdint>
@@ -56,9 +56,9 @@ class DeformingGridFlow {
   /// [m], relative to the reference grid), forms x_t^{n+1} and the metrics of n+1. Throws
   /// GridFoldError (grid folded; the working grid is restored to x^n) or std::runtime_error.
   DeformationCheck move_grid(const std::vector<double>& surface_displacement_m);
-  /// One Newton-like subiteration of Eq. 3 (dt_s non-dimensional). Requires move_grid() since
+  /// One Newton-like subiteration of Eq. 3 (dtau non-dimensional). Requires move_grid() since
   /// begin_step(). Returns the density residual.
-  double subiteration(double dt_s);
+  double subiteration(double dtau);
   /// Commits level n+1: U^{n-1} = U^n, U^n = U^p, x^{n-1} = x^n, x^n = x^{n+1}, t += dt.
   void commit();
 

@@ -154,9 +154,10 @@ inline Characteristic to_characteristic(const Eigensystem& e, double gm1, double
   const double dp = gm1 * (r4 - (e.vx * r1 + e.vy * r2 + e.vz * r3) + 0.5 * e.q2 * r0);
   const double dun = e.nx * dux + e.ny * duy + e.nz * duz;
   const double i2a2 = 0.5 / (e.a * e.a);
-  const double cp = (dp + e.rho * e.a * dun) * i2a2, cm = (dp - e.rho * e.a * dun) * i2a2;
-  return {{r0 - cp - cm, r1 - cp * (e.vx + e.anx) - cm * (e.vx - e.anx), r2 - cp * (e.vy + e.any) - cm * (e.vy - e.any),
-           r3 - cp * (e.vz + e.anz) - cm * (e.vz - e.anz), r4 - cp * (e.H + e.aun) - cm * (e.H - e.aun), cp, cm}};
+  const double c_plus = (dp + e.rho * e.a * dun) * i2a2, c_minus = (dp - e.rho * e.a * dun) * i2a2;
+  return {{r0 - c_plus - c_minus, r1 - c_plus * (e.vx + e.anx) - c_minus * (e.vx - e.anx),
+           r2 - c_plus * (e.vy + e.any) - c_minus * (e.vy - e.any), r3 - c_plus * (e.vz + e.anz) - c_minus * (e.vz - e.anz),
+           r4 - c_plus * (e.H + e.aun) - c_minus * (e.H - e.aun), c_plus, c_minus}};
 }
 
 /// T: dU = P0 dU + c+ r+ + c- r- from the amplitudes w (r+- from the stored velocity, a n, H, a u.n).

@@ -194,7 +194,7 @@ void EulerSolver::compute_residual(double dt, double phi) {
 // ---------------------------------------------------------------------------------------------
 // Row scale h J: -h J R is the right-hand side of the implicit operator.
 
-void EulerSolver::scale_nodes(std::size_t p0, std::size_t p1, double cfl, double dt_s, double phi, double& sum,
+void EulerSolver::scale_nodes(std::size_t p0, std::size_t p1, double cfl, double dtau, double phi, double& sum,
                               std::size_t& count) {
   const double* jinv = metrics_.component(kJinv);
   const DirectionMetrics m0 = metrics_.direction(0), m1 = metrics_.direction(1), m2 = metrics_.direction(2);
@@ -221,22 +221,22 @@ void EulerSolver::scale_nodes(std::size_t p0, std::size_t p1, double cfl, double
       const double ssum = kernels::spectral_radius(u, m0.x[p], m0.y[p], m0.z[p], m0.t[p], gamma) +
                           kernels::spectral_radius(u, m1.x[p], m1.y[p], m1.z[p], m1.t[p], gamma) +
                           kernels::spectral_radius(u, m2.x[p], m2.y[p], m2.z[p], m2.t[p], gamma);
-      hj = pseudo_time_step(phii * dt_s * J, ssum, par_.pseudo_cfl);
+      hj = pseudo_time_step(phii * dtau * J, ssum, par_.pseudo_cfl);
     } else {
-      hj = phii * dt_s * J;
+      hj = phii * dtau * J;
     }
     hJ_[p] = hj;
     for (int c = 0; c < NC; ++c) r[c] *= -hj;
   }
 }
 
-double EulerSolver::scale_residual(double cfl, double dt_s, double phi) {
+double EulerSolver::scale_residual(double cfl, double dtau, double phi) {
   const std::size_t plane = static_cast<std::size_t>(grid_.n[0]) * static_cast<std::size_t>(grid_.n[1]);
   double sum = 0.0;
   std::size_t count = 0;
   const int nk = grid_.n[2];
 #pragma omp parallel for schedule(static) reduction(+ : sum, count)
-  for (int k = 0; k < nk; ++k) scale_nodes(plane * static_cast<std::size_t>(k), plane * static_cast<std::size_t>(k + 1), cfl, dt_s, phi, sum, count);
+  for (int k = 0; k < nk; ++k) scale_nodes(plane * static_cast<std::size_t>(k), plane * static_cast<std::size_t>(k + 1), cfl, dtau, phi, sum, count);
   return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
 }
 
@@ -262,7 +262,7 @@ void EulerSolver::implicit_sweep(int d) {
   for_each_bundle(d, [&a](const LineBundle& b, LanePack* work) { diagonal_sweep(a, b, work); });
 }
 
-double EulerSolver::implicit_side(double cfl, double dt_s, double phi) {
+double EulerSolver::implicit_side(double cfl, double dtau, double phi) {
   // Plane by plane: the row scale of the plane's nodes, then its xi and eta factors (the xi and
   // eta lines of a k-plane lie in it, and the eta factor needs only the xi factor's result on its
   // own lines); then the zeta factor. The same order of factors as implicit_sweep(0), (1), (2).
@@ -275,7 +275,7 @@ double EulerSolver::implicit_side(double cfl, double dt_s, double phi) {
 #pragma omp parallel for schedule(static) reduction(+ : sum, count)
   for (int k = 0; k < nk; ++k) {
     LanePack* work = scratch_[static_cast<std::size_t>(omp_get_thread_num())].data();
-    scale_nodes(plane * static_cast<std::size_t>(k), plane * static_cast<std::size_t>(k + 1), cfl, dt_s, phi, sum, count);
+    scale_nodes(plane * static_cast<std::size_t>(k), plane * static_cast<std::size_t>(k + 1), cfl, dtau, phi, sum, count);
     for_bundles_of_plane(0, k, [&](const LineBundle& b) { diagonal_sweep(ax, b, work); });
     for_bundles_of_plane(1, k, [&](const LineBundle& b) { diagonal_sweep(ae, b, work); });
   }
@@ -386,11 +386,11 @@ double EulerSolver::steady_iteration(double cfl) {
   return res;
 }
 
-double EulerSolver::subiteration(double dt, double dt_s) {
+double EulerSolver::subiteration(double dt, double dtau) {
   const double phi = step_phi();
-  if (par_.subiteration_method == SubiterationMethod::gmres) return krylov_.subiteration(*this, dt, dt_s, phi);
+  if (par_.subiteration_method == SubiterationMethod::gmres) return krylov_.subiteration(*this, dt, dtau, phi);
   compute_residual(dt, phi);
-  const double res = implicit_side(0.0, dt_s, phi);
+  const double res = implicit_side(0.0, dtau, phi);
   update(true);
   apply_boundary_conditions();
   check_positivity();

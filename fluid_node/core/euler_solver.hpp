@@ -6,7 +6,7 @@
 //
 // Call order: construct (allocates every buffer once), set_uniform() or state() access, then
 //   steady:    steady_iteration(cfl) repeatedly;
-//   unsteady:  begin_step(); subiteration(dt, dt_s) p times; commit().
+//   unsteady:  begin_step(); subiteration(dt, dtau) p times; commit().
 // No allocation happens after construction (unless the OpenMP thread count grows), except the
 // gmres workspace at the first gmres subiteration (newton_krylov.hpp).
 //
@@ -41,7 +41,7 @@ struct SchemeParameters {
   double implicit_dissipation = 2.0;      ///< implicit/explicit dissipation ratio on the left-hand side [-]
   double phi = 0.5;                       ///< time scheme of Eq. 3: 0.5 second order, 0 first order [-]
   /// Local pseudo-time Courant number CFL_tau that bounds the subiteration step (dual time
-  /// stepping, pseudo_time_step below); 0 = the paper's uniform phi_i dt_s [-].
+  /// stepping, pseudo_time_step below); 0 = the paper's uniform phi_i dtau [-].
   double pseudo_cfl = 0.0;
   /// First iterate of a step: U^{p=1} = 2 U^n - U^{n-1} (true) or U^n (false, the paper's).
   bool extrapolate_first_iterate = false;
@@ -80,13 +80,13 @@ struct CourantStatistics {
 };
 
 /// The subiteration step h J of one node in the implicit operator [I + h J delta(A)] of Eq. 3.
-/// The paper's is hJ = phi_i dt_s J (Eq. 4). With a pseudo-time Courant number CFL_tau > 0 it is
+/// The paper's is hJ = phi_i dtau J (Eq. 4). With a pseudo-time Courant number CFL_tau > 0 it is
 /// the dual-time step (Jameson, AIAA 91-1596): adding J^-1 dU/dtau with the local pseudo-time
 /// step dtau = CFL_tau / (J sum_d sigma_d) to Eq. 3 and dividing the implicit operator by its
 /// diagonal gives
-///   1 / (h J) = 1 / (phi_i dt_s J) + sum_d sigma_d / CFL_tau,
+///   1 / (h J) = 1 / (phi_i dtau J) + sum_d sigma_d / CFL_tau,
 /// so no directional Courant number h J sigma_d exceeds CFL_tau while the right-hand side, and
-/// with it the converged answer, is unchanged. `hj_paper` = phi_i dt_s J, `sum_sigma` = the sum
+/// with it the converged answer, is unchanged. `hj_paper` = phi_i dtau J, `sum_sigma` = the sum
 /// of the three spectral radii |U| + a |grad xi| / J (metrics divided by J).
 inline double pseudo_time_step(double hj_paper, double sum_sigma, double cfl_tau) {
   if (!(cfl_tau > 0.0)) return hj_paper;
@@ -139,17 +139,17 @@ class EulerSolver {
   void update_metrics(const std::vector<double>& grid_velocity = {});
   [[nodiscard]] StructuredGrid& mutable_grid() { return grid_; }
 
-  /// One steady iteration (phi = 0, one subiteration, local time step dt_s = CFL / sum of spectral
+  /// One steady iteration (phi = 0, one subiteration, local time step dtau = CFL / sum of spectral
   /// radii). Returns the RMS of the density residual J R_rho over the updated nodes (before update).
   double steady_iteration(double cfl);
 
   /// Starts time level n+1 from the committed levels: U^p = U^n, or 2 U^n - U^{n-1} with
   /// SchemeParameters::extrapolate_first_iterate once U^{n-1} is a real level.
   void begin_step();
-  /// One Newton-like subiteration of Eq. 3 with physical step dt and subiteration step dt_s
+  /// One Newton-like subiteration of Eq. 3 with physical step dt and subiteration step dtau
   /// (non-dimensional), by SchemeParameters::subiteration_method. Returns the RMS of the density
   /// residual J R_rho of Eq. 3 (before update).
-  double subiteration(double dt, double dt_s);
+  double subiteration(double dt, double dtau);
   /// The phi of Eq. 3 that the next subiteration uses: the scheme's, or 0 (backward Euler) on the
   /// first step after a start.
   [[nodiscard]] double step_phi() const { return have_previous_level_ ? par_.phi : 0.0; }
@@ -163,15 +163,15 @@ class EulerSolver {
   /// (J^-1 scaled residual).
   void compute_residual(double dt, double phi);
   /// Right-hand side -h J R and the row scale h J (steady, cfl > 0: cfl / sum sigma; unsteady
-  /// phi^i dt_s J with phi^i = 1 / (1 + phi)). Returns the RMS of J R_rho over the updated nodes.
-  double scale_residual(double cfl_or_zero, double dt_s, double phi);
+  /// phi^i dtau J with phi^i = 1 / (1 + phi)). Returns the RMS of J R_rho over the updated nodes.
+  double scale_residual(double cfl_or_zero, double dtau, double phi);
   /// One implicit sweep along direction d (0 xi, 1 eta, 2 zeta) on the right-hand side in place
   /// (diagonal_sweep.hpp).
   void implicit_sweep(int d);
   /// scale_residual, then the three sweeps (xi, eta, zeta): Delta U in residual(). The row scale
   /// and the xi and eta factors run plane by plane while the plane is in cache. Returns the RMS
   /// of J R_rho, as scale_residual.
-  double implicit_side(double cfl_or_zero, double dt_s, double phi);
+  double implicit_side(double cfl_or_zero, double dtau, double phi);
   /// U += Delta U on the nodes not set by boundary conditions; with `limited_update` the safety
   /// net of SchemeParameters::update_limit applies (subiterations; steady iterations do not use it).
   void update(bool limited_update = false);
@@ -217,7 +217,7 @@ class EulerSolver {
   [[nodiscard]] FluxDifferenceArgs flux_args(int d, double dt, double phi);
   [[nodiscard]] DiagonalSweepArgs sweep_args(int d);
   /// The row scale of the nodes p0..p1-1 (scale_residual); adds their (J R_rho)^2 and count.
-  void scale_nodes(std::size_t p0, std::size_t p1, double cfl, double dt_s, double phi, double& sum, std::size_t& count);
+  void scale_nodes(std::size_t p0, std::size_t p1, double cfl, double dtau, double phi, double& sum, std::size_t& count);
 
   StructuredGrid grid_;
   SchemeParameters par_;

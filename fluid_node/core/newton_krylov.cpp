@@ -107,7 +107,7 @@ void NewtonKrylov::jacobian_product(EulerSolver& s, double dt, double phi, const
   });
 }
 
-void NewtonKrylov::precondition(EulerSolver& s, double dt_s, double phi, std::vector<double>& v, double scale,
+void NewtonKrylov::precondition(EulerSolver& s, double dtau, double phi, std::vector<double>& v, double scale,
                                 std::vector<double>& out) {
   // v *= scale (normalising the Arnoldi vector in the same pass), then implicit_side on
   // r = -v / (h J): it forms -h J r = v and applies L^-1. The row scale it recomputes is that of
@@ -126,12 +126,12 @@ void NewtonKrylov::precondition(EulerSolver& s, double dt_s, double phi, std::ve
       }
     }
   });
-  s.implicit_side(0.0, dt_s, phi);
+  s.implicit_side(0.0, dtau, phi);
   ++stats_.preconditioner_applications;
   out.swap(r);
 }
 
-double NewtonKrylov::cycle(EulerSolver& s, double dt, double dt_s, double phi, double beta, double target) {
+double NewtonKrylov::cycle(EulerSolver& s, double dt, double dtau, double phi, double beta, double target) {
   // Right-preconditioned GMRES (Saad & Schultz 1986, Algorithm 4 with M^-1 applied on the right):
   // Arnoldi with modified Gram-Schmidt on A M^-1, A = D J_R; the least-squares problem
   // min || beta e1 - H y || by Givens rotations, whose last entry is the residual norm.
@@ -192,7 +192,7 @@ double NewtonKrylov::cycle(EulerSolver& s, double dt, double dt_s, double phi, d
     rho = std::abs(g_[uj + 1]);
     k = j + 1;
     if (rho <= target || !(hn > 0.0) || k == m_) break;
-    precondition(s, dt_s, phi, w, 1.0 / hn, z_[uj + 1]);
+    precondition(s, dtau, phi, w, 1.0 / hn, z_[uj + 1]);
   }
   // y = R_k^-1 g (back substitution), x += Z y.
   for (int i = k - 1; i >= 0; --i) {
@@ -213,7 +213,7 @@ double NewtonKrylov::cycle(EulerSolver& s, double dt, double dt_s, double phi, d
   return rho;
 }
 
-double NewtonKrylov::subiteration(EulerSolver& s, double dt, double dt_s, double phi) {
+double NewtonKrylov::subiteration(EulerSolver& s, double dt, double dtau, double phi) {
   const SchemeParameters& par = s.parameters();
   const std::size_t n = s.state().size();
   ensure(n, std::max(1, par.krylov_dimension));
@@ -245,7 +245,7 @@ double NewtonKrylov::subiteration(EulerSolver& s, double dt, double dt_s, double
     mean_abs_u_ = a / static_cast<double>(n);
   }
   // The factored update L^-1 (-D R0) = M^-1 b: with b = -D R0 = beta v_0 it is beta z_0.
-  const double res = s.implicit_side(0.0, dt_s, phi);
+  const double res = s.implicit_side(0.0, dtau, phi);
   ++stats_.preconditioner_applications;
   {
     const double* hj = s.row_scale().data();
@@ -277,7 +277,7 @@ double NewtonKrylov::subiteration(EulerSolver& s, double dt, double dt_s, double
     const int cycles = std::max(1, par.krylov_cycles);
     for (int c = 0; c < cycles; ++c) {
       const double cycle_beta = rho;
-      rho = cycle(s, dt, dt_s, phi, cycle_beta, target);
+      rho = cycle(s, dt, dtau, phi, cycle_beta, target);
       ++stats_.cycles;
       if (rho <= target || c + 1 == cycles || k_ == 0 || !(rho > 0.0)) break;
       // Restart (GMRES(m), Saad & Schultz 1986): by the Arnoldi relation A M^-1 V_k = V_{k+1} H
@@ -302,7 +302,7 @@ double NewtonKrylov::subiteration(EulerSolver& s, double dt, double dt_s, double
       rho = std::sqrt(dot(r, r));
       if (!(rho > 0.0)) break;
       v_[0].swap(r);
-      precondition(s, dt_s, phi, v_[0], 1.0 / rho, z_[0]);
+      precondition(s, dtau, phi, v_[0], 1.0 / rho, z_[0]);
     }
   }
   stats_.linear_relative_residual = beta > 0.0 ? rho / beta : 0.0;

@@ -48,12 +48,12 @@ struct KrylovStatistics {
 
 class NewtonKrylov {
  public:
-  /// One inexact Newton step of Eq. 3 on `s` (physical step dt, subiteration step dt_s, the
+  /// One inexact Newton step of Eq. 3 on `s` (physical step dt, subiteration step dtau, the
   /// step's phi), with the solver's SchemeParameters (krylov_dimension, krylov_forcing,
   /// krylov_cycles). Leaves Delta U in s.residual(), applies it with s.update(true), the boundary
   /// conditions and the positivity check, as EulerSolver::subiteration does. Returns the RMS of
   /// J R_rho over the updated nodes before the update (implicit_side's value).
-  double subiteration(EulerSolver& s, double dt, double dt_s, double phi);
+  double subiteration(EulerSolver& s, double dt, double dtau, double phi);
 
   [[nodiscard]] const KrylovStatistics& statistics() const { return stats_; }
   [[nodiscard]] std::size_t bytes_allocated() const;
@@ -62,11 +62,11 @@ class NewtonKrylov {
   void ensure(std::size_t n, int m);
   /// One GMRES cycle from the Krylov vector v_[0] = r / beta with z_[0] = M^-1 v_[0] given;
   /// adds the cycle's update to x_. Returns the estimated ||D (R + J_R x)||.
-  double cycle(EulerSolver& s, double dt, double dt_s, double phi, double beta, double target);
+  double cycle(EulerSolver& s, double dt, double dtau, double phi, double beta, double target);
   /// D [R(BC(U0 + eps z)) - R0] / eps into w; U is U0 again afterwards.
   void jacobian_product(EulerSolver& s, double dt, double phi, const std::vector<double>& z, std::vector<double>& w);
   /// v *= scale, then out = M^-1 v = L^-1 v (implicit_side on -D^-1 v; U must be U0).
-  void precondition(EulerSolver& s, double dt_s, double phi, std::vector<double>& v, double scale, std::vector<double>& out);
+  void precondition(EulerSolver& s, double dtau, double phi, std::vector<double>& v, double scale, std::vector<double>& out);
   /// Sum over i of a_i b_i, reproducible for a given thread count (fixed partition and order).
   double dot(const std::vector<double>& a, const std::vector<double>& b);
 
