@@ -330,7 +330,9 @@ TEST(ModifiedNewton, SafeguardReformsAKeptTangentWhoseIncrementDiverges) {
   EXPECT_GE(rg.rep.backtracks, 1);
   EXPECT_EQ(ru.rep.backtracks, 0);
   EXPECT_LE((qg - qf).norm(), p.tolerance_at(qf).second);
-  if (ru.rep.converged) EXPECT_LT(rg.rep.iterations, ru.rep.iterations);
+  if (ru.rep.converged) {
+    EXPECT_LT(rg.rep.iterations, ru.rep.iterations);
+  }
 }
 
 TEST(ModifiedNewton, AWingAtRestUnderRoundOffLoadsStaysAtRest) {
