@@ -83,8 +83,8 @@ echo "flutter_sweep.sh: $model, q = [$q_list] psi, case $case_file, sweep folder
 run_one() {
   local q=$1 dir="$out/$model-q$1"
   local t0=$SECONDS
-  "$here/scripts/run.sh" "$case_file" --structure "$model" --q-psi "$q" --out "$dir" "${overrides[@]}" \
-    > "$dir.run.log" 2>&1
+  "$here/scripts/run.sh" "$case_file" --structure "$model" --q-psi "$q" --out "$dir" --no-postprocess \
+    "${overrides[@]}" > "$dir.run.log" 2>&1
   local rc=$?
   [ -f "$dir/history.csv" ] && "$here/scripts/postprocess.sh" "$dir" >> "$dir.run.log" 2>&1
   echo "flutter_sweep.sh: q = $q psi finished (exit $rc, $((SECONDS - t0)) s); log $dir.run.log"
@@ -152,6 +152,7 @@ onset=$(sed -n 's/^flutter onset q = \([0-9.eE+-]*\) psi.*/\1/p' "$out/onset.txt
 # The plots: LCO amplitude and frequency against q; growth rate against q with the onset.
 if command -v gnuplot > /dev/null 2>&1; then
   sorted="$out/.sweep_sorted.csv"
+  n_lco=$(awk -F, 'NR > 1 && $4 == "limit-cycle"' "$table" | wc -l)
   { head -1 "$table"; tail -n +2 "$table" | sort -t, -k2,2g; } > "$sorted"
   # The same q axis on every panel, a little wider than the swept range.
   xrange=$(tail -n +2 "$sorted" | awk -F, 'NR == 1 { lo = $2 } { hi = $2 }
@@ -169,7 +170,15 @@ set multiplot layout 2,1 title "$(basename "$case_file" .toml), $model structure
 if (onset ne "") { set arrow 1 from real(onset), graph 0 to real(onset), graph 1 nohead dt 2 lc rgb "#d62728"; set label 1 sprintf("onset %.3g psi", real(onset)) at real(onset), graph 0.5 offset 0.5,0 tc rgb "#d62728" }
 set ylabel "LCO amplitude, TE tip [mm]"
 set xlabel ""
-plot "$sorted" using 2:(strcol(4) eq "limit-cycle" ? column(10) : 1/0):(column(11)) with yerrorlines pt 7 lw 2 lc rgb "#1f77b4" title "LCO amplitude (half peak to peak)"
+if ($n_lco > 0) {
+  plot "$sorted" using 2:(strcol(4) eq "limit-cycle" ? column(10) : 1/0):(column(11)) with yerrorlines pt 7 lw 2 lc rgb "#1f77b4" title "LCO amplitude (half peak to peak)"
+} else {
+  set label 3 "no run of this sweep reached a limit cycle (runs too short, or below the onset)" at graph 0.5, 0.5 center
+  set yrange [0:1]
+  plot 2 notitle
+  unset label 3
+  set yrange [*:*]
+}
 set ylabel "frequency [Hz]"
 set xlabel "dynamic pressure q [psi]"
 plot "$sorted" using 2:(strcol(4) eq "limit-cycle" ? column(12) : 1/0) with linespoints pt 7 lw 2 lc rgb "#1f77b4" title "LCO frequency", \

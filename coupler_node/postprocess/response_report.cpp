@@ -123,7 +123,7 @@ ResponseReport analyse_response(const History& h, const ResponseOptions& o) {
   r.window_samples = static_cast<int>(tw.size());
   try {
     const auto modes = matrix_pencil_window(tw, yw, tw.front(), tw.back());
-    r.dominant = dominant_oscillation(modes);
+    r.dominant = dominant_oscillation(modes, tw.back() - tw.front());
     r.have_oscillation = true;
   } catch (const std::exception& e) {
     r.oscillation_message = e.what();

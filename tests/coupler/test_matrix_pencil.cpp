@@ -76,6 +76,22 @@ TEST(MatrixPencil, RecoversDampingAndFrequencyInNoise) {
   EXPECT_NEAR(d.frequency_Hz, 12.0, 0.01);
 }
 
+// Near the flutter onset: a strongly damped mode that starts larger than the growing one,
+// y = e^{-50 t} cos(2 pi 25 t) + 0.3 e^{12 t} cos(2 pi 31 t), 0.1 s at 0.4 ms (the coarse wing at
+// 1.75 psi looks like this). The dominant mode over the window is the one largest at its end,
+// 0.3 e^{1.2} = 1.0 against e^{-5} = 0.0067: the growing 31 Hz mode (at the window start the
+// damped one leads, as before).
+TEST(MatrixPencil, TheDominantModeOfAWindowIsTheLargestAtItsEnd) {
+  const std::vector<Sinusoid> s = {{1.0, -50.0, 25.0, 0.0}, {0.3, 12.0, 31.0, 0.0}};
+  const auto y = signal(s, 251, 4e-4, 0.0, 0);
+  const auto modes = matrix_pencil(y, 4e-4);
+  const ExponentialMode at_start = dominant_oscillation(modes);
+  EXPECT_NEAR(at_start.frequency_Hz, 25.0, 1e-6);
+  const ExponentialMode over_window = dominant_oscillation(modes, 0.1);
+  EXPECT_NEAR(over_window.frequency_Hz, 31.0, 1e-6);
+  EXPECT_NEAR(over_window.growth_rate_per_s, 12.0, 1e-5);
+}
+
 TEST(MatrixPencil, WindowOfATimeHistoryAndAnOffset) {
   // y = 0.2 + e^{-2 t} sin(2 pi 8 t), sampled at 2 ms from t = 0 to 2 s; window [0.5, 1.5] s.
   std::vector<double> t, y;

@@ -129,11 +129,22 @@ std::vector<ExponentialMode> matrix_pencil_window(const std::vector<double>& t_s
   return matrix_pencil(w, dt, options);
 }
 
-ExponentialMode dominant_oscillation(const std::vector<ExponentialMode>& modes) {
+ExponentialMode dominant_oscillation(const std::vector<ExponentialMode>& modes, double window_s) {
+  double largest_start = 0.0;
+  for (const auto& m : modes)
+    if (m.frequency_Hz > 0.0) largest_start = std::max(largest_start, std::abs(m.amplitude));
+  const ExponentialMode* best = nullptr;
+  double best_end = -1.0;
   for (const auto& m : modes) {
-    if (m.frequency_Hz > 0.0) return m;  // sorted by amplitude
+    if (!(m.frequency_Hz > 0.0) || std::abs(m.amplitude) < 1e-2 * largest_start) continue;
+    const double end = std::abs(m.amplitude) * std::exp(m.growth_rate_per_s * window_s);
+    if (end > best_end) {
+      best_end = end;
+      best = &m;
+    }
   }
-  throw std::runtime_error("matrix pencil: no oscillating mode in the window");
+  if (best == nullptr) throw std::runtime_error("matrix pencil: no oscillating mode in the window");
+  return *best;
 }
 
 }  // namespace aero::coupler

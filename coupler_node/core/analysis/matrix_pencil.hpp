@@ -48,7 +48,12 @@ struct MatrixPencilOptions {
     const std::vector<double>& t_s, const std::vector<double>& y, double t_start_s,
     double t_end_s, const MatrixPencilOptions& options = {});
 
-/// The oscillating mode (f > 0) of largest amplitude; throws std::runtime_error if none.
-[[nodiscard]] ExponentialMode dominant_oscillation(const std::vector<ExponentialMode>& modes);
+/// The oscillating mode (f > 0) of largest amplitude at the end of a window of length window_s
+/// after t_0, a e^{sigma window_s} (window_s = 0: at t_0), among the modes whose amplitude at t_0
+/// is at least 1 % of the largest (so that a spurious mode of the fit, tiny at t_0 with a large
+/// sigma, never leads). Near the flutter onset a strongly damped mode can start larger than the
+/// growing one and still be gone by the end of the window: the mode that the response becomes
+/// is the one that is largest at the end. Throws std::runtime_error if there is none.
+[[nodiscard]] ExponentialMode dominant_oscillation(const std::vector<ExponentialMode>& modes, double window_s = 0.0);
 
 }  // namespace aero::coupler
