@@ -39,7 +39,7 @@ packages=(
   fastddsgen               # a second IDL compiler: the bus IDL is standard IDL (tests/transport/check_idl.sh)
   libtomlplusplus-dev      # TOML case files
   nlohmann-json3-dev       # JSON (summary.json, standalone results)
-  libcli11-dev             # command lines of the nodes
+  libcli11-dev             # command lines of the nodes and tools
   libgtest-dev libgmock-dev libbenchmark-dev
   libgmsh-dev              # unstructured quad meshes of the wing
   gnuplot-nox              # post-processing plots
