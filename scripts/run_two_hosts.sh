@@ -135,7 +135,7 @@ if ((secure)); then
   echo "$script: secure profile: DDS Security (run CA, identity and permissions per node) in $out/security"
 fi
 if ((capture)); then
-  ip netns exec "$ns_a" tcpdump -i "$veth_a" -U -n -w "$out/veth-host-a.pcap" udp >"$out/tcpdump.log" 2>&1 &
+  ip netns exec "$ns_a" tcpdump -i "$veth_a" -B 65536 -U -n -w "$out/veth-host-a.pcap" udp >"$out/tcpdump.log" 2>&1 &
   capture_pid=$!
   for _ in $(seq 50); do grep -q "listening on" "$out/tcpdump.log" 2>/dev/null && break; sleep 0.1; done
   echo "$script: capturing host A's veth traffic into $out/veth-host-a.pcap"
