@@ -1,8 +1,11 @@
 #include "transport/session.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <thread>
 #include <unistd.h>
 
@@ -167,6 +170,16 @@ void Session::await_peers(const std::vector<std::string>& peers, double timeout_
       } else {
         const std::vector<NodeProcess> candidates = alive_processes(p);
         if (candidates.empty()) {
+          // A process of p that announced another configuration and has left before this node
+          // read its announcement alive (it refused this node first and exited, which on a loaded
+          // machine can come before this node's next scan) is refused all the same: which of two
+          // mismatched nodes reads the other first must not turn a refusal into "did not appear".
+          for (const auto& [key, st] : processes_)
+            if (key.node == p && !st.alive && !(key == me_) && mismatched(st.announcement)) {
+              const NodeProcess gone = key;
+              const Announcement a = st.announcement;  // copies: refusing scans the announcements again
+              refuse_configuration(peers, gone, a, /*left=*/true);
+            }
           missing += (missing.empty() ? "" : ", ") + p;
           continue;
         }
@@ -188,16 +201,7 @@ void Session::await_peers(const std::vector<std::string>& peers, double timeout_
         missing += (missing.empty() ? "" : ", ") + p;
         continue;
       }
-      if (a.config_hash != options_.config_hash || a.mode != options_.mode) deliver_announcement(peers, 2.0);
-      if (a.config_hash != options_.config_hash)
-        throw ConfigMismatch(options_.node + ": refusing " + describe(chosen) + ": its configuration hash is " +
-                             a.config_hash + ", mine is " + options_.config_hash +
-                             " (the nodes were started with different case files or --set overrides; "
-                             "start all three with the same --config and --set; each writes its resolved "
-                             "configuration to the run folder)");
-      if (a.mode != options_.mode)
-        throw ConfigMismatch(options_.node + ": refusing " + describe(chosen) + ": it runs '" + a.mode +
-                             "' on the bus, I run '" + options_.mode + "'");
+      if (mismatched(a)) refuse_configuration(peers, chosen, a, /*left=*/false);
       // From here on this node takes p's samples only from this process, and watches it.
       bound_[p] = chosen;
       announced_[p] = a;
@@ -215,6 +219,43 @@ void Session::await_peers(const std::vector<std::string>& peers, double timeout_
   }
 }
 
+bool Session::mismatched(const Announcement& a) const {
+  return a.config_hash != options_.config_hash || a.mode != options_.mode;
+}
+
+void Session::refuse_configuration(const std::vector<std::string>& peers, const NodeProcess& p, const Announcement& a,
+                                   bool left) {
+  std::vector<std::string> others;  // a process that has left cannot be told
+  for (const auto& q : peers)
+    if (!(left && q == p.node)) others.push_back(q);
+  deliver_announcement(others, 2.0);
+  if (!left) {
+    // The mismatch is mutual: once the refused process has read this node's announcement it
+    // refuses this node too and leaves. Stay until it has (at most a lease), so that it refuses by
+    // the hash instead of finding no live announcement and waiting for one to appear. Matched and
+    // acknowledged is not enough: measured under load, a refusing fluid_node saw the coupler's
+    // reader matched and its acknowledgement wait returned at once, yet the coupler never read the
+    // announcement of the fluid, which had left 0.1 s after it started.
+    const auto t0 = std::chrono::steady_clock::now();
+    auto it = processes_.find(p);
+    while (it != processes_.end() && it->second.alive && seconds_since(t0) < options_.lease_s) {
+      waitset_.wait(0.05);
+      scan_announcements();
+      it = processes_.find(p);
+    }
+  }
+  std::string who = describe(p);
+  if (left) who.insert(who.size() - 1, ", which announced and has left already");
+  if (a.config_hash != options_.config_hash)
+    throw ConfigMismatch(options_.node + ": refusing " + who + ": its configuration hash is " + a.config_hash +
+                         ", mine is " + options_.config_hash +
+                         " (the nodes were started with different case files or --set overrides; "
+                         "start all three with the same --config and --set; each writes its resolved "
+                         "configuration to the run folder)");
+  throw ConfigMismatch(options_.node + ": refusing " + who + ": it runs '" + a.mode + "' on the bus, I run '" +
+                       options_.mode + "'");
+}
+
 void Session::deliver_announcement(const std::vector<std::string>& peers, double timeout_s) {
   const auto t0 = std::chrono::steady_clock::now();
   // Wait (briefly) for the peers that have not announced yet, so that they hear of this node.
@@ -225,18 +266,53 @@ void Session::deliver_announcement(const std::vector<std::string>& peers, double
     if (all || seconds_since(t0) >= timeout_s) break;
     waitset_.wait(std::min(0.05, timeout_s - seconds_since(t0)));
   }
-  // Then until every node that announced has matched this announcement and acknowledged it.
+  // Then until every participant that announces on this run id has a reader matched to this
+  // announcement, and every matched reader acknowledged it: at most a lease. (A count of matched
+  // readers is not enough: the reader of a process not yet counted here, e.g. a third node, can
+  // match first, and this node would leave before the peer it refuses received its announcement.)
   const auto t1 = std::chrono::steady_clock::now();
-  const double ack_s = 1.0;
-  dds_publication_matched_status_t st{};
-  // (this node's own reader counts: it matches locally and is among the announced)
-  std::size_t announced = 1;  // this node's own reader
-  for (const auto& [key, state] : processes_) announced += state.alive && !(key == me_) ? 1 : 0;
-  while (dds_get_publication_matched_status(announce_writer_.get(), &st) == DDS_RETCODE_OK &&
-         st.current_count < announced && seconds_since(t1) < ack_s)
+  const double ack_s = std::max(1.0, options_.lease_s);
+  while (!announcement_matched_by_every_process() && seconds_since(t1) < ack_s) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    scan_announcements();
+  }
   const double left = std::max(0.0, ack_s - seconds_since(t1));
   dds_wait_for_acks(announce_writer_.get(), static_cast<dds_duration_t>(left * 1e9));
+}
+
+bool Session::announcement_matched_by_every_process() const {
+  using Guid = std::array<std::uint8_t, sizeof(dds_guid_t::v)>;
+  // The participants of the endpoints matched to `entity`: the remote readers of a writer, or the
+  // remote writers of a reader.
+  const auto participants = [](dds_entity_t entity, bool writer) {
+    std::vector<dds_instance_handle_t> handles(16);
+    const auto list = [&] {
+      return writer ? dds_get_matched_subscriptions(entity, handles.data(), handles.size())
+                    : dds_get_matched_publications(entity, handles.data(), handles.size());
+    };
+    dds_return_t n = list();
+    if (n > static_cast<dds_return_t>(handles.size())) {
+      handles.resize(static_cast<std::size_t>(n));
+      n = list();
+    }
+    std::set<Guid> out;
+    for (dds_return_t i = 0; i < n && i < static_cast<dds_return_t>(handles.size()); ++i) {
+      dds_builtintopic_endpoint_t* e = writer ? dds_get_matched_subscription_data(entity, handles[i])
+                                              : dds_get_matched_publication_data(entity, handles[i]);
+      if (e == nullptr) continue;  // gone meanwhile
+      Guid g;
+      std::memcpy(g.data(), e->participant_key.v, g.size());
+      out.insert(g);
+      dds_builtintopic_free_endpoint(e);
+    }
+    return out;
+  };
+  const std::set<Guid> reading = participants(announce_writer_.get(), true);
+  // Every participant that announces on this run id (its announcement writer matched this node's
+  // reader, whether or not its announcement was read yet) must read this node's announcement.
+  for (const Guid& g : participants(announce_reader_.get(), false))
+    if (reading.count(g) == 0) return false;
+  return true;
 }
 
 void Session::await_endpoints(double timeout_s) {

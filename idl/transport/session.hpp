@@ -78,7 +78,8 @@ class Session {
   /// Waits until every node of `peers` has announced (ready or, with `need_ready` false, not);
   /// checks that each announced this node's configuration hash and mode. Each peer is then bound
   /// to the process that announced it: this node takes that peer's samples only from it, and
-  /// watches it. Throws TransportError naming the missing nodes on timeout, ConfigMismatch, and
+  /// watches it. Throws TransportError naming the missing nodes on timeout, ConfigMismatch (also
+  /// for a peer's process that announced another configuration and has left already), and
   /// RunIdInUse when the run id is taken on this domain: another process of this node's name is
   /// there (while this node is not yet ready), two processes announce one peer, or a peer already
   /// runs with another process of this node's name.
@@ -150,9 +151,19 @@ class Session {
   /// For timeout messages: "; DDS Security refused ...: <Cyclone's reasons>" when the security
   /// plugins refused a remote participant or handshake since this session started, else "".
   [[nodiscard]] std::string security_refusals() const;
+  /// True when every participant with an announcement writer matched to this node's reader has a
+  /// reader matched to this node's announcement writer.
+  [[nodiscard]] bool announcement_matched_by_every_process() const;
+  /// True when `a` has another configuration hash or bus mode than this node's.
+  [[nodiscard]] bool mismatched(const Announcement& a) const;
+  /// Throws ConfigMismatch naming `p` (`left`: a process that has gone already) and what differs,
+  /// after deliver_announcement to the other `peers`.
+  [[noreturn]] void refuse_configuration(const std::vector<std::string>& peers, const NodeProcess& p,
+                                         const Announcement& a, bool left);
   /// Before refusing a peer: wait for `peers` to appear and make sure they received this node's
   /// announcement, so that they refuse it too (by hash) or notice it leave, instead of waiting
-  /// for it to appear. At most `timeout_s` [s].
+  /// for it to appear: at most `timeout_s` [s] for them to appear, then at most a lease (1 s at
+  /// least) for every live process's participant to match and acknowledge the announcement.
   void deliver_announcement(const std::vector<std::string>& peers, double timeout_s);
 
   SessionOptions options_;

@@ -102,21 +102,28 @@ TEST(IntegrationFaults, StoppedCouplerIsDetectedWithinTheLeaseAndStopsWhenContin
   fault_and_expect_detection("coupler_node", 7, 4.0);
 }
 
+// The structure joins first, then the fluid with another dynamic pressure comes: the coupler
+// refuses it and aborts the run, the fluid refuses the coupler, and the structure, which had joined
+// the coupler, is told. (Started all at once, a structure slowed down by a loaded machine may find
+// the coupler already gone and report only that it "did not appear", which shows nothing of the
+// refusal; a short node_timeout_s could end the coupler's wait before a slow fluid announced.)
 TEST(IntegrationFaults, ANodeWithAnotherConfigurationIsRefused) {
   NodeRun run(4);
-  const auto args = sets({kTransportCheck, "coupler.node_timeout_s=5"});
+  const auto args = sets({kTransportCheck, "coupler.node_timeout_s=60"});
   auto fluid_args = args;
   for (const auto& s : sets({"case.dynamic_pressure_psi=4.0"})) fluid_args.push_back(s);
   run.start("coupler_node", args);
   run.start("structure_node", args);
+  ASSERT_TRUE(run.wait_for_log("structure_node", "joined the run", 60.0)) << run["structure_node"].log();
   run.start("fluid_node", fluid_args);
-  for (const auto& n : kNodes) EXPECT_NE(run[n].wait(20.0), 0) << n << " ran with a mismatched fluid_node";
+  for (const auto& n : kNodes) EXPECT_NE(run[n].wait(60.0), 0) << n << " ran with a mismatched fluid_node";
   const std::string coupler = run["coupler_node"].log();
   EXPECT_THAT(coupler, HasSubstr("[coupler_node] ERROR refusing fluid_node (pid "));  // its final line
   EXPECT_THAT(coupler, HasSubstr("configuration hash is"));
   EXPECT_THAT(coupler, HasSubstr("same --config and --set"));
   EXPECT_THAT(run["fluid_node"].log(), HasSubstr("refusing coupler_node"));
-  // The structure node is told by the coupler's ABORT, or notices that the coupler left.
+  // The structure node is told by the coupler's ABORT, or notices that the coupler left (if the
+  // ABORT was lost): never a timeout.
   const std::string structure = run["structure_node"].log();
   EXPECT_TRUE(structure.find("refusing fluid_node") != std::string::npos ||
               structure.find("lost coupler_node") != std::string::npos)

@@ -87,6 +87,32 @@ TEST(TransportHandshake, RefusesAPeerWithAnotherConfigurationHash) {
   }
 }
 
+TEST(TransportHandshake, RefusesAPeerWithAnotherConfigurationHashThatHasLeftAlready) {
+  // The race of two mismatched nodes on a loaded machine: the fluid reads the coupler first,
+  // refuses it and exits before the coupler looks; the coupler holds the fluid's announcement only
+  // as a process that is gone. It must still refuse it by hash, not report "did not appear".
+  Session coupler(test::options("coupler_node", "1111111111111111"));
+  coupler.announce(false);
+  std::int32_t fluid_pid = 0;
+  {
+    Session fluid(test::options("fluid_node", "2222222222222222"));
+    fluid_pid = fluid.process().pid;
+    fluid.announce(false);
+    // Refusing waits until the coupler has acknowledged the fluid's announcement.
+    EXPECT_THROW(fluid.await_peers({"coupler_node"}, 10.0), ConfigMismatch);
+  }  // the fluid leaves
+  try {
+    coupler.await_peers({"fluid_node"}, 5.0);
+    FAIL() << "a peer with another configuration hash was accepted";
+  } catch (const ConfigMismatch& e) {
+    EXPECT_THAT(e.what(), HasSubstr("refusing fluid_node (pid " + std::to_string(fluid_pid)));
+    EXPECT_THAT(e.what(), HasSubstr("which announced and has left already): its configuration hash is "
+                                    "2222222222222222, mine is 1111111111111111"));
+  } catch (const TransportError& e) {
+    FAIL() << "not refused by its hash: " << e.what();
+  }
+}
+
 TEST(TransportHandshake, NamesTheNodeThatDidNotAppearAndWhere) {
   Session coupler(test::options("coupler_node"));
   coupler.announce(false);
