@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <Eigen/LU>  // determinant() of the invariant check in commit() (builds with assertions)
+
 namespace aero::structure {
 
 StructuralStepper::StructuralStepper(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
