@@ -111,8 +111,14 @@ int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     d_fluid.rotation_rad.resize(3 * nf);
     StructuralLoads loads;
     loads.pressure_jump_pa.resize(ns);
+    // One round trip an exchange, for the percentiles at the end: memory grows with the exchanges
+    // done (8 bytes each), never with the run's length. (Reserving steps x subiterations took
+    // 16 GB for a run "until stopped" of 1e8 steps x 20, which is out of memory on an 8 GB
+    // machine, and its release under AddressSanitizer took longer than the lease.)
+    constexpr std::size_t kReservedRoundTrips = std::size_t{1} << 20;
     std::vector<double> round_trip_ms;
-    round_trip_ms.reserve(static_cast<std::size_t>(steps) * static_cast<std::size_t>(subs));
+    round_trip_ms.reserve(
+        std::min(kReservedRoundTrips, static_cast<std::size_t>(steps) * static_cast<std::size_t>(subs)));
 
     for (int step = 1; step <= steps; ++step) {
       const double t = step * dt;
