@@ -36,7 +36,7 @@ link_libraries(aero_warnings)
 option(AEROELASTIC_BUILD_TESTS "Build the tests (tests/, needs GoogleTest)" ON)
 
 # AddressSanitizer + UndefinedBehaviorSanitizer for every target (the nodes, the unit and the
-# integration tests): cmake -B build-asan -DAEROELASTIC_SANITIZE=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo.
+# integration tests): scripts/sanitize.sh configures build-asan with it, builds and runs the tests.
 # Any report stops the process with a non-zero exit (-fno-sanitize-recover), so a test that hits
 # one fails.
 option(AEROELASTIC_SANITIZE "Build with -fsanitize=address,undefined" OFF)
