@@ -28,7 +28,10 @@ PlanarFrame fit_planar_frame(const PointMatrix& points, std::string_view mesh_na
   PlanarFrame f;
   f.origin_m = points.colwise().mean().transpose();
   const Eigen::MatrixX3d centred = points.rowwise() - f.origin_m.transpose();
-  const Eigen::JacobiSVD<Eigen::MatrixX3d> svd(centred, Eigen::ComputeThinV);
+  // Only V (3 x 3) is used: the full V is the thin one. (Eigen allows thin unitaries only for a
+  // dynamic number of columns and asserts that; the assertion stopped the coupler in builds with
+  // assertions on.)
+  const Eigen::JacobiSVD<Eigen::MatrixX3d> svd(centred, Eigen::ComputeFullV);
   const Eigen::Vector3d sigma = svd.singularValues();
   f.in_plane_aspect = sigma(0) > 0.0 ? sigma(1) / sigma(0) : 0.0;
   if (!(f.in_plane_aspect >= 1e-8)) {
