@@ -85,7 +85,7 @@ while IFS=$'\t' read -r id mark expect cmd note; do
   else outcome=clear
   fi
   if [ "$expect" = "EXIT0" ]; then  # a sanitising case: the run succeeds, its check must hold
-    if ((rc == 0)) && (cd "$W" && export W C G && bash -c "$note"); then outcome=clear; else outcome=${outcome/clear/unclear}; fi
+    if ((rc == 0)) && (cd "$W" && export W C G && bash -c "$note"); then outcome=clear; elif [ "$outcome" = clear ]; then outcome=unclear; fi
   fi
   count[$outcome]=$(( ${count[$outcome]:-0} + 1 ))
   verdict=ok
