@@ -202,19 +202,13 @@ if ((n_lco == 0)); then
 elif ! command -v gnuplot > /dev/null 2>&1; then
   echo "$me: gnuplot not installed (scripts/setup.sh installs gnuplot-nox): no plot" >&2
 else
-  plot_lines=""
   colours=("#1f77b4" "#d62728" "#2ca02c")
-  i=0
+  amp="" freq="" i=0
   for m in $models; do
-    sorted="$dir/.$m.sorted.csv"
-    awk -F, -v m="$m" 'NR > 1 && $1 == m' "$study_csv" | sort -t, -k2,2g > "$sorted"
-    plot_lines+="$m|$sorted|${colours[$((i % 3))]};"
+    f="$dir/.$m.sorted.csv"
+    awk -F, -v m="$m" 'NR > 1 && $1 == m' "$study_csv" | sort -t, -k2,2g > "$f"
+    c=${colours[$((i % 3))]}
     i=$((i + 1))
-  done
-  amp="" freq=""
-  IFS=';' read -ra entries <<< "$plot_lines"
-  for e in "${entries[@]}"; do
-    IFS='|' read -r m f c <<< "$e"
     amp+="${amp:+, }\"$f\" using 2:(strcol(4) eq \"limit-cycle\" ? column(10) : 1/0):(column(11)) with yerrorlines pt 7 lw 2 lc rgb \"$c\" title \"$m\""
     freq+="${freq:+, }\"$f\" using 2:(strcol(4) eq \"limit-cycle\" ? column(12) : 1/0) with linespoints pt 7 lw 2 lc rgb \"$c\" title \"$m\""
   done
@@ -224,6 +218,7 @@ set datafile separator ","
 set datafile missing "nan"
 set grid
 set key top left opaque box
+set offsets graph 0.05, graph 0.05, graph 0.05, graph 0.05
 set output "$dir/amplitude_frequency.png.tmp"
 set multiplot layout 2,1 title "$(sed -n 's/^name[[:space:]]*=[[:space:]]*"\(.*\)".*/\1/p' "$dir/case.toml" | head -1): limit cycles against dynamic pressure"
 set ylabel "LCO amplitude, TE tip [mm]"

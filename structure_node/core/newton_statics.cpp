@@ -54,6 +54,7 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     ++rep.factorizations;
     const bool ok = factor_.factorize(K_, opt_.tangent == TangentKind::symmetric);
     rep.factorization_s += seconds_since(t0);
+    if (!ok) rep.failure = "UMFPACK factorization of the tangent failed (singular?)";
     return ok;
   };
   const auto newton_increment = [&]() {
@@ -92,7 +93,8 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     // small but real motion also has its forces below the floor here, 0.02 N against 0.01 N for
     // 4 um of the integration tests' wing, but its residual still falls linearly: it is held to
     // the energy test, CoupledRun.StructuralModelsAgreeAtSmallAmplitude.)
-    const bool at_rest = sc.external <= floor && rn <= floor && it >= 2 && rn >= 0.5 * rn_prev;
+    const bool stalled = it >= 2 && rn >= 0.5 * rn_prev;  // |r| no longer falling
+    const bool at_rest = sc.external <= floor && rn <= floor && stalled;
     const bool done = reuse ? force_ok && (energy_ok || at_rest || (it == 0 && rn <= opt_.force_tol * sc.external))
                             : force_ok && (it == 0 || energy_ok || rn <= floor);
     if (done) {
@@ -104,7 +106,7 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     // kStagnationFactor of the force tolerance. The floor estimate above can miss the round-off of
     // large cancelling terms (von Karman membrane forces of the baseline wing near 1 psi: |r|
     // wanders at 8e-8 N with |dq.r| 1e-18 J, 1e-3 of its tolerance, against a 7.5e-8 N tolerance).
-    if (energy_ok && it >= 2 && rn >= 0.5 * rn_prev && rn <= kStagnationFactor * scale) {
+    if (energy_ok && stalled && rn <= kStagnationFactor * scale) {
       rep.converged = true;
       rep.stagnated = true;
       return rep;
@@ -126,25 +128,18 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
       rn = evaluate(s, true, false, invalid);  // the same residual, now with its tangent
       tangent_at_s = true;
     }
-    if (refresh && !factorize()) {
-      rep.failure = "UMFPACK factorization of the tangent failed (singular?)";
-      return rep;
-    }
+    if (refresh && !factorize()) return rep;
     newton_increment();
     double dq_r = std::abs(dq.dot(r));
 
-    // The safeguard (a backtracking line search on |r|; Crisfield 1991, Sec. 9.5; Dennis &
-    // Schnabel, "Numerical Methods for Unconstrained Optimization and Nonlinear Equations", 1983,
-    // Sec. 6.3): a trial iterate that the elements cannot evaluate, or, from a kept tangent, one
-    // that raises |r| above backtrack_ratio times the |r| before it, is taken back. A kept tangent is then re-formed at the iterate before it
-    // and the full Newton increment taken from there; an increment of a fresh tangent is halved,
-    // at most max_backtracks times. After a kept tangent's increment is taken back, and after a
-    // first increment that raised |r| above backtrack_ratio times its value, the rest of the
-    // solve is full Newton: a step this nonlinear is past what a kept tangent can do (at
-    // 5.46 psi a kept tangent's next increment, accepted at a contraction of 0.92, left an iterate
-    // with an indefinite tangent). Far from the answer, the linearised increment of a large
-    // rotation step can carry an element beyond the range of its co-rotational frame (and a
-    // stale tangent's increment can diverge outright: the 5.46 psi wing, docs/structure.md).
+    // The safeguard (newton_statics.hpp; a backtracking line search on |r|, Crisfield 1991,
+    // Sec. 9.5; Dennis & Schnabel, "Numerical Methods for Unconstrained Optimization and
+    // Nonlinear Equations", 1983, Sec. 6.3). A trial the elements cannot evaluate is taken back
+    // and halved; one of a kept tangent that raises |r| above backtrack_ratio times is taken back
+    // and the tangent re-formed at the iterate before (the rest of the solve is then full Newton).
+    // Far from the answer the linearised increment of a large rotation step can carry an element
+    // beyond its co-rotational frame's range, and a stale tangent's increment diverge outright
+    // (the 5.46 psi wing, docs/structure.md).
     bool from_kept = !refresh;
     double fraction = 1.0;
     bool trial_tangent = false;
@@ -181,10 +176,7 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
       ++rep.backtracks;
       if (from_kept) {
         rn = evaluate(s, true, false, invalid);  // re-form the tangent where the iterate was good
-        if (!factorize()) {
-          rep.failure = "UMFPACK factorization of the tangent failed (singular?)";
-          return rep;
-        }
+        if (!factorize()) return rep;
         newton_increment();
         dq_r = std::abs(dq.dot(r));
         from_kept = false;

@@ -29,6 +29,17 @@ LinearShellModel coarse_wing() {
                                    {});
 }
 
+/// The coarse wing with the co-rotational model and its assembled mass matrix (what a
+/// StructuralStepper needs).
+struct CorotationalWing {
+  CorotationalWing() : base(coarse_wing()), model(base, ModelKind::corotational), M(base.make_matrix()) {
+    base.assemble_mass(M);
+  }
+  LinearShellModel base;
+  NonlinearShellModel model;  // refers to base
+  SparseMatrix M;
+};
+
 // The loads of a coupled step as the global subiterations deliver them: the step's pressure jump
 // p0 (1 - x / c_r) sin(2 pi f t), p0 = 2000 Pa, f = 28 Hz (the coarse case's flutter mode),
 // approached as p (1 + 1e-2 10^(1-k)) in subiterations k = 1, 2, 3.
@@ -88,10 +99,10 @@ TEST(ModifiedNewton, CoupledWingStepsAgreeWithFullNewtonWithinTheTolerance) {
   // largest displacement of it over 40 steps: a tenth of the coupler's default relative
   // tolerance (1e-4), so that what the coupled iteration sees of the structure is its answer,
   // not the way Newton got there.
-  const LinearShellModel base = coarse_wing();
-  const NonlinearShellModel model(base, ModelKind::corotational);
-  SparseMatrix M = base.make_matrix();
-  base.assemble_mass(M);
+  const CorotationalWing wing;
+  const LinearShellModel& base = wing.base;
+  const NonlinearShellModel& model = wing.model;
+  const SparseMatrix& M = wing.M;
   const CoupledLoads loads(base);
   const int steps = 40;
 
@@ -138,10 +149,10 @@ TEST(ModifiedNewton, CoupledWingStepsAgreeWithFullNewtonWithinTheTolerance) {
 TEST(ModifiedNewton, RestartFromACheckpointRepeatsTheUninterruptedRunBitwise) {
   // The kept factorization is not in the checkpoint: the stepper drops it once its state is
   // checkpointed, so that the run goes on exactly as a new process restarted from the file.
-  const LinearShellModel base = coarse_wing();
-  const NonlinearShellModel model(base, ModelKind::corotational);
-  SparseMatrix M = base.make_matrix();
-  base.assemble_mass(M);
+  const CorotationalWing wing;
+  const LinearShellModel& base = wing.base;
+  const NonlinearShellModel& model = wing.model;
+  const SparseMatrix& M = wing.M;
   const CoupledLoads loads(base);
   NewtonOptions o;
   o.reuse_factorization = true;
@@ -341,10 +352,10 @@ TEST(ModifiedNewton, AWingAtRestUnderRoundOffLoadsStaysAtRest) {
   // force of the step (external, inertial, internal) is then below the round-off floor of the
   // force test, so there is nothing for Newton to resolve: modified Newton accepts the state as
   // full Newton does (in at most a few iterations) and the wing stays at rest to round-off.
-  const LinearShellModel base = coarse_wing();
-  const NonlinearShellModel model(base, ModelKind::corotational);
-  SparseMatrix M = base.make_matrix();
-  base.assemble_mass(M);
+  const CorotationalWing wing;
+  const LinearShellModel& base = wing.base;
+  const NonlinearShellModel& model = wing.model;
+  const SparseMatrix& M = wing.M;
   const CoupledLoads loads(base);
   for (const bool reuse : {false, true}) {
     NewtonOptions o;
@@ -374,11 +385,14 @@ TEST(ModifiedNewton, LargeAmplitudeFreeVibrationOfTheWing) {
   // solve, and the tangent it factors from then on is the one at the current iterate. (Before
   // that was so, the switched solve factored the tangent of its starting point once more and
   // diverged at step 1, an element beyond 90 degrees.) Both variants complete, agree within the
-  // Newton tolerance and conserve the energy as average-acceleration Newmark does (to 1 %).
-  const LinearShellModel base = coarse_wing();
-  const NonlinearShellModel model(base, ModelKind::corotational);
-  SparseMatrix M = base.make_matrix(), K = base.make_matrix();
-  base.assemble_mass(M);
+  // Newton tolerance and conserve the energy to 1 % (average-acceleration Newmark conserves the
+  // energy of a linear system exactly; for a nonlinear one it does not in general, Simo &
+  // Tarnow, ZAMP 43 (1992): measured 0.17 % here over 0.04 s).
+  const CorotationalWing wing;
+  const LinearShellModel& base = wing.base;
+  const NonlinearShellModel& model = wing.model;
+  const SparseMatrix& M = wing.M;
+  SparseMatrix K = base.make_matrix();
   base.assemble_stiffness(K);
   const Modes modes = lowest_modes(K, M, 1, -1.0);
   Eigen::VectorXd v0 = modes.phi.col(0);
