@@ -10,6 +10,18 @@
 namespace aero::fluid {
 namespace {
 
+/// The first normal spacing above and below the wing's mid-slot point changes by less than 1 %
+/// from grid g to the deformed grid out.
+void expect_first_wall_spacing_kept(const StructuredGrid& g, const StructuredGrid& out, const Slot& s) {
+  const int ic = (s.i0 + s.i1) / 2, jc = (s.j0 + s.j1) / 2;
+  for (int side = 0; side < 2; ++side) {
+    const int k0 = side == 0 ? s.k_lower : s.k_lower + 1, k1 = side == 0 ? s.k_lower - 1 : s.k_lower + 2;
+    const double ref = std::abs(g.xyz[3 * g.index(ic, jc, k0) + 2] - g.xyz[3 * g.index(ic, jc, k1) + 2]);
+    const double now = std::abs(out.xyz[3 * g.index(ic, jc, k0) + 2] - out.xyz[3 * g.index(ic, jc, k1) + 2]);
+    EXPECT_NEAR(now / ref, 1.0, 0.01) << (side == 0 ? "below" : "above") << " the wing";
+  }
+}
+
 DeltaWingGridSpec small_spec() {
   DeltaWingGridSpec s;
   s.n = {41, 31, 45};
@@ -67,13 +79,7 @@ TEST(GridMotion, RigidPlungeMovesTheWingExactlyAndKeepsBoundariesFixed) {
     }
   // Clustering at the wall: the first normal spacing changes by less than 1% (cubic blend, zero
   // slope at the wall), while the far cells absorb the motion.
-  const int ic = (s.i0 + s.i1) / 2, jc = (s.j0 + s.j1) / 2;
-  for (int side = 0; side < 2; ++side) {
-    const int k0 = side == 0 ? s.k_lower : s.k_lower + 1, k1 = side == 0 ? s.k_lower - 1 : s.k_lower + 2;
-    const double ref = std::abs(g.xyz[3 * g.index(ic, jc, k0) + 2] - g.xyz[3 * g.index(ic, jc, k1) + 2]);
-    const double now = std::abs(out.xyz[3 * g.index(ic, jc, k0) + 2] - out.xyz[3 * g.index(ic, jc, k1) + 2]);
-    EXPECT_NEAR(now / ref, 1.0, 0.01);
-  }
+  expect_first_wall_spacing_kept(g, out, s);
 }
 
 TEST(GridMotion, ExtensionIsContinuousAcrossThePlanformEdges) {
@@ -350,13 +356,7 @@ TEST(GridMotionDiffuse, RigidPlungeMovesTheWingRegionRigidlyAndKeepsBoundariesFi
         EXPECT_NEAR((out.xyz[up + static_cast<std::size_t>(c)] - out.xyz[lo + static_cast<std::size_t>(c)]) - (g.xyz[up + static_cast<std::size_t>(c)] - g.xyz[lo + static_cast<std::size_t>(c)]), 0.0, 1e-15);
     }
   // The first wall spacing is kept within 1%.
-  const int ic = (s.i0 + s.i1) / 2, jc = (s.j0 + s.j1) / 2;
-  for (int side = 0; side < 2; ++side) {
-    const int k0 = side == 0 ? s.k_lower : s.k_lower + 1, k1 = side == 0 ? s.k_lower - 1 : s.k_lower + 2;
-    const double ref = std::abs(g.xyz[3 * g.index(ic, jc, k0) + 2] - g.xyz[3 * g.index(ic, jc, k1) + 2]);
-    const double now = std::abs(out.xyz[3 * g.index(ic, jc, k0) + 2] - out.xyz[3 * g.index(ic, jc, k1) + 2]);
-    EXPECT_NEAR(now / ref, 1.0, 0.01);
-  }
+  expect_first_wall_spacing_kept(g, out, s);
 }
 
 TEST(GridMotionDiffuse, GridLinesLeaveARotatedWingAlongItsNormal) {
