@@ -41,16 +41,16 @@ int run_bus(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     pressure.pressure_jump_pa.resize(n);
     return check::answer_commands(link, setup.timeout_s, n, {"displacements", "points"}, displacement_in,
                                   [&](const Command& c) {
-      const std::int32_t step = c.header.step, sub = c.header.subiteration;
-      const Displacement d = session.await(displacement_in, {step, sub, kCouplerNode}, setup.timeout_s,
-                                           "the displacement of the fluid points");
-      // transport check: verify what came, send synthetic pressures
-      check::verify(check::Field::fluid_translation, step, sub, d.translation_m, 3 * n, "fluid displacement");
-      check::verify(check::Field::fluid_rotation, step, sub, d.rotation_rad, 3 * n, "fluid rotation");
-      check::fill(check::Field::pressure_jump, step, sub, pressure.pressure_jump_pa);
-      pressure.header = session.header(step, sub, c.header.time_s);
-      pressure_out.write(pressure);
-    });
+                                    const std::int32_t step = c.header.step, sub = c.header.subiteration;
+                                    const Displacement d = session.await(displacement_in, {step, sub, kCouplerNode}, setup.timeout_s,
+                                                                         "the displacement of the fluid points");
+                                    // transport check: verify what came, send synthetic pressures
+                                    check::verify(check::Field::fluid_translation, step, sub, d.translation_m, 3 * n, "fluid displacement");
+                                    check::verify(check::Field::fluid_rotation, step, sub, d.rotation_rad, 3 * n, "fluid rotation");
+                                    check::fill(check::Field::pressure_jump, step, sub, pressure.pressure_jump_pa);
+                                    pressure.header = session.header(step, sub, c.header.time_s);
+                                    pressure_out.write(pressure);
+                                  });
   } catch (const RunAborted&) {
     throw;  // the coupler knows
   } catch (const PeerLost&) {

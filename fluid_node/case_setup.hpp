@@ -27,11 +27,11 @@ FreeStream case_free_stream(const config::CaseConfig& cfg);
 
 /// Scales from the solver's non-dimensional variables to SI.
 struct FlowScales {
-  double length_m = 1.0;      ///< c_r [m]
-  double velocity_m_s = 1.0;  ///< U_inf [m/s]
-  double density_kg_m3 = 1.0; ///< rho_inf [kg/m^3]
-  double time_s = 1.0;        ///< c_r / U_inf [s]
-  double pressure_pa = 1.0;   ///< rho_inf U_inf^2 [Pa]
+  double length_m = 1.0;       ///< c_r [m]
+  double velocity_m_s = 1.0;   ///< U_inf [m/s]
+  double density_kg_m3 = 1.0;  ///< rho_inf [kg/m^3]
+  double time_s = 1.0;         ///< c_r / U_inf [s]
+  double pressure_pa = 1.0;    ///< rho_inf U_inf^2 [Pa]
   [[nodiscard]] double dynamic_pressure_pa() const { return 0.5 * pressure_pa; }
 };
 FlowScales flow_scales(const config::CaseConfig& cfg);

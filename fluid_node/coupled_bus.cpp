@@ -168,18 +168,20 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
       s = io::read_checkpoint(path, g0_.n, &ci);
     } catch (const std::exception& e) {
       throw StepFailure(where(k, 0) + "RESTART: " + e.what() + " (write it with CHECKPOINT at step " + std::to_string(k) +
-                        " of a run with this case and --run-dir " + run_dir_ + ")", ExitCode::input);
+                            " of a run with this case and --run-dir " + run_dir_ + ")",
+                        ExitCode::input);
     }
     const std::string h = cfg_.restart_hash_hex();
     if (ci.config_hash != h)
       throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written for a case with restart hash '" +
-                        ci.config_hash + "', this case has '" + h +
-                        "': restart with the case file of that run (only the keys docs/configuration.md marks "
-                        "\"may change\" on a restart may differ)",
+                            ci.config_hash + "', this case has '" + h +
+                            "': restart with the case file of that run (only the keys docs/configuration.md marks "
+                            "\"may change\" on a restart may differ)",
                         ExitCode::input);
     if (s.step != k)
       throw StepFailure(where(k, 0) + "RESTART: '" + path + "' holds step " + std::to_string(s.step) + ", not " +
-                        std::to_string(k), ExitCode::input);
+                            std::to_string(k),
+                        ExitCode::input);
     if (s.dt != dt_)
       throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written with another time step", ExitCode::input);
     start_flow(k);
@@ -211,7 +213,7 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
       chk = flow_->move_grid(d.translation_m);
     } catch (const GridFoldError& e) {
       throw StepFailure(where(step, sub) + "the displacement folds the fluid grid: " + e.what() +
-                        " (a smaller [coupler] dt_s or stronger relaxation keeps the subiterates smaller)",
+                            " (a smaller [coupler] dt_s or stronger relaxation keeps the subiterates smaller)",
                         ExitCode::numerical);
     }
     timer.stage("grid_s", timing::seconds_since(t0));
@@ -231,7 +233,7 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
         res = flow_->subiteration(dtau_);
       } catch (const PositivityError& e) {
         throw StepFailure(where(step, sub) + "fluid subiteration " + std::to_string(q) + ": " + first_bad_node() + " (" +
-                          e.what() + "); lower [coupler] dt_s or [fluid] subiteration_cfl",
+                              e.what() + "); lower [coupler] dt_s or [fluid] subiteration_cfl",
                           ExitCode::numerical);
       }
       ++subiterations_done_;
@@ -255,7 +257,8 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
     if (limited_) {
       ++limited_steps_;
       log::warn("fluid: step ", flow_->step(), ": the update limit ([fluid] update_limit) scaled down the updates of some "
-                "nodes: the subiterations were running away (", limited_steps_, " such steps so far)");
+                                               "nodes: the subiterations were running away (",
+                limited_steps_, " such steps so far)");
     }
     const ForceCoefficients fc = integrate_forces(flow_->solver(), ref_);
     if (!history_) history_.emplace(run_dir_ + "/fluid_history.csv", history_from_);
@@ -323,8 +326,9 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
     }
     if (ci.steady_flow_hash != steady_flow_hash(cfg_))
       throw StepFailure(where(0, 0) + key + "computed with other grid, geometry or scheme settings (steady-flow hash '" +
-                        ci.steady_flow_hash + "', this case '" + steady_flow_hash(cfg_) +
-                        "'): compute it again (leave steady_start_file empty)", ExitCode::input);
+                            ci.steady_flow_hash + "', this case '" + steady_flow_hash(cfg_) +
+                            "'): compute it again (leave steady_start_file empty)",
+                        ExitCode::input);
     if (s.step != 0)
       throw StepFailure(where(0, 0) + key + "a checkpoint of step " + std::to_string(s.step) + ", not a steady flow",
                         ExitCode::input);
@@ -351,7 +355,8 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
       if (!std::isfinite(d.translation_m[q])) {
         const auto& p = points_[q / 3];
         std::ostringstream o;
-        o << where(step, sub) << "non-finite displacement " << d.translation_m[q] << " (component " << "xyz"[q % 3]
+        o << where(step, sub) << "non-finite displacement " << d.translation_m[q] << " (component "
+          << "xyz"[q % 3]
           << ") at wing-surface point " << q / 3 << " (i_chord " << p.i_chord << ", j_span " << p.j_span << ") at (" << p.x_m
           << ", " << p.y_m << ", 0) m: the structure or the coupler diverged";
         throw StepFailure(o.str(), ExitCode::numerical);
@@ -406,7 +411,7 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
   const config::CaseConfig& cfg_;
   std::string run_dir_;
   FlowScales sc_;
-  double dt_, dtau_;  // non-dimensional physical step and pseudo-time (subiteration) step dtau
+  double dt_, dtau_;    // non-dimensional physical step and pseudo-time (subiteration) step dtau
   EulerSolver solver_;  // until INIT/RESTART moves it into flow_
   StructuredGrid g0_;   // the undeformed (reference) grid
   std::vector<geometry::SurfacePoint> points_;
@@ -414,9 +419,9 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
   std::optional<DeformingGridFlow> flow_;
   std::optional<History> history_;
   std::int64_t history_from_ = 0;  // the restart step whose history the first COMMIT keeps
-  std::vector<double> u_before_;  // the iterate before the current global subiteration (p > 1)
-  std::vector<double> previous_;  // pressure jump of the previous fluid subiteration [Pa]
-  bool limited_ = false;          // the update limit acted in this step
+  std::vector<double> u_before_;   // the iterate before the current global subiteration (p > 1)
+  std::vector<double> previous_;   // pressure jump of the previous fluid subiteration [Pa]
+  bool limited_ = false;           // the update limit acted in this step
   long limited_steps_ = 0;
   double residual_ = 0.0, min_ratio_ = 0.0;
   long subiterations_done_ = 0;

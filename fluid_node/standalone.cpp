@@ -65,7 +65,8 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   solver.apply_boundary_conditions();
 
   std::ostringstream hist;
-  hist << "iteration,residual,drop_orders,cl,cd,cm\n" << std::setprecision(8);
+  hist << "iteration,residual,drop_orders,cl,cd,cm\n"
+       << std::setprecision(8);
   double r0 = 0.0, drop = 0.0, r_last = 0.0;
   int it = 0;
   ForceCoefficients fc;
@@ -96,7 +97,8 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     const auto sp = slot_surface_pressure(solver);
     const auto pts = geometry::wing_surface_points(c.planform, c.surface);
     ::aero::io::write_file_atomic(run_dir + "/surface_pressure.csv", [&](std::ostream& o) {
-      o << "i_chord,j_span,x_m,y_m,cp_lower,cp_upper,dp_lower_minus_upper_pa\n" << std::setprecision(10);
+      o << "i_chord,j_span,x_m,y_m,cp_lower,cp_upper,dp_lower_minus_upper_pa\n"
+        << std::setprecision(10);
       for (std::size_t q = 0; q < pts.size(); ++q)
         o << pts[q].i_chord << ',' << pts[q].j_span << ',' << pts[q].x_m << ',' << pts[q].y_m << ',' << sp.cp_lower[q] << ','
           << sp.cp_upper[q] << ',' << (sp.cp_lower[q] - sp.cp_upper[q]) * q_pa << '\n';
@@ -104,12 +106,10 @@ int run_steady(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   }
   if (f.write_vtk) write_flow_vts(run_dir + "/flow.vts", solver, cfg);
   if (args.has("json"))
-    ::aero::io::write_json_atomic(args.value("json"), {{"cl", fc.cl}, {"cd", fc.cd}, {"cm", fc.cm}, {"iterations", it},
-                                                       {"residual_drop_orders", drop}, {"mach", mach}, {"alpha_deg", alpha_deg}});
+    ::aero::io::write_json_atomic(args.value("json"), {{"cl", fc.cl}, {"cd", fc.cd}, {"cm", fc.cm}, {"iterations", it}, {"residual_drop_orders", drop}, {"mach", mach}, {"alpha_deg", alpha_deg}});
   log::info("fluid: results in ", run_dir);
   return 0;
 }
-
 
 /// Mode shape from CSV rows i_chord,j_span,dx_m,dy_m,dz_m (header line first), 3 per point.
 std::vector<double> read_mode_shape(const config::CaseConfig& cfg) {
@@ -180,14 +180,14 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
     restart = io::read_checkpoint(path, g0.n, &ci);  // throws naming the file
     if (ci.config_hash != forced_hash)
       throw Failure(ExitCode::input, "fluid: --restart '" + path + "': written by a run of another case (hash '" + ci.config_hash +
-                    "', this case '" + forced_hash + "'): use the case file of that run; only [fluid] "
-                    "forced_periods may change");
+                                         "', this case '" + forced_hash + "'): use the case file of that run; only [fluid] "
+                                                                          "forced_periods may change");
     if (restart->dt != dt)
       throw Failure(ExitCode::input, "fluid: --restart '" + path + "': written with another time step");
     if (restart->step >= steps)
       throw Failure(ExitCode::input, "fluid: --restart '" + path + "' holds step " + std::to_string(restart->step) +
-                    ", forced_periods x forced_steps_per_period = " + std::to_string(steps) +
-                    " steps: raise [fluid] forced_periods to continue");
+                                         ", forced_periods x forced_steps_per_period = " + std::to_string(steps) +
+                                         " steps: raise [fluid] forced_periods to continue");
   } else {
     // Steady start at the case's angle of attack (paper section 3).
     const SteadyStartResult st = converge_steady(solver, f, true);
@@ -225,55 +225,55 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
   std::array<int, 3> ratio_at{0, 0, 0}, skew_at{0, 0, 0};
   long limited_steps = 0;
   try {
-  for (int n = first; n < steps; ++n) {
-    const double t = (n + 1) * dt;
-    flow.begin_step();
-    fm.displacement(t, pts, cr, d);
-    const auto chk = flow.move_grid(d);
-    if (chk.min_jinv_ratio < worst_ratio) {
-      worst_ratio = chk.min_jinv_ratio;
-      ratio_at = chk.at;
-    }
-    if (std::abs(fm.q(t)) >= std::abs(worst_q)) {
-      worst_q = fm.q(t);
-      std::array<int, 3> at;
-      const double sk = max_skew_deg(flow.solver().grid(), at);
-      if (sk > worst_skew) {
-        worst_skew = sk;
-        skew_at = at;
+    for (int n = first; n < steps; ++n) {
+      const double t = (n + 1) * dt;
+      flow.begin_step();
+      fm.displacement(t, pts, cr, d);
+      const auto chk = flow.move_grid(d);
+      if (chk.min_jinv_ratio < worst_ratio) {
+        worst_ratio = chk.min_jinv_ratio;
+        ratio_at = chk.at;
       }
+      if (std::abs(fm.q(t)) >= std::abs(worst_q)) {
+        worst_q = fm.q(t);
+        std::array<int, 3> at;
+        const double sk = max_skew_deg(flow.solver().grid(), at);
+        if (sk > worst_skew) {
+          worst_skew = sk;
+          skew_at = at;
+        }
+      }
+      double res = 0.0;
+      int used = 0;
+      bool limited = false;
+      double change = 0.0;
+      surface_pressure_jump_pa(flow.solver(), sc, load_prev);
+      for (int p = 1; p <= f.subiterations; ++p) {
+        res = flow.subiteration(dt * f.dt_subiteration_ratio);
+        used = p;
+        const UpdateNorm& un = flow.solver().last_update_norm();
+        limited = limited || un.limited_nodes > 0;
+        surface_pressure_jump_pa(flow.solver(), sc, load);
+        change = surface_load_change(load, load_prev, sc.dynamic_pressure_pa());
+        std::swap(load, load_prev);
+        subs << n + 1 << ',' << p << ',' << res << ',' << un.rms << ',' << un.max << ',' << un.step_change_rms << ','
+             << un.relative() << ',' << change << ',' << integrate_forces(flow.solver(), ref).cl << '\n';
+        // Stop once the surface load has converged (the coupled mode's measure, coupled_bus.cpp).
+        if (f.subiteration_tolerance > 0.0 && change <= f.subiteration_tolerance) break;
+      }
+      total_subiterations += used;
+      if (limited) {
+        ++limited_steps;
+        log::warn("fluid: step ", n + 1, ": the update limit ([fluid] update_limit) scaled down updates");
+      }
+      flow.commit();
+      const auto fc = integrate_forces(flow.solver(), ref);
+      hist << n + 1 << ',' << t * t_scale << ',' << fm.q(t) << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << ',' << res << ','
+           << chk.min_jinv_ratio << ',' << used << ',' << change;
+      if (gaf) hist << ',' << generalized_force(flow.solver(), fm.mode_shape) * gaf_scale;
+      hist << '\n';
+      if ((n + 1) % 50 == 0) log::info("fluid: step ", n + 1, " t = ", t * t_scale, " s, CL ", fc.cl, ", residual ", res);
     }
-    double res = 0.0;
-    int used = 0;
-    bool limited = false;
-    double change = 0.0;
-    surface_pressure_jump_pa(flow.solver(), sc, load_prev);
-    for (int p = 1; p <= f.subiterations; ++p) {
-      res = flow.subiteration(dt * f.dt_subiteration_ratio);
-      used = p;
-      const UpdateNorm& un = flow.solver().last_update_norm();
-      limited = limited || un.limited_nodes > 0;
-      surface_pressure_jump_pa(flow.solver(), sc, load);
-      change = surface_load_change(load, load_prev, sc.dynamic_pressure_pa());
-      std::swap(load, load_prev);
-      subs << n + 1 << ',' << p << ',' << res << ',' << un.rms << ',' << un.max << ',' << un.step_change_rms << ','
-           << un.relative() << ',' << change << ',' << integrate_forces(flow.solver(), ref).cl << '\n';
-      // Stop once the surface load has converged (the coupled mode's measure, coupled_bus.cpp).
-      if (f.subiteration_tolerance > 0.0 && change <= f.subiteration_tolerance) break;
-    }
-    total_subiterations += used;
-    if (limited) {
-      ++limited_steps;
-      log::warn("fluid: step ", n + 1, ": the update limit ([fluid] update_limit) scaled down updates");
-    }
-    flow.commit();
-    const auto fc = integrate_forces(flow.solver(), ref);
-    hist << n + 1 << ',' << t * t_scale << ',' << fm.q(t) << ',' << fc.cl << ',' << fc.cd << ',' << fc.cm << ',' << res << ','
-         << chk.min_jinv_ratio << ',' << used << ',' << change;
-    if (gaf) hist << ',' << generalized_force(flow.solver(), fm.mode_shape) * gaf_scale;
-    hist << '\n';
-    if ((n + 1) % 50 == 0) log::info("fluid: step ", n + 1, " t = ", t * t_scale, " s, CL ", fc.cl, ", residual ", res);
-  }
   } catch (...) {
     // Keep what the failed run computed, under names that say it did not finish.
     ::aero::io::write_file_atomic(run_dir + "/force_history.partial.csv", [&](std::ostream& o) { o << hist.str(); });
@@ -297,8 +297,7 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
   io::write_checkpoint(run_dir + "/fluid_checkpoint.bin", g0.n, flow.committed(), info);
   if (args.has("json")) {
     const auto fc = integrate_forces(flow.solver(), ref);
-    ::aero::io::write_json_atomic(args.value("json"), {{"cl", fc.cl}, {"cd", fc.cd}, {"cm", fc.cm}, {"steps", steps},
-                                                       {"dt_s", dt * t_scale}, {"reduced_frequency", 0.5 * fm.omega}});
+    ::aero::io::write_json_atomic(args.value("json"), {{"cl", fc.cl}, {"cd", fc.cd}, {"cm", fc.cm}, {"steps", steps}, {"dt_s", dt * t_scale}, {"reduced_frequency", 0.5 * fm.omega}});
   }
   log::info("fluid: force history in ", run_dir, "/force_history.csv");
   return 0;

@@ -117,8 +117,7 @@ class CoupledStructure final : public bus::CoupledNode<transport::StructuralLoad
     base_.assemble_mass(M_);
     log::info("structure model ", model_kind_, ": ", n_, " nodes, ", model_.n_free(), " free DOFs; Newton tolerance ",
               newton_.force_tol, " (force), ", newton_.energy_tol, " (energy), at most ", newton_.max_iterations,
-              " iterations, ", newton_.tangent == TangentKind::consistent ? "consistent tangent with the follower-load stiffness"
-                                                                          : "symmetric tangent");
+              " iterations, ", newton_.tangent == TangentKind::consistent ? "consistent tangent with the follower-load stiffness" : "symmetric tangent");
   }
 
   transport::InterfaceMesh mesh() override {
@@ -154,8 +153,7 @@ class CoupledStructure final : public bus::CoupledNode<transport::StructuralLoad
     const std::int32_t step = c.header.step, sub = c.header.subiteration;
     const ShellMesh& mesh = base_.mesh();
     if (loads.pressure_jump_pa.size() != static_cast<std::size_t>(n_))
-      throw failure(step, sub, "StructuralLoads with " + std::to_string(loads.pressure_jump_pa.size()) +
-                                   " pressure values for " + std::to_string(n_) + " structure nodes");
+      throw failure(step, sub, "StructuralLoads with " + std::to_string(loads.pressure_jump_pa.size()) + " pressure values for " + std::to_string(n_) + " structure nodes");
     int bad = -1, n_bad = 0;
     for (int v = 0; v < n_; ++v) {
       pressure_(v) = loads.pressure_jump_pa[static_cast<std::size_t>(v)];
@@ -173,10 +171,9 @@ class CoupledStructure final : public bus::CoupledNode<transport::StructuralLoad
     try {
       status = stepper_->subiterate(c.dt_s, pressure_);
     } catch (const std::exception& e) {
-      throw failure(step, sub, std::string(e.what()) +
-                                   ". Try a smaller [coupler] dt_s, [structure] follower_load_stiffness = true "
-                                   "(the pressure's load stiffness in the tangent), or a larger "
-                                   "newton_max_iterations; check that the loads are physical",
+      throw failure(step, sub, std::string(e.what()) + ". Try a smaller [coupler] dt_s, [structure] follower_load_stiffness = true "
+                                                       "(the pressure's load stiffness in the tangent), or a larger "
+                                                       "newton_max_iterations; check that the loads are physical",
                     ExitCode::numerical);
     }
     stepper_->nodal_motion(translation_, rotation_);

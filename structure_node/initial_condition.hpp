@@ -16,10 +16,10 @@
 namespace aero::structure {
 
 struct InitialCondition {
-  Eigen::VectorXd v0;             ///< initial velocity over the free DOFs [m/s, rad/s]; empty: at rest
-  Eigen::VectorXd mode;           ///< first_bending_mode: the mass-normalised mode shape (free DOFs)
-  double mode_frequency_hz = 0.0; ///< its frequency [Hz]
-  int max_node = -1;              ///< the node of the largest |v_z|
+  Eigen::VectorXd v0;              ///< initial velocity over the free DOFs [m/s, rad/s]; empty: at rest
+  Eigen::VectorXd mode;            ///< first_bending_mode: the mass-normalised mode shape (free DOFs)
+  double mode_frequency_hz = 0.0;  ///< its frequency [Hz]
+  int max_node = -1;               ///< the node of the largest |v_z|
   [[nodiscard]] const Eigen::VectorXd* velocity() const { return v0.size() ? &v0 : nullptr; }
 };
 

@@ -7,6 +7,6 @@ int main(int argc, char** argv) {
   return cli::node_main("structure_node", argc, argv, structure::standalone_flags(),
                         [](const cli::NodeArgs& args, const config::CaseConfig& cfg) {
                           return structure::wants_standalone(args) ? structure::run_standalone(args, cfg)
-                                                               : structure::run_bus(args, cfg);
+                                                                   : structure::run_bus(args, cfg);
                         });
 }

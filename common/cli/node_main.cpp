@@ -38,8 +38,8 @@ struct Parser {
   std::map<std::string, CLI::Option*> options;
 
   Parser(const std::string& node, const std::vector<FlagSpec>& extra) : app("", node) {
-    app.set_help_flag();        // --help is an ordinary switch here; node_main prints help()
-    app.allow_extras();         // unknown flags and stray words are reported with a hint, below
+    app.set_help_flag();  // --help is an ordinary switch here; node_main prints help()
+    app.allow_extras();   // unknown flags and stray words are reported with a hint, below
     app.get_formatter()->column_width(30);
     for (const auto* list : {&kCommon, &extra})
       for (const auto& f : *list) {
@@ -108,7 +108,7 @@ std::string NodeArgs::ensure_run_dir(const config::CaseConfig& cfg) const {
   std::filesystem::create_directories(dir, ec);
   if (ec)
     throw Failure(ExitCode::output, "cannot create the run folder " + dir + " (" + ec.message() +
-                  "): give a writable folder with --run-dir");
+                                        "): give a writable folder with --run-dir");
   return dir;
 }
 

@@ -24,14 +24,14 @@
 namespace aero::cli {
 
 struct FlagSpec {
-  std::string name;         ///< without the leading "--"
+  std::string name;  ///< without the leading "--"
   bool takes_value = false;
   std::string help;
 };
 
 class NodeArgs {
  public:
-  std::string node;                    ///< e.g. "fluid_node"
+  std::string node;  ///< e.g. "fluid_node"
   std::string config_path;
   std::vector<std::string> overrides;  ///< --set values, in order
   std::optional<int> domain;

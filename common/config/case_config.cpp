@@ -27,7 +27,7 @@ void apply_override(toml::table& root, const std::string& file, const std::strin
   for (const char c : ov)
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
       throw ConfigError("override '" + section + "." + key + "=...': the value contains a control character (a line "
-                        "break or tab): give one value per --set, e.g. --set case.mach=0.8 --set coupler.steps=10");
+                                                             "break or tab): give one value per --set, e.g. --set case.mach=0.8 --set coupler.steps=10");
   if (key.empty()) throw ConfigError("override '" + ov + "': the key is empty (expected section.key=value)");
   if (std::find(kSections.begin(), kSections.end(), section) == kSections.end()) {
     std::string hint;

@@ -24,14 +24,14 @@
 namespace aero::config {
 
 struct CaseConfig {
-  std::string file;            ///< the case file it was read from
+  std::string file;  ///< the case file it was read from
   CaseSection case_;
   FluidSection fluid;
   StructureSection structure;
   CouplerSection coupler;
-  std::string resolved_toml;   ///< every key with its resolved value, as TOML
-  std::uint64_t hash = 0;      ///< FNV-1a 64 of resolved_toml (without restart_step)
-  std::uint64_t restart_hash = 0;  ///< FNV-1a 64 of the keys that enter the restart hash
+  std::string resolved_toml;           ///< every key with its resolved value, as TOML
+  std::uint64_t hash = 0;              ///< FNV-1a 64 of resolved_toml (without restart_step)
+  std::uint64_t restart_hash = 0;      ///< FNV-1a 64 of the keys that enter the restart hash
   std::uint64_t steady_flow_hash = 0;  ///< FNV-1a 64 of the keys that define the steady flow
 
   /// The hash as 16 hex digits.

@@ -35,7 +35,7 @@ void read_name(SectionReader& r, CaseSection& c) {
   for (const char ch : c.name)
     if (static_cast<unsigned char>(ch) < 0x20 || ch == 0x7f)
       throw ConfigError(r.where("name") + ": the case name contains a control character (a line break or tab): "
-                        "give a name on one line");
+                                          "give a name on one line");
 }
 
 // The dynamic pressure may be given in Pa or, as in the paper, in psi: exactly one of them.
@@ -66,23 +66,31 @@ const KeyTable<CaseSection>& case_keys() {
               "`A-Z a-z 0-9 - _ .` replaced by `_` and a leading `.` by `_` (so `../../escape` gives "
               "`runs/_._.._escape`)"},
              read_name);
-    k.real("root_chord_m", [](S& s) -> double& { return s.planform.root_chord_m; }, Range::positive(), "m",
-           "root chord (15 in, a working value: docs/references.md)", steady);
-    k.real("semispan_m", [](S& s) -> double& { return s.planform.semispan_m; }, Range::positive(), "m",
-           "semispan (9 in, a working value: docs/references.md)", steady);
-    k.real("le_sweep_deg", [](S& s) -> double& { return s.planform.le_sweep_deg; }, Range::open(-89.0, 89.0), "deg",
-           "leading-edge sweep", steady);
-    k.real("te_sweep_deg", [](S& s) -> double& { return s.planform.te_sweep_deg; }, Range::open(-89.0, 89.0), "deg",
-           "trailing-edge sweep (negative: sweeps forward); the planform is checked as a whole (a positive tip chord)",
-           steady);
-    k.integer("surface_points_chord", [](S& s) -> int& { return s.surface.n_chord; }, Range::closed(2, 10000), "-",
-              "wing-surface points from LE to TE (fluid surface = matched structural mesh)", steady);
-    k.integer("surface_points_span", [](S& s) -> int& { return s.surface.n_span; }, Range::closed(2, 10000), "-",
-              "wing-surface points from root to tip", steady);
-    k.real("chord_clustering", [](S& s) -> double& { return s.surface.chord_clustering; }, Range::closed(0.0, 1.0), "-",
-           "0 uniform, 1 full cosine clustering at LE and TE", steady);
-    k.real("span_clustering", [](S& s) -> double& { return s.surface.span_clustering; }, Range::closed(0.0, 1.0), "-",
-           "0 uniform, 1 full sine clustering toward the tip", steady);
+    k.real(
+        "root_chord_m", [](S& s) -> double& { return s.planform.root_chord_m; }, Range::positive(), "m",
+        "root chord (15 in, a working value: docs/references.md)", steady);
+    k.real(
+        "semispan_m", [](S& s) -> double& { return s.planform.semispan_m; }, Range::positive(), "m",
+        "semispan (9 in, a working value: docs/references.md)", steady);
+    k.real(
+        "le_sweep_deg", [](S& s) -> double& { return s.planform.le_sweep_deg; }, Range::open(-89.0, 89.0), "deg",
+        "leading-edge sweep", steady);
+    k.real(
+        "te_sweep_deg", [](S& s) -> double& { return s.planform.te_sweep_deg; }, Range::open(-89.0, 89.0), "deg",
+        "trailing-edge sweep (negative: sweeps forward); the planform is checked as a whole (a positive tip chord)",
+        steady);
+    k.integer(
+        "surface_points_chord", [](S& s) -> int& { return s.surface.n_chord; }, Range::closed(2, 10000), "-",
+        "wing-surface points from LE to TE (fluid surface = matched structural mesh)", steady);
+    k.integer(
+        "surface_points_span", [](S& s) -> int& { return s.surface.n_span; }, Range::closed(2, 10000), "-",
+        "wing-surface points from root to tip", steady);
+    k.real(
+        "chord_clustering", [](S& s) -> double& { return s.surface.chord_clustering; }, Range::closed(0.0, 1.0), "-",
+        "0 uniform, 1 full cosine clustering at LE and TE", steady);
+    k.real(
+        "span_clustering", [](S& s) -> double& { return s.surface.span_clustering; }, Range::closed(0.0, 1.0), "-",
+        "0 uniform, 1 full sine clustering toward the tip", steady);
     // The compressible scheme has no low-Mach preconditioning: below M = 0.05 the acoustic speed is
     // over 20 times the flow speed, and such solvers lose accuracy as M -> 0 (Volpe 1993; Guillard &
     // Viozat 1999), so a smaller Mach number is refused rather than run.
@@ -122,7 +130,8 @@ CaseSection read_case_section(SectionReader& r) {
   const double p_inf = c.static_pressure_pa(), rho_inf = c.density_kg_m3(), u_inf = c.velocity_m_s();
   if (!(std::isfinite(p_inf) && p_inf > 0.0 && std::isfinite(rho_inf) && rho_inf > 0.0 && std::isfinite(u_inf) && u_inf > 0.0))
     throw ConfigError(r.where(has_pa ? "dynamic_pressure_pa" : "dynamic_pressure_psi") + ": the free stream it gives is not "
-                      "finite (static pressure " + std::to_string(p_inf) + " Pa, density " + std::to_string(rho_inf) +
+                                                                                         "finite (static pressure " +
+                      std::to_string(p_inf) + " Pa, density " + std::to_string(rho_inf) +
                       " kg/m^3, velocity " + std::to_string(u_inf) + " m/s): give a dynamic pressure of a real flow");
   return c;
 }

@@ -12,16 +12,16 @@ namespace aero::config {
 /// defaults; every key is declared once, with its range, unit and documentation, in case_keys()
 /// (case_section.cpp), the source of its table in docs/configuration.md.
 struct CaseSection {
-  std::string name;                       ///< case name (used in run folder names)
+  std::string name;                         ///< case name (used in run folder names)
   geometry::CroppedDeltaPlanform planform;  ///< [m], [deg]
   geometry::SurfaceDistribution surface;    ///< wing-surface points (fluid grid = matched mesh)
-  double mach = 0.87;                     ///< free-stream Mach number [-]
-  double static_temperature_k = 270.0;    ///< free-stream static temperature [K]
-  double dynamic_pressure_pa = 0.0;       ///< free-stream dynamic pressure q [Pa]
-  double alpha_deg = 0.0;                 ///< angle of attack [deg]
-  double gamma = 1.4;                     ///< ratio of specific heats [-]
-  double gas_constant = 287.05;           ///< specific gas constant R [J/(kg K)]
-  int dds_domain = 0;                     ///< DDS domain id (a run may override it)
+  double mach = 0.87;                       ///< free-stream Mach number [-]
+  double static_temperature_k = 270.0;      ///< free-stream static temperature [K]
+  double dynamic_pressure_pa = 0.0;         ///< free-stream dynamic pressure q [Pa]
+  double alpha_deg = 0.0;                   ///< angle of attack [deg]
+  double gamma = 1.4;                       ///< ratio of specific heats [-]
+  double gas_constant = 287.05;             ///< specific gas constant R [J/(kg K)]
+  int dds_domain = 0;                       ///< DDS domain id (a run may override it)
 
   [[nodiscard]] double speed_of_sound_m_s() const;  ///< a = sqrt(gamma R T) [m/s]
   [[nodiscard]] double velocity_m_s() const;        ///< U = M a [m/s]

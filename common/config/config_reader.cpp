@@ -1,7 +1,6 @@
 #include "config/config_reader.hpp"
 #include <algorithm>
 
-
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -72,9 +71,11 @@ bool Range::contains(double v) const {
 std::string Range::describe() const {
   std::ostringstream o;
   o << (lo_open || std::isinf(lo) ? "(" : "[");
-  if (std::isinf(lo)) o << "-inf"; else o << lo;
+  if (std::isinf(lo)) o << "-inf";
+  else o << lo;
   o << ", ";
-  if (std::isinf(hi)) o << "inf"; else o << hi;
+  if (std::isinf(hi)) o << "inf";
+  else o << hi;
   o << (hi_open || std::isinf(hi) ? ")" : "]");
   return o.str();
 }
@@ -286,7 +287,10 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
   std::size_t best_d = std::numeric_limits<std::size_t>::max();
   for (const auto& c : candidates) {
     const std::size_t d = edit_distance(word, c);
-    if (d < best_d) { best_d = d; best = c; }
+    if (d < best_d) {
+      best_d = d;
+      best = c;
+    }
   }
   const std::size_t limit = std::max<std::size_t>(2, word.size() / 3);
   return best_d <= limit ? best : std::string();

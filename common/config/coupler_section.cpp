@@ -101,7 +101,7 @@ CouplerSection read_coupler_section(SectionReader& r) {
   if (c.restart_step > 0 && c.mode != "coupled")
     throw ConfigError(r.where("restart_step") + ": restart_step = " + std::to_string(c.restart_step) + " with mode = \"" +
                       c.mode + "\": only a coupled run has checkpoints to restart from (set mode = \"coupled\" or "
-                      "restart_step = 0)");
+                               "restart_step = 0)");
   return c;
 }
 

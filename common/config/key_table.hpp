@@ -25,21 +25,23 @@ namespace aero::config {
 /// Whether a key enters the restart hash: a restart from a checkpoint refuses a case file that
 /// differs from the run's in a `fixed` key; a `may_change` key (the run's length, output and
 /// transport settings, nothing the state at a checkpoint depends on) may differ.
-enum class Restart { fixed, may_change };
+enum class Restart { fixed,
+                     may_change };
 
 /// Whether a key enters the steady-flow hash (config::steady_flow_hash), which a steady-start file
 /// (the fluid's steady_flow.bin) carries: `defines` the keys the non-dimensional steady flow
 /// depends on (geometry, grid, Mach, alpha, gamma, the spatial scheme, the steady iteration);
 /// `independent` the others (the dimensional free stream, the unsteady scheme, outputs, the
 /// structure, the coupler).
-enum class SteadyFlow { independent, defines };
+enum class SteadyFlow { independent,
+                        defines };
 
 /// The hash rules of a key: a Restart, a SteadyFlow, or both ({Restart::may_change, steady}).
 struct Hashes {
   Restart restart = Restart::fixed;
   SteadyFlow steady_flow = SteadyFlow::independent;
   Hashes() = default;
-  Hashes(Restart r) : restart(r) {}        // NOLINT: a rule converts implicitly
+  Hashes(Restart r) : restart(r) {}         // NOLINT: a rule converts implicitly
   Hashes(SteadyFlow s) : steady_flow(s) {}  // NOLINT: a rule converts implicitly
   Hashes(Restart r, SteadyFlow s) : restart(r), steady_flow(s) {}
 };
@@ -47,10 +49,10 @@ struct Hashes {
 /// One key as documented: what docs/configuration.md shows and the restart-hash rule reads.
 struct KeyDoc {
   std::string name;
-  std::string type;     ///< number | integer | boolean | string | number[2] | integer[3]
+  std::string type;  ///< number | integer | boolean | string | number[2] | integer[3]
   std::string default_text;
   std::string range_text;  ///< "[0, 1e8]", "> 0", "`a`, `b`", "" (none)
-  std::string unit;     ///< "s", "m", "-", "steps", "" (none: booleans, choices, paths)
+  std::string unit;        ///< "s", "m", "-", "steps", "" (none: booleans, choices, paths)
   std::string doc;
   Restart restart = Restart::fixed;
   SteadyFlow steady_flow = SteadyFlow::independent;
@@ -71,7 +73,8 @@ class KeyTable {
   template <class F>
   KeyTable& real(const char* name, F field, Range range, const char* unit, const char* doc,
                  Hashes hashes = {}, const char* range_text = nullptr) {
-    add({name, "number", "", range_text ? range_text : doc_range(range), unit, doc, hashes.restart, hashes.steady_flow},
+    add(
+        {name, "number", "", range_text ? range_text : doc_range(range), unit, doc, hashes.restart, hashes.steady_flow},
         [=](S& s) { return doc_number(std::invoke(field, s)); },
         [=](SectionReader& r, S& s) { std::invoke(field, s) = r.get_double(name, std::invoke(field, s), range); });
     return *this;
@@ -79,7 +82,8 @@ class KeyTable {
   template <class F>
   KeyTable& integer(const char* name, F field, Range range, const char* unit, const char* doc,
                     Hashes hashes = {}, const char* range_text = nullptr) {
-    add({name, "integer", "", range_text ? range_text : doc_range(range), unit, doc, hashes.restart, hashes.steady_flow},
+    add(
+        {name, "integer", "", range_text ? range_text : doc_range(range), unit, doc, hashes.restart, hashes.steady_flow},
         [=](S& s) { return std::to_string(std::invoke(field, s)); },
         [=](SectionReader& r, S& s) {
           auto& v = std::invoke(field, s);
@@ -92,7 +96,8 @@ class KeyTable {
   KeyTable& integers(const char* name, F field, Range range, const char* unit, const char* doc, Hashes hashes = {}) {
     S probe{};
     const std::size_t n = std::invoke(field, probe).size();
-    add({name, "integer[" + std::to_string(n) + "]", "", doc_range(range), unit, doc, hashes.restart, hashes.steady_flow},
+    add(
+        {name, "integer[" + std::to_string(n) + "]", "", doc_range(range), unit, doc, hashes.restart, hashes.steady_flow},
         [=](S& s) {
           std::string t = "[";
           for (const int v : std::invoke(field, s)) t += (t.size() > 1 ? ", " : "") + std::to_string(v);
@@ -107,7 +112,8 @@ class KeyTable {
   }
   template <class F>
   KeyTable& boolean(const char* name, F field, const char* doc, Hashes hashes = {}) {
-    add({name, "boolean", "", "", "", doc, hashes.restart, hashes.steady_flow},
+    add(
+        {name, "boolean", "", "", "", doc, hashes.restart, hashes.steady_flow},
         [=](S& s) { return std::string(std::invoke(field, s) ? "true" : "false"); },
         [=](SectionReader& r, S& s) { std::invoke(field, s) = r.get_bool(name, std::invoke(field, s)); });
     return *this;
@@ -117,13 +123,15 @@ class KeyTable {
                    Hashes hashes = {}) {
     std::string list;
     for (const auto& c : choices) list += (list.empty() ? "`" : ", `") + c + "`";
-    add({name, "string", "", list, "", doc, hashes.restart, hashes.steady_flow}, [=](S& s) { return "`\"" + std::invoke(field, s) + "\"`"; },
+    add(
+        {name, "string", "", list, "", doc, hashes.restart, hashes.steady_flow}, [=](S& s) { return "`\"" + std::invoke(field, s) + "\"`"; },
         [=](SectionReader& r, S& s) { std::invoke(field, s) = r.get_choice(name, std::invoke(field, s), choices); });
     return *this;
   }
   template <class F>
   KeyTable& string(const char* name, F field, const char* doc, Hashes hashes = {}) {
-    add({name, "string", "", "", "", doc, hashes.restart, hashes.steady_flow}, [=](S& s) { return "`\"" + std::invoke(field, s) + "\"`"; },
+    add(
+        {name, "string", "", "", "", doc, hashes.restart, hashes.steady_flow}, [=](S& s) { return "`\"" + std::invoke(field, s) + "\"`"; },
         [=](SectionReader& r, S& s) { std::invoke(field, s) = r.get_string(name, std::invoke(field, s)); });
     return *this;
   }
@@ -131,7 +139,8 @@ class KeyTable {
   /// (its default_text as given).
   KeyTable& custom(KeyDoc doc, std::function<void(SectionReader&, S&)> read) {
     const std::string def = doc.default_text;
-    add(std::move(doc), [=](S&) { return def; }, std::move(read));
+    add(
+        std::move(doc), [=](S&) { return def; }, std::move(read));
     return *this;
   }
 

@@ -18,7 +18,7 @@ struct StructureSection {
   std::string model = "corotational";
   double youngs_modulus_pa = 30.0e6 * units::pa_per_psi;  // 30e6 lbf/in^2
   double poisson_ratio = 0.25;
-  double thickness_m = 0.035 * units::m_per_in;  // 0.035 in
+  double thickness_m = 0.035 * units::m_per_in;                                                              // 0.035 in
   double density_kg_m3 = 0.283 * units::kg_per_lbm / (units::m_per_in * units::m_per_in * units::m_per_in);  // 0.283 lbm/in^3
   double drilling_stiffness_factor = 1.0e-3;
   std::string mass_matrix = "consistent";

@@ -11,14 +11,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
-#define AERO_ASSERT(cond, message)                                                                      \
-  do {                                                                                                 \
-    if (!(cond)) {                                                                                     \
-      std::ostringstream aero_assert_text_;                                                            \
-      aero_assert_text_ << message;                                                                    \
+#define AERO_ASSERT(cond, message)                                                                          \
+  do {                                                                                                      \
+    if (!(cond)) {                                                                                          \
+      std::ostringstream aero_assert_text_;                                                                 \
+      aero_assert_text_ << message;                                                                         \
       std::fprintf(stderr, "assertion '%s' failed at %s:%d: %s (a defect of the tool: please report it)\n", \
-                   #cond, __FILE__, __LINE__, aero_assert_text_.str().c_str());                         \
-      std::abort();                                                                                    \
-    }                                                                                                  \
+                   #cond, __FILE__, __LINE__, aero_assert_text_.str().c_str());                             \
+      std::abort();                                                                                         \
+    }                                                                                                       \
   } while (false)
 #endif

@@ -11,10 +11,10 @@ namespace aero::geometry {
 
 /// Cropped delta planform: straight leading and trailing edges, streamwise tip.
 struct CroppedDeltaPlanform {
-  double root_chord_m = 0.381;      ///< root chord [m] (15 in, case file working value)
-  double semispan_m = 0.2286;       ///< semispan [m] (9 in)
-  double le_sweep_deg = 47.8;       ///< leading-edge sweep [deg], positive sweeps aft
-  double te_sweep_deg = -8.7;       ///< trailing-edge sweep [deg], negative sweeps forward
+  double root_chord_m = 0.381;  ///< root chord [m] (15 in, case file working value)
+  double semispan_m = 0.2286;   ///< semispan [m] (9 in)
+  double le_sweep_deg = 47.8;   ///< leading-edge sweep [deg], positive sweeps aft
+  double te_sweep_deg = -8.7;   ///< trailing-edge sweep [deg], negative sweeps forward
 
   /// Leading-edge x at span station y [m]:  x_LE = y tan(Lambda_LE).
   [[nodiscard]] double x_le(double y_m) const;

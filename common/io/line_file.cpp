@@ -19,8 +19,7 @@ LineFile::LineFile(const std::string& path, Mode mode) : path_(path) {
   const int flags = O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | (mode == Mode::fresh ? O_TRUNC : 0);
   fd_ = ::open(path.c_str(), flags, 0644);
   if (fd_ < 0)
-    throw FileError(path, std::string("cannot be opened for writing: ") + std::strerror(errno) +
-                              " (does the run folder exist and is it writable?)",
+    throw FileError(path, std::string("cannot be opened for writing: ") + std::strerror(errno) + " (does the run folder exist and is it writable?)",
                     ExitCode::output);
 }
 
@@ -51,10 +50,9 @@ void LineFile::flush() {
       const int err = n < 0 ? errno : ENOSPC;
       if (before >= 0) (void)::ftruncate(fd_, before);  // back to the last whole line
       pending_.clear();
-      throw FileError(path_, std::string("cannot write: ") + std::strerror(err) +
-                                 (err == ENOSPC ? " (the disk is full: free space, then restart from the last "
-                                                  "checkpoint)"
-                                                : ""),
+      throw FileError(path_, std::string("cannot write: ") + std::strerror(err) + (err == ENOSPC ? " (the disk is full: free space, then restart from the last "
+                                                                                                   "checkpoint)"
+                                                                                                 : ""),
                       ExitCode::output);
     }
     p += n;

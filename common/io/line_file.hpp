@@ -11,7 +11,8 @@ namespace aero::io {
 
 class LineFile {
  public:
-  enum class Mode { fresh, append };
+  enum class Mode { fresh,
+                    append };
   /// Opens `path` (fresh: created or emptied; append: created if missing). Throws FileError.
   LineFile(const std::string& path, Mode mode);
   ~LineFile();  ///< flushes; errors then are dropped (call flush() to see them)

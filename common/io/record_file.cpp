@@ -130,8 +130,8 @@ RecordFile RecordFile::read(const std::string& path, std::string_view kind, std:
     const std::string old = old_format(d);
     if (!old.empty())
       r.fail("a " + old + " in the format of an earlier version of this tool, without a checksum: it is no longer "
-             "read. Regenerate it with this version (run the case again from the start, or leave [fluid] "
-             "steady_start_file empty so that the steady flow is computed again)");
+                          "read. Regenerate it with this version (run the case again from the start, or leave [fluid] "
+                          "steady_start_file empty so that the steady flow is computed again)");
     r.fail("not a file of this tool (no AEROREC1 mark at its start)");
   }
   const std::size_t min_size = 8 + 4 + 4 + 4 + kTrailer;

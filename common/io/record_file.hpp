@@ -31,7 +31,10 @@
 
 namespace aero::io {
 
-enum class RecordType : std::uint32_t { int64 = 1, float64 = 2, text = 3, float64_array = 4 };
+enum class RecordType : std::uint32_t { int64 = 1,
+                                        float64 = 2,
+                                        text = 3,
+                                        float64_array = 4 };
 
 /// Writes one record file; the records go out as they are put (no copy of large arrays).
 class RecordWriter {
@@ -92,6 +95,5 @@ class RecordFile {
   std::string path_, kind_, remedy_, data_;
   std::map<std::string, Entry, std::less<>> records_;
 };
-
 
 }  // namespace aero::io

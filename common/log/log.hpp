@@ -8,7 +8,10 @@
 
 namespace aero::log {
 
-enum class Level { debug = 0, info = 1, warn = 2, error = 3 };
+enum class Level { debug = 0,
+                   info = 1,
+                   warn = 2,
+                   error = 3 };
 
 /// Sets the node name shown on each line (e.g. "fluid_node").
 void set_node(std::string node);
@@ -27,9 +30,13 @@ std::string cat(const Args&... args) {
   return o.str();
 }
 
-template <class... Args> void debug(const Args&... a) { write(Level::debug, cat(a...)); }
-template <class... Args> void info(const Args&... a) { write(Level::info, cat(a...)); }
-template <class... Args> void warn(const Args&... a) { write(Level::warn, cat(a...)); }
-template <class... Args> void error(const Args&... a) { write(Level::error, cat(a...)); }
+template <class... Args>
+void debug(const Args&... a) { write(Level::debug, cat(a...)); }
+template <class... Args>
+void info(const Args&... a) { write(Level::info, cat(a...)); }
+template <class... Args>
+void warn(const Args&... a) { write(Level::warn, cat(a...)); }
+template <class... Args>
+void error(const Args&... a) { write(Level::error, cat(a...)); }
 
 }  // namespace aero::log

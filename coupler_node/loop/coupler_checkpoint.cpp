@@ -91,21 +91,21 @@ CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::st
   if (!fs::exists(path)) {
     const fs::path dir = fs::path(path).parent_path();
     throw Failure(ExitCode::input, "restart from step " + std::to_string(step) + ": the coupler checkpoint " + path +
-                  " does not exist (coupler checkpoints in " + dir.string() + ": " +
-                  present_steps(dir, "coupler_node") +
-                  "). Restart from one of those steps in the run folder that wrote them, e.g. "
-                  "scripts/run.sh --restart RUN_DIR --from-step K; checkpoints are written every "
-                  "[coupler] checkpoint_interval steps");
+                                       " does not exist (coupler checkpoints in " + dir.string() + ": " +
+                                       present_steps(dir, "coupler_node") +
+                                       "). Restart from one of those steps in the run folder that wrote them, e.g. "
+                                       "scripts/run.sh --restart RUN_DIR --from-step K; checkpoints are written every "
+                                       "[coupler] checkpoint_interval steps");
   }
   const auto f = io::RecordFile::read(path, kKind, kRemedy);
   const std::string hash = f.text("config_hash");
   if (hash != config_hash)
     throw Failure(ExitCode::input, path + " was written with case configuration hash " + hash + ", this run has " +
-                  config_hash +
-                  ": the case or an override differs from the run that wrote it in a key that enters the restart "
-                  "hash. Restart with the run folder's resolved configuration (scripts/run.sh --restart RUN_DIR "
-                  "--from-step K does); only the keys docs/configuration.md marks \"may change\" on a restart "
-                  "(e.g. [coupler] steps, checkpoint_interval) may differ");
+                                       config_hash +
+                                       ": the case or an override differs from the run that wrote it in a key that enters the restart "
+                                       "hash. Restart with the run folder's resolved configuration (scripts/run.sh --restart RUN_DIR "
+                                       "--from-step K does); only the keys docs/configuration.md marks \"may change\" on a restart "
+                                       "(e.g. [coupler] steps, checkpoint_interval) may differ");
   CouplingLoopState s;
   s.step = static_cast<int>(f.integer("step"));
   if (s.step != step) f.fail("it holds step " + std::to_string(s.step) + ", its name says step " + std::to_string(step));
@@ -115,8 +115,8 @@ CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::st
   const auto size = f.integer("n");
   if (size != n)
     throw Failure(ExitCode::input, path + ": interface vectors of " + std::to_string(size) + " entries, this run has " +
-                  std::to_string(n) + " (3 per structure node): the structure mesh differs from the run "
-                  "that wrote the checkpoint");
+                                       std::to_string(n) + " (3 per structure node): the structure mesh differs from the run "
+                                                           "that wrote the checkpoint");
   const auto vec = [&](const std::string& name) {
     Eigen::VectorXd v(n);
     f.reals_into(name, v.data(), static_cast<std::size_t>(n));
@@ -156,8 +156,8 @@ void check_checkpoint_set(const std::string& run_dir, const std::vector<std::str
     if (!fs::exists(path)) {
       const fs::path dir = fs::path(path).parent_path();
       throw Failure(ExitCode::input, "restart from step " + std::to_string(step) + ": the " + node + " checkpoint " + path +
-                    " does not exist (" + node + " checkpoints in " + dir.string() + ": " +
-                    present_steps(dir, node) + "); restart from a step that has all three");
+                                         " does not exist (" + node + " checkpoints in " + dir.string() + ": " +
+                                         present_steps(dir, node) + "); restart from a step that has all three");
     }
     const auto f = io::RecordFile::read_any(path, kRemedy);
     const std::string& kind = f.kind();

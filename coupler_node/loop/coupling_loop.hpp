@@ -41,9 +41,9 @@ struct FluidAnswer {
 
 /// What the structure returns for one subiteration.
 struct StructureAnswer {
-  Eigen::VectorXd translation_m;     ///< (ux0, uy0, uz0, ux1, ...) at each structure node [m] (3 ns)
-  double residual = 0.0;             ///< the structure's Newton residual [-] (reported)
-  int newton_iterations = 0;         ///< Newton iterations of this solve [-]
+  Eigen::VectorXd translation_m;  ///< (ux0, uy0, uz0, ux1, ...) at each structure node [m] (3 ns)
+  double residual = 0.0;          ///< the structure's Newton residual [-] (reported)
+  int newton_iterations = 0;      ///< Newton iterations of this solve [-]
 };
 
 /// The two solvers and the step bookkeeping, as seen by the loop. Each may throw; the loop
@@ -61,28 +61,31 @@ struct CoupledSolvers {
   std::function<void(int step, double time_s)> checkpoint;
 };
 
-enum class AccelerationKind { kConstant, kAitken, kIqnIls };
-enum class OnMaxSubiterations { kContinue, kStop };
+enum class AccelerationKind { kConstant,
+                              kAitken,
+                              kIqnIls };
+enum class OnMaxSubiterations { kContinue,
+                                kStop };
 
 struct LoopOptions {
-  double dt_s = 1.0e-4;                        ///< time step [s]
-  ConvergenceCriterion criterion;              ///< tolerances [-], [m]; min/max subiterations
+  double dt_s = 1.0e-4;            ///< time step [s]
+  ConvergenceCriterion criterion;  ///< tolerances [-], [m]; min/max subiterations
   OnMaxSubiterations on_max = OnMaxSubiterations::kContinue;
   AccelerationKind acceleration = AccelerationKind::kIqnIls;
-  double relaxation = 0.5;                     ///< omega (constant), omega_0 (Aitken, IQN-ILS) [-]
-  double aitken_max_relaxation = 10.0;         ///< |omega| bound of Aitken [-]
-  int iqn_reuse_steps = 2;                     ///< [-]
-  double iqn_filter_epsilon = 1.0e-6;          ///< [-]
-  int iqn_max_columns = 100;                   ///< [-]
-  int predictor_order = 1;                     ///< 0, 1, 2
-  int checkpoint_interval = 0;                 ///< [steps]; 0: never
+  double relaxation = 0.5;              ///< omega (constant), omega_0 (Aitken, IQN-ILS) [-]
+  double aitken_max_relaxation = 10.0;  ///< |omega| bound of Aitken [-]
+  int iqn_reuse_steps = 2;              ///< [-]
+  double iqn_filter_epsilon = 1.0e-6;   ///< [-]
+  int iqn_max_columns = 100;            ///< [-]
+  int predictor_order = 1;              ///< 0, 1, 2
+  int checkpoint_interval = 0;          ///< [steps]; 0: never
 };
 
 /// One subiteration, for iterations.log.
 struct SubiterationRecord {
   int step = 0, subiteration = 0;
   double time_s = 0.0;
-  ResidualNorms norms;                         ///< interface residual |x~ - x| [m], [-]
+  ResidualNorms norms;  ///< interface residual |x~ - x| [m], [-]
   SubiterationDecision decision = SubiterationDecision::kContinue;
   double fluid_residual = 0.0;
   int fluid_iterations = 0;
@@ -96,13 +99,13 @@ struct StepRecord {
   double time_s = 0.0;
   Eigen::Vector3d tip_displacement_m = Eigen::Vector3d::Zero();  ///< trailing-edge tip node [m]
   int subiterations = 0;
-  bool converged = false;                      ///< false: max subiterations reached, continued
-  ResidualNorms norms;                         ///< of the last subiteration
-  double fluid_residual = 0.0;                 ///< of the last subiteration
-  int newton_iterations = 0;                   ///< sum over the step's subiterations
-  int fluid_iterations = 0;                    ///< the fluid's Newton-like subiterations, summed over the step
+  bool converged = false;       ///< false: max subiterations reached, continued
+  ResidualNorms norms;          ///< of the last subiteration
+  double fluid_residual = 0.0;  ///< of the last subiteration
+  int newton_iterations = 0;    ///< sum over the step's subiterations
+  int fluid_iterations = 0;     ///< the fluid's Newton-like subiterations, summed over the step
   bool checkpointed = false;
-  double mapping_s = 0.0;                      ///< wall time of the step's mappings [s] (step_timing.hpp)
+  double mapping_s = 0.0;  ///< wall time of the step's mappings [s] (step_timing.hpp)
 };
 
 class LoopObserver {
@@ -115,12 +118,12 @@ class LoopObserver {
 /// Everything the loop carries from one committed step to the next (a restart file's content):
 /// a loop restored with it continues bitwise as the loop it was taken from.
 struct CouplingLoopState {
-  int step = 0;                                    ///< the last committed step [-]
+  int step = 0;                                               ///< the last committed step [-]
   AccelerationKind acceleration = AccelerationKind::kIqnIls;  ///< of the loop it came from
-  Eigen::VectorXd committed;                       ///< that step's interface translations (3 ns) [m]
-  std::vector<Eigen::VectorXd> predictor_history;  ///< converged steps, newest first (<= 3) [m]
-  double aitken_omega = 0.0;                       ///< Aitken's last factor [-] (each step restarts from omega_0)
-  IqnReuseColumns iqn;                             ///< IQN-ILS reuse columns (empty for the others)
+  Eigen::VectorXd committed;                                  ///< that step's interface translations (3 ns) [m]
+  std::vector<Eigen::VectorXd> predictor_history;             ///< converged steps, newest first (<= 3) [m]
+  double aitken_omega = 0.0;                                  ///< Aitken's last factor [-] (each step restarts from omega_0)
+  IqnReuseColumns iqn;                                        ///< IQN-ILS reuse columns (empty for the others)
   long total_subiterations = 0;
   int steps_done = 0, unconverged_steps = 0, max_subiterations_used = 0;
 };

@@ -13,12 +13,12 @@
 namespace aero::coupler {
 
 struct ProgressReport {
-  int step = 0, total = 0;          ///< k of N
-  double percent = 0.0;             ///< 100 k / N [%]
-  double elapsed_s = 0.0;           ///< wall time since the coupler started [s]
-  bool have_estimate = false;       ///< a step of this launch is done
-  double remaining_s = 0.0;         ///< estimated wall time to step N [s]
-  double tip_amplitude_m = 0.0;     ///< see above [m]
+  int step = 0, total = 0;       ///< k of N
+  double percent = 0.0;          ///< 100 k / N [%]
+  double elapsed_s = 0.0;        ///< wall time since the coupler started [s]
+  bool have_estimate = false;    ///< a step of this launch is done
+  double remaining_s = 0.0;      ///< estimated wall time to step N [s]
+  double tip_amplitude_m = 0.0;  ///< see above [m]
 };
 
 class ProgressMeter {
@@ -33,7 +33,7 @@ class ProgressMeter {
   int first_step_, last_step_;
   double loop_start_s_;
   int samples_ = 0;
-  double y1_ = 0.0, y2_ = 0.0;      ///< the last two tip displacements (y1_ the newer)
+  double y1_ = 0.0, y2_ = 0.0;  ///< the last two tip displacements (y1_ the newer)
   bool have_max_ = false, have_min_ = false;
   double last_max_ = 0.0, last_min_ = 0.0, largest_abs_ = 0.0;
 };

@@ -28,12 +28,12 @@ void RunOutputs::check_restart(const std::string& run_dir, int restart_step) {
   const io::StepLines h = io::scan_to_step(path, restart_step);
   if (h.header != history_csv_header())
     throw Failure(ExitCode::input, path + ": its header is not that of this coupler's history.csv ('" +
-                  std::string(history_csv_header()) + "'): not the history of a run of this tool");
+                                       std::string(history_csv_header()) + "'): not the history of a run of this tool");
   if (h.last_step != restart_step || h.lines_kept != restart_step)
     throw Failure(ExitCode::input, path + ": holds " + std::to_string(h.lines_kept) + " lines up to step " +
-                  std::to_string(h.last_step) + ", a restart from step " + std::to_string(restart_step) +
-                  " needs the lines of steps 1.." + std::to_string(restart_step) +
-                  " (was the history edited, or is this another run's folder?)");
+                                       std::to_string(h.last_step) + ", a restart from step " + std::to_string(restart_step) +
+                                       " needs the lines of steps 1.." + std::to_string(restart_step) +
+                                       " (was the history edited, or is this another run's folder?)");
 }
 
 RunOutputs::RunOutputs(const std::string& run_dir, bool iterations_log, int flush_interval, int progress_interval,

@@ -52,7 +52,9 @@ std::string meaning(int code) {
   if (code > 128) {
     const int sig = code - 128;
     return "killed by signal " + std::to_string(sig) +
-           (sig == SIGKILL ? " (SIGKILL)" : sig == SIGTERM ? " (SIGTERM)" : sig == SIGINT ? " (SIGINT)" : "");
+           (sig == SIGKILL ? " (SIGKILL)" : sig == SIGTERM ? " (SIGTERM)"
+                                        : sig == SIGINT    ? " (SIGINT)"
+                                                           : "");
   }
   switch (code) {
     case 1: return "an unexpected error";
@@ -109,7 +111,7 @@ struct Arguments {
       const auto eq = w.find('=');
       if (eq == std::string::npos || eq == 0)
         throw aero::cli::UsageError("unexpected argument '" + w + "' (give each node's exit code as NODE=CODE, e.g. "
-                                    "fluid_node=4)");
+                                                                  "fluid_node=4)");
       const std::string node = w.substr(0, eq);
       int code = -1;
       try {
@@ -118,7 +120,7 @@ struct Arguments {
       }
       if (code < 0 || code > 255)
         throw aero::cli::UsageError(w + ": the exit code must be an integer in 0..255 (give NODE=CODE, e.g. "
-                                    "fluid_node=4)");
+                                        "fluid_node=4)");
       out[node] = code;
     }
     return out;
@@ -186,7 +188,8 @@ int main(int argc, char** argv) {
         j["failed_node"] = "coupler_node";
         j["message"] = "coupler_node " + meaning(coupler_code) +
                        " before it wrote the run's final state; history.csv holds the steps it completed (restart "
-                       "from the last checkpoint: scripts/run.sh --restart " + dir + " --from-step K)";
+                       "from the last checkpoint: scripts/run.sh --restart " +
+                       dir + " --from-step K)";
       } else {  // it ended by itself before its summary (e.g. a bad case file): its final line says why
         const std::string line = last_line(dir + "/coupler_node" + suffix + ".log");
         j["status"] = "failed";
@@ -212,11 +215,13 @@ int main(int argc, char** argv) {
     if (status == "completed") return 0;
     if (status == "stopped") {
       std::fprintf(stderr, "%s: the run was stopped: %s\n", script.c_str(), message.c_str());
-      return interrupted ? 128 + interrupted : coupler_code > 0 ? coupler_code : 128 + SIGTERM;
+      return interrupted ? 128 + interrupted : coupler_code > 0 ? coupler_code
+                                                                : 128 + SIGTERM;
     }
     std::string node = json_string(j, "failed_node");
     if (node.empty()) node = "coupler_node";
-    const int rc = code_of(node) != 0 ? code_of(node) : coupler_code != 0 ? coupler_code : 1;
+    const int rc = code_of(node) != 0 ? code_of(node) : coupler_code != 0 ? coupler_code
+                                                                          : 1;
     std::fprintf(stderr, "%s: %s failed (exit %d): %s\n", script.c_str(), node.c_str(), rc, message.c_str());
     return rc;
   } catch (const aero::cli::UsageError& e) {

@@ -35,7 +35,7 @@ History read_history_csv(const std::string& path) {
   std::ifstream in(path);
   if (!in)
     throw std::runtime_error(path + ": cannot be read (is this a run folder of a coupled run? history.csv is written "
-                             "by coupler_node with [coupler] mode = \"coupled\")");
+                                    "by coupler_node with [coupler] mode = \"coupled\")");
   History h;
   h.path = path;
   std::string line;

@@ -32,9 +32,9 @@ struct ResponseOptions {
   /// Growth-rate window [s]; both infinite (the default): the linear part, found by growth_window.
   double window_start_s = -std::numeric_limits<double>::infinity();
   double window_end_s = std::numeric_limits<double>::infinity();
-  int max_samples = 600;            ///< decimate the window to at most this many samples [-]
-  LcoOptions lco;                   ///< cycles and settled tolerance
-  GrowthWindowOptions growth;       ///< how the linear part is found
+  int max_samples = 600;       ///< decimate the window to at most this many samples [-]
+  LcoOptions lco;              ///< cycles and settled tolerance
+  GrowthWindowOptions growth;  ///< how the linear part is found
 };
 
 struct EnvelopePoint {
@@ -43,24 +43,27 @@ struct EnvelopePoint {
   bool upper = true;  ///< a local maximum (else a minimum)
 };
 
-enum class ResponseKind { kLimitCycle, kFlutter, kStable, kInconclusive };
+enum class ResponseKind { kLimitCycle,
+                          kFlutter,
+                          kStable,
+                          kInconclusive };
 const char* to_string(ResponseKind k);  ///< "limit-cycle", "flutter", "stable", "inconclusive"
 
 struct ResponseReport {
   std::string signal;
   ResponseKind kind = ResponseKind::kInconclusive;
-  std::string verdict;               ///< the one line above
-  GrowthWindow growth;               ///< the linear part found in the history
-  bool window_given = false;         ///< the window came from the options, not from `growth`
-  std::string window_reason;         ///< why the window is what it is, in words
+  std::string verdict;                              ///< the one line above
+  GrowthWindow growth;                              ///< the linear part found in the history
+  bool window_given = false;                        ///< the window came from the options, not from `growth`
+  std::string window_reason;                        ///< why the window is what it is, in words
   double window_start_s = 0.0, window_end_s = 0.0;  ///< the window used [s]
   int window_samples = 0, decimation = 1;
   bool have_oscillation = false;
-  ExponentialMode dominant;          ///< growth rate [1/s], frequency [Hz], amplitude, damping ratio
-  std::string oscillation_message;   ///< why there is none, when have_oscillation is false
-  bool have_lco = false;             ///< estimate_lco found enough cycles
-  LcoEstimate lco;                   ///< amplitude [signal unit], frequency [Hz], uncertainties, settled
-  std::string lco_message;           ///< why there is none, when have_lco is false
+  ExponentialMode dominant;         ///< growth rate [1/s], frequency [Hz], amplitude, damping ratio
+  std::string oscillation_message;  ///< why there is none, when have_oscillation is false
+  bool have_lco = false;            ///< estimate_lco found enough cycles
+  LcoEstimate lco;                  ///< amplitude [signal unit], frequency [Hz], uncertainties, settled
+  std::string lco_message;          ///< why there is none, when have_lco is false
   std::vector<EnvelopePoint> envelope;
 };
 

@@ -8,8 +8,8 @@ namespace aero::fluid {
 namespace {
 
 struct Normal {
-  double x, y, z;   ///< outward unit normal (out of the fluid) [-]
-  double vn;        ///< normal speed of the boundary surface (grid motion) [-]
+  double x, y, z;  ///< outward unit normal (out of the fluid) [-]
+  double vn;       ///< normal speed of the boundary surface (grid motion) [-]
 };
 
 /// Outward unit normal of a node on a boundary of direction d; sign +1 when the fluid lies at

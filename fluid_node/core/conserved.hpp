@@ -8,7 +8,11 @@
 namespace aero::fluid {
 
 /// Index of a conserved component in the array of 5 stored per point: U = [rho, rho u, rho v, rho w, rho E].
-enum Cons : int { kRho = 0, kMomX = 1, kMomY = 2, kMomZ = 3, kEnergy = 4 };
+enum Cons : int { kRho = 0,
+                  kMomX = 1,
+                  kMomY = 2,
+                  kMomZ = 3,
+                  kEnergy = 4 };
 inline constexpr int kNumCons = 5;
 
 /// Primitive variables of one point.

@@ -53,7 +53,10 @@ DeformationCheck DeformingGridFlow::move_grid(const std::vector<double>& d) {
   for (std::size_t p = 0; p < np; ++p) {
     const double v = solver_.metrics().at(p)[kJinv], r = v / v0[p];
     vmin = std::min(vmin, v);
-    if (r < rmin) { rmin = r; at = p; }
+    if (r < rmin) {
+      rmin = r;
+      at = p;
+    }
   }
   chk.min_jinv = vmin;
   chk.min_jinv_ratio = rmin;

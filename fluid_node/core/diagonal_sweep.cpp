@@ -27,18 +27,18 @@ void diagonal_sweep_lanes(const DiagonalSweepArgs& a, const LineBundle& b, LaneP
   // Every array has rows -2..m+1 (row q at q + 2): the padding rows are zero, so the elimination
   // and back substitution need no branches at the segment ends.
   const int rows = m + 4;
-  LanePack* w = work + 7 * 2;            // 7 per node: P0 dU (5), c+, c-
-  LanePack* bt = w + 7 * (rows - 2);     // 8 per node: vx, vy, vz, H, a nx, a ny, a nz, a u.n (for T)
-  LanePack* l0 = bt + 8 * rows;          // lambda0
-  LanePack* am = l0 + rows;              // a |grad xi| / J: lambda+- = lambda0 +- am
-  LanePack* hj = am + rows;              // row scale, -1 on identity rows
-  LanePack* p = hj + rows;               // pressure
-  LanePack* sig = p + rows;              // spectral radius
-  LanePack* nu = sig + rows;             // JST sensor (0 at the segment ends)
-  LanePack* e2 = nu + rows + 2;          // s eps2 at face q+1/2
-  LanePack* e4 = e2 + rows;              // s eps4 at face q+1/2
-  LanePack* dP = e4 + rows + 3 * 2;      // 3 per node: eliminated d band of the three systems
-  LanePack* eP = dP + 3 * rows;          // 3 per node: eliminated e band
+  LanePack* w = work + 7 * 2;         // 7 per node: P0 dU (5), c+, c-
+  LanePack* bt = w + 7 * (rows - 2);  // 8 per node: vx, vy, vz, H, a nx, a ny, a nz, a u.n (for T)
+  LanePack* l0 = bt + 8 * rows;       // lambda0
+  LanePack* am = l0 + rows;           // a |grad xi| / J: lambda+- = lambda0 +- am
+  LanePack* hj = am + rows;           // row scale, -1 on identity rows
+  LanePack* p = hj + rows;            // pressure
+  LanePack* sig = p + rows;           // spectral radius
+  LanePack* nu = sig + rows;          // JST sensor (0 at the segment ends)
+  LanePack* e2 = nu + rows + 2;       // s eps2 at face q+1/2
+  LanePack* e4 = e2 + rows;           // s eps4 at face q+1/2
+  LanePack* dP = e4 + rows + 3 * 2;   // 3 per node: eliminated d band of the three systems
+  LanePack* eP = dP + 3 * rows;       // 3 per node: eliminated e band
   const LanePack zero{};
   for (int c = 0; c < 7; ++c) w[7 * -2 + c] = w[7 * -1 + c] = w[7 * m + c] = w[7 * (m + 1) + c] = zero;
   for (int c = 0; c < 3; ++c) dP[3 * -2 + c] = dP[3 * -1 + c] = eP[3 * -2 + c] = eP[3 * -1 + c] = zero;
@@ -71,7 +71,7 @@ void diagonal_sweep_lanes(const DiagonalSweepArgs& a, const LineBundle& b, LaneP
         g[NC + c].v[l] = r[c];
       }
     }
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l) {
       const std::size_t node = lane_node(l, off);
       g[2 * NC].v[l] = a.m.x[node];
@@ -81,7 +81,7 @@ AERO_LANE_LOOP
       g[2 * NC + 4].v[l] = a.hJ[node];
     }
     int row_any = 0;
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l) {
       const double mx = g[2 * NC].v[l], my = g[2 * NC + 1].v[l], mz = g[2 * NC + 2].v[l], mt = g[2 * NC + 3].v[l];
       const k::Eigensystem e = k::eigensystem(g[kRho].v[l], g[kMomX].v[l], g[kMomY].v[l], g[kMomZ].v[l], g[kEnergy].v[l],
@@ -123,14 +123,14 @@ AERO_LANE_LOOP
   // JST sensor inside the segment and the frozen dissipation coefficients of the faces q+1/2.
   for (int q = 0; q < m; ++q) {
     const bool inner = q > 0 && q < m - 1;
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l) {
       const double s = k::jst_sensor(p[q - 1].v[l], p[q].v[l], p[q + 1].v[l]);  // rows -1 and m: padding
       nu[q].v[l] = inner ? s : 0.0;
     }
   }
   for (int q = 0; q + 1 < m; ++q) {
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l) {
       const k::JstFace jf = k::jst_face(sig[q].v[l], sig[q + 1].v[l], nu[q].v[l], nu[q + 1].v[l], k2, k4);
       e2[q].v[l] = jf.e2;
@@ -147,7 +147,7 @@ AERO_LANE_LOOP
   // bands that would reach beyond the segment are dropped; an identity row is c = 1.
   for (int q = 0; q < m; ++q) {
     const bool has_m1 = q >= 1, has_m2 = q >= 2, has_p1 = q + 1 < m, has_p2 = q + 2 < m;
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l) {
       const double h = hj[q].v[l];
       const bool ident = h < 0.0;
@@ -191,7 +191,7 @@ AERO_LANE_LOOP
   for (int q = m - 1; q >= 0; --q) {
     LanePack d[NC];
     const LanePack* t = bt + 8 * q;
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l) {
       double wq[7];
 #pragma GCC unroll 7

@@ -21,12 +21,12 @@
 namespace aero::fluid {
 
 struct DiagonalSweepArgs {
-  std::size_t stride = 1;              ///< node-index distance along the line
-  const double* U = nullptr;           ///< U^p, 5 per node (the linearisation state)
-  DirectionMetrics m{};                ///< metrics of the direction
-  const double* hJ = nullptr;          ///< row scale h J per node, 0 on boundary-condition nodes
+  std::size_t stride = 1;      ///< node-index distance along the line
+  const double* U = nullptr;   ///< U^p, 5 per node (the linearisation state)
+  DirectionMetrics m{};        ///< metrics of the direction
+  const double* hJ = nullptr;  ///< row scale h J per node, 0 on boundary-condition nodes
   double gamma = 1.4, k2 = 0.5, k4 = 1.0 / 32.0, implicit_dissipation = 2.0;
-  double* R = nullptr;                 ///< 5 per node: the right-hand side in, dU after this factor out
+  double* R = nullptr;  ///< 5 per node: the right-hand side in, dU after this factor out
 };
 
 /// Scratch packs that diagonal_sweep needs for a segment of m nodes.

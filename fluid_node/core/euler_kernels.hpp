@@ -105,12 +105,12 @@ inline double time_term(const TimeCoefficients& ct, double jinv, double gcl, dou
 
 /// What the transforms need at a node: eigenvalues lambda0 and a |grad xi|/J, and r+-.
 struct Eigensystem {
-  double l0, amag;          ///< lambda0 = U; lambda+- = l0 +- amag
-  double mag;               ///< |grad xi| / J
-  double rho, p, a;         ///< density, pressure, speed of sound
-  double vx, vy, vz, q2;    ///< velocity, |u|^2
-  double nx, ny, nz;        ///< unit normal grad xi / |grad xi|
-  double H;                 ///< total enthalpy (rho E + p) / rho
+  double l0, amag;            ///< lambda0 = U; lambda+- = l0 +- amag
+  double mag;                 ///< |grad xi| / J
+  double rho, p, a;           ///< density, pressure, speed of sound
+  double vx, vy, vz, q2;      ///< velocity, |u|^2
+  double nx, ny, nz;          ///< unit normal grad xi / |grad xi|
+  double H;                   ///< total enthalpy (rho E + p) / rho
   double anx, any, anz, aun;  ///< a n, a u.n: r+- = [1, u +- a n, H +- a u.n]
 };
 

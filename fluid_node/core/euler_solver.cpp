@@ -235,7 +235,8 @@ double EulerSolver::scale_residual(double cfl, double dtau, double phi) {
   double sum = 0.0;
   std::size_t count = 0;
   const int nk = grid_.n[2];
-#pragma omp parallel for schedule(static) reduction(+ : sum, count)
+#pragma omp parallel for schedule(static) reduction(+ \
+                                                    : sum, count)
   for (int k = 0; k < nk; ++k) scale_nodes(plane * static_cast<std::size_t>(k), plane * static_cast<std::size_t>(k + 1), cfl, dtau, phi, sum, count);
   return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
 }
@@ -272,7 +273,8 @@ double EulerSolver::implicit_side(double cfl, double dtau, double phi) {
   std::size_t count = 0;
   ensure_scratch();
   const int nk = grid_.n[2];
-#pragma omp parallel for schedule(static) reduction(+ : sum, count)
+#pragma omp parallel for schedule(static) reduction(+ \
+                                                    : sum, count)
   for (int k = 0; k < nk; ++k) {
     LanePack* work = scratch_[static_cast<std::size_t>(omp_get_thread_num())].data();
     scale_nodes(plane * static_cast<std::size_t>(k), plane * static_cast<std::size_t>(k + 1), cfl, dtau, phi, sum, count);
@@ -288,7 +290,9 @@ void EulerSolver::update(bool limited_update) {
   const double f = limited_update ? par_.update_limit : 0.0, gamma = par_.gamma;
   double sum = 0.0, mx = 0.0, change = 0.0;
   std::size_t count = 0, limited = 0;
-#pragma omp parallel for schedule(static) reduction(+ : sum, change, count, limited) reduction(max : mx)
+#pragma omp parallel for schedule(static) reduction(+                                            \
+                                                    : sum, change, count, limited) reduction(max \
+                                                                                             : mx)
   for (std::size_t p = 0; p < np; ++p) {
     if (bc_[p]) continue;
     double* u = U_.data() + NC * p;
@@ -358,7 +362,8 @@ double EulerSolver::directional_courant_numbers(double dt, std::array<CourantSta
 void EulerSolver::check_positivity() const {
   const std::size_t np = grid_.points();
   std::size_t bad = np;
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min \
+                                                    : bad)
   for (std::size_t p = 0; p < np; ++p) {
     const double* u = U_.data() + NC * p;
     const double pr = pressure(u, par_.gamma);

@@ -31,15 +31,16 @@ namespace aero::fluid {
 /// diagonalised Beam-Warming operator to -h J R (the paper's Newton-like subiteration); `gmres`
 /// takes one inexact Newton step by right-preconditioned GMRES with that operator as the
 /// preconditioner (newton_krylov.hpp).
-enum class SubiterationMethod { factored, gmres };
+enum class SubiterationMethod { factored,
+                                gmres };
 
 /// Coefficients of the scheme; defaults are the usual ones (see docs/fluid.md).
 struct SchemeParameters {
-  double gamma = 1.4;                     ///< ratio of specific heats [-]
-  double k2 = 0.5;                        ///< JST second-difference coefficient kappa_2 [-]
-  double k4 = 1.0 / 32.0;                 ///< JST fourth-difference coefficient kappa_4 [-]
-  double implicit_dissipation = 2.0;      ///< implicit/explicit dissipation ratio on the left-hand side [-]
-  double phi = 0.5;                       ///< time scheme of Eq. 3: 0.5 second order, 0 first order [-]
+  double gamma = 1.4;                 ///< ratio of specific heats [-]
+  double k2 = 0.5;                    ///< JST second-difference coefficient kappa_2 [-]
+  double k4 = 1.0 / 32.0;             ///< JST fourth-difference coefficient kappa_4 [-]
+  double implicit_dissipation = 2.0;  ///< implicit/explicit dissipation ratio on the left-hand side [-]
+  double phi = 0.5;                   ///< time scheme of Eq. 3: 0.5 second order, 0 first order [-]
   /// Local pseudo-time Courant number CFL_tau that bounds the subiteration step (dual time
   /// stepping, pseudo_time_step below); 0 = the paper's uniform phi_i dtau [-].
   double pseudo_cfl = 0.0;
@@ -62,10 +63,10 @@ struct SchemeParameters {
 /// Norms of the last subiteration's update Delta U = U^{p+1} - U^p over the updated nodes, in
 /// the non-dimensional conserved variables (rho_inf, rho_inf U_inf, rho_inf U_inf^2) [-].
 struct UpdateNorm {
-  double rms = 0.0;  ///< sqrt(sum over nodes and the 5 components of Delta U^2 / nodes)
-  double max = 0.0;  ///< largest |Delta U| (2-norm over the 5 components) of a node
-  double step_change_rms = 0.0;  ///< RMS of U^{p+1} - U^n: how far the step has moved (steady: 0-based on U^n too)
-  std::size_t limited_nodes = 0; ///< nodes whose update the safety net (SchemeParameters::update_limit) scaled down
+  double rms = 0.0;               ///< sqrt(sum over nodes and the 5 components of Delta U^2 / nodes)
+  double max = 0.0;               ///< largest |Delta U| (2-norm over the 5 components) of a node
+  double step_change_rms = 0.0;   ///< RMS of U^{p+1} - U^n: how far the step has moved (steady: 0-based on U^n too)
+  std::size_t limited_nodes = 0;  ///< nodes whose update the safety net (SchemeParameters::update_limit) scaled down
   /// rms / step_change_rms: the size of the last correction relative to the step's change
   /// (0 when the step has not moved at all).
   [[nodiscard]] double relative() const { return step_change_rms > 0.0 ? rms / step_change_rms : 0.0; }
@@ -74,8 +75,8 @@ struct UpdateNorm {
 /// Directional Courant numbers nu_d = dt J sigma_d of one direction over the updated nodes.
 struct CourantStatistics {
   double max = 0.0;
-  std::size_t at = 0;           ///< node index of the largest
-  std::size_t above_one = 0;    ///< nodes with nu_d > 1
+  std::size_t at = 0;         ///< node index of the largest
+  std::size_t above_one = 0;  ///< nodes with nu_d > 1
   double fraction_above_one = 0.0;
 };
 
@@ -228,7 +229,7 @@ class EulerSolver {
   std::vector<unsigned char> bc_;
   std::array<LineBundles, 3> lines_;
   std::vector<std::vector<LanePack>> scratch_;  ///< per thread, for the line passes
-  bool have_previous_level_ = false;  ///< U^{n-1} valid; the first step after a start is phi = 0
+  bool have_previous_level_ = false;            ///< U^{n-1} valid; the first step after a start is phi = 0
   UpdateNorm update_norm_;
   NewtonKrylov krylov_;  ///< workspace of the gmres subiterations (allocated at their first call)
 };

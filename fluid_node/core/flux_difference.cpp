@@ -18,12 +18,12 @@ void flux_difference_lanes(const FluxDifferenceArgs& a, const LineBundle& b, Lan
   };
   const Segment& seg = b.seg;
   const int m = seg.hi - seg.lo + 1, n = m + 4;  // buffer position q = s - lo + 2
-  LanePack* u = work;          // 5 per position
-  LanePack* f = u + NC * n;    // 5: flux F_hat
-  LanePack* dis = f + NC * n;  // 5: dissipative flux at face q+1/2
-  LanePack* p = dis + NC * n;  // pressure
-  LanePack* sig = p + n;       // spectral radius
-  LanePack* nu = sig + n;      // JST sensor
+  LanePack* u = work;                            // 5 per position
+  LanePack* f = u + NC * n;                      // 5: flux F_hat
+  LanePack* dis = f + NC * n;                    // 5: dissipative flux at face q+1/2
+  LanePack* p = dis + NC * n;                    // pressure
+  LanePack* sig = p + n;                         // spectral radius
+  LanePack* nu = sig + n;                        // JST sensor
   const double gamma = a.gamma, k2 = a.k2, k4 = a.k4;
   auto line_index = [&](int q) {
     int s = seg.lo - 2 + q;
@@ -50,7 +50,7 @@ void flux_difference_lanes(const FluxDifferenceArgs& a, const LineBundle& b, Lan
   if (!seg.periodic)
 #pragma GCC unroll 5
     for (int c = 0; c < NC; ++c) {
-AERO_LANE_LOOP
+      AERO_LANE_LOOP
       for (int l = 0; l < kLanes; ++l) {
         u[NC * 1 + c].v[l] = 2.0 * u[NC * 2 + c].v[l] - u[NC * 3 + c].v[l];
         u[NC * 0 + c].v[l] = 2.0 * u[NC * 1 + c].v[l] - u[NC * 2 + c].v[l];
@@ -65,7 +65,7 @@ AERO_LANE_LOOP
   for (int q = qa; q <= qb; ++q) {
     const LanePack* uq = u + NC * q;
     const std::size_t off = a.stride * static_cast<std::size_t>(line_index(q));
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l) {
       const double rho = uq[kRho].v[l], mx_ = uq[kMomX].v[l], my_ = uq[kMomY].v[l], mz_ = uq[kMomZ].v[l],
                    re = uq[kEnergy].v[l];
@@ -83,17 +83,17 @@ AERO_LANE_LOOP
   for (int q = 0; q < n; ++q) {
     if (q >= qa && q <= qb) continue;
     const LanePack* uq = u + NC * q;
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l)
       p[q].v[l] = pressure(1.0 / uq[kRho].v[l], uq[kMomX].v[l], uq[kMomY].v[l], uq[kMomZ].v[l], uq[kEnergy].v[l], gamma);
   }
   for (int q = qa; q <= qb; ++q) {
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l) nu[q].v[l] = k::jst_sensor(p[q - 1].v[l], p[q].v[l], p[q + 1].v[l]);
   }
   // Dissipative fluxes at the faces q+1/2, q = qa..qb-1.
   for (int q = qa; q < qb; ++q) {
-AERO_LANE_LOOP
+    AERO_LANE_LOOP
     for (int l = 0; l < kLanes; ++l) {
       const k::JstFace jf = k::jst_face(sig[q].v[l], sig[q + 1].v[l], nu[q].v[l], nu[q + 1].v[l], k2, k4);
 #pragma GCC unroll 5
@@ -112,7 +112,7 @@ AERO_LANE_LOOP
     const bool interior = q >= ra && q <= rb;
 #pragma GCC unroll 5
     for (int c = 0; c < NC; ++c) {
-AERO_LANE_LOOP
+      AERO_LANE_LOOP
       for (int l = 0; l < kLanes; ++l)
         d[c].v[l] = interior ? 0.5 * (f[NC * (q + 1) + c].v[l] - f[NC * (q - 1) + c].v[l]) -
                                    (dis[NC * q + c].v[l] - dis[NC * (q - 1) + c].v[l])

@@ -17,12 +17,12 @@
 namespace aero::fluid {
 
 struct FluxDifferenceArgs {
-  std::size_t stride = 1;   ///< node-index distance along the line
-  int nd = 0;               ///< nodes along the direction (periodic wrap)
+  std::size_t stride = 1;     ///< node-index distance along the line
+  int nd = 0;                 ///< nodes along the direction (periodic wrap)
   const double* U = nullptr;  ///< U^p, 5 per node
-  DirectionMetrics m{};     ///< metrics of the direction
+  DirectionMetrics m{};       ///< metrics of the direction
   double gamma = 1.4, k2 = 0.5, k4 = 1.0 / 32.0;
-  double* R = nullptr;      ///< 5 per node: written (time_terms) or added to
+  double* R = nullptr;  ///< 5 per node: written (time_terms) or added to
   // The first pass: R = time terms (paper Eq. 3) - U^p GCL + this direction's flux difference.
   bool time_terms = false;
   const double* Un = nullptr;

@@ -22,11 +22,15 @@ void ForcedMotion::displacement(double t, const std::vector<geometry::SurfacePoi
     double* d = out.data() + 3 * p;
     switch (kind) {
       case ForcedKind::plunge:
-        d[0] = 0.0; d[1] = 0.0; d[2] = a;
+        d[0] = 0.0;
+        d[1] = 0.0;
+        d[2] = a;
         break;
       case ForcedKind::pitch: {
         const double r = pts[p].x_m - axis_x_c * cr;
-        d[0] = r * (std::cos(a) - 1.0); d[1] = 0.0; d[2] = -r * std::sin(a);
+        d[0] = r * (std::cos(a) - 1.0);
+        d[1] = 0.0;
+        d[2] = -r * std::sin(a);
         break;
       }
       case ForcedKind::mode:

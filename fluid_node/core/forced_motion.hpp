@@ -17,15 +17,18 @@
 
 namespace aero::fluid {
 
-enum class ForcedKind { plunge, pitch, mode };
-enum class TimeHistory { sine, smooth_start };
+enum class ForcedKind { plunge,
+                        pitch,
+                        mode };
+enum class TimeHistory { sine,
+                         smooth_start };
 
 struct ForcedMotion {
   ForcedKind kind = ForcedKind::plunge;
   TimeHistory history = TimeHistory::sine;
-  double amplitude = 0.0;   ///< plunge [m], pitch [rad], mode [modal amplitude, -]
-  double omega = 0.0;       ///< circular frequency [per unit non-dimensional time c_r / U_inf]
-  double axis_x_c = 0.25;   ///< pitch axis position [root chords]
+  double amplitude = 0.0;          ///< plunge [m], pitch [rad], mode [modal amplitude, -]
+  double omega = 0.0;              ///< circular frequency [per unit non-dimensional time c_r / U_inf]
+  double axis_x_c = 0.25;          ///< pitch axis position [root chords]
   std::vector<double> mode_shape;  ///< mode: 3 per surface point [m per unit modal amplitude]
 
   /// q(t) of the time history (t non-dimensional).

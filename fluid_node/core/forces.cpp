@@ -6,7 +6,9 @@
 namespace aero::fluid {
 namespace {
 
-struct Vec { double x, y, z; };
+struct Vec {
+  double x, y, z;
+};
 inline Vec sub(const double* a, const double* b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline Vec cross(const Vec& a, const Vec& b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
 
@@ -31,9 +33,12 @@ void add_surface(const EulerSolver& s, int na, int nb, NodeFn node, int dir, dou
       const double dotn = sign * (A.x * m[3 * dir] + A.y * m[3 * dir + 1] + A.z * m[3 * dir + 2]);
       if (dotn < 0.0) A = {-A.x, -A.y, -A.z};
       const double pbar = 0.25 * (pressure(U.data() + kNumCons * p00, gamma) + pressure(U.data() + kNumCons * p10, gamma) +
-                                  pressure(U.data() + kNumCons * p11, gamma) + pressure(U.data() + kNumCons * p01, gamma)) - pinf;
+                                  pressure(U.data() + kNumCons * p11, gamma) + pressure(U.data() + kNumCons * p01, gamma)) -
+                          pinf;
       const Vec f{pbar * A.x, pbar * A.y, pbar * A.z};
-      F[0] += f.x; F[1] += f.y; F[2] += f.z;
+      F[0] += f.x;
+      F[1] += f.y;
+      F[2] += f.z;
       const double cx = 0.25 * (x00[0] + x10[0] + x11[0] + x01[0]) - ref.moment_point[0];
       const double cz = 0.25 * (x00[2] + x10[2] + x11[2] + x01[2]) - ref.moment_point[2];
       My += cz * f.x - cx * f.z;

@@ -8,8 +8,8 @@ namespace aero::fluid {
 
 /// Reference quantities for the coefficients (non-dimensional: root chord or airfoil chord = 1).
 struct ForceReference {
-  double area = 1.0;                          ///< reference area S [c^2]
-  double length = 1.0;                        ///< reference length for the moment [c]
+  double area = 1.0;                                   ///< reference area S [c^2]
+  double length = 1.0;                                 ///< reference length for the moment [c]
   std::array<double, 3> moment_point{0.25, 0.0, 0.0};  ///< moment reference point [c]
 };
 

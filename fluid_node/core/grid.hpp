@@ -54,7 +54,7 @@ struct Segment {
 
 struct StructuredGrid {
   std::array<int, 3> n{0, 0, 0};
-  std::vector<double> xyz;                   ///< 3 per node [root chords]
+  std::vector<double> xyz;  ///< 3 per node [root chords]
   std::array<bool, 3> periodic{false, false, false};
   std::array<std::array<double, 3>, 3> period_offset{};  ///< x(node n[d]) - x(node 0) per periodic d
   std::vector<FacePatch> patches;

@@ -206,8 +206,8 @@ StructuredGrid make_plate_slot_grid(const PlateSlotGridSpec& s) {
       {BcType::extrapolation, 0, 1, {0, 0}, {-1, -1}},  // outflow
       {BcType::symmetry, 1, 0, {0, 0}, {-1, -1}},       // spanwise faces: quasi-2D
       {BcType::symmetry, 1, 1, {0, 0}, {-1, -1}},
-      {BcType::farfield, 2, 0, {0, 0}, {-1, -1}},       // below
-      {BcType::farfield, 2, 1, {0, 0}, {-1, -1}},       // above
+      {BcType::farfield, 2, 0, {0, 0}, {-1, -1}},  // below
+      {BcType::farfield, 2, 1, {0, 0}, {-1, -1}},  // above
   };
   g.slot = Slot{kl, i_le, i_te, 0, g.n[1] - 1};
   g.validate();

@@ -16,16 +16,16 @@ namespace aero::fluid {
 std::vector<double> stretch_one_sided(int n, double first);
 
 struct DeltaWingGridSpec {
-  std::array<int, 3> n{41, 31, 45};     ///< nodes (i streamwise, j spanwise, k normal)
+  std::array<int, 3> n{41, 31, 45};         ///< nodes (i streamwise, j spanwise, k normal)
   geometry::CroppedDeltaPlanform planform;  ///< [m]; non-dimensionalised by its root chord here
   geometry::SurfaceDistribution surface;    ///< the wing-surface points (shared with the structure)
-  double upstream = 2.0;        ///< inflow boundary distance ahead of the apex [root chords]
-  double downstream = 2.0;      ///< outflow boundary distance behind the root trailing edge [root chords]
-  double normal = 2.0;          ///< distance of the upper and lower boundaries from the wing [root chords]
-  double beyond_tip = 2.8;      ///< span extent beyond the tip [semispans]
-  double slot_thickness = 5e-5; ///< wing slot thickness dz [root chords] (paper: 0.00005)
-  double wall_spacing = 5e-5;   ///< first normal spacing at the wing plane [root chords]
-  bool with_wing = true;        ///< false: no slot (free-stream tests)
+  double upstream = 2.0;                    ///< inflow boundary distance ahead of the apex [root chords]
+  double downstream = 2.0;                  ///< outflow boundary distance behind the root trailing edge [root chords]
+  double normal = 2.0;                      ///< distance of the upper and lower boundaries from the wing [root chords]
+  double beyond_tip = 2.8;                  ///< span extent beyond the tip [semispans]
+  double slot_thickness = 5e-5;             ///< wing slot thickness dz [root chords] (paper: 0.00005)
+  double wall_spacing = 5e-5;               ///< first normal spacing at the wing plane [root chords]
+  bool with_wing = true;                    ///< false: no slot (free-stream tests)
 };
 
 /// H-H grid: x(i, j), y(i, j) from the planform (wing_surface_points on the wing), z(k).
@@ -38,9 +38,9 @@ StructuredGrid make_delta_wing_grid(const DeltaWingGridSpec& s);
 std::array<int, 2> delta_wing_indices(const DeltaWingGridSpec& s);
 
 struct AirfoilOGridSpec {
-  int n_around = 193;        ///< nodes around the airfoil (periodic, trailing edge once)
-  int n_normal = 49;         ///< nodes from the wall to the far field
-  int n_span = 3;            ///< spanwise planes (symmetry on both side faces)
+  int n_around = 193;             ///< nodes around the airfoil (periodic, trailing edge once)
+  int n_normal = 49;              ///< nodes from the wall to the far field
+  int n_span = 3;                 ///< spanwise planes (symmetry on both side faces)
   double farfield_radius = 25.0;  ///< [chords]
   double wall_spacing = 2e-3;     ///< first normal spacing [chords]
   double span_width = 0.05;       ///< spanwise extent [chords]
@@ -57,18 +57,18 @@ StructuredGrid make_naca0012_ogrid(const AirfoilOGridSpec& s);
 /// plane z = 0, spanning the whole block in y, i.e. the Slot covers [i_le, i_te] x [0, n_span - 1].
 /// Both spanwise faces are symmetry planes, so a flow that is uniform in y stays two-dimensional.
 struct PlateSlotGridSpec {
-  int n_upstream = 20;          ///< nodes ahead of the leading edge (i)
-  int n_chord = 41;             ///< nodes on the plate, LE and TE included (i)
-  int n_downstream = 40;        ///< nodes behind the trailing edge (i)
-  int n_span = 3;               ///< spanwise planes (j), >= 3
-  int n_normal = 48;            ///< nodes in z, both blocks together (even; >= 10)
+  int n_upstream = 20;            ///< nodes ahead of the leading edge (i)
+  int n_chord = 41;               ///< nodes on the plate, LE and TE included (i)
+  int n_downstream = 40;          ///< nodes behind the trailing edge (i)
+  int n_span = 3;                 ///< spanwise planes (j), >= 3
+  int n_normal = 48;              ///< nodes in z, both blocks together (even; >= 10)
   double chord_clustering = 0.5;  ///< 0 uniform, 1 full cosine clustering at LE and TE
-  double upstream = 10.0;       ///< inflow boundary distance ahead of the LE [chords]
-  double downstream = 20.0;     ///< outflow boundary distance behind the TE [chords]
-  double normal = 10.0;         ///< upper and lower boundary distance from the plate [chords]
-  double span_width = 2.0;      ///< spanwise extent [chords] (any: the flow is uniform in y)
-  double slot_thickness = 5e-5; ///< slot thickness [chords] (as the wing)
-  double wall_spacing = 5e-3;   ///< first normal spacing at the plate [chords]
+  double upstream = 10.0;         ///< inflow boundary distance ahead of the LE [chords]
+  double downstream = 20.0;       ///< outflow boundary distance behind the TE [chords]
+  double normal = 10.0;           ///< upper and lower boundary distance from the plate [chords]
+  double span_width = 2.0;        ///< spanwise extent [chords] (any: the flow is uniform in y)
+  double slot_thickness = 5e-5;   ///< slot thickness [chords] (as the wing)
+  double wall_spacing = 5e-3;     ///< first normal spacing at the plate [chords]
 };
 
 /// H-H plate grid: i streamwise (sinh-stretched away from the plate edges from the edge spacing),

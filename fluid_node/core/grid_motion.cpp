@@ -23,8 +23,14 @@ inline void tangent(const StructuredGrid& g, int d, int i, int j, int k, double*
     std::array<int, 3> r = q;
     double off = 0.0;
     if (g.periodic[du]) {
-      if (sv < 0) { sv += nd; off = -g.period_offset[du][static_cast<std::size_t>(c)]; }
-      if (sv >= nd) { sv -= nd; off = g.period_offset[du][static_cast<std::size_t>(c)]; }
+      if (sv < 0) {
+        sv += nd;
+        off = -g.period_offset[du][static_cast<std::size_t>(c)];
+      }
+      if (sv >= nd) {
+        sv -= nd;
+        off = g.period_offset[du][static_cast<std::size_t>(c)];
+      }
     }
     r[du] = sv;
     return g.xyz[3 * g.index(r[0], r[1], r[2]) + static_cast<std::size_t>(c)] + off;
@@ -32,12 +38,26 @@ inline void tangent(const StructuredGrid& g, int d, int i, int j, int k, double*
   int lo = s - 1, hi = s + 1;
   double f = 0.5;
   if (!g.periodic[du]) {
-    if (s == 0) { lo = 0; f = 1.0; }
-    if (s == nd - 1) { hi = nd - 1; f = 1.0; }
+    if (s == 0) {
+      lo = 0;
+      f = 1.0;
+    }
+    if (s == nd - 1) {
+      hi = nd - 1;
+      f = 1.0;
+    }
   }
   if (d == 2 && g.cut(i, j)) {
-    if (k == g.slot->k_lower) { hi = k; lo = k - 1; f = 1.0; }
-    if (k == g.slot->k_lower + 1) { lo = k; hi = k + 1; f = 1.0; }
+    if (k == g.slot->k_lower) {
+      hi = k;
+      lo = k - 1;
+      f = 1.0;
+    }
+    if (k == g.slot->k_lower + 1) {
+      lo = k;
+      hi = k + 1;
+      f = 1.0;
+    }
   }
   for (int c = 0; c < 3; ++c) t[c] = f * (X(hi, c) - X(lo, c));
 }
@@ -88,10 +108,16 @@ double max_skew_deg(const StructuredGrid& g, std::array<int, 3>& at) {
           if (!(nn > 0.0) || !(tz > 0.0)) continue;
           const double c = std::min(1.0, std::abs(n[0] * t[2][0] + n[1] * t[2][1] + n[2] * t[2][2]) / (nn * tz));
           const double a = std::acos(c) * 180.0 / 3.14159265358979323846;
-          if (a > lb) { lb = a; lp = g.index(i, j, k); }
+          if (a > lb) {
+            lb = a;
+            lp = g.index(i, j, k);
+          }
         }
 #pragma omp critical
-    if (lb > best || (lb == best && lp < best_p)) { best = lb; best_p = lp; }
+    if (lb > best || (lb == best && lp < best_p)) {
+      best = lb;
+      best_p = lp;
+    }
   }
   at = {static_cast<int>(best_p % static_cast<std::size_t>(g.n[0])),
         static_cast<int>((best_p / static_cast<std::size_t>(g.n[0])) % static_cast<std::size_t>(g.n[1])),
@@ -111,10 +137,16 @@ double min_node_volume(const StructuredGrid& g, std::array<int, 3>& at) {
       for (int j = 0; j < g.n[1]; ++j)
         for (int i = 0; i < g.n[0]; ++i) {
           const double v = node_volume(g, i, j, k);
-          if (v < lb) { lb = v; lp = g.index(i, j, k); }
+          if (v < lb) {
+            lb = v;
+            lp = g.index(i, j, k);
+          }
         }
 #pragma omp critical
-    if (lb < best || (lb == best && lp < best_p)) { best = lb; best_p = lp; }
+    if (lb < best || (lb == best && lp < best_p)) {
+      best = lb;
+      best_p = lp;
+    }
   }
   at = {static_cast<int>(best_p % static_cast<std::size_t>(g.n[0])),
         static_cast<int>((best_p / static_cast<std::size_t>(g.n[0])) % static_cast<std::size_t>(g.n[1])),
@@ -167,7 +199,7 @@ AlgebraicGridMotion::AlgebraicGridMotion(const StructuredGrid& ref, WingPlane pl
       // displacement's own factor h00(s) (see the header).
       const double rw = (along_i && opt_.kind == DeformationKind::kDiffuse) ? h00(sv)
                         : opt_.turn_length > 0.0                            ? h00(std::min(1.0, arc / opt_.turn_length))
-                                                                           : 0.0;
+                                                                            : 0.0;
       out.push_back({P(b[0], b[1]), P(e[0], e[1]), P(in[0], in[1]), h00(sv), bcoef, rw});
       if (s == last) break;
     }
@@ -580,12 +612,18 @@ DeformationCheck AlgebraicGridMotion::check(const StructuredGrid& out) const {
           const std::size_t p = out.index(i, j, k);
           const double v = interior_volume(out, i, j, k), r = v / jinv0_[p];
           lv = std::min(lv, v);
-          if (r < lr || (r == lr && p < lp)) { lr = r; lp = p; }
+          if (r < lr || (r == lr && p < lp)) {
+            lr = r;
+            lp = p;
+          }
         }
 #pragma omp critical
     {
       bestv = std::min(bestv, lv);
-      if (lr < best || (lr == best && lp < best_p)) { best = lr; best_p = lp; }
+      if (lr < best || (lr == best && lp < best_p)) {
+        best = lr;
+        best_p = lp;
+      }
     }
   }
   chk.min_jinv = bestv;

@@ -83,20 +83,22 @@ using WingPlane = Slot;
 ///    plane is smoothed along i only (its y displacement stays 0 on a symmetry plane);
 ///  - x = x_ref + h00(s) D_k (the outer boundaries stay fixed).
 /// The line factorizations are computed once in the constructor (9 doubles per node).
-enum class DeformationKind { kTranslate, kTurn, kDiffuse };
+enum class DeformationKind { kTranslate,
+                             kTurn,
+                             kDiffuse };
 
 struct DeformationOptions {
   DeformationKind kind = DeformationKind::kTranslate;
-  double edge_length = 0.05;   ///< l_e [root chords], kTurn/kDiffuse: slope continuation length beyond the edges
-  double turn_length = 0.3;    ///< l_r [root chords], kTurn/kDiffuse: distance over which the grid lines turn
+  double edge_length = 0.05;      ///< l_e [root chords], kTurn/kDiffuse: slope continuation length beyond the edges
+  double turn_length = 0.3;       ///< l_r [root chords], kTurn/kDiffuse: distance over which the grid lines turn
   double diffusion_width = 0.75;  ///< a [-], kDiffuse: lateral smoothing width per unit distance from the plane
 };
 
 /// Result of one deformation check.
 struct DeformationCheck {
-  double min_jinv = 0.0;            ///< smallest node volume 1/J of the deformed grid [root chord^3]
-  double min_jinv_ratio = 0.0;      ///< smallest ratio of deformed to reference 1/J [-]
-  std::array<int, 3> at{0, 0, 0};   ///< node of the smallest ratio
+  double min_jinv = 0.0;                  ///< smallest node volume 1/J of the deformed grid [root chord^3]
+  double min_jinv_ratio = 0.0;            ///< smallest ratio of deformed to reference 1/J [-]
+  std::array<int, 3> at{0, 0, 0};         ///< node of the smallest ratio
   double max_surface_displacement = 0.0;  ///< largest |d| on the wing surface [root chords]
 };
 
@@ -142,7 +144,7 @@ class AlgebraicGridMotion {
   [[nodiscard]] const std::vector<double>& plane_displacement() const { return dplane_; }
 
  private:
-  struct Extension {   ///< d(node) = a d(edge) + b (d(edge) - d(inner)); kTurn: omega(node) = r omega(edge)
+  struct Extension {                    ///< d(node) = a d(edge) + b (d(edge) - d(inner)); kTurn: omega(node) = r omega(edge)
     int node = 0, edge = 0, inner = 0;  // plane indices i + n0 j
     double a = 0.0, b = 0.0, r = 0.0;
   };
@@ -158,11 +160,11 @@ class AlgebraicGridMotion {
   DeformationOptions opt_;
   double cr_ = 1.0;
   int nc_ = 0, ns_ = 0;
-  std::vector<double> x0_;      ///< reference coordinates, 3 per node
-  std::vector<double> jinv0_;   ///< reference node volumes
-  std::vector<double> sz_;      ///< arc-length fraction s of each node along its zeta line
-  std::vector<double> omega_;   ///< kTurn: rotation vector (axis x angle) per plane node [rad]
-  std::vector<double> rot_;     ///< kTurn: R - I per plane node (9, row-major)
+  std::vector<double> x0_;     ///< reference coordinates, 3 per node
+  std::vector<double> jinv0_;  ///< reference node volumes
+  std::vector<double> sz_;     ///< arc-length fraction s of each node along its zeta line
+  std::vector<double> omega_;  ///< kTurn: rotation vector (axis x angle) per plane node [rad]
+  std::vector<double> rot_;    ///< kTurn: R - I per plane node (9, row-major)
   std::vector<Extension> ext_i_, ext_j_;
   // kDiffuse (per node; unused on the slot planes):
   std::vector<double> dturn_;   ///< G(z_k) e_k - G(z_{k-1}) e_{k-1}, 3 per node [root chords]

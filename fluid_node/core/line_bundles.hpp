@@ -45,9 +45,9 @@ struct alignas(64) LanePack {
 /// Prefetch hint for the data of every lane at line offset `off` (ncomp doubles per node): the
 /// lines of a bundle in eta and zeta are far apart in memory (a node stride of n_i or n_i n_j
 /// nodes), where the hardware prefetchers do not follow.
-#define AERO_PREFETCH_LANES(array, ncomp, bundle, off, rw)                                                   \
-  do {                                                                                                    \
-    for (int pl_ = 0; pl_ < kLanes; ++pl_)                                                                \
+#define AERO_PREFETCH_LANES(array, ncomp, bundle, off, rw)                                                     \
+  do {                                                                                                         \
+    for (int pl_ = 0; pl_ < kLanes; ++pl_)                                                                     \
       __builtin_prefetch((array) + (ncomp) * ((bundle).base[static_cast<std::size_t>(pl_)] + (off)), (rw), 3); \
   } while (0)
 

@@ -121,7 +121,8 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
     }
   // 1/J = x_xi . (x_eta x x_zeta) with the same central differences (one-sided across the slot).
   std::size_t bad = g.points();
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min \
+                                                    : bad)
   for (int k = 0; k < n2; ++k)
     for (int j = 0; j < n1; ++j) {
       for (int i = 0; i < n0; ++i) {
@@ -132,7 +133,8 @@ void compute_metrics(const StructuredGrid& g, const std::vector<double>& gv, Met
           std::ptrdiff_t hi = q + sd, lo = q - sd;
           double fac = 0.5;
           if (d == 2 && (k == kl || k == kl + 1) && g.cut(i, j)) {
-            if (k == kl) hi = q; else lo = q;
+            if (k == kl) hi = q;
+            else lo = q;
             fac = 1.0;
           }
           for (std::size_t c = 0; c < 3; ++c) {

@@ -28,12 +28,20 @@
 namespace aero::fluid {
 
 enum MetricComp : int {
-  kXiX = 0, kXiY, kXiZ,        ///< xi_hat = grad(xi)/J   (direction d starts at 3 d)
-  kEtaX, kEtaY, kEtaZ,
-  kZetaX, kZetaY, kZetaZ,
-  kJinv,                       ///< 1/J [root chord^3 per unit computational volume]
-  kXiT, kEtaT, kZetaT,         ///< xi_t/J, eta_t/J, zeta_t/J (direction d at kXiT + d)
-  kGcl,                        ///< sum_d (xi^d_t / J)_{xi^d}
+  kXiX = 0,
+  kXiY,
+  kXiZ,  ///< xi_hat = grad(xi)/J   (direction d starts at 3 d)
+  kEtaX,
+  kEtaY,
+  kEtaZ,
+  kZetaX,
+  kZetaY,
+  kZetaZ,
+  kJinv,  ///< 1/J [root chord^3 per unit computational volume]
+  kXiT,
+  kEtaT,
+  kZetaT,  ///< xi_t/J, eta_t/J, zeta_t/J (direction d at kXiT + d)
+  kGcl,    ///< sum_d (xi^d_t / J)_{xi^d}
   kNumMetric
 };
 
@@ -70,7 +78,7 @@ struct Metrics {
 
 /// Scratch buffers of the metric computation, allocated once per grid size.
 struct MetricWorkspace {
-  std::vector<double> ext;   ///< coordinates with 2 ghost layers, component by component (x of all nodes, then y, then z)
+  std::vector<double> ext;     ///< coordinates with 2 ghost layers, component by component (x of all nodes, then y, then z)
   std::vector<double> p1, p2;  ///< unused since the products are formed on the fly (kept empty)
 };
 

@@ -38,12 +38,12 @@ class EulerSolver;
 
 /// What the last Newton-Krylov subiteration did.
 struct KrylovStatistics {
-  int krylov_vectors = 0;               ///< Jacobian-vector products (Arnoldi steps), all cycles
-  int cycles = 0;                       ///< GMRES cycles (restarts + 1)
-  int residual_evaluations = 0;         ///< compute_residual calls: 1 + krylov_vectors
-  int preconditioner_applications = 0;  ///< implicit_side calls
+  int krylov_vectors = 0;                 ///< Jacobian-vector products (Arnoldi steps), all cycles
+  int cycles = 0;                         ///< GMRES cycles (restarts + 1)
+  int residual_evaluations = 0;           ///< compute_residual calls: 1 + krylov_vectors
+  int preconditioner_applications = 0;    ///< implicit_side calls
   double linear_relative_residual = 0.0;  ///< ||D (R + J_R dU)|| / ||D R|| reached (GMRES estimate)
-  double scaled_residual_norm = 0.0;    ///< ||D R||_2 before the update [-]
+  double scaled_residual_norm = 0.0;      ///< ||D R||_2 before the update [-]
 };
 
 class NewtonKrylov {

@@ -22,7 +22,8 @@ struct CheckpointInfo {
   std::string steady_flow_hash;  ///< 16 hex digits (fluid::steady_flow_hash), "" = none
 };
 
-enum class StateFile { checkpoint, steady_flow };
+enum class StateFile { checkpoint,
+                       steady_flow };
 
 void write_checkpoint(const std::string& path, const std::array<int, 3>& n, const CommittedState& s,
                       const CheckpointInfo& info = {}, StateFile kind = StateFile::checkpoint);

@@ -108,7 +108,8 @@ void write_plot3d(const std::string& path, const Plot3dGrid& g, Plot3dForm form)
   if (g.xyz.size() != 3 * np) throw std::invalid_argument("write_plot3d: coordinate count does not match the sizes");
   if (form == Plot3dForm::formatted) {
     ::aero::io::write_file_atomic(path, [&](std::ostream& o) {
-      o << g.n[0] << ' ' << g.n[1] << ' ' << g.n[2] << '\n' << std::setprecision(17);
+      o << g.n[0] << ' ' << g.n[1] << ' ' << g.n[2] << '\n'
+        << std::setprecision(17);
       for (int c = 0; c < 3; ++c)
         for (std::size_t p = 0; p < np; ++p) o << g.xyz[3 * p + static_cast<std::size_t>(c)] << (p % 4 == 3 ? '\n' : ' ');
       o << '\n';
@@ -118,7 +119,9 @@ void write_plot3d(const std::string& path, const Plot3dGrid& g, Plot3dForm form)
   ::aero::io::write_file_atomic(path, [&](std::ostream& o) {
     auto i32 = [&](std::int32_t v) { o.write(reinterpret_cast<const char*>(&v), 4); };
     i32(12);
-    i32(g.n[0]); i32(g.n[1]); i32(g.n[2]);
+    i32(g.n[0]);
+    i32(g.n[1]);
+    i32(g.n[2]);
     i32(12);
     const auto bytes = static_cast<std::int32_t>(3 * np * 8);
     i32(bytes);

@@ -16,7 +16,8 @@ struct Plot3dGrid {
   std::vector<double> xyz;  ///< 3 per node, node index i + ni (j + nj k)
 };
 
-enum class Plot3dForm { formatted, unformatted };
+enum class Plot3dForm { formatted,
+                        unformatted };
 
 /// Reads a grid; the form is detected (a binary file starts with the record marker 12).
 /// Throws std::runtime_error naming the file and what is wrong (missing, truncated, bad sizes).

@@ -10,8 +10,8 @@ namespace aero::fluid::io {
 
 struct VtsField {
   std::string name;
-  int ncomp = 1;              ///< 1 scalar, 3 vector
-  std::vector<double> data;   ///< ncomp per node, node index i + ni (j + nj k)
+  int ncomp = 1;             ///< 1 scalar, 3 vector
+  std::vector<double> data;  ///< ncomp per node, node index i + ni (j + nj k)
 };
 
 /// Writes atomically. Throws std::runtime_error.

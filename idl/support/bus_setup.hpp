@@ -12,7 +12,7 @@ namespace aero::bus {
 
 struct BusSetup {
   transport::SessionOptions session;
-  double timeout_s = 30.0;   ///< [coupler] node_timeout_s: how long to wait for a peer or an answer [s]
+  double timeout_s = 30.0;  ///< [coupler] node_timeout_s: how long to wait for a peer or an answer [s]
   std::string run_dir;
 };
 

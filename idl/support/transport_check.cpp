@@ -12,7 +12,7 @@ double scale(Field f) {
   switch (f) {
     case Field::pressure_jump:
     case Field::loads: return 1.0e4 / 1000003.0;  // [Pa]
-    default: return 1.0e-2 / 1000003.0;          // [m] or [rad]
+    default: return 1.0e-2 / 1000003.0;           // [m] or [rad]
   }
 }
 }  // namespace

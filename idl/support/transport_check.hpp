@@ -16,7 +16,12 @@ namespace aero::bus::check {
 
 inline constexpr const char* kMode = "transport-check";
 
-enum class Field { fluid_translation, fluid_rotation, pressure_jump, loads, structure_translation, structure_rotation };
+enum class Field { fluid_translation,
+                   fluid_rotation,
+                   pressure_jump,
+                   loads,
+                   structure_translation,
+                   structure_rotation };
 
 /// The synthetic value of entry `k` (flat index into the array, e.g. 3 point + component) of
 /// `field` at (step, subiteration), in the field's unit: translation [m] in [0, 0.01),

@@ -32,9 +32,7 @@ int answer_commands(transport::NodeLink& link, double timeout_s, std::size_t n_p
           throw std::runtime_error("transport check: topic '" + data_in.topic_name() + "': " +
                                    std::to_string(data_in.dropped()) + " sample(s) dropped (foreign or stale), " +
                                    std::to_string(data_in.repeated()) + " repeated or out of order");
-        link.report(c, NodeState::stopped, "transport check: " + std::to_string(book.subiterations()) + " " +
-                                               labels.received + " checked, " +
-                                               std::to_string(book.committed_step()) + " steps committed");
+        link.report(c, NodeState::stopped, "transport check: " + std::to_string(book.subiterations()) + " " + labels.received + " checked, " + std::to_string(book.committed_step()) + " steps committed");
         link.flush(timeout_s);
         log::info("transport check passed: ", book.subiterations(), " ", labels.received, " of ", n_points, " ",
                   labels.points, " checked over ", book.committed_step(), " steps, none dropped, repeated or out of ",

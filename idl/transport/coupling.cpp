@@ -62,7 +62,7 @@ void NodeLink::report(const Command& c, NodeState state, const std::string& mess
 }
 
 void NodeLink::report_failure(const std::string& message) noexcept {
-  watchdog_.disarm();  // the node stops with its own message
+  watchdog_.disarm();              // the node stops with its own message
   if (session_.refused()) return;  // the run's topics belong to another run
   try {
     report(last_, NodeState::failed, message);

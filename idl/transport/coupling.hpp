@@ -19,14 +19,14 @@
 namespace aero::transport {
 
 namespace topics {
-inline constexpr const char* kFluidMesh = "aero_fluid_mesh";                  ///< InterfaceMesh, fluid -> all
-inline constexpr const char* kStructureMesh = "aero_structure_mesh";          ///< InterfaceMesh, structure -> all
-inline constexpr const char* kFluidDisplacement = "aero_fluid_displacement";  ///< Displacement, coupler -> fluid
-inline constexpr const char* kFluidPressure = "aero_fluid_pressure";          ///< SurfacePressure, fluid -> coupler
-inline constexpr const char* kStructureLoads = "aero_structure_loads";        ///< StructuralLoads, coupler -> structure
+inline constexpr const char* kFluidMesh = "aero_fluid_mesh";                          ///< InterfaceMesh, fluid -> all
+inline constexpr const char* kStructureMesh = "aero_structure_mesh";                  ///< InterfaceMesh, structure -> all
+inline constexpr const char* kFluidDisplacement = "aero_fluid_displacement";          ///< Displacement, coupler -> fluid
+inline constexpr const char* kFluidPressure = "aero_fluid_pressure";                  ///< SurfacePressure, fluid -> coupler
+inline constexpr const char* kStructureLoads = "aero_structure_loads";                ///< StructuralLoads, coupler -> structure
 inline constexpr const char* kStructureDisplacement = "aero_structure_displacement";  ///< Displacement, structure -> coupler
-inline constexpr const char* kCommand = "aero_command";                       ///< Command, coupler -> nodes
-inline constexpr const char* kStatus = "aero_status";                         ///< Status, nodes -> coupler
+inline constexpr const char* kCommand = "aero_command";                               ///< Command, coupler -> nodes
+inline constexpr const char* kStatus = "aero_status";                                 ///< Status, nodes -> coupler
 }  // namespace topics
 
 /// The node side: takes the coupler's commands, answers with Status.
@@ -62,7 +62,7 @@ class NodeLink {
   double timeout_s_;
   Reader<Command>& commands_;
   Writer<Status>& status_;
-  Command last_;  // the last command taken (for report_failure's header)
+  Command last_;       // the last command taken (for report_failure's header)
   Watchdog watchdog_;  // armed once joined: an ABORT or the coupler's loss while the node computes
 };
 

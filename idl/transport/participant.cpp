@@ -91,7 +91,7 @@ std::string Participant::where() const {
 }
 
 dds_entity_t Participant::checked_endpoint(dds_entity_t rc, bool writer, const std::string& topic,
-                                          dds_log::Mark before) const {
+                                           dds_log::Mark before) const {
   if (rc == DDS_RETCODE_NOT_ALLOWED_BY_SECURITY)
     throw TransportError(options_.node + ": DDS Security does not allow " + options_.node + " to " +
                          (writer ? "publish" : "subscribe to") + " topic '" + topic + "' on " + where() +

@@ -24,13 +24,13 @@
 namespace aero::transport {
 
 struct ParticipantOptions {
-  std::string node;          ///< this node's name (for messages)
-  int domain = 0;            ///< DDS domain id [0, 230]
-  std::string run_id;        ///< the run; also the DDS partition (no '*' or '?')
-  std::string dds_profile;   ///< Cyclone XML profile(s): FILE or FILE,FILE,... merged in order (e.g. a
-                             ///< network profile, then a node's DDS Security fragment); empty:
-                             ///< default_dds_profile()
-  double lease_s = 3.0;      ///< participant lease = the writers' liveliness lease [s]
+  std::string node;         ///< this node's name (for messages)
+  int domain = 0;           ///< DDS domain id [0, 230]
+  std::string run_id;       ///< the run; also the DDS partition (no '*' or '?')
+  std::string dds_profile;  ///< Cyclone XML profile(s): FILE or FILE,FILE,... merged in order (e.g. a
+                            ///< network profile, then a node's DDS Security fragment); empty:
+                            ///< default_dds_profile()
+  double lease_s = 3.0;     ///< participant lease = the writers' liveliness lease [s]
 };
 
 /// The default profile: $AEROELASTIC_DDS_PROFILE if set, else <source dir>/configs/dds/loopback.xml
@@ -62,7 +62,7 @@ class Participant {
  private:
   ParticipantOptions options_;
   std::string profile_;
-  Entity participant_;   // declared first: deleted last (dds_delete also deletes its children)
+  Entity participant_;  // declared first: deleted last (dds_delete also deletes its children)
   Entity publisher_;
   Entity subscriber_;
   std::map<std::string, dds_entity_t> topics_;  // owned by the participant

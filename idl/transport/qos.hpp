@@ -10,7 +10,8 @@
 
 namespace aero::transport {
 
-enum class QosKind { bulk, latched };
+enum class QosKind { bulk,
+                     latched };
 
 /// Owning dds_qos_t.
 class Qos {

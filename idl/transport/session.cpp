@@ -65,7 +65,7 @@ void Session::announce(bool ready) {
 void Session::scan_announcements() {
   dds_liveliness_changed_status_t lc{};
   dds_get_liveliness_changed_status(announce_reader_.get(), &lc);  // resets the status
-  constexpr int kBatch = 256;  // instances: the processes of this run id (3 a run; dead ones stay)
+  constexpr int kBatch = 256;                                      // instances: the processes of this run id (3 a run; dead ones stay)
   std::vector<void*> samples(kBatch, nullptr);
   std::vector<dds_sample_info_t> infos(kBatch);
   // read, not take: the announcements stay, and their instance states say who is alive.
@@ -127,7 +127,8 @@ std::string Session::security_refusals() const {
   const std::string m = dds_log::security_messages_since(started_);
   if (m.empty()) return "";
   return "; meanwhile DDS Security refused a participant or a handshake (a node without a certificate and "
-         "permissions signed by this run's CA, or whose permissions do not allow it here): " + m;
+         "permissions signed by this run's CA, or whose permissions do not allow it here): " +
+         m;
 }
 
 std::string Session::describe(const std::string& node) const {

@@ -34,13 +34,13 @@ namespace aero::transport {
 inline constexpr const char* kAnnouncementTopic = "aero_announcement";
 
 struct SessionOptions {
-  std::string node;             ///< this node: fluid_node | structure_node | coupler_node
-  std::string run_id;           ///< run id = DDS partition
-  int domain = 0;               ///< DDS domain id
-  std::string dds_profile;      ///< Cyclone XML profile; empty: default_dds_profile()
-  std::string config_hash;      ///< hash of the resolved case configuration (hex)
-  std::string mode;             ///< what the node runs on the bus, e.g. "transport-check"
-  double lease_s = 3.0;         ///< liveliness lease [s]
+  std::string node;         ///< this node: fluid_node | structure_node | coupler_node
+  std::string run_id;       ///< run id = DDS partition
+  int domain = 0;           ///< DDS domain id
+  std::string dds_profile;  ///< Cyclone XML profile; empty: default_dds_profile()
+  std::string config_hash;  ///< hash of the resolved case configuration (hex)
+  std::string mode;         ///< what the node runs on the bus, e.g. "transport-check"
+  double lease_s = 3.0;     ///< liveliness lease [s]
 };
 
 class Session {
@@ -167,9 +167,9 @@ class Session {
   void deliver_announcement(const std::vector<std::string>& peers, double timeout_s);
 
   SessionOptions options_;
-  NodeProcess me_;           // this node's process (node, host, pid)
+  NodeProcess me_;                           // this node's process (node, host, pid)
   dds_log::Mark started_ = dds_log::mark();  // before the participant: its DDS Security messages count
-  Participant participant_;  // first: destroyed last
+  Participant participant_;                  // first: destroyed last
   WaitSet waitset_;
   Entity announce_writer_;
   Entity announce_reader_;
@@ -178,15 +178,15 @@ class Session {
     Announcement announcement;
     bool alive = true;
   };
-  std::map<NodeProcess, ProcessState> processes_;             // every process announced on this run id
+  std::map<NodeProcess, ProcessState> processes_;                // every process announced on this run id
   std::map<dds_instance_handle_t, NodeProcess> writer_process_;  // announcement writer -> process
-  std::map<std::string, NodeProcess> bound_;                  // peer node -> the process this node runs with
-  std::map<std::string, Announcement> announced_;             // peer node -> its bound process's announcement
+  std::map<std::string, NodeProcess> bound_;                     // peer node -> the process this node runs with
+  std::map<std::string, Announcement> announced_;                // peer node -> its bound process's announcement
   std::atomic<std::uint64_t> wait_entries_{0};
   std::atomic<bool> waiting_{false};
-  bool ready_ = false;     // announced ready: a running node
-  bool refused_ = false;   // refused a run id in use
-  bool running_ = false;   // the run started (mark_running)
+  bool ready_ = false;             // announced ready: a running node
+  bool refused_ = false;           // refused a run id in use
+  bool running_ = false;           // the run started (mark_running)
   std::set<std::string> gone_;     // announced, then lost its live writers
   std::set<std::string> watched_;  // peers whose loss ends the run
 };

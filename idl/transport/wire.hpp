@@ -14,13 +14,13 @@ namespace aero::transport {
 template <class M>
 struct Wire;
 
-#define AERO_TRANSPORT_WIRE(Msg, CType)                     \
-  template <>                                               \
-  struct Wire<Msg> {                                        \
-    using C = CType;                                        \
+#define AERO_TRANSPORT_WIRE(Msg, CType)                                         \
+  template <>                                                                   \
+  struct Wire<Msg> {                                                            \
+    using C = CType;                                                            \
     static const dds_topic_descriptor_t* descriptor() { return &CType##_desc; } \
-    static C view(const Msg& m);                            \
-    static Msg from_c(const C& c);                          \
+    static C view(const Msg& m);                                                \
+    static Msg from_c(const C& c);                                              \
   };
 
 AERO_TRANSPORT_WIRE(InterfaceMesh, aero_bus_InterfaceMesh)

@@ -7,10 +7,10 @@
 namespace aero::structure {
 
 struct BilinearPoint {
-  Eigen::Vector4d N;                 ///< shape functions N_a = (1 + xi xi_a)(1 + eta eta_a) / 4
-  Eigen::Matrix<double, 2, 4> dN;    ///< physical derivatives (d/dx; d/dy) of N_a [1/m]
-  Eigen::Matrix2d J;                 ///< Jacobian [[x_xi, y_xi], [x_eta, y_eta]] [m]
-  double detJ;                       ///< det J [m^2]
+  Eigen::Vector4d N;               ///< shape functions N_a = (1 + xi xi_a)(1 + eta eta_a) / 4
+  Eigen::Matrix<double, 2, 4> dN;  ///< physical derivatives (d/dx; d/dy) of N_a [1/m]
+  Eigen::Matrix2d J;               ///< Jacobian [[x_xi, y_xi], [x_eta, y_eta]] [m]
+  double detJ;                     ///< det J [m^2]
 };
 
 /// Evaluates the bilinear map of the element-frame nodes `xy` at (xi, eta).

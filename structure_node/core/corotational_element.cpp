@@ -10,13 +10,19 @@ namespace aero::structure {
 
 namespace {
 
-template <class S> using V3 = std::array<S, 3>;
+template <class S>
+using V3 = std::array<S, 3>;
 
-template <class S> V3<S> operator-(const V3<S>& a, const V3<S>& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
-template <class S> V3<S> operator+(const V3<S>& a, const V3<S>& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
-template <class S, class T> V3<S> scaled(const T& s, const V3<S>& a) { return {s * a[0], s * a[1], s * a[2]}; }
-template <class S> S dot(const V3<S>& a, const V3<S>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
-template <class S> V3<S> cross(const V3<S>& a, const V3<S>& b) {
+template <class S>
+V3<S> operator-(const V3<S>& a, const V3<S>& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+template <class S>
+V3<S> operator+(const V3<S>& a, const V3<S>& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+template <class S, class T>
+V3<S> scaled(const T& s, const V3<S>& a) { return {s * a[0], s * a[1], s * a[2]}; }
+template <class S>
+S dot(const V3<S>& a, const V3<S>& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+template <class S>
+V3<S> cross(const V3<S>& a, const V3<S>& b) {
   return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
 }
 
@@ -51,7 +57,8 @@ void asin_ratio(double x, double& g0, double& g1, double& g2) {
 
 /// Rotation vector of the (near-identity, angle < 90 deg) rotation Q: theta = g(|v|^2) v with v
 /// the axial vector of the skew part of Q.
-template <int N, bool K> V3<Jet<N, K>> rotation_log_jet(const std::array<V3<Jet<N, K>>, 3>& Q) {
+template <int N, bool K>
+V3<Jet<N, K>> rotation_log_jet(const std::array<V3<Jet<N, K>>, 3>& Q) {
   const V3<Jet<N, K>> v = {0.5 * (Q[2][1] - Q[1][2]), 0.5 * (Q[0][2] - Q[2][0]), 0.5 * (Q[1][0] - Q[0][1])};
   const double trace = Q[0][0].v + Q[1][1].v + Q[2][2].v;
   if (!(0.5 * (trace - 1.0) > 0.0))
@@ -77,7 +84,7 @@ struct Kinematics {
 // (f_l = K_local d, contracted stage by stage once d is known).
 template <bool kSecond>
 void jet_kinematics(const ElementFrame& frame0, const CorotationalNodes& nodes, const Mat24* K_local, Vec24& d, Mat24& B,
-                Mat24* K_geo) {
+                    Mat24* K_geo) {
   using J12 = Jet<12>;
   using J15 = Jet<15>;
   std::array<V3<J12>, 4> x;
@@ -151,7 +158,6 @@ void jet_kinematics(const ElementFrame& frame0, const CorotationalNodes& nodes, 
   }
 }
 
-
 // The fast path: the same d, B and sum_i f_l,i d^2 d_i / dq^2, by the chain rule through the
 // low-dimensional pieces the kinematics actually depends on (exact to round-off, like the jets):
 //  - the frame spin psi: R_c(x) = Rb exp(-[psi(x)]x) (Rb the current frame, psi(x_current) = 0;
@@ -173,11 +179,11 @@ const Eigen::Matrix<double, 9, 12>& frame_variable_map() {
   static const Eigen::Matrix<double, 9, 12> L = [] {
     Eigen::Matrix<double, 9, 12> m = Eigen::Matrix<double, 9, 12>::Zero();
     for (int k = 0; k < 3; ++k) {
-      m(k, 6 + k) = 1.0;       // d13 = x2 - x0 (0-based nodes)
+      m(k, 6 + k) = 1.0;  // d13 = x2 - x0 (0-based nodes)
       m(k, 0 + k) = -1.0;
-      m(3 + k, 9 + k) = 1.0;   // d24 = x3 - x1
+      m(3 + k, 9 + k) = 1.0;  // d24 = x3 - x1
       m(3 + k, 3 + k) = -1.0;
-      m(6 + k, 3 + k) = 0.5;   // a = (x1 - x0 + x2 - x3) / 2
+      m(6 + k, 3 + k) = 0.5;  // a = (x1 - x0 + x2 - x3) / 2
       m(6 + k, 6 + k) = 0.5;
       m(6 + k, 0 + k) = -0.5;
       m(6 + k, 9 + k) = -0.5;

@@ -8,10 +8,10 @@ namespace aero::structure {
 /// diagonals (d13 x d24), e1 along the mean direction of edges 1-2 and 4-3 projected on the plane,
 /// e2 = e3 x e1. Rows of `R` are e1, e2, e3, so x_local = R (x_global - origin).
 struct ElementFrame {
-  Eigen::Matrix3d R;            ///< rotation global -> element frame [-]
-  Eigen::Vector3d origin;       ///< node centroid, global frame [m]
-  QuadXY xy;                    ///< nodes projected on the mean plane, element frame [m]
-  Eigen::Vector4d warp_m;       ///< signed distance of each node from the mean plane along e3 [m]
+  Eigen::Matrix3d R;       ///< rotation global -> element frame [-]
+  Eigen::Vector3d origin;  ///< node centroid, global frame [m]
+  QuadXY xy;               ///< nodes projected on the mean plane, element frame [m]
+  Eigen::Vector4d warp_m;  ///< signed distance of each node from the mean plane along e3 [m]
 };
 
 /// Builds the frame from the global node coordinates (counter-clockwise about e3).

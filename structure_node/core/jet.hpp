@@ -14,11 +14,13 @@ namespace aero::structure {
 
 namespace jet_detail {
 struct NoHessian {};
-template <int N, bool kHessian> struct Hessian {
+template <int N, bool kHessian>
+struct Hessian {
   using type = Eigen::Matrix<double, N, N>;
   static type zero() { return type::Zero(); }
 };
-template <int N> struct Hessian<N, false> {
+template <int N>
+struct Hessian<N, false> {
   using type = NoHessian;
   static type zero() { return {}; }
 };
@@ -47,37 +49,43 @@ struct Jet {
 
 // The operators write each entry once in plain loops over the fixed size (no zero-filling of
 // temporaries, no out-of-line outer products): the co-rotational element's cost is mostly here.
-template <int N, bool K> Jet<N, K> operator+(const Jet<N, K>& a, const Jet<N, K>& b) {
+template <int N, bool K>
+Jet<N, K> operator+(const Jet<N, K>& a, const Jet<N, K>& b) {
   Jet<N, K> r{typename Jet<N, K>::Uninitialised{}};
   r.v = a.v + b.v;
   r.g = a.g + b.g;
   if constexpr (K) r.H = a.H + b.H;
   return r;
 }
-template <int N, bool K> Jet<N, K> operator-(const Jet<N, K>& a, const Jet<N, K>& b) {
+template <int N, bool K>
+Jet<N, K> operator-(const Jet<N, K>& a, const Jet<N, K>& b) {
   Jet<N, K> r{typename Jet<N, K>::Uninitialised{}};
   r.v = a.v - b.v;
   r.g = a.g - b.g;
   if constexpr (K) r.H = a.H - b.H;
   return r;
 }
-template <int N, bool K> Jet<N, K> operator-(const Jet<N, K>& a) {
+template <int N, bool K>
+Jet<N, K> operator-(const Jet<N, K>& a) {
   Jet<N, K> r{typename Jet<N, K>::Uninitialised{}};
   r.v = -a.v;
   r.g = -a.g;
   if constexpr (K) r.H = -a.H;
   return r;
 }
-template <int N, bool K> Jet<N, K> operator*(double s, const Jet<N, K>& a) {
+template <int N, bool K>
+Jet<N, K> operator*(double s, const Jet<N, K>& a) {
   Jet<N, K> r{typename Jet<N, K>::Uninitialised{}};
   r.v = s * a.v;
   r.g = s * a.g;
   if constexpr (K) r.H = s * a.H;
   return r;
 }
-template <int N, bool K> Jet<N, K> operator*(const Jet<N, K>& a, double s) { return s * a; }
+template <int N, bool K>
+Jet<N, K> operator*(const Jet<N, K>& a, double s) { return s * a; }
 /// Product rule to second order: (ab)'' = a b'' + b a'' + a' b'^T + b' a'^T.
-template <int N, bool K> Jet<N, K> operator*(const Jet<N, K>& a, const Jet<N, K>& b) {
+template <int N, bool K>
+Jet<N, K> operator*(const Jet<N, K>& a, const Jet<N, K>& b) {
   Jet<N, K> r{typename Jet<N, K>::Uninitialised{}};
   r.v = a.v * b.v;
   for (int i = 0; i < N; ++i) r.g(i) = a.v * b.g(i) + b.v * a.g(i);
@@ -87,7 +95,8 @@ template <int N, bool K> Jet<N, K> operator*(const Jet<N, K>& a, const Jet<N, K>
         r.H(i, j) = a.v * b.H(i, j) + b.v * a.H(i, j) + a.g(i) * b.g(j) + b.g(i) * a.g(j);
   return r;
 }
-template <int N, bool K> Jet<N, K>& operator+=(Jet<N, K>& a, const Jet<N, K>& b) {
+template <int N, bool K>
+Jet<N, K>& operator+=(Jet<N, K>& a, const Jet<N, K>& b) {
   a.v += b.v;
   a.g += b.g;
   if constexpr (K) a.H += b.H;
@@ -95,7 +104,8 @@ template <int N, bool K> Jet<N, K>& operator+=(Jet<N, K>& a, const Jet<N, K>& b)
 }
 
 /// Chain rule of a scalar function f with f(a.v) = f0, f'(a.v) = f1, f''(a.v) = f2.
-template <int N, bool K> Jet<N, K> chain(const Jet<N, K>& a, double f0, double f1, double f2) {
+template <int N, bool K>
+Jet<N, K> chain(const Jet<N, K>& a, double f0, double f1, double f2) {
   Jet<N, K> r{typename Jet<N, K>::Uninitialised{}};
   r.v = f0;
   for (int i = 0; i < N; ++i) r.g(i) = f1 * a.g(i);
@@ -106,7 +116,8 @@ template <int N, bool K> Jet<N, K> chain(const Jet<N, K>& a, double f0, double f
 }
 
 /// 1 / sqrt(x), x > 0.
-template <int N, bool K> Jet<N, K> rsqrt(const Jet<N, K>& a) {
+template <int N, bool K>
+Jet<N, K> rsqrt(const Jet<N, K>& a) {
   const double s = 1.0 / std::sqrt(a.v);
   return chain(a, s, -0.5 * s * s * s, 0.75 * s * s * s * s * s);
 }
@@ -114,11 +125,13 @@ template <int N, bool K> Jet<N, K> rsqrt(const Jet<N, K>& a) {
 // Plain doubles take the same code path as jets in the templated kinematics.
 inline double rsqrt(double x) { return 1.0 / std::sqrt(x); }
 inline double value_of(double x) { return x; }
-template <int N, bool K> double value_of(const Jet<N, K>& a) { return a.v; }
+template <int N, bool K>
+double value_of(const Jet<N, K>& a) { return a.v; }
 
 /// Lifts a jet over N variables into one over M >= N variables: variable i of `a` becomes
 /// variable map[i] of the result.
-template <int M, int N> Jet<M> lift(const Jet<N>& a, const int (&map)[N]) {
+template <int M, int N>
+Jet<M> lift(const Jet<N>& a, const int (&map)[N]) {
   Jet<M> r(a.v);
   for (int i = 0; i < N; ++i) {
     r.g(map[i]) = a.g(i);

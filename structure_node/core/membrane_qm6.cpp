@@ -31,7 +31,7 @@ Qm6Point qm6_point(const QuadXY& xy, const BilinearPoint& centre, const Eigen::M
   const Eigen::Vector2d dP1 = s * J0inv * Eigen::Vector2d(-2.0 * xi, 0.0);
   const Eigen::Vector2d dP2 = s * J0inv * Eigen::Vector2d(0.0, -2.0 * eta);
   q.Bi << dP1(0), dP2(0), 0.0, 0.0,  //
-      0.0, 0.0, dP1(1), dP2(1),       //
+      0.0, 0.0, dP1(1), dP2(1),      //
       dP1(1), dP2(1), dP1(0), dP2(0);
   return q;
 }
@@ -39,7 +39,7 @@ Qm6Point qm6_point(const QuadXY& xy, const BilinearPoint& centre, const Eigen::M
 }  // namespace
 
 std::array<Eigen::Matrix<double, 3, 8>, 4> qm6_condensed_strain(const QuadXY& xy, const Eigen::Matrix3d& C,
-                                                                 Eigen::Vector4d& detJ) {
+                                                                Eigen::Vector4d& detJ) {
   const BilinearPoint centre = bilinear_point(xy, 0.0, 0.0);
   const Eigen::Matrix2d J0inv = centre.J.inverse();
   std::array<Qm6Point, 4> pts;

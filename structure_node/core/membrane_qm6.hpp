@@ -33,6 +33,6 @@ Mat12 qm6_drilling_membrane_stiffness(const QuadXY& xy, const Eigen::Matrix3d& C
 /// (von_karman_element.hpp): the energy then stays 1/2 int t |eps + eps_N|_C^2 dA, a sum of squares.
 /// detJ receives det J at the Gauss points [m^2].
 std::array<Eigen::Matrix<double, 3, 8>, 4> qm6_condensed_strain(const QuadXY& xy, const Eigen::Matrix3d& C,
-                                                                 Eigen::Vector4d& detJ);
+                                                                Eigen::Vector4d& detJ);
 
 }  // namespace aero::structure

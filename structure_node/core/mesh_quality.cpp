@@ -50,8 +50,14 @@ MeshQuality mesh_quality(const ShellMesh& mesh) {
       QualityStat& s = *stats[k];
       s.mean += v[k] / ne;
       const bool worse_low = (k == 3);
-      if (v[k] < s.min) { s.min = v[k]; if (worse_low) s.worst = e; }
-      if (v[k] > s.max) { s.max = v[k]; if (!worse_low) s.worst = e; }
+      if (v[k] < s.min) {
+        s.min = v[k];
+        if (worse_low) s.worst = e;
+      }
+      if (v[k] > s.max) {
+        s.max = v[k];
+        if (!worse_low) s.worst = e;
+      }
     }
   }
   return mq;

@@ -6,9 +6,9 @@
 namespace aero::structure {
 
 struct ElementQuality {
-  double aspect_ratio = 1.0;  ///< longest / shortest edge [-] (1 for a square)
-  double skew_deg = 0.0;      ///< |90 deg - angle between the two lines joining opposite edge midpoints| [deg]
-  double warping = 0.0;       ///< max node distance from the mean plane / sqrt(area) [-] (0 when flat)
+  double aspect_ratio = 1.0;    ///< longest / shortest edge [-] (1 for a square)
+  double skew_deg = 0.0;        ///< |90 deg - angle between the two lines joining opposite edge midpoints| [deg]
+  double warping = 0.0;         ///< max node distance from the mean plane / sqrt(area) [-] (0 when flat)
   double jacobian_ratio = 1.0;  ///< min / max det J over the corners [-] (1 for a parallelogram)
 };
 

@@ -11,8 +11,8 @@
 namespace aero::structure {
 
 struct Modes {
-  Eigen::VectorXd omega2;  ///< eigenvalues omega^2 [rad^2/s^2], ascending
-  Eigen::MatrixXd phi;     ///< mode shapes over the free DOFs, columns, phi^T M phi = I
+  Eigen::VectorXd omega2;                                    ///< eigenvalues omega^2 [rad^2/s^2], ascending
+  Eigen::MatrixXd phi;                                       ///< mode shapes over the free DOFs, columns, phi^T M phi = I
   [[nodiscard]] std::vector<double> frequencies_hz() const;  ///< sqrt(max(omega^2, 0)) / (2 pi)
 };
 

@@ -13,8 +13,7 @@ void rayleigh_from_ratios(double zeta1, double omega1, double zeta2, double omeg
 
 NewmarkIntegrator::NewmarkIntegrator(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
                                      double rayleigh_beta, NewtonOptions newton)
-    : model_(model), M_(M), K0_(model.base().make_matrix()), alpha_(rayleigh_alpha), beta_(rayleigh_beta),
-      newton_(model, newton) {
+    : model_(model), M_(M), K0_(model.base().make_matrix()), alpha_(rayleigh_alpha), beta_(rayleigh_beta), newton_(model, newton) {
   model.base().assemble_stiffness(K0_);
 }
 

@@ -65,9 +65,9 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
   };
 
   std::string invalid;
-  bool full_newton = false;  // modified Newton gave up on its kept tangent in this solve (safeguard)
+  bool full_newton = false;                  // modified Newton gave up on its kept tangent in this solve (safeguard)
   bool refresh = !reuse || !factor_.held();  // the tangent at s is to be factored
-  bool tangent_at_s = refresh;                 // K_ holds the tangent at s
+  bool tangent_at_s = refresh;               // K_ holds the tangent at s
   double rn = evaluate(s, refresh, false, invalid);
   for (int it = 0;; ++it) {
     const double floor = opt_.roundoff_factor * std::numeric_limits<double>::epsilon() * sc.magnitude;

@@ -43,8 +43,8 @@
 namespace aero::structure {
 
 struct NewtonOptions {
-  double force_tol = 1e-8;    ///< relative force-residual tolerance [-]
-  double energy_tol = 1e-14;  ///< relative energy-norm tolerance [-]
+  double force_tol = 1e-8;       ///< relative force-residual tolerance [-]
+  double energy_tol = 1e-14;     ///< relative energy-norm tolerance [-]
   double roundoff_factor = 1e3;  ///< multiple of machine epsilon times sum_e |f_e| accepted [-]
   int max_iterations = 25;
   /// symmetric: CHOLMOD on the symmetric tangent; consistent: UMFPACK on the exact unsymmetric
@@ -78,7 +78,7 @@ struct NewtonReport {
   /// Trial iterates taken back by the safeguard (invalid element state, or |r| raised by a kept
   /// tangent's increment) [-].
   int backtracks = 0;
-  std::string failure;       ///< why it did not converge
+  std::string failure;  ///< why it did not converge
   // Where the solve's wall time went (steady clock) and how often the tangent was factored.
   int factorizations = 0;        ///< numeric factorizations of the tangent [-]
   double assembly_s = 0.0;       ///< residual (and tangent) evaluations [s]
@@ -128,8 +128,8 @@ class NewtonSolver {
 
 /// Reference load: f_ext(lambda, s) = lambda (nodal + pressure(p_ref, s)).
 struct LoadCase {
-  Eigen::VectorXd nodal;    ///< fixed-direction nodal forces/moments, free DOFs [N, N m] (or empty)
-  double pressure_pa = 0.0; ///< uniform pressure jump [Pa] (follows the surface: nonlinear models)
+  Eigen::VectorXd nodal;     ///< fixed-direction nodal forces/moments, free DOFs [N, N m] (or empty)
+  double pressure_pa = 0.0;  ///< uniform pressure jump [Pa] (follows the surface: nonlinear models)
 };
 
 struct StaticStep {
@@ -145,8 +145,8 @@ struct StaticFailure : std::runtime_error {
 };
 
 struct LoadStepping {
-  double max_increment = 0.1;  ///< largest load-factor increment of a substep [-]
-  double min_increment = 1e-6; ///< give up below this increment [-]
+  double max_increment = 0.1;   ///< largest load-factor increment of a substep [-]
+  double min_increment = 1e-6;  ///< give up below this increment [-]
 };
 
 /// Solves the equilibrium at each load factor of `targets` (ascending), stepping from zero with

@@ -30,8 +30,7 @@ const char* model_kind_name(ModelKind k) {
 NonlinearShellModel::NonlinearShellModel(const LinearShellModel& base, ModelKind kind) : base_(base), kind_(kind) {
   const int ne = base_.mesh().n_elements();
   K_local_.reserve(ne);
-  for (int e = 0; e < ne; ++e)
-  {
+  for (int e = 0; e < ne; ++e) {
     K_local_.push_back(shell_local_stiffness(base_.frames()[e], base_.material(), base_.options()));
     const ElementFrame& fr = base_.frames()[e];
     const double size = std::max(fr.xy.rowwise().norm().maxCoeff(), fr.origin.norm());

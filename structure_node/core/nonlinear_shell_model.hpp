@@ -13,7 +13,9 @@
 
 namespace aero::structure {
 
-enum class ModelKind { linear, corotational, von_karman };
+enum class ModelKind { linear,
+                       corotational,
+                       von_karman };
 
 /// "linear" | "corotational" | "von-karman" -> kind; throws std::invalid_argument otherwise.
 ModelKind model_kind_from_name(const std::string& name);
@@ -24,7 +26,8 @@ const char* model_kind_name(ModelKind k);
 ///     stiffness): CHOLMOD.
 ///   consistent: the exact derivative of the residual, unsymmetric (spin terms, and the
 ///     follower-load stiffness of the pressure): UMFPACK.
-enum class TangentKind { symmetric, consistent };
+enum class TangentKind { symmetric,
+                         consistent };
 
 class NonlinearShellModel {
  public:
@@ -64,7 +67,7 @@ class NonlinearShellModel {
   /// |K_l| times the element size [N]: the co-rotational element's round-off scale (its
   /// deformational displacements are differences of coordinates, accurate to eps |x|).
   std::vector<double> roundoff_scale_;
-  SparseMatrix K0_;             ///< linear model: the assembled stiffness
+  SparseMatrix K0_;  ///< linear model: the assembled stiffness
 };
 
 }  // namespace aero::structure

@@ -18,7 +18,8 @@
 
 namespace aero::structure {
 
-enum class MassKind { consistent, lumped };
+enum class MassKind { consistent,
+                      lumped };
 
 struct ShellElementOptions {
   double drilling_factor = 1.0e-3;  ///< alpha in gamma = alpha G t of the drilling penalty [-]

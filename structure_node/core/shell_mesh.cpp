@@ -68,7 +68,10 @@ int tip_trailing_edge_node(const ShellMesh& mesh, const geometry::CroppedDeltaPl
   double d = std::numeric_limits<double>::infinity();
   for (int v = 0; v < mesh.n_nodes(); ++v) {
     const double dv = (mesh.nodes_m[v] - target).norm();
-    if (dv < d) { d = dv; best = v; }
+    if (dv < d) {
+      d = dv;
+      best = v;
+    }
   }
   return best;
 }

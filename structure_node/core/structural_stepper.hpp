@@ -24,7 +24,7 @@ namespace aero::structure {
 
 struct StepStatus {
   int newton_iterations = 0;
-  double residual_n = 0.0;  ///< final force residual [N]
+  double residual_n = 0.0;       ///< final force residual [N]
   int factorizations = 0;        ///< numeric factorizations of the tangent [-]
   double assembly_s = 0.0;       ///< wall time of Newton's residual and tangent assembly [s]
   double factorization_s = 0.0;  ///< of its factorizations [s]

@@ -49,9 +49,9 @@ std::vector<ElementStrain> element_strains(const ShellMesh& mesh, const Eigen::V
       const Eigen::Vector3d p = R.transpose() * (x[a] + q.segment<3>(6 * v) - centre);
       F += p * g.transpose();
       const Eigen::Vector3d th = R.transpose() * q.segment<3>(6 * v + 3);
-      kappa(0) += -th(1) * g(0);                    // w_,xx = d(-theta_y)/dx
-      kappa(1) += th(0) * g(1);                     // w_,yy = d(theta_x)/dy
-      kappa(2) += th(0) * g(0) - th(1) * g(1);      // 2 w_,xy
+      kappa(0) += -th(1) * g(0);                // w_,xx = d(-theta_y)/dx
+      kappa(1) += th(0) * g(1);                 // w_,yy = d(theta_x)/dy
+      kappa(2) += th(0) * g(0) - th(1) * g(1);  // 2 w_,xy
     }
     const Eigen::Matrix2d E = 0.5 * (F.transpose() * F - Eigen::Matrix2d::Identity());
     ElementStrain& s = out[static_cast<std::size_t>(e)];

@@ -30,16 +30,16 @@ ShellMesh mesh_once(const geometry::CroppedDeltaPlanform& pf, double h, std::siz
   gmsh::clear();
   gmsh::model::add("cropped_delta_wing");
   const double b = pf.semispan_m;
-  const int p1 = gmsh::model::geo::addPoint(0.0, 0.0, 0.0, h);                  // root LE
-  const int p2 = gmsh::model::geo::addPoint(pf.x_te(0.0), 0.0, 0.0, h);         // root TE
-  const int p3 = gmsh::model::geo::addPoint(pf.x_te(b), b, 0.0, h);             // tip TE
-  const int p4 = gmsh::model::geo::addPoint(pf.x_le(b), b, 0.0, h);             // tip LE
+  const int p1 = gmsh::model::geo::addPoint(0.0, 0.0, 0.0, h);           // root LE
+  const int p2 = gmsh::model::geo::addPoint(pf.x_te(0.0), 0.0, 0.0, h);  // root TE
+  const int p3 = gmsh::model::geo::addPoint(pf.x_te(b), b, 0.0, h);      // tip TE
+  const int p4 = gmsh::model::geo::addPoint(pf.x_le(b), b, 0.0, h);      // tip LE
   const int l1 = gmsh::model::geo::addLine(p1, p2), l2 = gmsh::model::geo::addLine(p2, p3);
   const int l3 = gmsh::model::geo::addLine(p3, p4), l4 = gmsh::model::geo::addLine(p4, p1);
   const int loop = gmsh::model::geo::addCurveLoop({l1, l2, l3, l4});
   const int surf = gmsh::model::geo::addPlaneSurface({loop});
   gmsh::model::geo::synchronize();
-  gmsh::option::setNumber("Mesh.Algorithm", 6);              // Frontal-Delaunay
+  gmsh::option::setNumber("Mesh.Algorithm", 6);               // Frontal-Delaunay
   gmsh::option::setNumber("Mesh.RecombinationAlgorithm", 1);  // Blossom
   gmsh::option::setNumber("Mesh.RecombineAll", 1);
   gmsh::model::mesh::setRecombine(2, surf);

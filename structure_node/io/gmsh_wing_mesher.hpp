@@ -9,8 +9,8 @@ namespace aero::structure::io {
 
 struct GmshMeshReport {
   int requested = 0;
-  int elements = 0;      ///< element count of the mesh returned
-  double size_m = 0.0;   ///< Gmsh characteristic length used [m]
+  int elements = 0;     ///< element count of the mesh returned
+  double size_m = 0.0;  ///< Gmsh characteristic length used [m]
   int attempts = 0;
 };
 

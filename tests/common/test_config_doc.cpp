@@ -64,7 +64,8 @@ TEST(KeyTable, DocumentsEveryKeyOfTheSectionOnceWithItsDefault) {
     }
     // Not in the resolved configuration when absent from the file: [case] the dynamic-pressure
     // key not given, [structure] damping_ratios and damping_frequencies_hz.
-    const std::size_t absent = section.section == "case" ? 1 : section.section == "structure" ? 2 : 0;
+    const std::size_t absent = section.section == "case" ? 1 : section.section == "structure" ? 2
+                                                                                              : 0;
     EXPECT_EQ(lines + absent, section.keys.size()) << section.section;
   }
   // Defaults, ranges and units as declared.
@@ -96,7 +97,7 @@ TEST(KeyTable, DocumentsEveryKeyOfTheSectionOnceWithItsDefault) {
   EXPECT_THROW(load_case_config(write_case(kCase), {"fluid.grid_points=[21,4,31]"}), ConfigError);
   const auto structure_doc = structure_keys().docs();
   EXPECT_EQ(key(structure_doc, "youngs_modulus_pa").default_text, "2.06843e11");  // 30e6 psi
-  EXPECT_EQ(key(structure_doc, "thickness_m").default_text, "0.000889");         // 0.035 in
+  EXPECT_EQ(key(structure_doc, "thickness_m").default_text, "0.000889");          // 0.035 in
   EXPECT_EQ(key(structure_doc, "poisson_ratio").range_text, "(-1, 0.5)");
   EXPECT_EQ(key(structure_doc, "damping_ratios").type, "number[2]");
   const CaseConfig damped = load_case_config(

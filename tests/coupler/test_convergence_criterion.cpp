@@ -68,7 +68,8 @@ TEST(ConvergenceCriterion, InvalidSettingsAreNamed) {
   ConvergenceCriterion c;
   c.max_subiterations = 0;
   EXPECT_NE(message(c).find("max_subiterations = 0 is below min_subiterations = 1"),
-            std::string::npos) << message(c);
+            std::string::npos)
+      << message(c);
   c = {};
   c.relative_tolerance = -1.0;
   EXPECT_NE(message(c).find("relative_tolerance"), std::string::npos);

@@ -103,8 +103,8 @@ CoupledRun partitioned(const Model& md, Acceleration& acc) {
     Eigen::VectorXd x = predictor.predict();
     acc.begin_step();
     for (int k = 1;; ++k) {
-      const Eigen::Vector2d f = -md.ma * newmark_a(s, x);            // fluid: load from x
-      const Eigen::VectorXd xt = solve_step(md.m, md.k, s, f);       // structure: x~
+      const Eigen::Vector2d f = -md.ma * newmark_a(s, x);       // fluid: load from x
+      const Eigen::VectorXd xt = solve_step(md.m, md.k, s, f);  // structure: x~
       const SubiterationDecision d = decide(crit, k, residual_norms(x, xt));
       if (d == SubiterationDecision::kConverged) {
         x = xt;

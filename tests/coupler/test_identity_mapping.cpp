@@ -33,7 +33,7 @@ TEST(IdentityMapping, FindsThePermutationAndTheMaxDistance) {
   std::shuffle(perm.begin(), perm.end(), std::mt19937(42));
   PointMatrix t(s.rows(), 3);
   for (Eigen::Index i = 0; i < s.rows(); ++i) t.row(i) = s.row(perm[static_cast<std::size_t>(i)]);
-  t(5, 2) += 3e-9;   // within the 1e-8 m tolerance: still coincident, and reported
+  t(5, 2) += 3e-9;  // within the 1e-8 m tolerance: still coincident, and reported
   const CoincidenceReport r = match_coincident_points(s, t, 1e-8);
   ASSERT_TRUE(r.coincident) << r.summary();
   EXPECT_FALSE(r.in_order);

@@ -57,7 +57,7 @@ double max_diff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, int k) { ret
 TEST(MappingModeShapes, PartitionOfUnityAgreesWithTheDenseTpsOnTheGmshWingModes) {
   const geometry::CroppedDeltaPlanform planform;
   const WingModes matched = wing_modes(structure::matched_wing_mesh(planform, {61, 61, 0.5, 0.5}));  // 3600 elements
-  const coupler::PointMatrix& fluid = matched.points;  // = the baseline's fluid wing-surface points
+  const coupler::PointMatrix& fluid = matched.points;                                                // = the baseline's fluid wing-surface points
   coupler::MappingOptions dense, pu;
   dense.method = coupler::MappingMethod::kThinPlateSpline;
   pu.method = coupler::MappingMethod::kPartitionOfUnity;

@@ -61,8 +61,8 @@ TEST(PartitionOfUnity, WendlandWeightIsC2WithUnitSupport) {
   EXPECT_DOUBLE_EQ(wendland_c2(1.5), 0.0);
   EXPECT_NEAR(wendland_c2(0.5), 0.0625 * 3.0, 1e-15);
   const double e = 1e-4;
-  EXPECT_NEAR((wendland_c2(e) - wendland_c2(0.0)) / e, 0.0, 1e-3);                      // psi'(0) = 0
-  EXPECT_NEAR(wendland_c2(1.0 - e) / (e * e), 0.0, 1e-2);                               // double zero (and more)
+  EXPECT_NEAR((wendland_c2(e) - wendland_c2(0.0)) / e, 0.0, 1e-3);  // psi'(0) = 0
+  EXPECT_NEAR(wendland_c2(1.0 - e) / (e * e), 0.0, 1e-2);           // double zero (and more)
   EXPECT_NEAR(wendland_c2(0.3), std::pow(0.7, 4) * 2.2, 1e-15);
 }
 

@@ -177,7 +177,6 @@ TEST(CoupledRestart, AFinishedRunContinuedWithMoreStepsMatchesTheUninterruptedRu
   CoupledRun run(169, with(kSets, "coupler.steps=12"), "-short");
   run.start_all(false, kMemory);
   expect_clean_finish(run);
-  run.add_set("coupler.steps=30");  // the later --set wins
+  run.add_set("coupler.steps=30");                           // the later --set wins
   restart_and_compare(run, 168, 10, reference, iterations);  // 168: the full run has ended
 }
-

@@ -132,9 +132,12 @@ TEST(PostprocessCli, BadOptionsAreRefusedWithAClearMessage) {
   };
   for (const auto& [args, message] : cases) {
     const auto [rc, out] = run(pp + args);
-    EXPECT_EQ(rc, 2) << args << "\n" << out;
-    EXPECT_EQ(out.rfind("usage: postprocess RUN_DIR", 0), 0u) << args << "\n" << out;  // the usage first
-    EXPECT_NE(out.find(message), std::string::npos) << args << "\n" << out;
+    EXPECT_EQ(rc, 2) << args << "\n"
+                     << out;
+    EXPECT_EQ(out.rfind("usage: postprocess RUN_DIR", 0), 0u) << args << "\n"
+                                                              << out;  // the usage first
+    EXPECT_NE(out.find(message), std::string::npos) << args << "\n"
+                                                    << out;
   }
   EXPECT_FALSE(fs::exists(d / "summary.json"));
   EXPECT_FALSE(fs::exists(d / "envelope.csv"));

@@ -34,10 +34,10 @@
 #include "log_files.hpp"
 #include "io/json_file.hpp"
 
-using aero::test::Process;
 using aero::io::Json;
 using aero::io::json_string;
 using aero::io::read_json_object;
+using aero::test::Process;
 namespace fs = std::filesystem;
 using aero::test::slurp;
 using aero::test::stamp_of;
@@ -79,7 +79,8 @@ std::unique_ptr<Process> start_run_sh(const fs::path& out, const std::vector<std
 void expect_coupled_mode(const fs::path& out) {
   for (const char* n : {"fluid_node.log", "structure_node.log"})
     EXPECT_NE(slurp(out / n).find("bus mode 'coupled'"), std::string::npos)
-        << n << ": the node did not run the coupled mode:\n" << slurp(out / n);
+        << n << ": the node did not run the coupled mode:\n"
+        << slurp(out / n);
 }
 
 fs::path fresh_out(const std::string& tag) {
@@ -162,7 +163,8 @@ TEST(RealNodeFaults, KilledStructureNodeStopsTheOthersWithinTheLease) {
   if (!run->running()) {
     run->wait(1.0);
     expect_coupled_mode(out);
-    FAIL() << "the run ended before its first step:\n" << run->log();
+    FAIL() << "the run ended before its first step:\n"
+           << run->log();
   }
   const std::vector<pid_t> victims = pids_naming("/structure_node ", out.string());
   ASSERT_EQ(victims.size(), 1u) << run->log();
@@ -195,7 +197,8 @@ TEST(RealNodeFaults, DivergingRunStopsWithTheFailingNodesMessage) {
   auto run = start_run_sh(out, with(kShort, {"coupler.steps=20", "structure.initial_condition=\"first_bending_mode\"",
                                              "structure.initial_velocity_m_s=1000.0"}));
   const int code = run->wait(500.0);
-  ASSERT_NE(code, -1) << "timed out:\n" << run->log();
+  ASSERT_NE(code, -1) << "timed out:\n"
+                      << run->log();
   EXPECT_NE(code, 0) << run->log();
   expect_coupled_mode(out);
   const Json s = read_json_object((out / "summary.json").string());

@@ -57,9 +57,7 @@ TEST(RunOutputs, HistoryRoundTripsExactlyAndIterationsLogHasOneLineASubiteration
     RunOutputs out(d.string(), true, 1, 1000);
     for (int s = 1; s <= 3; ++s) {
       for (int k = 1; k <= s; ++k) {
-        SubiterationRecord r{s, k, s * 0.1, {1e-3 / k, 0.1 / k}, k == s ? SubiterationDecision::kConverged
-                                                                          : SubiterationDecision::kContinue,
-                             1e-5, 7, 1e-9, 2};
+        SubiterationRecord r{s, k, s * 0.1, {1e-3 / k, 0.1 / k}, k == s ? SubiterationDecision::kConverged : SubiterationDecision::kContinue, 1e-5, 7, 1e-9, 2};
         out.on_subiteration(r);
       }
       StepRecord r;
@@ -126,8 +124,8 @@ TEST(SummaryJson, MergesMembersAndWritesAtomically) {
   EXPECT_TRUE(b.at("bad").is_null());  // JSON has no NaN
   EXPECT_EQ(b.at("mean_subiterations"), 3.25);
   EXPECT_EQ(b.at("nested").at("x").at(2).at("y"), "}");
-  b["steps_done"] = 13;                           // replaced in place
-  b["postprocess"] = Json::parse("{\"a\": 1}");   // added at the end
+  b["steps_done"] = 13;                          // replaced in place
+  b["postprocess"] = Json::parse("{\"a\": 1}");  // added at the end
   aero::io::write_json_atomic(path, b);
   const Json c = read_json_object(path);
   EXPECT_EQ(std::next(c.begin())->get<int>(), 13);

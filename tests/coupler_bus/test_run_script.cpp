@@ -170,8 +170,7 @@ bool whole_lines(const std::string& text, int fields) {
 TEST(RunScript, ShowsProgressPostprocessesAndRestartsTheRunFolder) {
   StandInBin bin;
   const fs::path out = fresh_out("restart");
-  const ScriptRun a = run_sh(bin, case_args(out, {"coupler.steps=30", "coupler.checkpoint_interval=10",
-                                                  "coupler.progress_interval=5"}),
+  const ScriptRun a = run_sh(bin, case_args(out, {"coupler.steps=30", "coupler.checkpoint_interval=10", "coupler.progress_interval=5"}),
                              180.0);
   ASSERT_EQ(a.code, 0) << a.output;
   // Not a terminal: the coupler's progress lines, plain, as they come (timestamps, level and
@@ -359,7 +358,8 @@ TEST(PostprocessScript, AFullDiskLeavesNoPartialPlotAndFails) {
   EXPECT_NE(code, -1) << p.log();
   for (const auto& e : fs::directory_iterator(out)) {
     const std::string name = e.path().filename().string();
-    EXPECT_EQ(name.find(".png"), std::string::npos) << "left: " << name << "\n" << p.log();
+    EXPECT_EQ(name.find(".png"), std::string::npos) << "left: " << name << "\n"
+                                                    << p.log();
     EXPECT_EQ(name.find(".tmp"), std::string::npos) << "left: " << name;
   }
   std::printf("postprocess.sh on a full disk: exit %d: %s\n", code, p.log().c_str());
@@ -421,7 +421,8 @@ TEST(RunSummary, AnEarlierLaunchsSummaryIsNotThisLaunchsOutcome) {
   const auto other = summary("second-2", 2, "other");
   EXPECT_EQ(other.first, 2) << other.second;
   EXPECT_NE(other.second.find("run.sh: coupler_node failed (exit 2): coupler_node exited with code 2 (a bad command "
-                              "line or case file) before it wrote the run's final state: " + final_line),
+                              "line or case file) before it wrote the run's final state: " +
+                              final_line),
             std::string::npos)
       << other.second;
   const Json s = read_json_object((dir / "summary.json").string());
@@ -461,7 +462,8 @@ TEST(RunSummary, ABadCommandLineIsRefusedAndLeavesSummaryJsonAsItWas) {
     Process p(AERO_RUN_SUMMARY, args, log);
     const int code = p.wait(30.0);
     const std::string out = p.log();
-    EXPECT_EQ(code, 2) << extra.front() << "\n" << out;
+    EXPECT_EQ(code, 2) << extra.front() << "\n"
+                       << out;
     EXPECT_EQ(out.rfind("usage: run_summary RUN_DIR", 0), 0u) << out;  // the usage first
     EXPECT_NE(out.find(message), std::string::npos) << out;
     EXPECT_EQ(slurp(dir / "summary.json"), before) << extra.front();

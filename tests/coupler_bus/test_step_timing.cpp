@@ -80,8 +80,7 @@ TEST(StepTiming, SplitsEveryRoundTripIntoNodeWorkAndTransport) {
   StepTimingLog log(timing::Clock::now() - std::chrono::seconds(2));
   log.fluid_exchange(0.30, record({{"wait_s", 0.12}, {"work_s", 0.25}, {"grid_s", 0.03}, {"flow_s", 0.20}}));
   log.structure_exchange(0.10,
-                         record({{"wait_s", 0.31}, {"work_s", 0.09}, {"assembly_s", 0.04}, {"factorization_s", 0.03},
-                                 {"solve_s", 0.01}, {"factorizations", 1}}),
+                         record({{"wait_s", 0.31}, {"work_s", 0.09}, {"assembly_s", 0.04}, {"factorization_s", 0.03}, {"solve_s", 0.01}, {"factorizations", 1}}),
                          2);
   log.both_exchange(0.02, record({{"wait_s", 0.11}, {"work_s", 0.015}}), record({{"wait_s", 0.001}, {"work_s", 0.005}}));
   const StepTimingRow r = log.close_step(7, 1, 0.004);

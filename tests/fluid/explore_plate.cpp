@@ -19,7 +19,10 @@ int main(int argc, char** argv) {
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
     const auto eq = s.find('=');
-    if (eq == std::string::npos) { std::fprintf(stderr, "argument '%s' is not key=value\n", argv[a]); return 2; }
+    if (eq == std::string::npos) {
+      std::fprintf(stderr, "argument '%s' is not key=value\n", argv[a]);
+      return 2;
+    }
     const std::string key = s.substr(0, eq);
     const double v = std::atof(s.c_str() + eq + 1);
     if (key == "k") pc.k = v;
@@ -46,7 +49,10 @@ int main(int argc, char** argv) {
     else if (key == "trace") pc.trace_step = static_cast<int>(v);
     else if (key == "nodes") pc.trace_nodes = v != 0.0;
     else if (key == "steady") steady_alpha_deg = v;
-    else { std::fprintf(stderr, "unknown key '%s'\n", key.c_str()); return 2; }
+    else {
+      std::fprintf(stderr, "unknown key '%s'\n", key.c_str());
+      return 2;
+    }
   }
   if (steady_alpha_deg > 0.0) {
     const double a = steady_alpha_deg * std::numbers::pi / 180.0;

@@ -29,9 +29,15 @@ int main(int argc, char** argv) {
   const std::string grid = argv[1], shape = argv[2];
   DeltaWingGridSpec s;
   if (grid == "coarse") {
-    s.n = {41, 31, 45}; s.surface.n_chord = 21; s.surface.n_span = 17; s.wall_spacing = 2e-3;
+    s.n = {41, 31, 45};
+    s.surface.n_chord = 21;
+    s.surface.n_span = 17;
+    s.wall_spacing = 2e-3;
   } else if (grid == "medium") {
-    s.n = {71, 55, 81}; s.surface.n_chord = 31; s.surface.n_span = 29; s.wall_spacing = 1e-3;
+    s.n = {71, 55, 81};
+    s.surface.n_chord = 31;
+    s.surface.n_span = 29;
+    s.wall_spacing = 1e-3;
   } else {
     std::fprintf(stderr, "grid must be coarse or medium, not '%s'\n", grid.c_str());
     return 2;

@@ -23,30 +23,30 @@
 namespace aero::fluid::testing {
 
 struct PlungeCase {
-  double k = 0.2;                 ///< reduced frequency omega b / U
+  double k = 0.2;  ///< reduced frequency omega b / U
   double mach = 0.3;
-  double amplitude_b = 0.1;       ///< h0 / b
-  double periods = 4.0;           ///< simulated periods
-  int fit_periods = 1;            ///< last periods used for the fit
+  double amplitude_b = 0.1;  ///< h0 / b
+  double periods = 4.0;      ///< simulated periods
+  int fit_periods = 1;       ///< last periods used for the fit
   int steps_per_period = 64;
-  int subiterations = 3;          ///< per step (maximum when tolerance > 0)
-  double tolerance = 0.0;         ///< > 0: stop the subiterations below this density residual
-  double dts_ratio = 0.25;        ///< dt_s / dt
+  int subiterations = 3;    ///< per step (maximum when tolerance > 0)
+  double tolerance = 0.0;   ///< > 0: stop the subiterations below this density residual
+  double dts_ratio = 0.25;  ///< dt_s / dt
   double phi = 0.5;
   PlateSlotGridSpec grid;
-  int trace_step = -1;            ///< >= 0: print every subiteration residual of this step (stdout)
-  bool trace_nodes = false;       ///< with trace_step: print the nodes of the largest |J R_rho| after it
+  int trace_step = -1;       ///< >= 0: print every subiteration residual of this step (stdout)
+  bool trace_nodes = false;  ///< with trace_step: print the nodes of the largest |J R_rho| after it
 };
 
 struct PlungeResult {
-  HarmonicFit fit;                 ///< of C_L over the last fit_periods periods
-  double cl_per_amplitude = 0.0;   ///< fitted |C_L| / (h0 / b)
-  double phase_deg = 0.0;          ///< fitted phase of C_L relative to h(t) [deg], in (-180, 180]
-  double max_last_residual = 0.0;  ///< largest residual after the last subiteration (fit window)
-  double mean_subiterations = 0.0; ///< per step (fit window)
-  double mean_residual_drop = 0.0; ///< log10(first / last subiteration residual) per step, mean over the fit window
+  HarmonicFit fit;                  ///< of C_L over the last fit_periods periods
+  double cl_per_amplitude = 0.0;    ///< fitted |C_L| / (h0 / b)
+  double phase_deg = 0.0;           ///< fitted phase of C_L relative to h(t) [deg], in (-180, 180]
+  double max_last_residual = 0.0;   ///< largest residual after the last subiteration (fit window)
+  double mean_subiterations = 0.0;  ///< per step (fit window)
+  double mean_residual_drop = 0.0;  ///< log10(first / last subiteration residual) per step, mean over the fit window
   double seconds = 0.0;
-  std::vector<double> t, cl;       ///< whole history
+  std::vector<double> t, cl;  ///< whole history
   int nodes = 0;
 };
 

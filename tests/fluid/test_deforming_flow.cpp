@@ -92,7 +92,8 @@ void uniform_stream_on_deforming_grid(const DeformationOptions& options, const S
   double m = 0.0;
   for (std::size_t q = 0; q < u0.size(); ++q) m = std::max(m, std::abs(flow.solver().state()[q] - u0[q]));
   std::printf("deforming grid: largest wing displacement %.3f c_r, smallest volume ratio %.3f, largest grid speed %.3f "
-              "U_inf, relative GCL defect %.2e, max change %.2e\n", max_disp, min_ratio, max_speed, gcl_defect, m);
+              "U_inf, relative GCL defect %.2e, max change %.2e\n",
+              max_disp, min_ratio, max_speed, gcl_defect, m);
   EXPECT_GT(max_disp, 0.04) << "the grid does not deform strongly";
   EXPECT_LT(min_ratio, 0.98);
   EXPECT_GT(max_speed, 0.05);
@@ -117,7 +118,7 @@ TEST(DeformingGrid, UniformStreamPreservedOnStronglyDeformingGridWithGmresSubite
   // products, whose perturbation has the size of 1e-6, must not leave anything behind.
   SchemeParameters par;
   par.subiteration_method = SubiterationMethod::gmres;
-  par.krylov_dimension = 2;  // the property depends on neither; m = 2 and one subiteration a
+  par.krylov_dimension = 2;                      // the property depends on neither; m = 2 and one subiteration a
   uniform_stream_on_deforming_grid({}, par, 1);  // step keep the test as cheap as the factored one
 }
 

@@ -16,7 +16,7 @@ TEST(DeltaWingSteady, LiftMatchesDatcomSlopeAtMach05) {
   const auto spec = testing::coarse_delta_spec();
   const double b = spec.planform.semispan_m / spec.planform.root_chord_m;
   const double ct = spec.planform.tip_chord_m() / spec.planform.root_chord_m;
-  const double S = 0.5 * (1.0 + ct) * b;           // semispan area [c_r^2]
+  const double S = 0.5 * (1.0 + ct) * b;  // semispan area [c_r^2]
   const double A = (2 * b) * (2 * b) / (2 * S);
   const double x_le_tip = spec.planform.x_le(spec.planform.semispan_m) / spec.planform.root_chord_m;
   const double tan_half = (x_le_tip + 0.5 * ct - 0.5) / b;

@@ -126,8 +126,14 @@ std::vector<double> reference_sweep(const Case& c, int d, double k2, double k4, 
         auto& r1 = dis[static_cast<std::size_t>(f + 1)];
         // d_{f+1/2} = e2 (x_{f+1} - x_f) - e4 (x_{f+2} - 3 x_{f+1} + 3 x_f - x_{f-1}) enters the
         // operator -(d_{q+1/2} - d_{q-1/2}) of row q: row f gets -d_{f+1/2}, row f + 1 gets +d_{f+1/2}.
-        r0[1] += -jf.e4; r0[2] += jf.e2 + 3 * jf.e4; r0[3] += -jf.e2 - 3 * jf.e4; r0[4] += jf.e4;
-        r1[0] += jf.e4; r1[1] += -jf.e2 - 3 * jf.e4; r1[2] += jf.e2 + 3 * jf.e4; r1[3] += -jf.e4;
+        r0[1] += -jf.e4;
+        r0[2] += jf.e2 + 3 * jf.e4;
+        r0[3] += -jf.e2 - 3 * jf.e4;
+        r0[4] += jf.e4;
+        r1[0] += jf.e4;
+        r1[1] += -jf.e2 - 3 * jf.e4;
+        r1[2] += jf.e2 + 3 * jf.e4;
+        r1[3] += -jf.e4;
       }
       // Right-hand sides in characteristic amplitudes.
       std::vector<double> rhs(static_cast<std::size_t>(7 * n));

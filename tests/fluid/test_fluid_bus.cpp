@@ -42,9 +42,9 @@ using aero::test::Process;
 const char* const kCase = AERO_SOURCE_DIR "/configs/delta_wing_coarse.toml";
 
 std::vector<std::string> small_case(std::vector<std::string> extra = {}) {
-  std::vector<std::string> s = {"coupler.mode=\"coupled\"",       "case.surface_points_chord=11",
-                                "case.surface_points_span=9",      "fluid.grid_points=[27,19,21]",
-                                "fluid.wall_spacing_c=0.03",       "fluid.steady_max_iterations=30",
+  std::vector<std::string> s = {"coupler.mode=\"coupled\"", "case.surface_points_chord=11",
+                                "case.surface_points_span=9", "fluid.grid_points=[27,19,21]",
+                                "fluid.wall_spacing_c=0.03", "fluid.steady_max_iterations=30",
                                 "fluid.subiterations_per_exchange=2", "coupler.dt_s=1.0e-4",
                                 "coupler.node_timeout_s=20.0"};
   s.insert(s.end(), extra.begin(), extra.end());
@@ -526,7 +526,7 @@ TEST(FluidNodeCoupledMode, BlownUpFlowFailsNamingTheGridNodeAndPosition) {
   }
   ASSERT_FALSE(m.empty()) << "no failure in 10 steps";
   for (const std::string& w : {std::string("fluid_node"), "step " + std::to_string(n) + " subiteration 1",
-                              std::string("at grid node (i, j, k) = ("), std::string(") m")})
+                               std::string("at grid node (i, j, k) = ("), std::string(") m")})
     EXPECT_NE(m.find(w), std::string::npos) << "'" << w << "' not in: " << m;
   std::printf("blown-up flow: %s\n", m.c_str());
   EXPECT_NE(run.wait(), 0) << run.log();

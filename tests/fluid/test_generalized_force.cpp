@@ -15,8 +15,12 @@ namespace {
 
 TEST(GeneralizedForce, RigidShapesGiveTheForceAndMomentOfIntegrateForces) {
   PlateSlotGridSpec sp;
-  sp.n_upstream = 8; sp.n_chord = 15; sp.n_downstream = 10; sp.n_normal = 16;
-  sp.normal = sp.upstream = 5.0; sp.downstream = 8.0;
+  sp.n_upstream = 8;
+  sp.n_chord = 15;
+  sp.n_downstream = 10;
+  sp.n_normal = 16;
+  sp.normal = sp.upstream = 5.0;
+  sp.downstream = 8.0;
   const StructuredGrid g = make_plate_slot_grid(sp);
   EulerSolver solver(g, SchemeParameters{}, FreeStream{0.5, 0.02});
   solver.apply_boundary_conditions();

@@ -228,7 +228,7 @@ TEST(GridMotionTurn, ExtensionBeyondTheTipDoesNotOvershoot) {
   const auto g = make_delta_wing_grid(small_spec());
   const Slot s = *g.slot;
   const double b = g.xyz[3 * g.index(s.i1, s.j1, s.k_lower) + 1];  // semispan [root chords]
-  const double wtip = 0.2;                                          // [root chords]
+  const double wtip = 0.2;                                         // [root chords]
   auto field = [&](const AlgebraicGridMotion& mo) {
     std::vector<double> d(3 * static_cast<std::size_t>(mo.surface_points()), 0.0);
     for (int j = s.j0; j <= s.j1; ++j)

@@ -32,7 +32,10 @@ TEST(Plot3d, RoundTripBothForms) {
 
 TEST(Plot3d, TruncatedFileNamesTheProblem) {
   const auto path = tmp_path("bad.xyz");
-  { std::ofstream o(path); o << "3 3 3\n1 2 3\n"; }
+  {
+    std::ofstream o(path);
+    o << "3 3 3\n1 2 3\n";
+  }
   try {
     io::read_plot3d(path);
     FAIL() << "expected an error";

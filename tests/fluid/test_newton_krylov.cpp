@@ -75,11 +75,11 @@ DeformingGridFlow warm_flow(const CoarseWingStep& c, int warm_steps) {
 }
 
 struct Trace {
-  std::vector<double> residual;     ///< RMS J R_rho of the iterate before each subiteration
-  std::vector<double> update_rms;   ///< RMS of each subiteration's update
-  std::vector<int> evaluations;     ///< residual evaluations after each subiteration (cumulative)
-  std::vector<double> error;        ///< RMS of U - U* after each subiteration (U*: converged step)
-  double seconds = 0.0;             ///< CPU time of all subiterations (1 thread: the compute time, load-independent)
+  std::vector<double> residual;    ///< RMS J R_rho of the iterate before each subiteration
+  std::vector<double> update_rms;  ///< RMS of each subiteration's update
+  std::vector<int> evaluations;    ///< residual evaluations after each subiteration (cumulative)
+  std::vector<double> error;       ///< RMS of U - U* after each subiteration (U*: converged step)
+  double seconds = 0.0;            ///< CPU time of all subiterations (1 thread: the compute time, load-independent)
 };
 
 double cpu_seconds() {
@@ -163,12 +163,13 @@ TEST(NewtonKrylov, ConvergesFasterPerResidualEvaluationAtTheCoupledStepOnTheCoar
       std::printf("  %-8s subit %2zu evals %2d  residual before %.3e  update %.3e  error after %.3e\n", gm ? "gmres" : "factored",
                   p + 1, t->evaluations[p], t->residual[p], t->update_rms[p], t->error[p]);
   }
-  const double err_f = f.error[59], err_k = k.error.back();  // after 60 evaluations
+  const double err_f = f.error[59], err_k = k.error.back();    // after 60 evaluations
   const double res_f = f.residual[54], res_k = k.residual[9];  // after 54 evaluations
   const double drop_f = std::log10(f.update_rms.front() / f.update_rms[59]);
   const double drop_k = std::log10(k.update_rms.front() / k.update_rms.back());
   std::printf("after 60 evaluations: error factored %.3e gmres %.3e (x%.2f); residual after 54: %.3e %.3e (x%.2f); "
-              "update drop %.2f %.2f orders\n", err_f, err_k, err_f / err_k, res_f, res_k, res_f / res_k, drop_f, drop_k);
+              "update drop %.2f %.2f orders\n",
+              err_f, err_k, err_f / err_k, res_f, res_k, res_f / res_k, drop_f, drop_k);
   // Per CPU second (printed only: the ratio moves with the machine's load).
   const double per_f = f.seconds / static_cast<double>(f.residual.size());
   const std::size_t nf = std::min<std::size_t>(f.error.size(), static_cast<std::size_t>(std::lround(k.seconds / per_f)));
@@ -236,7 +237,8 @@ TEST(NewtonKrylov, ConvergesToTheFactoredSchemesSolutionOnADeformingGrid) {
     change = std::max(change, std::abs(fac.solver().state()[q] - fac.solver().level_n()[q]));
   }
   std::printf("factored %d subiterations (residual %.2e), gmres %d (residual %.2e): largest |U_f - U_g| %.2e, "
-              "largest change of the step %.2e\n", p_f, r_f, p_k, r_k, diff, change);
+              "largest change of the step %.2e\n",
+              p_f, r_f, p_k, r_k, diff, change);
   EXPECT_LT(r_f, 1e-12);
   EXPECT_LT(r_k, 1e-12);
   EXPECT_GT(change, 1e-4) << "the step changes nothing: the comparison would be empty";

@@ -22,7 +22,7 @@ namespace {
 
 constexpr double kRootChordM = 0.381;
 constexpr double kTolerance = 1e-8;  // RMS density residual of Eq. 3 ending the subiterations
-constexpr double kDtsRatio = 0.25;  // dt_s / dt: converges about an order per 10 subiterations here
+constexpr double kDtsRatio = 0.25;   // dt_s / dt: converges about an order per 10 subiterations here
 
 double lift_at_end(double phi, int steps, double t_end) {
   DeltaWingGridSpec sp;

@@ -20,8 +20,8 @@
 namespace aero::fluid {
 namespace {
 
-using testing::PlungeCase;
 using testing::plunge_lift_per_amplitude;
+using testing::PlungeCase;
 using testing::run_plunge;
 
 PlungeCase theodorsen_case(double k) {

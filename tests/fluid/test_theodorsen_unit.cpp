@@ -17,7 +17,9 @@ using testing::theodorsen_c;
 
 // Bisplinghoff, Ashley & Halfman (1955), Table 5-1: C(k) = F + iG.
 TEST(Theodorsen, FunctionMatchesTabulatedValues) {
-  struct Row { double k, F, G; };
+  struct Row {
+    double k, F, G;
+  };
   for (const Row r : {Row{0.1, 0.8319, -0.1723}, Row{0.2, 0.7276, -0.1886}, Row{0.5, 0.5979, -0.1507}, Row{1.0, 0.5394, -0.1003}}) {
     const auto c = theodorsen_c(r.k);
     EXPECT_NEAR(c.real(), r.F, 1e-4) << "k = " << r.k;
@@ -42,7 +44,10 @@ TEST(Theodorsen, HarmonicFitRecoversAmplitudeAndPhase) {
 
 TEST(PlateGrid, FullSpanSlotNeedsSymmetryOnBothSpanwiseFaces) {
   PlateSlotGridSpec sp;
-  sp.n_upstream = 4; sp.n_chord = 9; sp.n_downstream = 5; sp.n_normal = 12;
+  sp.n_upstream = 4;
+  sp.n_chord = 9;
+  sp.n_downstream = 5;
+  sp.n_normal = 12;
   StructuredGrid g = make_plate_slot_grid(sp);
   EXPECT_EQ(g.slot->j0, 0);
   EXPECT_EQ(g.slot->j1, g.n[1] - 1);
@@ -66,8 +71,12 @@ TEST(PlateGrid, PlungingPlateFlowStaysTwoDimensional) {
   pc.periods = 0.25;
   pc.fit_periods = 0;
   pc.steps_per_period = 32;
-  pc.grid.n_upstream = 8; pc.grid.n_chord = 15; pc.grid.n_downstream = 10; pc.grid.n_normal = 16;
-  pc.grid.normal = pc.grid.upstream = 5.0; pc.grid.downstream = 8.0;
+  pc.grid.n_upstream = 8;
+  pc.grid.n_chord = 15;
+  pc.grid.n_downstream = 10;
+  pc.grid.n_normal = 16;
+  pc.grid.normal = pc.grid.upstream = 5.0;
+  pc.grid.downstream = 8.0;
   const StructuredGrid g = make_plate_slot_grid(pc.grid);
   EulerSolver solver(g, SchemeParameters{}, FreeStream{pc.mach, 0.0});
   solver.apply_boundary_conditions();

@@ -41,9 +41,9 @@ struct Case {
 };
 
 struct Result {
-  double spectral_radius = 0.0;            ///< max over the sampled wave numbers of rho(G) [-]
-  std::array<double, 3> theta{0, 0, 0};    ///< where it is reached [rad]
-  double smooth_rate = 0.0;                ///< rho(G) at theta = 0: 1 - h (1 + phi) / dt [-]
+  double spectral_radius = 0.0;          ///< max over the sampled wave numbers of rho(G) [-]
+  std::array<double, 3> theta{0, 0, 0};  ///< where it is reached [rad]
+  double smooth_rate = 0.0;              ///< rho(G) at theta = 0: 1 - h (1 + phi) / dt [-]
 };
 
 using Mat = Eigen::Matrix<std::complex<double>, 5, 5>;
@@ -54,9 +54,9 @@ inline Eigen::Matrix<double, 5, 5> primitive_jacobian(int d, double mach) {
   Eigen::Matrix<double, 5, 5> A = Eigen::Matrix<double, 5, 5>::Zero();
   const double ud = d == 0 ? mach : 0.0;
   for (int c = 0; c < 5; ++c) A(c, c) = ud;
-  A(0, 1 + d) = 1.0;   // rho_t + rho du_d/dx_d
-  A(1 + d, 4) = 1.0;   // u_d,t + p_d / rho
-  A(4, 1 + d) = 1.0;   // p_t + rho a^2 du_d/dx_d
+  A(0, 1 + d) = 1.0;  // rho_t + rho du_d/dx_d
+  A(1 + d, 4) = 1.0;  // u_d,t + p_d / rho
+  A(4, 1 + d) = 1.0;  // p_t + rho a^2 du_d/dx_d
   return A;
 }
 

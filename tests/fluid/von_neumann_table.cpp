@@ -10,8 +10,8 @@
 
 #include "von_neumann.hpp"
 
-using aero::fluid::vonneumann::Case;
 using aero::fluid::vonneumann::analyse;
+using aero::fluid::vonneumann::Case;
 
 namespace {
 void row(const Case& c) {
@@ -34,17 +34,46 @@ int main(int argc, char** argv) {
   }
   std::printf("M = 0.87, phi = 1/2, k4 = 1/32, implicit dissipation 2 (von_neumann.hpp)\n");
   std::printf("1. The paper's step (no bound), the coarse wing's largest Courant numbers, r = dt_s/dt:\n");
-  for (double r : {1.0, 0.5, 0.25}) { Case c; c.courant = {58, 9, 192}; c.dt_ratio = r; row(c); }
+  for (double r : {1.0, 0.5, 0.25}) {
+    Case c;
+    c.courant = {58, 9, 192};
+    c.dt_ratio = r;
+    row(c);
+  }
   std::printf("2. The same in 2D (no eta differences), as the plunging plate:\n");
-  for (double r : {1.0, 0.5, 0.25}) { Case c; c.courant = {58, 0, 192}; c.dt_ratio = r; row(c); }
+  for (double r : {1.0, 0.5, 0.25}) {
+    Case c;
+    c.courant = {58, 0, 192};
+    c.dt_ratio = r;
+    row(c);
+  }
   std::printf("3. No bound, two Courant numbers equal to nu, the third 100, r = 1:\n");
-  for (double nu : {0.3, 0.5, 1.0, 2.0, 5.0}) { Case c; c.courant = {nu, nu, 100}; row(c); }
+  for (double nu : {0.3, 0.5, 1.0, 2.0, 5.0}) {
+    Case c;
+    c.courant = {nu, nu, 100};
+    row(c);
+  }
   std::printf("4. Pseudo-time bound, r = 1, the coarse wing's largest Courant numbers:\n");
-  for (double cfl : {2.0, 5.0, 10.0, 20.0, 50.0}) { Case c; c.courant = {58, 9, 192}; c.pseudo_cfl = cfl; row(c); }
+  for (double cfl : {2.0, 5.0, 10.0, 20.0, 50.0}) {
+    Case c;
+    c.courant = {58, 9, 192};
+    c.pseudo_cfl = cfl;
+    row(c);
+  }
   std::printf("5. Pseudo-time bound CFL_tau = 10, r = 1, over Courant numbers:\n");
   for (double nu : {0.1, 1.0, 10.0, 100.0, 1000.0}) {
-    { Case c; c.courant = {nu, nu, nu}; c.pseudo_cfl = 10; row(c); }
-    { Case c; c.courant = {nu, 0.1 * nu, 10 * nu}; c.pseudo_cfl = 10; row(c); }
+    {
+      Case c;
+      c.courant = {nu, nu, nu};
+      c.pseudo_cfl = 10;
+      row(c);
+    }
+    {
+      Case c;
+      c.courant = {nu, 0.1 * nu, 10 * nu};
+      c.pseudo_cfl = 10;
+      row(c);
+    }
   }
   return 0;
 }

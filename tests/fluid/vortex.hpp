@@ -48,8 +48,10 @@ inline double vortex_density_error(int N, double t_end, double courant, int subi
     xc -= L * std::floor(xc / L);
     // Nearest periodic image of the centre.
     double x = g.xyz[3 * p], y = g.xyz[3 * p + 1];
-    double dx = x - xc; dx -= L * std::round(dx / L);
-    double dy = y - yc; dy -= L * std::round(dy / L);
+    double dx = x - xc;
+    dx -= L * std::round(dx / L);
+    double dy = y - yc;
+    dy -= L * std::round(dy / L);
     const auto q = isentropic_vortex(xc + dx, yc + dy, xc, yc, u0, v0);
     const double e = s.state()[kNumCons * p] - q.rho;
     e2 += e * e;

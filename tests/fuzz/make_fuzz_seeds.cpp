@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
     // A uniform flow (any finite values do) on a cube of spacing 0.5.
     for (std::size_t q = 0; q < nodes; ++q) {
       for (const double v : {1.0, 0.5, 0.0, 0.0, 2.5}) s.un.push_back(v);
-      for (int d = 0; d < 3; ++d) s.xn.push_back(0.5 * static_cast<double>(d == 0 ? q % 3 : d == 1 ? q / 3 % 3 : q / 9));
+      for (int d = 0; d < 3; ++d) s.xn.push_back(0.5 * static_cast<double>(d == 0 ? q % 3 : d == 1 ? q / 3 % 3
+                                                                                                   : q / 9));
     }
     s.unm1 = s.un;
     s.xnm1 = s.xn;

@@ -44,7 +44,7 @@ class NodeRun {
 
   /// Starts `node` with the common flags and `extra` (e.g. --set overrides).
   Process& start(const std::string& node, const std::vector<std::string>& extra) {
-    const std::string exe = node == "fluid_node" ? AERO_FLUID_NODE
+    const std::string exe = node == "fluid_node"       ? AERO_FLUID_NODE
                             : node == "structure_node" ? AERO_STRUCTURE_NODE
                                                        : AERO_COUPLER_NODE;
     std::vector<std::string> args = {"--config", kCase, "--domain", std::to_string(domain_), "--run-id", run_id_,

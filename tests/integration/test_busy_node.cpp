@@ -46,10 +46,12 @@ void expect_busy_fluid_stops(int domain, const std::string& victim, const std::s
   const int code = run["fluid"].wait(lease_s + 15.0);
   const double after_s = since(t_kill);
   const std::string log = run["fluid"].log();
-  EXPECT_NE(code, -1) << "the fluid still runs " << after_s << " s after the kill:\n" << log;
+  EXPECT_NE(code, -1) << "the fluid still runs " << after_s << " s after the kill:\n"
+                      << log;
   EXPECT_EQ(code, 5) << log;  // stopped because another node failed or vanished (docs/exit_codes.md)
   EXPECT_LE(after_s, lease_s + 1.0) << "the computing fluid took " << after_s << " s to stop (lease " << lease_s
-                                    << " s):\n" << log;
+                                    << " s):\n"
+                                    << log;
   EXPECT_THAT(log, HasSubstr("] ERROR " + why)) << log;  // its final line (the stand-in logs as itself)
   EXPECT_THAT(log, HasSubstr("(fluid_node was computing: stopped without finishing it)")) << log;
   std::printf("busy fluid, %s killed: the fluid stopped %.2f s after (lease %.1f s, 8 s of computing)\n", victim.c_str(),

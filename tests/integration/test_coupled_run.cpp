@@ -81,7 +81,8 @@ std::vector<HistoryRow> run_to_end(NodeRun& run, const std::vector<std::string>&
   bool ok = true;
   for (const auto& n : kNodes) {
     const int code = run[n].wait(timeout_s);
-    EXPECT_EQ(code, 0) << n << " log:\n" << run[n].log();
+    EXPECT_EQ(code, 0) << n << " log:\n"
+                       << run[n].log();
     ok = ok && code == 0;
   }
   if (!ok) return {};

@@ -48,8 +48,10 @@ TEST(IntegrationRuns, ASecondRunWithTheSameDomainAndRunIdIsRefusedAndTheFirstGoe
   for (const auto& n : kNodes) {
     const int code = second[n].wait(30.0);
     const std::string log = second[n].log();
-    EXPECT_NE(code, -1) << n << " of the second run still runs:\n" << log;
-    EXPECT_NE(code, 0) << n << " of the second run joined a run id in use:\n" << log;
+    EXPECT_NE(code, -1) << n << " of the second run still runs:\n"
+                        << log;
+    EXPECT_NE(code, 0) << n << " of the second run joined a run id in use:\n"
+                       << log;
     // Its one final line (docs/exit_codes.md), and the code of a bad command line.
     EXPECT_THAT(log, HasSubstr("[" + n + "] ERROR run id '" + first.run_id() + "' on DDS domain " +
                                std::to_string(first.domain()) + " is in use: "))
@@ -59,7 +61,8 @@ TEST(IntegrationRuns, ASecondRunWithTheSameDomainAndRunIdIsRefusedAndTheFirstGoe
   const double refused_after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The first run was still running when the second had given up, and it ends normally.
   EXPECT_TRUE(first["coupler_node"].running()) << "the first run ended before the second was refused";
-  for (const auto& n : kNodes) EXPECT_EQ(first[n].wait(120.0), 0) << n << " of the first run:\n" << first[n].log();
+  for (const auto& n : kNodes) EXPECT_EQ(first[n].wait(120.0), 0) << n << " of the first run:\n"
+                                                                  << first[n].log();
   EXPECT_THAT(first["coupler_node"].log(),
               HasSubstr("transport check passed: 8000 exchanges (4000 steps x 2 subiterations), every value checked, "
                         "none lost, duplicated or reordered"));
@@ -87,7 +90,8 @@ std::vector<std::string> standin_sets(bool b) {
 }
 
 void expect_clean_end(CoupledRun& run) {
-  for (const char* n : {"coupler_node", "fluid", "structure"}) EXPECT_EQ(run[n].wait(120.0), 0) << n << ":\n" << run[n].log();
+  for (const char* n : {"coupler_node", "fluid", "structure"}) EXPECT_EQ(run[n].wait(120.0), 0) << n << ":\n"
+                                                                                                << run[n].log();
 }
 
 TEST(IntegrationRuns, TwoCoupledRunsSideBySideGiveTheHistoriesOfEachRunAlone) {
@@ -114,7 +118,9 @@ TEST(IntegrationRuns, TwoCoupledRunsSideBySideGiveTheHistoriesOfEachRunAlone) {
   }
   for (int b = 0; b < 2; ++b) {
     EXPECT_EQ(std::count(alone[b].begin(), alone[b].end(), '\n'), 31) << alone[b];
-    EXPECT_EQ(side[b], alone[b]) << "run " << (b ? "B" : "A") << " side by side:\n" << side[b] << "alone:\n" << alone[b];
+    EXPECT_EQ(side[b], alone[b]) << "run " << (b ? "B" : "A") << " side by side:\n"
+                                 << side[b] << "alone:\n"
+                                 << alone[b];
     EXPECT_EQ(side_it[b], alone_it[b]) << "run " << (b ? "B" : "A");
   }
   EXPECT_NE(alone[0], alone[1]) << "the two parameter sets must give different histories";

@@ -81,8 +81,10 @@ std::map<std::string, int> run_secure(NodeRun& run, const fs::path& sec) {
 void expect_refused(NodeRun& run, const std::map<std::string, int>& code, const std::string& node,
                     const std::string& reason) {
   for (const auto& n : kNodes) {
-    EXPECT_NE(code.at(n), 0) << n << ":\n" << run[n].log();
-    EXPECT_NE(code.at(n), -1) << n << " still runs:\n" << run[n].log();
+    EXPECT_NE(code.at(n), 0) << n << ":\n"
+                             << run[n].log();
+    EXPECT_NE(code.at(n), -1) << n << " still runs:\n"
+                              << run[n].log();
     EXPECT_THAT(run[n].log(), ::testing::Not(HasSubstr("transport check passed"))) << n;
   }
   const std::string log = run[node].log();
@@ -98,7 +100,8 @@ TEST(IntegrationSecurity, EveryNodeWithItsOwnIdentityAndPermissionsRuns) {
   const fs::path sec = run.dir() / "material";
   if (!make_security(sec, run)) GTEST_SKIP() << "no openssl or no Cyclone DDS Security plugins here";
   const auto code = run_secure(run, sec / "security");
-  for (const auto& n : kNodes) EXPECT_EQ(code.at(n), 0) << n << ":\n" << run[n].log();
+  for (const auto& n : kNodes) EXPECT_EQ(code.at(n), 0) << n << ":\n"
+                                                        << run[n].log();
   EXPECT_THAT(run["coupler_node"].log(), HasSubstr("transport check passed: 20 exchanges"));
 }
 

@@ -23,7 +23,8 @@ TEST(IntegrationSoak, HundredThousandExchangesOfBaselineSizeNothingLostDuplicate
   const auto args = sets({"coupler.mode=\"transport-check\"", "fluid.grid_points=[141,109,161]", "coupler.steps=25000",
                           "coupler.min_subiterations=4", "coupler.max_subiterations=4", "coupler.node_timeout_s=60"});
   for (const auto& n : kNodes) run.start(n, args);
-  for (const auto& n : kNodes) EXPECT_EQ(run[n].wait(3000.0), 0) << n << " log:\n" << run[n].log();
+  for (const auto& n : kNodes) EXPECT_EQ(run[n].wait(3000.0), 0) << n << " log:\n"
+                                                                 << run[n].log();
   const std::string coupler = run["coupler_node"].log();
   EXPECT_THAT(coupler, HasSubstr("transport check passed: 100000 exchanges (25000 steps x 4 subiterations), every value "
                                  "checked, none lost, duplicated or reordered"));

@@ -28,7 +28,8 @@ TEST(IntegrationThreeNodes, ThousandExchangesOfBaselineSizeFieldsEveryValueCheck
   const auto args = sets({kTransportCheck, "fluid.grid_points=[141,109,161]", "coupler.steps=250", "coupler.min_subiterations=4",
                           "coupler.max_subiterations=4"});
   for (const auto& n : kNodes) run.start(n, args);
-  for (const auto& n : kNodes) EXPECT_EQ(run[n].wait(90.0), 0) << n << " log:\n" << run[n].log();
+  for (const auto& n : kNodes) EXPECT_EQ(run[n].wait(90.0), 0) << n << " log:\n"
+                                                               << run[n].log();
   EXPECT_THAT(run["coupler_node"].log(), HasSubstr("transport check passed: 1000 exchanges (250 steps x 4 subiterations)"));
   EXPECT_THAT(run["coupler_node"].log(), HasSubstr("fluid mesh 15369 points"));
   EXPECT_THAT(run["fluid_node"].log(), HasSubstr("transport check passed: 1000 displacements of 15369 points checked over 250 steps"));
@@ -77,9 +78,12 @@ void fault_and_expect_detection(const std::string& victim, int index, double sto
     const int code = run[victim].wait(lease_s + 10.0);
     const double after_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_cont).count();
     const std::string log = run[victim].log();
-    EXPECT_NE(code, -1) << victim << " still runs " << after_s << " s after SIGCONT:\n" << log;
-    EXPECT_NE(code, 0) << victim << " carried on after being stopped:\n" << log;
-    EXPECT_LT(code, 128) << victim << " did not exit by itself (signal " << code - 128 << "):\n" << log;
+    EXPECT_NE(code, -1) << victim << " still runs " << after_s << " s after SIGCONT:\n"
+                        << log;
+    EXPECT_NE(code, 0) << victim << " carried on after being stopped:\n"
+                       << log;
+    EXPECT_LT(code, 128) << victim << " did not exit by itself (signal " << code - 128 << "):\n"
+                         << log;
     const std::string final_line = "[" + victim + "] ERROR ";  // its one final line (docs/exit_codes.md)
     EXPECT_THAT(log, HasSubstr(final_line)) << log;
     std::printf("fault-detection: %s continued after %.1f s stopped; exited %.3f s after SIGCONT with: %s\n",

@@ -61,8 +61,8 @@ TEST(StructureNodeCli, ModalWritesJsonAndModeShapes) {
   ASSERT_EQ(f.size(), 6u) << j;
   for (int k = 1; k < 6; ++k) EXPECT_GT(f[k], f[k - 1]);
   EXPECT_GT(f[0], 0.0);
-  EXPECT_EQ(j.at("nodes"), 357) << j;      // 21 x 17 surface points
-  EXPECT_EQ(j.at("elements"), 320) << j;   // 20 x 16 quads
+  EXPECT_EQ(j.at("nodes"), 357) << j;     // 21 x 17 surface points
+  EXPECT_EQ(j.at("elements"), 320) << j;  // 20 x 16 quads
   EXPECT_TRUE(fs::exists(d / "run" / "structure_modes.vtu"));
   EXPECT_TRUE(fs::exists(d / "run" / "structure_mesh.vtu"));
   EXPECT_NE(log.find("aspect ratio"), std::string::npos) << "element quality report missing from the log";

@@ -94,8 +94,7 @@ TEST(CorotationalElement, FastKinematicsMatchJets) {
     rotated.R[a] = Q * rotated.R[a];
   }
   const CorotationalNodes states[3] = {
-      deformed(X), {X, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(),
-                        Eigen::Matrix3d::Identity()}}, rotated};
+      deformed(X), {X, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()}}, rotated};
   for (const auto& n : states)
     for (const bool spin : {true, false}) {
       Vec24 f, fj;
@@ -164,8 +163,7 @@ TEST(CorotationalElement, ProjectorFiltersRigidMotionAndUndeformedIsStressFree) 
   const ElementFrame f0 = flat_element_frame(X);
   const Mat24 Kl = shell_local_stiffness(f0, kMat, {});
   // Undeformed: d = 0, f = 0 and K = T^T K_l T (the linear element).
-  CorotationalNodes n0{X, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(),
-                           Eigen::Matrix3d::Identity()}};
+  CorotationalNodes n0{X, {Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity(), Eigen::Matrix3d::Identity()}};
   Vec24 f;
   Mat24 K, B;
   corotational_element(f0, Kl, n0, f, &K);

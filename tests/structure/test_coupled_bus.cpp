@@ -359,7 +359,8 @@ TEST(StructureNodeCoupledBus, NewtonFailureAndNanPressureFailTheNodeWithContext)
     p[17] = std::nan("");
     const std::string msg = failure_of([&] { c.subiterate(1, 2, p); });
     EXPECT_NE(msg.find("structure_node failed at step 1 subiteration 2: the pressure jump from the coupler is not finite"),
-              std::string::npos) << msg;
+              std::string::npos)
+        << msg;
     EXPECT_NE(msg.find("at structure node 17 ("), std::string::npos) << msg;
     EXPECT_NE(c.wait(), 0) << c.log();
   }
@@ -407,7 +408,8 @@ TEST(StructureNodeCoupledBus, FirstBendingModeInitialVelocity) {
   c.stop(0);
   EXPECT_EQ(c.wait(), 0) << c.log();
   EXPECT_NE(c.log().find("initial condition: velocity in the lowest mode of the linear model, 19.09"),
-            std::string::npos) << c.log();
+            std::string::npos)
+      << c.log();
   fs::remove_all(dir);
 }
 

@@ -71,7 +71,8 @@ TEST(Newmark, LinearFreeVibrationConservesEnergyAndMatchesModalPeriod) {
   }
   const double period = (last - first) / (crossings - 1);
   std::printf("1000 steps at T/40: energy drift %.3e; period %.6f s vs modal %.6f s (%+.3f%%; (omega dt)^2/12 = "
-              "%.3f%%)\n", max_drift, period, T, 100 * (period / T - 1), 100 * std::pow(2 * M_PI / 40, 2) / 12);
+              "%.3f%%)\n",
+              max_drift, period, T, 100 * (period / T - 1), 100 * std::pow(2 * M_PI / 40, 2) / 12);
   EXPECT_LT(max_drift, 1e-8);
   EXPECT_NEAR(period, T, 0.005 * T);
 }

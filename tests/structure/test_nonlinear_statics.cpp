@@ -87,7 +87,8 @@ TEST(SzeLiuLo, RollUpByEndMomentWithinOnePercentOfLength) {
     const double u = -tip_mean(s, step.state, 0), w = tip_mean(s, step.state, 2);
     const double err = std::hypot(u - u_ex, w - w_ex);
     std::printf("M/Mmax %.2f: -u %.4f (exact %.4f), w %.4f (exact %.4f), tip position error %.4f = %.3f%% of L, %d "
-                "iterations\n", step.load_factor, u, u_ex, w, w_ex, err, 100 * err / L, step.iterations);
+                "iterations\n",
+                step.load_factor, u, u_ex, w, w_ex, err, 100 * err / L, step.iterations);
     EXPECT_LT(err, 0.01 * L);
   }
 }

@@ -55,7 +55,7 @@ TEST(StructuralStepper, SubiterationsRepeatExactlyCommitAdvancesCheckpointRestar
   EXPECT_GT(status.newton_iterations, 0);
   EXPECT_GT(t1(3 * 6 + 2), 0.0) << "positive pressure jump pushes the free corner up";
   const DynamicState saved = st.committed();  // what the node writes to its checkpoint
-  st.commit();  // step 4 with p1
+  st.commit();                                // step 4 with p1
   st.subiterate(dt, p2);
   Eigen::VectorXd ta, ra;
   st.nodal_motion(ta, ra);

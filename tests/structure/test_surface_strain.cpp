@@ -29,7 +29,9 @@ TEST(SurfaceStrain, UniformStretchGivesTheGreenLagrangeStrain) {
   // u = (eps x, 0, 0): E_xx = eps + eps^2 / 2 exactly (F = diag(1 + eps, 1)), nothing else.
   const ShellMesh m = rectangle_mesh(0.4, 0.2, 5, 3);
   const double eps = 1e-3;
-  const auto s = element_strains(m, field(m, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(eps * x.x(), 0, 0); }, kNoRotation), 1e-3);
+  const auto s = element_strains(m, field(
+                                        m, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(eps * x.x(), 0, 0); }, kNoRotation),
+                                 1e-3);
   for (const auto& e : s) {
     EXPECT_NEAR(e.membrane(0), eps + 0.5 * eps * eps, 1e-15);
     EXPECT_NEAR(e.membrane(1), 0.0, 1e-15);
@@ -45,7 +47,8 @@ TEST(SurfaceStrain, RigidMotionIsStrainFree) {
   const Eigen::Matrix3d Q = Eigen::AngleAxisd(std::acos(-1.0) / 6, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d c(0.1, -0.2, 0.05), rv = Eigen::AngleAxisd(Q).angle() * Eigen::AngleAxisd(Q).axis();
   const auto s = element_strains(
-      m, field(m, [&](const Eigen::Vector3d& x) { return (Q * x + c - x).eval(); }, [&](const Eigen::Vector3d&) { return rv; }),
+      m, field(
+             m, [&](const Eigen::Vector3d& x) { return (Q * x + c - x).eval(); }, [&](const Eigen::Vector3d&) { return rv; }),
       1e-3);
   for (const auto& e : s) {
     EXPECT_LT(e.membrane.norm(), 1e-15);
@@ -62,8 +65,9 @@ TEST(SurfaceStrain, CylindricalBendingGivesTheSurfaceStrainOfThePlate) {
   const double kappa = 0.05, t = 8.89e-4;
   const auto s = element_strains(
       m,
-      field(m, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(0, 0, 0.5 * kappa * x.x() * x.x()); },
-            [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(0, -kappa * x.x(), 0); }),
+      field(
+          m, [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(0, 0, 0.5 * kappa * x.x() * x.x()); },
+          [&](const Eigen::Vector3d& x) { return Eigen::Vector3d(0, -kappa * x.x(), 0); }),
       t);
   for (int e = 0; e < m.n_elements(); ++e) {
     const auto& quad = m.quads[static_cast<std::size_t>(e)];

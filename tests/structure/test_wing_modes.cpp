@@ -26,7 +26,7 @@ std::vector<double> wing_frequencies(ShellMesh mesh) {
 TEST(DeltaWingModes, MatchedAndGmshMeshesAgree) {
   aero::geometry::CroppedDeltaPlanform pf;
   const auto f_matched = wing_frequencies(matched_wing_mesh(pf, {31, 31, 0.5, 0.5}));  // 900 elements
-  const auto f_gmsh = wing_frequencies(io::gmsh_wing_mesh(pf, 1260));                 // ~1260 elements
+  const auto f_gmsh = wing_frequencies(io::gmsh_wing_mesh(pf, 1260));                  // ~1260 elements
   for (int k = 0; k < 6; ++k) {
     std::printf("mode %d: matched 31x31 %.3f Hz, Gmsh ~1260 %.3f Hz\n", k + 1, f_matched[k], f_gmsh[k]);
     EXPECT_NEAR(f_gmsh[k], f_matched[k], 0.005 * f_matched[k]) << "mode " << k + 1;

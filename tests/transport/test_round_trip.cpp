@@ -110,8 +110,8 @@ TEST_F(TransportRoundTrip, CommandOfEveryKind) {
   auto& w = session.writer<Command>("t_command", QosKind::bulk);
   auto& r = session.reader<Command>("t_command", QosKind::bulk);
   w.wait_for_readers(1, 10.0);
-  const std::vector<CommandKind> kinds = {CommandKind::init,       CommandKind::subiterate, CommandKind::commit,
-                                          CommandKind::checkpoint, CommandKind::restart,    CommandKind::stop,
+  const std::vector<CommandKind> kinds = {CommandKind::init, CommandKind::subiterate, CommandKind::commit,
+                                          CommandKind::checkpoint, CommandKind::restart, CommandKind::stop,
                                           CommandKind::abort};
   for (std::size_t i = 0; i < kinds.size(); ++i) {
     Command c;
@@ -142,8 +142,8 @@ TEST_F(TransportRoundTrip, StatusOfEveryState) {
   auto& w = session.writer<Status>("t_status", QosKind::bulk);
   auto& r = session.reader<Status>("t_status", QosKind::bulk);
   w.wait_for_readers(1, 10.0);
-  const std::vector<NodeState> states = {NodeState::ready,        NodeState::subiterated, NodeState::committed,
-                                         NodeState::checkpointed, NodeState::stopped,     NodeState::failed};
+  const std::vector<NodeState> states = {NodeState::ready, NodeState::subiterated, NodeState::committed,
+                                         NodeState::checkpointed, NodeState::stopped, NodeState::failed};
   for (std::size_t i = 0; i < states.size(); ++i) {
     Status s;
     s.header = header(3, static_cast<std::int32_t>(i));

@@ -28,11 +28,11 @@ TEST(TransportReader, KeepsOnlyTheCurrentRunStepAndSubiteration) {
     w.write(p);
   };
   const std::string run = s.options().run_id;
-  send(run, 3, 1, "fluid_node");      // stale: earlier subiteration
+  send(run, 3, 1, "fluid_node");            // stale: earlier subiteration
   send("another-run", 3, 2, "fluid_node");  // foreign
-  send(run, 2, 7, "fluid_node");      // stale: earlier step
-  send(run, 3, 2, "structure_node");  // another sender: kept for its consumer
-  send(run, 3, 2, "fluid_node");      // the one
+  send(run, 2, 7, "fluid_node");            // stale: earlier step
+  send(run, 3, 2, "structure_node");        // another sender: kept for its consumer
+  send(run, 3, 2, "fluid_node");            // the one
   s.wait_until([&] { return r.pending() == 4; }, 10.0, "4 samples of this run");
   const auto got = r.take({3, 2, "fluid_node"});
   ASSERT_TRUE(got.has_value());

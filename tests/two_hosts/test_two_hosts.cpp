@@ -68,11 +68,13 @@ ScriptRun run_script(const std::string& script, const fs::path& out, std::vector
   ::setenv("AEROELASTIC_BIN", bin.c_str(), 1);
   args.insert(args.begin(), {"--out", out.string(), "--no-postprocess"});
   const fs::path log = out.string() + ".terminal.log";
-  Process p("/bin/bash", [&] {
-    std::vector<std::string> a = {std::string(AERO_SOURCE_DIR) + "/scripts/" + script};
-    a.insert(a.end(), args.begin(), args.end());
-    return a;
-  }(), log.string());
+  Process p(
+      "/bin/bash", [&] {
+        std::vector<std::string> a = {std::string(AERO_SOURCE_DIR) + "/scripts/" + script};
+        a.insert(a.end(), args.begin(), args.end());
+        return a;
+      }(),
+      log.string());
   ScriptRun r;
   r.pid = p.pid();
   r.code = p.wait(timeout_s);
@@ -132,7 +134,9 @@ TEST(TwoHosts, CoupledStandInsGiveTheSameHistoryOnTwoHostsAsOnOne) {
   EXPECT_NE(b.output.find("veth pair (host A end): "), std::string::npos) << b.output;
   const std::string h1 = slurp(one / "history.csv"), h2 = slurp(two / "history.csv");
   EXPECT_EQ(std::count(h1.begin(), h1.end(), '\n'), 31);
-  EXPECT_EQ(h1, h2) << "one host:\n" << h1 << "two hosts:\n" << h2;
+  EXPECT_EQ(h1, h2) << "one host:\n"
+                    << h1 << "two hosts:\n"
+                    << h2;
   EXPECT_EQ(slurp(one / "iterations.log"), slurp(two / "iterations.log"));
   fs::remove_all(bin);
   if (!::testing::Test::HasFailure()) {
@@ -149,7 +153,8 @@ TEST(TwoHosts, TransportCheckPassesAcrossTwoNamespacesOverUnicastOnTheVethPair) 
                                   "coupler.max_subiterations=3"},
                                  240.0);
   if (machine_lacks_capability(r, out)) GTEST_SKIP() << r.output;
-  ASSERT_EQ(r.code, 0) << r.output << "\n" << slurp(out / "coupler_node.log");
+  ASSERT_EQ(r.code, 0) << r.output << "\n"
+                       << slurp(out / "coupler_node.log");
   EXPECT_NE(r.output.find("host A = namespace aero-a-" + std::to_string(r.pid) + " (10.201.0.1): fluid_node"),
             std::string::npos)
       << r.output;
@@ -195,13 +200,16 @@ TEST(TwoHosts, CoupledRunGivesTheSameHistoryOnTwoHostsAsOnOne) {
   ASSERT_EQ(a.code, 0) << a.output;
   // Both physics nodes ran the coupled mode (they log "bus mode 'coupled'", idl/support/bus_setup.cpp).
   for (const char* n : {"fluid_node.log", "structure_node.log"})
-    EXPECT_NE(slurp(one / n).find("bus mode 'coupled'"), std::string::npos) << n << ":\n" << slurp(one / n);
+    EXPECT_NE(slurp(one / n).find("bus mode 'coupled'"), std::string::npos) << n << ":\n"
+                                                                            << slurp(one / n);
   const ScriptRun b = run_script("run_two_hosts.sh", two, sets, 280.0);
   if (machine_lacks_capability(b, two)) GTEST_SKIP() << b.output;
   ASSERT_EQ(b.code, 0) << b.output;
   const std::string h1 = slurp(one / "history.csv"), h2 = slurp(two / "history.csv");
   EXPECT_FALSE(h1.empty());
-  EXPECT_EQ(h1, h2) << "one host:\n" << h1 << "two hosts:\n" << h2;
+  EXPECT_EQ(h1, h2) << "one host:\n"
+                    << h1 << "two hosts:\n"
+                    << h2;
   EXPECT_EQ(slurp(one / "iterations.log"), slurp(two / "iterations.log"));
   std::printf("one host and two hosts: history.csv of %zu bytes, identical: %s\n", h1.size(), h1 == h2 ? "yes" : "no");
   if (!::testing::Test::HasFailure()) {
@@ -246,7 +254,8 @@ TEST(TwoHosts, SecureProfileGivesTheSameHistoryAsThePlainOne) {
   secure_args.insert(secure_args.end(), kStandInSets.begin(), kStandInSets.end());
   const ScriptRun b = run_script("run_two_hosts.sh", secure, secure_args, 180.0, bin.string());
   if (machine_lacks_capability(b, secure)) GTEST_SKIP() << b.output;
-  ASSERT_EQ(b.code, 0) << b.output << "\n" << slurp(secure / "coupler_node.log");
+  ASSERT_EQ(b.code, 0) << b.output << "\n"
+                       << slurp(secure / "coupler_node.log");
   EXPECT_NE(b.output.find("secure profile: DDS Security"), std::string::npos) << b.output;
   // Each node ran with its host's profile and its own identity.
   for (const char* n : {"fluid_node", "structure_node", "coupler_node"})
@@ -255,7 +264,9 @@ TEST(TwoHosts, SecureProfileGivesTheSameHistoryAsThePlainOne) {
         << n;
   const std::string h1 = slurp(plain / "history.csv"), h2 = slurp(secure / "history.csv");
   EXPECT_EQ(std::count(h1.begin(), h1.end(), '\n'), 31);
-  EXPECT_EQ(h1, h2) << "plain:\n" << h1 << "secure:\n" << h2;
+  EXPECT_EQ(h1, h2) << "plain:\n"
+                    << h1 << "secure:\n"
+                    << h2;
   EXPECT_EQ(slurp(plain / "iterations.log"), slurp(secure / "iterations.log"));
   std::printf("two hosts, plain and secure: history.csv of %zu bytes, identical: %s\n", h1.size(), h1 == h2 ? "yes" : "no");
   fs::remove_all(bin);
@@ -286,7 +297,8 @@ TEST(TwoHosts, SecurePayloadIsNotInClearOnTheVethWhileThePlainOneIs) {
     const std::size_t n = std::stoul(coupler.substr(at + 11));
     const std::string pcap = slurp(out / "veth-host-a.pcap");
     bytes[secure] = pcap.size();
-    ASSERT_GT(pcap.size(), 100000u) << "the capture is (nearly) empty:\n" << slurp(out / "tcpdump.log");
+    ASSERT_GT(pcap.size(), 100000u) << "the capture is (nearly) empty:\n"
+                                    << slurp(out / "tcpdump.log");
     found[secure] = pressures_in_clear(pcap, steps, subs, n, total);
     if (!::testing::Test::HasFailure()) fs::remove_all(out);
   }

@@ -24,10 +24,10 @@
 namespace aero::coupler {
 
 struct IqnIlsOptions {
-  double initial_omega = 0.5;   ///< relaxation when no columns are known [-]
-  int reuse_steps = 2;          ///< past time steps whose columns are reused [-] (0: none)
-  double filter_epsilon = 1e-6; ///< QR2 filter threshold, |R_ii| < eps |v_i| removes v_i [-]
-  int max_columns = 100;        ///< at most this many columns in V (oldest dropped) [-]
+  double initial_omega = 0.5;    ///< relaxation when no columns are known [-]
+  int reuse_steps = 2;           ///< past time steps whose columns are reused [-] (0: none)
+  double filter_epsilon = 1e-6;  ///< QR2 filter threshold, |R_ii| < eps |v_i| removes v_i [-]
+  int max_columns = 100;         ///< at most this many columns in V (oldest dropped) [-]
 };
 
 /// The columns IQN-ILS carries from committed steps to the next ones (the reuse of the last

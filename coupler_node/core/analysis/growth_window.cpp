@@ -71,8 +71,8 @@ std::vector<TurningPoint> turning_points(const std::vector<double>& t, const std
   double scale = 0.0;
   for (double v : y) scale = std::max(scale, std::abs(v));
   const double floor = 1e-14 * scale;
-  int dir = 0;            // +1 rising towards a maximum, -1 falling towards a minimum
-  std::size_t cand = 0;   // the candidate extremum of the current leg
+  int dir = 0;           // +1 rising towards a maximum, -1 falling towards a minimum
+  std::size_t cand = 0;  // the candidate extremum of the current leg
   double leg_start = y[0];
   for (std::size_t k = 1; k < y.size(); ++k) {
     if (dir == 0) {

@@ -39,33 +39,36 @@ struct TurningPoint {
 };
 
 struct HalfCycle {
-  double time_s = 0.0;   ///< tau_i [s]
-  double swing = 0.0;    ///< S_i, peak to peak [units of the signal]
-  double end_s = 0.0;    ///< time of the turning point that ends it [s]
+  double time_s = 0.0;  ///< tau_i [s]
+  double swing = 0.0;   ///< S_i, peak to peak [units of the signal]
+  double end_s = 0.0;   ///< time of the turning point that ends it [s]
 };
 
-enum class EnvelopeTrend { kGrowing, kDecaying, kLevelled, kUndetermined };
+enum class EnvelopeTrend { kGrowing,
+                           kDecaying,
+                           kLevelled,
+                           kUndetermined };
 const char* to_string(EnvelopeTrend t);
 
 struct GrowthWindowOptions {
-  double reversal_fraction = 0.1;   ///< zigzag threshold, fraction of the last leg [-]
-  int late_half_cycles = 4;         ///< half cycles of the late rate and level [-]
-  double half_level = 0.5;          ///< early part: swings up to this fraction of S_L [-]
-  double levelled_ratio = 0.25;     ///< |r_L| / |r_E| below this: levelled [-]
-  double still_linear_ratio = 0.75; ///< r_L / r_E above this: exponential to the end [-]
-  double constant_tolerance = 0.02; ///< |S_L / S_0 - 1| below about this: constant amplitude [-]
+  double reversal_fraction = 0.1;    ///< zigzag threshold, fraction of the last leg [-]
+  int late_half_cycles = 4;          ///< half cycles of the late rate and level [-]
+  double half_level = 0.5;           ///< early part: swings up to this fraction of S_L [-]
+  double levelled_ratio = 0.25;      ///< |r_L| / |r_E| below this: levelled [-]
+  double still_linear_ratio = 0.75;  ///< r_L / r_E above this: exponential to the end [-]
+  double constant_tolerance = 0.02;  ///< |S_L / S_0 - 1| below about this: constant amplitude [-]
 };
 
 struct GrowthWindow {
   double start_s = 0.0, end_s = 0.0;  ///< the linear part [s]
   EnvelopeTrend trend = EnvelopeTrend::kUndetermined;
-  bool slowing = false;               ///< the window was cut short of the end (not levelled yet)
-  int half_cycles = 0;                ///< half cycles in the whole history
-  int window_half_cycles = 0;         ///< half cycles ending inside the window
-  double early_rate_per_s = 0.0;      ///< r_E [1/s]
-  double late_rate_per_s = 0.0;       ///< r_L [1/s]
-  double late_swing = 0.0;            ///< S_L, peak to peak [units of the signal]
-  std::string reason;                 ///< why the window ends where it does, in words
+  bool slowing = false;           ///< the window was cut short of the end (not levelled yet)
+  int half_cycles = 0;            ///< half cycles in the whole history
+  int window_half_cycles = 0;     ///< half cycles ending inside the window
+  double early_rate_per_s = 0.0;  ///< r_E [1/s]
+  double late_rate_per_s = 0.0;   ///< r_L [1/s]
+  double late_swing = 0.0;        ///< S_L, peak to peak [units of the signal]
+  std::string reason;             ///< why the window ends where it does, in words
 };
 
 /// Throws std::invalid_argument when the sizes differ or t does not increase.

@@ -28,14 +28,14 @@ struct LcoOptions {
 };
 
 struct LcoEstimate {
-  bool settled = false;                 ///< drift / A <= settled_tolerance
-  int cycles_used = 0;                  ///< n
-  double amplitude = 0.0;               ///< A [units of the signal, e.g. m]
-  double amplitude_uncertainty = 0.0;   ///< u_A [same]
-  double frequency_Hz = 0.0;            ///< f [Hz]
+  bool settled = false;                   ///< drift / A <= settled_tolerance
+  int cycles_used = 0;                    ///< n
+  double amplitude = 0.0;                 ///< A [units of the signal, e.g. m]
+  double amplitude_uncertainty = 0.0;     ///< u_A [same]
+  double frequency_Hz = 0.0;              ///< f [Hz]
   double frequency_uncertainty_Hz = 0.0;  ///< u_f [Hz]
-  double mean = 0.0;                    ///< mean level of the signal over the cycles used
-  double relative_drift = 0.0;          ///< drift / A [-]
+  double mean = 0.0;                      ///< mean level of the signal over the cycles used
+  double relative_drift = 0.0;            ///< drift / A [-]
 };
 
 /// Throws std::invalid_argument when the sizes differ, t is not increasing, a value is not

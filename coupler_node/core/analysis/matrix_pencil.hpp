@@ -30,7 +30,7 @@ struct ExponentialMode {
 };
 
 struct MatrixPencilOptions {
-  int model_order = 0;              ///< M (complex exponentials); 0: from the threshold
+  int model_order = 0;                     ///< M (complex exponentials); 0: from the threshold
   double singular_value_threshold = 1e-3;  ///< relative cut for the automatic order [-]
   double pencil_fraction = 1.0 / 3.0;      ///< L = round(fraction N), within [N/3, N/2] best
 };

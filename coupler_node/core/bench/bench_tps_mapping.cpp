@@ -48,7 +48,7 @@ const Case& get_case(int target_kind) {
   if (!ready[target_kind]) {
     c.source = target_kind == 2 ? wing_points(141, 109, 0.5) : wing_points(60, 60, 0.5);
     c.target = target_kind == 0 ? wing_points(141, 109, 0.5) : target_kind == 1 ? wing_points(60, 60, 0.3)
-                                                                                 : wing_points(60, 60, 0.5);
+                                                                                : wing_points(60, 60, 0.5);
     c.frame = fit_planar_frame(c.source, "structure");
     c.source_plane = c.frame.to_plane(c.source);
     c.target_plane = c.frame.to_plane(c.target);

@@ -22,11 +22,11 @@
 namespace aero::coupler {
 
 struct ConvergenceCriterion {
-  double relative_tolerance = 1e-4;    ///< on |r|_2 / |x~|_2 [-]
-  double absolute_tolerance_m = 0.0;   ///< on |r|_rms [m]
-  int min_subiterations = 1;           ///< never converged before this subiteration [-]
-  int max_subiterations = 10;          ///< at most this many subiterations [-]
-  double fluid_tolerance = 0.0;        ///< on the fluid's reported residual [-]; 0 = not tested
+  double relative_tolerance = 1e-4;   ///< on |r|_2 / |x~|_2 [-]
+  double absolute_tolerance_m = 0.0;  ///< on |r|_rms [m]
+  int min_subiterations = 1;          ///< never converged before this subiteration [-]
+  int max_subiterations = 10;         ///< at most this many subiterations [-]
+  double fluid_tolerance = 0.0;       ///< on the fluid's reported residual [-]; 0 = not tested
 
   /// Throws std::invalid_argument naming the field and value when a tolerance is negative or not
   /// finite, both tolerances are 0, min < 1, or max < min.

@@ -17,14 +17,14 @@ namespace aero::coupler {
 
 /// Outcome of the coincidence test, to be reported by the coupler at start.
 struct CoincidenceReport {
-  bool coincident = false;          ///< the meshes match one to one within the tolerance
-  double tolerance_m = 0.0;         ///< the tolerance used [m]
+  bool coincident = false;            ///< the meshes match one to one within the tolerance
+  double tolerance_m = 0.0;           ///< the tolerance used [m]
   std::vector<int> source_of_target;  ///< pi(i) for target point i; -1 where none is in reach
-  double max_distance_m = 0.0;      ///< max |x_target,i - x_source,pi(i)| over matched pairs [m]
-  int source_points = 0;            ///< number of source points
-  int unmatched_targets = 0;        ///< target points with no source point within tolerance
-  int shared_sources = 0;           ///< source points nearest to more than one target point
-  bool in_order = false;            ///< pi is the identity permutation (same numbering)
+  double max_distance_m = 0.0;        ///< max |x_target,i - x_source,pi(i)| over matched pairs [m]
+  int source_points = 0;              ///< number of source points
+  int unmatched_targets = 0;          ///< target points with no source point within tolerance
+  int shared_sources = 0;             ///< source points nearest to more than one target point
+  bool in_order = false;              ///< pi is the identity permutation (same numbering)
   /// One line for the log, e.g. "coincident: 3721 points, max distance 0 m, same numbering".
   [[nodiscard]] std::string summary() const;
 };

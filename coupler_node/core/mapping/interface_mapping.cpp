@@ -64,7 +64,7 @@ std::string InterfaceMapping::description() const {
   } else {
     s << "thin-plate-spline mapping " << ns_ << " -> " << nt_ << " points ("
       << (application_ == TpsApplication::kPrecomputedMatrix ? "precomputed matrix"
-                                                              : "applied on the fly")
+                                                             : "applied on the fly")
       << "), fitted plane: out-of-plane RMS " << frame_.out_of_plane_rms_m << " m, radius "
       << frame_.scale_m << " m; meshes " << coincidence_.summary();
   }

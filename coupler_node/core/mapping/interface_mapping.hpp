@@ -29,10 +29,10 @@
 namespace aero::coupler {
 
 enum class MappingMethod {
-  kAutomatic,         ///< identity when coincident; else the dense TPS when small (MappingOptions), else the partition of unity
-  kIdentity,          ///< require coincident meshes; throw with the coincidence report otherwise
-  kThinPlateSpline,   ///< always the dense thin-plate spline (also for matching meshes)
-  kPartitionOfUnity   ///< always the partition-of-unity thin-plate spline (also for matching meshes)
+  kAutomatic,        ///< identity when coincident; else the dense TPS when small (MappingOptions), else the partition of unity
+  kIdentity,         ///< require coincident meshes; throw with the coincidence report otherwise
+  kThinPlateSpline,  ///< always the dense thin-plate spline (also for matching meshes)
+  kPartitionOfUnity  ///< always the partition-of-unity thin-plate spline (also for matching meshes)
 };
 
 /// How the thin-plate spline is applied at every map call.
@@ -43,9 +43,9 @@ enum class TpsApplication {
 
 struct MappingOptions {
   MappingMethod method = MappingMethod::kAutomatic;
-  double coincidence_tolerance_m = 1.0e-8;  ///< points closer than this coincide [m]
+  double coincidence_tolerance_m = 1.0e-8;                          ///< points closer than this coincide [m]
   TpsApplication application = TpsApplication::kPrecomputedMatrix;  ///< dense TPS only
-  PartitionOfUnityOptions partition_of_unity;                          ///< partition of unity only
+  PartitionOfUnityOptions partition_of_unity;                       ///< partition of unity only
   /// kAutomatic takes the dense TPS for non-coincident meshes when the source mesh has at most
   /// this many points and the dense matrix H (source x target doubles) at most
   /// dense_max_matrix_entries entries (4e6: 32 MB; the factorization holds source^2 doubles

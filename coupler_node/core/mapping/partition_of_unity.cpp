@@ -57,11 +57,11 @@ double mean_nearest_neighbour_distance(const PointMatrix& p) {
 }
 
 struct Patch {
-  int centre = 0;             ///< index of the source point at its centre
-  double radius = 0.0;        ///< delta_p [-]
-  std::vector<int> sources;   ///< source points inside, ascending
-  std::vector<int> targets;   ///< target points inside
-  std::vector<double> psi;    ///< psi(|y_t - c_p| / delta_p) of those targets
+  int centre = 0;            ///< index of the source point at its centre
+  double radius = 0.0;       ///< delta_p [-]
+  std::vector<int> sources;  ///< source points inside, ascending
+  std::vector<int> targets;  ///< target points inside
+  std::vector<double> psi;   ///< psi(|y_t - c_p| / delta_p) of those targets
 };
 
 /// Indices (ascending) of the k points of p nearest to q, and the radius that just holds them.

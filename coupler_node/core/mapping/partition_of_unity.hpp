@@ -63,11 +63,11 @@ struct PartitionOfUnityStats {
   Eigen::Index patches = 0;
   double mean_points_per_patch = 0.0;  ///< source points a patch, mean [-]
   Eigen::Index max_points_per_patch = 0;
-  Eigen::Index enlarged_patches = 0;   ///< patches enlarged to min_points_per_patch points
-  double patch_radius = 0.0;           ///< delta, in the in-plane coordinates [-]
+  Eigen::Index enlarged_patches = 0;  ///< patches enlarged to min_points_per_patch points
+  double patch_radius = 0.0;          ///< delta, in the in-plane coordinates [-]
   double mean_patches_per_target = 0.0;
-  Eigen::Index nonzeros = 0;           ///< entries of H
-  std::size_t bytes = 0;               ///< storage of H [B]
+  Eigen::Index nonzeros = 0;  ///< entries of H
+  std::size_t bytes = 0;      ///< storage of H [B]
 };
 
 /// The sparse interpolation matrix H (m x n) from n source points to m target points, formed

@@ -20,11 +20,11 @@
 namespace aero::coupler {
 
 struct PlanarFrame {
-  Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();         ///< centroid c [m], global frame
+  Eigen::Vector3d origin_m = Eigen::Vector3d::Zero();                      ///< centroid c [m], global frame
   Eigen::Matrix<double, 3, 2> axes = Eigen::Matrix<double, 3, 2>::Zero();  ///< e1, e2 (unit)
-  double scale_m = 1.0;              ///< s: largest in-plane distance from c [m]
-  double out_of_plane_rms_m = 0.0;   ///< RMS distance of the points from the fitted plane [m]
-  double in_plane_aspect = 0.0;      ///< sigma_2 / sigma_1 of the centred points [-] (0: collinear)
+  double scale_m = 1.0;                                                    ///< s: largest in-plane distance from c [m]
+  double out_of_plane_rms_m = 0.0;                                         ///< RMS distance of the points from the fitted plane [m]
+  double in_plane_aspect = 0.0;                                            ///< sigma_2 / sigma_1 of the centred points [-] (0: collinear)
 
   /// Scaled in-plane coordinates (xi, eta) [-] of points given in the global frame [m].
   [[nodiscard]] Eigen::MatrixX2d to_plane(const PointMatrix& points) const;

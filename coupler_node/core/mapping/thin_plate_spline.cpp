@@ -103,7 +103,7 @@ TpsCoefficients ThinPlateSpline::fit(const Eigen::MatrixXd& values) const {
   }
   TpsCoefficients c;
   c.alpha = values;
-  apply_a(c.alpha);                                               // alpha = A f
+  apply_a(c.alpha);                                                 // alpha = A f
   c.beta = r_inverse_ * (q1_.transpose() * values) - k_ * c.alpha;  // beta = R^-1 Q1^T f - K alpha
   return c;
 }
@@ -150,7 +150,7 @@ Eigen::MatrixXd ThinPlateSpline::interpolation_matrix_transpose(
                  k_(2, j) * yt;
     }
   }
-  apply_a(ht);                                          // H^T = A D^T + Q1 R^-T P_t^T
+  apply_a(ht);  // H^T = A D^T + Q1 R^-T P_t^T
   ht.noalias() += q1_ * (r_inverse_.transpose() * pt);
   return ht;
 }

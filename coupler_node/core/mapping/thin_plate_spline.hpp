@@ -81,11 +81,11 @@ class ThinPlateSpline {
       const Eigen::MatrixX2d& points) const;  ///< P_t^T (3 x m)
 
   Eigen::MatrixX2d centres_;
-  Eigen::HouseholderQR<Eigen::MatrixX3d> qr_;  ///< P = Q R
-  Eigen::Matrix3d r_inverse_;                  ///< R^-1 (upper triangular)
-  Eigen::MatrixX3d q1_;                        ///< Q1 (n x 3), explicit
-  Eigen::Matrix<double, 3, Eigen::Dynamic> k_; ///< K = R^-1 Q1^T Phi (3 x n)
-  Eigen::LLT<Eigen::MatrixXd> llt_;            ///< C = L L^T
+  Eigen::HouseholderQR<Eigen::MatrixX3d> qr_;   ///< P = Q R
+  Eigen::Matrix3d r_inverse_;                   ///< R^-1 (upper triangular)
+  Eigen::MatrixX3d q1_;                         ///< Q1 (n x 3), explicit
+  Eigen::Matrix<double, 3, Eigen::Dynamic> k_;  ///< K = R^-1 Q1^T Phi (3 x n)
+  Eigen::LLT<Eigen::MatrixXd> llt_;             ///< C = L L^T
 };
 
 }  // namespace aero::coupler
