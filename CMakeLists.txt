@@ -31,6 +31,13 @@ target_compile_options(aero_warnings INTERFACE -Wall -Wextra -Wpedantic
   "$<$<AND:$<CXX_COMPILER_ID:GNU>,$<VERSION_LESS:$<CXX_COMPILER_VERSION>,12.3>>:-Wno-maybe-uninitialized;-Wno-uninitialized>")
 link_libraries(aero_warnings)
 
+# One include root: every target includes the project's headers by their path from the repository
+# root ("fluid_node/core/euler_solver.hpp", "common/config/case_config.hpp"); no target adds its
+# own folders. scripts/include_root.py --check (test IncludesAreFromTheRepositoryRoot) names an
+# include written otherwise, --apply rewrites it. What a core may use is what it links: fluid_core,
+# structure_core and coupler_core link no DDS, configuration or file library (their CMakeLists.txt).
+include_directories(${PROJECT_SOURCE_DIR})
+
 # Without the tests (and without GoogleTest): cmake -DAEROELASTIC_BUILD_TESTS=OFF; the nodes, the
 # tools and the benchmarks are built as usual.
 option(AEROELASTIC_BUILD_TESTS "Build the tests (tests/, needs GoogleTest)" ON)

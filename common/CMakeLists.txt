@@ -1,17 +1,14 @@
 # aero_geometry: planform and the shared wing-surface point distribution (no I/O).
 add_library(aero_geometry geometry/wing_planform.cpp)
-target_include_directories(aero_geometry PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # aero_error: the one error type with its exit codes, debug assertions, the stop signals.
 add_library(aero_error error/stop_signal.cpp)
-target_include_directories(aero_error PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 
 # aero_io: files written safely (atomic write with fsync), the checksummed record-file format of
 # every checkpoint and steady-start file, the restart truncation of per-step text files, the JSON
 # files (nlohmann/json).
 find_package(nlohmann_json 3 REQUIRED)
 add_library(aero_io io/atomic_file.cpp io/crc32.cpp io/json_file.cpp io/line_file.cpp io/record_file.cpp io/step_lines.cpp)
-target_include_directories(aero_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aero_io PUBLIC aero_error nlohmann_json::nlohmann_json)
 
 # aero_common: configuration (TOML case files), errors, logging, the nodes' timing records, the
@@ -32,7 +29,6 @@ add_library(aero_common
   cli/command_line.cpp
   cli/node_main.cpp
   vtk/pvd_collection.cpp)
-target_include_directories(aero_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # CLI11 is public: the tools' mains (postprocess, run_summary) declare their options with it
 # (cli/command_line.hpp).
 target_link_libraries(aero_common PUBLIC aero_geometry aero_io tomlplusplus::tomlplusplus CLI11::CLI11)

@@ -14,7 +14,6 @@ add_library(coupler_loop
   loop/progress_meter.cpp
   postprocess/history_csv.cpp
   postprocess/response_report.cpp)
-target_include_directories(coupler_loop PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coupler_loop PUBLIC coupler_core aero_common)
 
 # scripts/postprocess.sh RUN_DIR runs this on RUN_DIR/history.csv.
@@ -26,5 +25,4 @@ add_executable(run_summary loop/run_summary_main.cpp)
 target_link_libraries(run_summary PRIVATE coupler_loop)
 
 add_executable(coupler_node main.cpp bus.cpp coupled_bus.cpp)
-target_include_directories(coupler_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(coupler_node PRIVATE aero_common coupler_loop aero_transport)

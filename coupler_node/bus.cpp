@@ -16,20 +16,20 @@
 // then COMMIT each step and STOP at the end, with synthetic values checked exactly on both sides.
 // It computes no physics and says so: summary.json (status, mode "transport-check", verdict
 // kNoPhysics) and the last log line; it has no history.csv (nothing to post-process).
-#include "bus.hpp"
+#include "coupler_node/bus.hpp"
 
-#include "coupled_bus.hpp"
+#include "coupler_node/coupled_bus.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
-#include "io/json_file.hpp"
-#include "log/log.hpp"
-#include "support/bus_setup.hpp"
-#include "support/transport_check.hpp"
-#include "transport/coupling.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/io/json_file.hpp"
+#include "common/log/log.hpp"
+#include "idl/support/bus_setup.hpp"
+#include "idl/support/transport_check.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::coupler {
 

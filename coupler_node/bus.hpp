@@ -1,5 +1,5 @@
 #pragma once
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 namespace aero::coupler {
 /// Runs the coupling loop over the DDS bus. Returns the exit code.

@@ -18,7 +18,7 @@
 //   timing: every exchange's round trip is timed here and joined with the nodes' timing records
 //   (their Status messages) into one row a step of timing.csv and summary.json's "timing"
 //   (loop/step_timing.hpp, docs/performance.md).
-#include "coupled_bus.hpp"
+#include "coupler_node/coupled_bus.hpp"
 
 #include <chrono>
 #include <sstream>
@@ -30,12 +30,12 @@
 #include "coupler_node/loop/run_outputs.hpp"
 #include "coupler_node/loop/step_timing.hpp"
 #include "coupler_node/loop/timing_outputs.hpp"
-#include "error/stop_signal.hpp"
-#include "io/atomic_file.hpp"
-#include "io/json_file.hpp"
-#include "log/log.hpp"
-#include "support/bus_setup.hpp"
-#include "transport/coupling.hpp"
+#include "common/error/stop_signal.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/io/json_file.hpp"
+#include "common/log/log.hpp"
+#include "idl/support/bus_setup.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::coupler {
 

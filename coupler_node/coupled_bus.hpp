@@ -2,7 +2,7 @@
 #include <exception>
 #include <string>
 
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 namespace aero::coupler {
 /// The "coupled" bus mode: the coupling loop (loop/coupling_loop.hpp) with the fluid and

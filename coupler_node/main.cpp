@@ -1,5 +1,5 @@
 // coupler_node: wires the command line and case file to the coupling loop on the DDS bus.
-#include "bus.hpp"
+#include "coupler_node/bus.hpp"
 
 int main(int argc, char** argv) {
   using namespace aero;

@@ -9,8 +9,6 @@
 add_subdirectory(core)
 add_subdirectory(io)
 add_library(fluid_case case_setup.cpp)
-target_include_directories(fluid_case PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fluid_case PUBLIC aero_common fluid_core fluid_io)
 add_executable(fluid_node main.cpp standalone.cpp bus.cpp coupled_bus.cpp)
-target_include_directories(fluid_node PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(fluid_node PRIVATE aero_common fluid_core fluid_io fluid_case aero_transport)

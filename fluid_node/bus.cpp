@@ -4,15 +4,15 @@
 // solver. It runs the real protocol at full size (handshake, its
 // interface mesh, every command, a Displacement in and a SurfacePressure out per subiteration)
 // with synthetic values that the coupler checks exactly, and checks the coupler's in turn.
-#include "bus.hpp"
+#include "fluid_node/bus.hpp"
 
-#include "coupled_bus.hpp"
+#include "fluid_node/coupled_bus.hpp"
 
-#include "log/log.hpp"
-#include "support/bus_setup.hpp"
-#include "support/transport_check.hpp"
-#include "support/transport_check_node.hpp"
-#include "transport/coupling.hpp"
+#include "common/log/log.hpp"
+#include "idl/support/bus_setup.hpp"
+#include "idl/support/transport_check.hpp"
+#include "idl/support/transport_check_node.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::fluid {
 

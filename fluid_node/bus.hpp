@@ -1,5 +1,5 @@
 #pragma once
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 namespace aero::fluid {
 /// Runs the fluid node on the DDS bus under the coupler's commands. Returns the exit code.

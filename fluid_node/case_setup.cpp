@@ -1,4 +1,4 @@
-#include "case_setup.hpp"
+#include "fluid_node/case_setup.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -7,15 +7,15 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
-#include "config/config_error.hpp"
-#include "flow_diagnostics.hpp"
-#include "grid_check.hpp"
-#include "grid_generation.hpp"
-#include "log/log.hpp"
-#include "plot3d.hpp"
-#include "vtk/pvd_collection.hpp"
-#include "vtk_writer.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/config/config_error.hpp"
+#include "fluid_node/core/flow_diagnostics.hpp"
+#include "fluid_node/core/grid_check.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "common/log/log.hpp"
+#include "fluid_node/io/plot3d.hpp"
+#include "common/vtk/pvd_collection.hpp"
+#include "fluid_node/io/vtk_writer.hpp"
 
 namespace aero::fluid {
 

@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "config/case_config.hpp"
-#include "euler_solver.hpp"
-#include "forces.hpp"
-#include "grid_motion.hpp"
+#include "common/config/case_config.hpp"
+#include "fluid_node/core/euler_solver.hpp"
+#include "fluid_node/core/forces.hpp"
+#include "fluid_node/core/grid_motion.hpp"
 
 namespace aero::fluid {
 

@@ -23,7 +23,7 @@
 // fluid_node, the step, the subiteration and, for a non-finite state, the node (i, j, k) and its
 // position (x, y, z) [m]. The command loop and its rules (order, dt) are
 // idl/support/node_command_loop.hpp; CoupledFluid answers the commands it has checked.
-#include "coupled_bus.hpp"
+#include "fluid_node/coupled_bus.hpp"
 
 #include <omp.h>
 
@@ -35,19 +35,19 @@
 #include <optional>
 #include <sstream>
 
-#include "case_setup.hpp"
-#include "checkpoint.hpp"
-#include "io/line_file.hpp"
-#include "io/step_lines.hpp"
-#include "deforming_flow.hpp"
-#include "grid_motion.hpp"
-#include "error/failure.hpp"
-#include "log/log.hpp"
-#include "support/bus_setup.hpp"
-#include "support/node_command_loop.hpp"
-#include "support/transport_check.hpp"
-#include "timing/timing_record.hpp"
-#include "transport/coupling.hpp"
+#include "fluid_node/case_setup.hpp"
+#include "fluid_node/io/checkpoint.hpp"
+#include "common/io/line_file.hpp"
+#include "common/io/step_lines.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
+#include "fluid_node/core/grid_motion.hpp"
+#include "common/error/failure.hpp"
+#include "common/log/log.hpp"
+#include "idl/support/bus_setup.hpp"
+#include "idl/support/node_command_loop.hpp"
+#include "idl/support/transport_check.hpp"
+#include "common/timing/timing_record.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::fluid {
 

@@ -1,7 +1,7 @@
 #pragma once
 // fluid_node in the "coupled" bus mode ([coupler] mode = "coupled"): the Euler solver on its
 // deforming grid under the coupler's commands (docs/protocol.md, docs/fluid.md "Coupled mode").
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 namespace aero::fluid {
 

@@ -1,6 +1,6 @@
 // fluid_node: wires the command line and case file to a standalone mode or to the DDS bus.
-#include "bus.hpp"
-#include "standalone.hpp"
+#include "fluid_node/bus.hpp"
+#include "fluid_node/standalone.hpp"
 
 int main(int argc, char** argv) {
   using namespace aero;

@@ -1,6 +1,6 @@
-#include "standalone.hpp"
+#include "fluid_node/standalone.hpp"
 
-#include "case_setup.hpp"
+#include "fluid_node/case_setup.hpp"
 
 #include <omp.h>
 
@@ -12,18 +12,18 @@
 #include <optional>
 #include <sstream>
 
-#include "checkpoint.hpp"
-#include "config/config_error.hpp"
-#include "deforming_flow.hpp"
-#include "forced_motion.hpp"
+#include "fluid_node/io/checkpoint.hpp"
+#include "common/config/config_error.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
+#include "fluid_node/core/forced_motion.hpp"
 #include <fstream>
-#include "forces.hpp"
-#include "grid_generation.hpp"
-#include "io/atomic_file.hpp"
-#include "io/json_file.hpp"
-#include "log/log.hpp"
-#include "plot3d.hpp"
-#include "vtk_writer.hpp"
+#include "fluid_node/core/forces.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/io/json_file.hpp"
+#include "common/log/log.hpp"
+#include "fluid_node/io/plot3d.hpp"
+#include "fluid_node/io/vtk_writer.hpp"
 
 namespace aero::fluid {
 

@@ -12,8 +12,8 @@
 //       fluid_checkpoint.bin (the last committed state) in the run folder.
 #include <vector>
 
-#include "cli/node_main.hpp"
-#include "case_setup.hpp"
+#include "common/cli/node_main.hpp"
+#include "fluid_node/case_setup.hpp"
 
 namespace aero::fluid {
 /// The node-specific flags of the standalone modes (no DDS).

@@ -21,7 +21,6 @@ add_library(aero_dds
   transport/session.cpp
   transport/watchdog.cpp
   transport/coupling.cpp)
-target_include_directories(aero_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aero_dds PUBLIC aero_bus_types aero_error CycloneDDS::ddsc)
 # The default DDS profile is found from any working directory (overridable: --dds-profile, or
 # the environment variable AEROELASTIC_DDS_PROFILE).
@@ -29,5 +28,4 @@ target_compile_definitions(aero_dds PRIVATE AEROELASTIC_SOURCE_DIR="${AEROELASTI
 
 add_library(aero_transport support/bus_setup.cpp support/command_rules.cpp support/transport_check.cpp
   support/transport_check_node.cpp)
-target_include_directories(aero_transport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(aero_transport PUBLIC aero_dds aero_common)

@@ -44,7 +44,7 @@ packages=(
   libgmsh-dev              # unstructured quad meshes of the wing
   gnuplot-nox              # post-processing plots
   jq                       # the scripts read summary.json with a JSON parser (flutter_sweep.sh, bench_coupled.sh)
-  python3                  # scripts/lco_table.py, scripts/bench_fluid.sh
+  python3                  # scripts/lco_table.py, scripts/bench_fluid.sh, scripts/include_root.py
   clang libclang-rt-dev    # libFuzzer targets (tests/fuzz, scripts/fuzz.sh; -fsanitize=fuzzer)
   iproute2 procps          # two-host test (network namespaces), process control
   tcpdump                  # two-host test: the secure run's veth traffic carries no payload in clear

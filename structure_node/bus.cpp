@@ -8,15 +8,15 @@
 // interface mesh of the shared wing-surface points, every command, StructuralLoads in and a
 // Displacement out per subiteration) with synthetic values that the coupler checks exactly, and
 // checks the coupler's in turn.
-#include "bus.hpp"
+#include "structure_node/bus.hpp"
 
-#include "coupled_bus.hpp"
+#include "structure_node/coupled_bus.hpp"
 
-#include "log/log.hpp"
-#include "support/bus_setup.hpp"
-#include "support/transport_check.hpp"
-#include "support/transport_check_node.hpp"
-#include "transport/coupling.hpp"
+#include "common/log/log.hpp"
+#include "idl/support/bus_setup.hpp"
+#include "idl/support/transport_check.hpp"
+#include "idl/support/transport_check_node.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::structure {
 

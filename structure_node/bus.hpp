@@ -1,5 +1,5 @@
 #pragma once
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 namespace aero::structure {
 /// Runs the structure node on the DDS bus under the coupler's commands. Returns the exit code.

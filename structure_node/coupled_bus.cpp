@@ -20,7 +20,7 @@
 // node, step, subiteration and what to do, then the exception leaves (non-zero exit).
 // The StructuralStepper (core/structural_stepper.hpp) does the physics; the command loop and its
 // rules are idl/support/node_command_loop.hpp; this file wires the one to the other.
-#include "coupled_bus.hpp"
+#include "structure_node/coupled_bus.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -28,20 +28,20 @@
 #include <memory>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "error/failure.hpp"
-#include "initial_condition.hpp"
-#include "log/log.hpp"
-#include "model_setup.hpp"
-#include "node_checkpoint.hpp"
-#include "structural_stepper.hpp"
-#include "support/bus_setup.hpp"
-#include "support/node_command_loop.hpp"
-#include "surface_strain.hpp"
-#include "timing/timing_record.hpp"
-#include "transport/coupling.hpp"
-#include "vtk/pvd_collection.hpp"
-#include "vtu_writer.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/error/failure.hpp"
+#include "structure_node/initial_condition.hpp"
+#include "common/log/log.hpp"
+#include "structure_node/model_setup.hpp"
+#include "structure_node/node_checkpoint.hpp"
+#include "structure_node/core/structural_stepper.hpp"
+#include "idl/support/bus_setup.hpp"
+#include "idl/support/node_command_loop.hpp"
+#include "structure_node/core/surface_strain.hpp"
+#include "common/timing/timing_record.hpp"
+#include "idl/transport/coupling.hpp"
+#include "common/vtk/pvd_collection.hpp"
+#include "structure_node/io/vtu_writer.hpp"
 
 namespace aero::structure {
 

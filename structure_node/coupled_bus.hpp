@@ -1,5 +1,5 @@
 #pragma once
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 namespace aero::structure {
 /// structure_node in the "coupled" bus mode ([coupler] mode = "coupled"): the Newmark structure

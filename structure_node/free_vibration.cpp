@@ -1,16 +1,16 @@
-#include "free_vibration.hpp"
+#include "structure_node/free_vibration.hpp"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "io/json_file.hpp"
-#include "initial_condition.hpp"
-#include "log/log.hpp"
-#include "model_setup.hpp"
-#include "newmark.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/io/json_file.hpp"
+#include "structure_node/initial_condition.hpp"
+#include "common/log/log.hpp"
+#include "structure_node/model_setup.hpp"
+#include "structure_node/core/newmark.hpp"
 
 namespace aero::structure {
 

@@ -9,7 +9,7 @@
 // logs the period of the tip's u_z (mean spacing of its upward zero crossings) against the modal
 // period. With --json FILE: {"steps", "dt_s", "mode_frequency_hz", "period_s", "modal_period_s",
 // "max_energy_drift"} (period_s 0 when fewer than two crossings).
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 namespace aero::structure {
 int run_free_vibration(const cli::NodeArgs& args, const config::CaseConfig& cfg);

@@ -1,9 +1,9 @@
-#include "initial_condition.hpp"
+#include "structure_node/initial_condition.hpp"
 
 #include <cmath>
 
-#include "log/log.hpp"
-#include "modal_analysis.hpp"
+#include "common/log/log.hpp"
+#include "structure_node/core/modal_analysis.hpp"
 
 namespace aero::structure {
 

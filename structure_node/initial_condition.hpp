@@ -10,8 +10,8 @@
 
 #include <Eigen/Core>
 
-#include "config/structure_section.hpp"
-#include "linear_shell_model.hpp"
+#include "common/config/structure_section.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
 
 namespace aero::structure {
 

@@ -1,17 +1,17 @@
-#include "model_setup.hpp"
+#include "structure_node/model_setup.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
-#include "error/failure.hpp"
-#include "gmsh_wing_mesher.hpp"
-#include "log/log.hpp"
-#include "mesh_quality.hpp"
-#include "msh_reader.hpp"
-#include "newmark.hpp"
-#include "vtu_writer.hpp"
+#include "common/error/failure.hpp"
+#include "structure_node/io/gmsh_wing_mesher.hpp"
+#include "common/log/log.hpp"
+#include "structure_node/core/mesh_quality.hpp"
+#include "structure_node/io/msh_reader.hpp"
+#include "structure_node/core/newmark.hpp"
+#include "structure_node/io/vtu_writer.hpp"
 
 namespace aero::structure {
 

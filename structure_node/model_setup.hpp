@@ -9,10 +9,10 @@
 //   write_mode_shapes  the lowest vibration modes to RUN_DIR/structure_modes.vtu (ParaView)
 #include <string>
 
-#include "cli/node_main.hpp"
-#include "linear_shell_model.hpp"
-#include "modal_analysis.hpp"
-#include "newton_statics.hpp"
+#include "common/cli/node_main.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
+#include "structure_node/core/modal_analysis.hpp"
+#include "structure_node/core/newton_statics.hpp"
 
 namespace aero::structure {
 

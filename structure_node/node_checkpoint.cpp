@@ -1,10 +1,10 @@
-#include "node_checkpoint.hpp"
+#include "structure_node/node_checkpoint.hpp"
 
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 
-#include "io/record_file.hpp"
+#include "common/io/record_file.hpp"
 
 namespace aero::structure {
 

@@ -10,7 +10,7 @@
 // Reading checks the file in full, then hash, model, step and sizes, before the state is restored.
 #include <string>
 
-#include "structural_stepper.hpp"
+#include "structure_node/core/structural_stepper.hpp"
 
 namespace aero::structure {
 

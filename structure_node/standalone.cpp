@@ -1,20 +1,20 @@
-#include "standalone.hpp"
+#include "structure_node/standalone.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
 
-#include "io/atomic_file.hpp"
-#include "io/json_file.hpp"
-#include "free_vibration.hpp"
-#include "linear_shell_model.hpp"
-#include "linear_statics.hpp"
-#include "log/log.hpp"
-#include "modal_analysis.hpp"
-#include "model_setup.hpp"
-#include "newton_statics.hpp"
-#include "vtu_writer.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/io/json_file.hpp"
+#include "structure_node/free_vibration.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
+#include "structure_node/core/linear_statics.hpp"
+#include "common/log/log.hpp"
+#include "structure_node/core/modal_analysis.hpp"
+#include "structure_node/model_setup.hpp"
+#include "structure_node/core/newton_statics.hpp"
+#include "structure_node/io/vtu_writer.hpp"
 
 namespace aero::structure {
 

@@ -16,7 +16,7 @@
 // mesh = "gmsh", the mesh as RUN_DIR/structure_mesh.msh).
 #include <vector>
 
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 namespace aero::structure {
 /// The node-specific flags of the standalone modes (no DDS).

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "config/config_reader.hpp"
+#include "common/config/config_reader.hpp"
 
 namespace CLI {
 class App;

@@ -1,4 +1,4 @@
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -7,10 +7,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "config/case_section.hpp"
-#include "error/failure.hpp"
-#include "error/stop_signal.hpp"
-#include "log/log.hpp"
+#include "common/config/case_section.hpp"
+#include "common/error/failure.hpp"
+#include "common/error/stop_signal.hpp"
+#include "common/log/log.hpp"
 
 namespace aero::cli {
 

@@ -17,9 +17,9 @@
 #include <string>
 #include <vector>
 
-#include "cli/command_line.hpp"
-#include "config/case_config.hpp"
-#include "config/config_reader.hpp"
+#include "common/cli/command_line.hpp"
+#include "common/config/case_config.hpp"
+#include "common/config/config_reader.hpp"
 
 namespace aero::cli {
 

@@ -1,4 +1,4 @@
-#include "config/case_config.hpp"
+#include "common/config/case_config.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
+#include "common/io/atomic_file.hpp"
 
 namespace aero::config {
 

@@ -16,10 +16,10 @@
 #include <string>
 #include <vector>
 
-#include "config/case_section.hpp"
-#include "config/coupler_section.hpp"
-#include "config/fluid_section.hpp"
-#include "config/structure_section.hpp"
+#include "common/config/case_section.hpp"
+#include "common/config/coupler_section.hpp"
+#include "common/config/fluid_section.hpp"
+#include "common/config/structure_section.hpp"
 
 namespace aero::config {
 

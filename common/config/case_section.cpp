@@ -1,9 +1,9 @@
-#include "config/case_section.hpp"
+#include "common/config/case_section.hpp"
 
 #include <cctype>
 #include <cmath>
 
-#include "units.hpp"
+#include "common/units.hpp"
 
 namespace aero::config {
 

@@ -1,9 +1,9 @@
 #pragma once
 #include <string>
 
-#include "config/config_reader.hpp"
-#include "config/key_table.hpp"
-#include "geometry/wing_planform.hpp"
+#include "common/config/config_reader.hpp"
+#include "common/config/key_table.hpp"
+#include "common/geometry/wing_planform.hpp"
 
 namespace aero::config {
 

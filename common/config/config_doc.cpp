@@ -1,6 +1,6 @@
-#include "config/config_doc.hpp"
+#include "common/config/config_doc.hpp"
 
-#include "config/config_error.hpp"
+#include "common/config/config_error.hpp"
 
 namespace aero::config {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "config/case_config.hpp"
-#include "config/key_table.hpp"
+#include "common/config/case_config.hpp"
+#include "common/config/key_table.hpp"
 
 namespace aero::config {
 

@@ -8,8 +8,8 @@
 #include <sstream>
 #include <string>
 
-#include "config/config_doc.hpp"
-#include "io/atomic_file.hpp"
+#include "common/config/config_doc.hpp"
+#include "common/io/atomic_file.hpp"
 
 int main(int argc, char** argv) {
   using namespace aero::config;

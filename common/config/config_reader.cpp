@@ -1,4 +1,4 @@
-#include "config/config_reader.hpp"
+#include "common/config/config_reader.hpp"
 #include <algorithm>
 
 #include <cmath>

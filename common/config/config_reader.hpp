@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "config/config_error.hpp"
+#include "common/config/config_error.hpp"
 
 #include <toml++/toml.h>
 

@@ -1,4 +1,4 @@
-#include "config/coupler_section.hpp"
+#include "common/config/coupler_section.hpp"
 
 namespace aero::config {
 

@@ -1,8 +1,8 @@
 #pragma once
 #include <string>
 
-#include "config/config_reader.hpp"
-#include "config/key_table.hpp"
+#include "common/config/config_reader.hpp"
+#include "common/config/key_table.hpp"
 
 namespace aero::config {
 

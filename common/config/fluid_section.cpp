@@ -1,4 +1,4 @@
-#include "config/fluid_section.hpp"
+#include "common/config/fluid_section.hpp"
 
 namespace aero::config {
 

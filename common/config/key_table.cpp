@@ -1,4 +1,4 @@
-#include "config/key_table.hpp"
+#include "common/config/key_table.hpp"
 
 #include <cmath>
 #include <cstdio>

@@ -18,7 +18,7 @@
 #include <string>
 #include <vector>
 
-#include "config/config_reader.hpp"
+#include "common/config/config_reader.hpp"
 
 namespace aero::config {
 

@@ -1,4 +1,4 @@
-#include "config/structure_section.hpp"
+#include "common/config/structure_section.hpp"
 
 namespace aero::config {
 

@@ -2,9 +2,9 @@
 #include <string>
 #include <vector>
 
-#include "config/config_reader.hpp"
-#include "config/key_table.hpp"
-#include "units.hpp"
+#include "common/config/config_reader.hpp"
+#include "common/config/key_table.hpp"
+#include "common/units.hpp"
 
 namespace aero::config {
 

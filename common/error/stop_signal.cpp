@@ -1,4 +1,4 @@
-#include "error/stop_signal.hpp"
+#include "common/error/stop_signal.hpp"
 
 #include <csignal>
 

@@ -1,4 +1,4 @@
-#include "geometry/wing_planform.hpp"
+#include "common/geometry/wing_planform.hpp"
 
 #include <cmath>
 #include <numbers>

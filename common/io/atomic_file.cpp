@@ -1,4 +1,4 @@
-#include "io/atomic_file.hpp"
+#include "common/io/atomic_file.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>

@@ -15,7 +15,7 @@
 #include <string>
 #include <string_view>
 
-#include "error/failure.hpp"
+#include "common/error/failure.hpp"
 
 namespace aero::io {
 

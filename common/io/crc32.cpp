@@ -1,4 +1,4 @@
-#include "io/crc32.hpp"
+#include "common/io/crc32.hpp"
 
 #include <array>
 

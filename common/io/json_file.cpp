@@ -1,10 +1,10 @@
-#include "io/json_file.hpp"
+#include "common/io/json_file.hpp"
 
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
+#include "common/io/atomic_file.hpp"
 
 namespace aero::io {
 

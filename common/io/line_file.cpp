@@ -1,4 +1,4 @@
-#include "io/line_file.hpp"
+#include "common/io/line_file.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -7,7 +7,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "io/atomic_file.hpp"
+#include "common/io/atomic_file.hpp"
 
 namespace aero::io {
 

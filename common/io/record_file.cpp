@@ -1,11 +1,11 @@
-#include "io/record_file.hpp"
+#include "common/io/record_file.hpp"
 
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 
-#include "io/crc32.hpp"
+#include "common/io/crc32.hpp"
 
 namespace aero::io {
 

@@ -27,7 +27,7 @@
 #include <string_view>
 #include <vector>
 
-#include "io/atomic_file.hpp"
+#include "common/io/atomic_file.hpp"
 
 namespace aero::io {
 

@@ -1,10 +1,10 @@
-#include "io/step_lines.hpp"
+#include "common/io/step_lines.hpp"
 
 #include <cerrno>
 #include <cstdlib>
 #include <fstream>
 
-#include "io/atomic_file.hpp"
+#include "common/io/atomic_file.hpp"
 
 namespace aero::io {
 

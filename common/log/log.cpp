@@ -1,4 +1,4 @@
-#include "log/log.hpp"
+#include "common/log/log.hpp"
 
 #include <chrono>
 #include <cstdio>

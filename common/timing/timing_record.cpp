@@ -1,4 +1,4 @@
-#include "timing/timing_record.hpp"
+#include "common/timing/timing_record.hpp"
 
 #include <cctype>
 #include <cmath>

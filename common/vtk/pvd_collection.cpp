@@ -1,4 +1,4 @@
-#include "vtk/pvd_collection.hpp"
+#include "common/vtk/pvd_collection.hpp"
 
 #include <algorithm>
 #include <cstdio>

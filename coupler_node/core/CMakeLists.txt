@@ -23,7 +23,6 @@ add_library(coupler_core
   analysis/matrix_pencil.cpp
   analysis/lco_estimate.cpp
   analysis/growth_window.cpp)
-target_include_directories(coupler_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coupler_core PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
 # Timing of the thin-plate-spline mapping (Google Benchmark; not a test). Run:

@@ -9,7 +9,7 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "io/record_file.hpp"
+#include "common/io/record_file.hpp"
 
 namespace aero::coupler {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "timing/timing_record.hpp"
+#include "common/timing/timing_record.hpp"
 
 #include "coupler_node/core/acceleration/aitken_relaxation.hpp"
 #include "coupler_node/core/acceleration/constant_relaxation.hpp"

@@ -28,7 +28,7 @@
 #include "coupler_node/core/acceleration/predictor.hpp"
 #include "coupler_node/core/convergence/convergence_criterion.hpp"
 #include "coupler_node/core/mapping/interface_mapping.hpp"
-#include "error/failure.hpp"
+#include "common/error/failure.hpp"
 
 namespace aero::coupler {
 

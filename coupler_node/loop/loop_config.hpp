@@ -1,6 +1,6 @@
 #pragma once
 // [coupler] keys (common/config/coupler_section.hpp) -> the loop's and the mapping's options.
-#include "config/coupler_section.hpp"
+#include "common/config/coupler_section.hpp"
 #include "coupler_node/loop/coupling_loop.hpp"
 
 namespace aero::coupler {

@@ -4,9 +4,9 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "io/step_lines.hpp"
+#include "common/io/step_lines.hpp"
 
-#include "log/log.hpp"
+#include "common/log/log.hpp"
 
 namespace aero::coupler {
 

@@ -25,7 +25,7 @@
 
 #include "coupler_node/loop/coupling_loop.hpp"
 #include "coupler_node/loop/progress_meter.hpp"
-#include "io/line_file.hpp"
+#include "common/io/line_file.hpp"
 
 namespace aero::coupler {
 

@@ -30,10 +30,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/command_line.hpp"
-#include "error/failure.hpp"
-#include "io/atomic_file.hpp"
-#include "io/json_file.hpp"
+#include "common/cli/command_line.hpp"
+#include "common/error/failure.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/io/json_file.hpp"
 
 namespace {
 

@@ -29,7 +29,7 @@
 #include <string>
 #include <vector>
 
-#include "timing/timing_record.hpp"
+#include "common/timing/timing_record.hpp"
 
 namespace aero::coupler {
 

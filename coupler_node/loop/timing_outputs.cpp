@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "io/step_lines.hpp"
+#include "common/io/step_lines.hpp"
 
 namespace aero::coupler {
 

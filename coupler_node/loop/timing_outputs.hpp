@@ -11,8 +11,8 @@
 #include <string>
 
 #include "coupler_node/loop/step_timing.hpp"
-#include "io/json_file.hpp"
-#include "io/line_file.hpp"
+#include "common/io/json_file.hpp"
+#include "common/io/line_file.hpp"
 
 namespace aero::coupler {
 

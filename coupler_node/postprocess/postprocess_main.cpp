@@ -16,9 +16,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "cli/command_line.hpp"
-#include "io/atomic_file.hpp"
-#include "io/json_file.hpp"
+#include "common/cli/command_line.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/io/json_file.hpp"
 #include "coupler_node/postprocess/response_report.hpp"
 
 namespace {

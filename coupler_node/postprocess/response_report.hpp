@@ -23,7 +23,7 @@
 #include "coupler_node/core/analysis/lco_estimate.hpp"
 #include "coupler_node/core/analysis/matrix_pencil.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
-#include "io/json_file.hpp"
+#include "common/io/json_file.hpp"
 
 namespace aero::coupler {
 

@@ -16,7 +16,6 @@ add_library(fluid_core
   deforming_flow.cpp
   forced_motion.cpp
   flow_diagnostics.cpp)
-target_include_directories(fluid_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # sqrt without errno: lets the line passes' lane loops vectorise (the solver never reads errno).
 target_compile_options(fluid_core PRIVATE -fno-math-errno)
 target_link_libraries(fluid_core PUBLIC aero_geometry OpenMP::OpenMP_CXX)

@@ -2,7 +2,7 @@
 // operators hold Delta U = 0 there). Normals come from the metrics of the face's direction.
 #include <cmath>
 
-#include "euler_solver.hpp"
+#include "fluid_node/core/euler_solver.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -1,6 +1,6 @@
-#include "deforming_flow.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
 
-#include "error/assert.hpp"
+#include "common/error/assert.hpp"
 
 #include <algorithm>
 #include <stdexcept>

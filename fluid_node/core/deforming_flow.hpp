@@ -23,8 +23,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "euler_solver.hpp"
-#include "grid_motion.hpp"
+#include "fluid_node/core/euler_solver.hpp"
+#include "fluid_node/core/grid_motion.hpp"
 
 namespace aero::fluid {
 

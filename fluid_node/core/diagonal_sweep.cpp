@@ -1,6 +1,6 @@
-#include "diagonal_sweep.hpp"
+#include "fluid_node/core/diagonal_sweep.hpp"
 
-#include "euler_kernels.hpp"
+#include "fluid_node/core/euler_kernels.hpp"
 
 namespace aero::fluid {
 

@@ -15,8 +15,8 @@
 // all lanes of the bundle are solved at once (SIMD across lines).
 #include <cstddef>
 
-#include "line_bundles.hpp"
-#include "metrics.hpp"
+#include "fluid_node/core/line_bundles.hpp"
+#include "fluid_node/core/metrics.hpp"
 
 namespace aero::fluid {
 

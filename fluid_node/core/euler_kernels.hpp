@@ -10,7 +10,7 @@
 // diagonal form of the implicit operator (Pulliam & Chaussee, J. Comput. Phys. 39, 1981).
 #include <cmath>
 
-#include "conserved.hpp"
+#include "fluid_node/core/conserved.hpp"
 
 namespace aero::fluid::kernels {
 

@@ -1,4 +1,4 @@
-#include "euler_solver.hpp"
+#include "fluid_node/core/euler_solver.hpp"
 
 #include <omp.h>
 
@@ -6,9 +6,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "diagonal_sweep.hpp"
-#include "euler_kernels.hpp"
-#include "flux_difference.hpp"
+#include "fluid_node/core/diagonal_sweep.hpp"
+#include "fluid_node/core/euler_kernels.hpp"
+#include "fluid_node/core/flux_difference.hpp"
 
 namespace aero::fluid {
 

@@ -17,13 +17,13 @@
 #include <string>
 #include <vector>
 
-#include "conserved.hpp"
-#include "diagonal_sweep.hpp"
-#include "flux_difference.hpp"
-#include "grid.hpp"
-#include "line_bundles.hpp"
-#include "metrics.hpp"
-#include "newton_krylov.hpp"
+#include "fluid_node/core/conserved.hpp"
+#include "fluid_node/core/diagonal_sweep.hpp"
+#include "fluid_node/core/flux_difference.hpp"
+#include "fluid_node/core/grid.hpp"
+#include "fluid_node/core/line_bundles.hpp"
+#include "fluid_node/core/metrics.hpp"
+#include "fluid_node/core/newton_krylov.hpp"
 
 namespace aero::fluid {
 

@@ -1,4 +1,4 @@
-#include "flow_diagnostics.hpp"
+#include "fluid_node/core/flow_diagnostics.hpp"
 
 #include <array>
 #include <cmath>

@@ -9,7 +9,7 @@
 // in U_inf / c_r.
 #include <vector>
 
-#include "grid.hpp"
+#include "fluid_node/core/grid.hpp"
 
 namespace aero::fluid {
 

@@ -1,4 +1,4 @@
-#include "flux_difference.hpp"
+#include "fluid_node/core/flux_difference.hpp"
 
 namespace aero::fluid {
 

@@ -10,9 +10,9 @@
 // time-term pass reads the state. Formulas: euler_kernels.hpp.
 #include <cstddef>
 
-#include "euler_kernels.hpp"
-#include "line_bundles.hpp"
-#include "metrics.hpp"
+#include "fluid_node/core/euler_kernels.hpp"
+#include "fluid_node/core/line_bundles.hpp"
+#include "fluid_node/core/metrics.hpp"
 
 namespace aero::fluid {
 

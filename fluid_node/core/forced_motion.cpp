@@ -1,4 +1,4 @@
-#include "forced_motion.hpp"
+#include "fluid_node/core/forced_motion.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "geometry/wing_planform.hpp"
+#include "common/geometry/wing_planform.hpp"
 
 namespace aero::fluid {
 

@@ -1,4 +1,4 @@
-#include "forces.hpp"
+#include "fluid_node/core/forces.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -2,7 +2,7 @@
 // Surface pressure and integrated aerodynamic coefficients on the wall boundaries.
 #include <vector>
 
-#include "euler_solver.hpp"
+#include "fluid_node/core/euler_solver.hpp"
 
 namespace aero::fluid {
 

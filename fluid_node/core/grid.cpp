@@ -1,4 +1,4 @@
-#include "grid.hpp"
+#include "fluid_node/core/grid.hpp"
 
 #include <sstream>
 #include <stdexcept>

@@ -15,7 +15,7 @@
 #include <string>
 #include <vector>
 
-#include "array_view.hpp"
+#include "fluid_node/core/array_view.hpp"
 
 namespace aero::fluid {
 

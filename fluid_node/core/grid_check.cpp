@@ -1,4 +1,4 @@
-#include "grid_check.hpp"
+#include "fluid_node/core/grid_check.hpp"
 
 #include <array>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "grid_generation.hpp"
+#include "fluid_node/core/grid_generation.hpp"
 
 #include <algorithm>
 #include <cmath>

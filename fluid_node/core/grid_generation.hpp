@@ -5,8 +5,8 @@
 // (airfoil: chords).
 #include <vector>
 
-#include "geometry/wing_planform.hpp"
-#include "grid.hpp"
+#include "common/geometry/wing_planform.hpp"
+#include "fluid_node/core/grid.hpp"
 
 namespace aero::fluid {
 

@@ -1,4 +1,4 @@
-#include "grid_motion.hpp"
+#include "fluid_node/core/grid_motion.hpp"
 
 #include <algorithm>
 #include <cmath>

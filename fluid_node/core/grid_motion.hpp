@@ -29,7 +29,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "grid.hpp"
+#include "fluid_node/core/grid.hpp"
 
 namespace aero::fluid {
 

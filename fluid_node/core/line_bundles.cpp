@@ -1,4 +1,4 @@
-#include "line_bundles.hpp"
+#include "fluid_node/core/line_bundles.hpp"
 
 #include <algorithm>
 

@@ -1,4 +1,4 @@
-#include "metrics.hpp"
+#include "fluid_node/core/metrics.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -23,7 +23,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "grid.hpp"
+#include "fluid_node/core/grid.hpp"
 
 namespace aero::fluid {
 

@@ -1,12 +1,12 @@
-#include "newton_krylov.hpp"
+#include "fluid_node/core/newton_krylov.hpp"
 
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "conserved.hpp"
-#include "euler_solver.hpp"
+#include "fluid_node/core/conserved.hpp"
+#include "fluid_node/core/euler_solver.hpp"
 
 namespace aero::fluid {
 

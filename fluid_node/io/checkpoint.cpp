@@ -1,9 +1,9 @@
-#include "checkpoint.hpp"
+#include "fluid_node/io/checkpoint.hpp"
 
 #include <cmath>
 #include <cstdint>
 
-#include "io/record_file.hpp"
+#include "common/io/record_file.hpp"
 
 namespace aero::fluid::io {
 

@@ -10,7 +10,7 @@
 #include <array>
 #include <string>
 
-#include "deforming_flow.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
 
 namespace aero::fluid::io {
 

@@ -1,4 +1,4 @@
-#include "plot3d.hpp"
+#include "fluid_node/io/plot3d.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -9,8 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "error/failure.hpp"
-#include "io/atomic_file.hpp"
+#include "common/error/failure.hpp"
+#include "common/io/atomic_file.hpp"
 
 namespace aero::fluid::io {
 namespace {

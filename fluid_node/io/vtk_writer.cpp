@@ -1,9 +1,9 @@
-#include "vtk_writer.hpp"
+#include "fluid_node/io/vtk_writer.hpp"
 
 #include <iomanip>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
+#include "common/io/atomic_file.hpp"
 
 namespace aero::fluid::io {
 

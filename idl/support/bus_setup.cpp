@@ -1,7 +1,7 @@
-#include "support/bus_setup.hpp"
+#include "idl/support/bus_setup.hpp"
 
-#include "log/log.hpp"
-#include "transport/watchdog.hpp"
+#include "common/log/log.hpp"
+#include "idl/transport/watchdog.hpp"
 
 namespace aero::bus {
 

@@ -5,8 +5,8 @@
 // coupler_node/bus.cpp.
 #include <string>
 
-#include "cli/node_main.hpp"
-#include "transport/session.hpp"
+#include "common/cli/node_main.hpp"
+#include "idl/transport/session.hpp"
 
 namespace aero::bus {
 

@@ -1,4 +1,4 @@
-#include "support/command_rules.hpp"
+#include "idl/support/command_rules.hpp"
 
 namespace aero::bus {
 

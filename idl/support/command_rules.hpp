@@ -13,8 +13,8 @@
 #include <cstdint>
 #include <string>
 
-#include "error/failure.hpp"
-#include "transport/messages.hpp"
+#include "common/error/failure.hpp"
+#include "idl/transport/messages.hpp"
 
 namespace aero::bus {
 

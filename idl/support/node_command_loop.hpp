@@ -23,11 +23,11 @@
 #include <memory>
 #include <string>
 
-#include "error/stop_signal.hpp"
-#include "log/log.hpp"
-#include "support/command_rules.hpp"
-#include "timing/timing_record.hpp"
-#include "transport/coupling.hpp"
+#include "common/error/stop_signal.hpp"
+#include "common/log/log.hpp"
+#include "idl/support/command_rules.hpp"
+#include "common/timing/timing_record.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::bus {
 

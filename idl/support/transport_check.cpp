@@ -1,9 +1,9 @@
-#include "support/transport_check.hpp"
+#include "idl/support/transport_check.hpp"
 
 #include <sstream>
 #include <stdexcept>
 
-#include "geometry/wing_planform.hpp"
+#include "common/geometry/wing_planform.hpp"
 
 namespace aero::bus::check {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "config/case_config.hpp"
-#include "transport/messages.hpp"
+#include "common/config/case_config.hpp"
+#include "idl/transport/messages.hpp"
 
 namespace aero::bus::check {
 

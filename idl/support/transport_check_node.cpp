@@ -1,9 +1,9 @@
-#include "support/transport_check_node.hpp"
+#include "idl/support/transport_check_node.hpp"
 
 #include <stdexcept>
 
-#include "log/log.hpp"
-#include "support/transport_check.hpp"
+#include "common/log/log.hpp"
+#include "idl/support/transport_check.hpp"
 
 namespace aero::bus::check {
 

@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "transport/coupling.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::bus::check {
 

@@ -1,8 +1,8 @@
-#include "transport/coupling.hpp"
+#include "idl/transport/coupling.hpp"
 
 #include <algorithm>
 
-#include "transport/error.hpp"
+#include "idl/transport/error.hpp"
 
 namespace aero::transport {
 

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "transport/session.hpp"
-#include "transport/watchdog.hpp"
+#include "idl/transport/session.hpp"
+#include "idl/transport/watchdog.hpp"
 
 namespace aero::transport {
 

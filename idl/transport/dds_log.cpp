@@ -1,4 +1,4 @@
-#include "transport/dds_log.hpp"
+#include "idl/transport/dds_log.hpp"
 
 #include <algorithm>
 #include <cctype>

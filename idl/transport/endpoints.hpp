@@ -18,10 +18,10 @@
 #include <thread>
 #include <vector>
 
-#include "transport/error.hpp"
-#include "transport/participant.hpp"
-#include "transport/qos.hpp"
-#include "transport/wire.hpp"
+#include "idl/transport/error.hpp"
+#include "idl/transport/participant.hpp"
+#include "idl/transport/qos.hpp"
+#include "idl/transport/wire.hpp"
 
 namespace aero::transport {
 

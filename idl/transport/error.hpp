@@ -6,7 +6,7 @@
 
 #include <dds/dds.h>
 
-#include "error/failure.hpp"
+#include "common/error/failure.hpp"
 
 namespace aero::transport {
 

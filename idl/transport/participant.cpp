@@ -1,12 +1,12 @@
-#include "transport/participant.hpp"
+#include "idl/transport/participant.hpp"
 
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <vector>
 
-#include "transport/dds_log.hpp"
-#include "transport/error.hpp"
+#include "idl/transport/dds_log.hpp"
+#include "idl/transport/error.hpp"
 
 #ifndef AEROELASTIC_SOURCE_DIR
 #define AEROELASTIC_SOURCE_DIR "."

@@ -18,8 +18,8 @@
 #include <map>
 #include <string>
 
-#include "transport/dds_log.hpp"
-#include "transport/entity.hpp"
+#include "idl/transport/dds_log.hpp"
+#include "idl/transport/entity.hpp"
 
 namespace aero::transport {
 

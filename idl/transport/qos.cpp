@@ -1,4 +1,4 @@
-#include "transport/qos.hpp"
+#include "idl/transport/qos.hpp"
 
 #include <cmath>
 

@@ -1,4 +1,4 @@
-#include "transport/session.hpp"
+#include "idl/transport/session.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,8 +9,8 @@
 #include <thread>
 #include <unistd.h>
 
-#include "transport/dds_log.hpp"
-#include "transport/error.hpp"
+#include "idl/transport/dds_log.hpp"
+#include "idl/transport/error.hpp"
 
 namespace aero::transport {
 

@@ -25,9 +25,9 @@
 #include <string>
 #include <vector>
 
-#include "transport/endpoints.hpp"
-#include "transport/participant.hpp"
-#include "transport/waitset.hpp"
+#include "idl/transport/endpoints.hpp"
+#include "idl/transport/participant.hpp"
+#include "idl/transport/waitset.hpp"
 
 namespace aero::transport {
 

@@ -1,8 +1,8 @@
-#include "transport/waitset.hpp"
+#include "idl/transport/waitset.hpp"
 
 #include <cmath>
 
-#include "transport/error.hpp"
+#include "idl/transport/error.hpp"
 
 namespace aero::transport {
 

@@ -1,7 +1,7 @@
 #pragma once
 // A DDS waitset: blocks until one of the attached conditions (read conditions, readers with a
 // status mask) triggers, or a timeout.
-#include "transport/entity.hpp"
+#include "idl/transport/entity.hpp"
 
 namespace aero::transport {
 

@@ -1,4 +1,4 @@
-#include "transport/watchdog.hpp"
+#include "idl/transport/watchdog.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -7,10 +7,10 @@
 #include <mutex>
 #include <vector>
 
-#include "transport/coupling.hpp"
-#include "transport/error.hpp"
-#include "transport/qos.hpp"
-#include "transport/wire.hpp"
+#include "idl/transport/coupling.hpp"
+#include "idl/transport/error.hpp"
+#include "idl/transport/qos.hpp"
+#include "idl/transport/wire.hpp"
 
 namespace aero::transport {
 

@@ -18,9 +18,9 @@
 #include <string>
 #include <thread>
 
-#include "transport/entity.hpp"
-#include "transport/messages.hpp"
-#include "transport/participant.hpp"
+#include "idl/transport/entity.hpp"
+#include "idl/transport/messages.hpp"
+#include "idl/transport/participant.hpp"
 
 namespace aero::transport {
 

@@ -1,4 +1,4 @@
-#include "transport/wire.hpp"
+#include "idl/transport/wire.hpp"
 
 #include <stdexcept>
 

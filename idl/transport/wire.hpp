@@ -7,7 +7,7 @@
 //                outlive the view), for dds_write
 //   from_c()     an owning copy of a received C sample
 #include "aero_bus.h"
-#include "transport/messages.hpp"
+#include "idl/transport/messages.hpp"
 
 namespace aero::transport {
 

@@ -5,14 +5,14 @@
 
 #include <cmath>
 
-#include "geometry/wing_planform.hpp"
-#include "linear_shell_model.hpp"
-#include "linear_solver.hpp"
-#include "modal_analysis.hpp"
-#include "newton_statics.hpp"
-#include "corotational_element.hpp"
-#include "rotation.hpp"
-#include "structural_stepper.hpp"
+#include "common/geometry/wing_planform.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
+#include "structure_node/core/linear_solver.hpp"
+#include "structure_node/core/modal_analysis.hpp"
+#include "structure_node/core/newton_statics.hpp"
+#include "structure_node/core/corotational_element.hpp"
+#include "structure_node/core/rotation.hpp"
+#include "structure_node/core/structural_stepper.hpp"
 
 using namespace aero::structure;
 

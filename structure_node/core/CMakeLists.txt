@@ -32,6 +32,6 @@ add_library(structure_core
   modal_analysis.cpp
   linear_statics.cpp
   surface_strain.cpp)
-target_include_directories(structure_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${CHOLMOD_INCLUDE_DIR})
+target_include_directories(structure_core PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(structure_core PUBLIC aero_geometry Eigen3::Eigen Spectra::Spectra
   ${STRUCTURE_SUITESPARSE_LIBS} ${LAPACK_LIBRARIES} ${BLAS_LIBRARIES})

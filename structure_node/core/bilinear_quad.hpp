@@ -1,6 +1,6 @@
 #pragma once
 // Bilinear (four-node isoparametric) quadrilateral geometry at a point (xi, eta) of [-1, 1]^2.
-#include "element_types.hpp"
+#include "structure_node/core/element_types.hpp"
 
 #include <Eigen/LU>
 

@@ -1,10 +1,10 @@
-#include "corotational_element.hpp"
+#include "structure_node/core/corotational_element.hpp"
 
 #include <stdexcept>
 
 #include <Eigen/Geometry>
 
-#include "jet.hpp"
+#include "structure_node/core/jet.hpp"
 
 namespace aero::structure {
 

@@ -33,8 +33,8 @@
 // whole kinematics with 12- and 15-variable jets (jet.hpp) instead and is the tests' oracle.
 #include <array>
 
-#include "element_frame.hpp"
-#include "element_types.hpp"
+#include "structure_node/core/element_frame.hpp"
+#include "structure_node/core/element_types.hpp"
 
 namespace aero::structure {
 

@@ -1,4 +1,4 @@
-#include "dof_map.hpp"
+#include "structure_node/core/dof_map.hpp"
 
 #include <stdexcept>
 

@@ -1,4 +1,4 @@
-#include "element_frame.hpp"
+#include "structure_node/core/element_frame.hpp"
 
 #include <Eigen/Geometry>
 

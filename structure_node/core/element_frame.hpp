@@ -1,6 +1,6 @@
 #pragma once
 // The flat mean plane of a (possibly warped) four-node shell element and its local frame.
-#include "element_types.hpp"
+#include "structure_node/core/element_types.hpp"
 
 namespace aero::structure {
 

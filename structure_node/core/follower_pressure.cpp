@@ -1,8 +1,8 @@
-#include "follower_pressure.hpp"
+#include "structure_node/core/follower_pressure.hpp"
 
 #include <Eigen/Geometry>
 
-#include "rotation.hpp"
+#include "structure_node/core/rotation.hpp"
 
 namespace aero::structure {
 

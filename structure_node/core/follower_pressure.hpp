@@ -7,7 +7,7 @@
 // unsymmetric in general (Hibbitt, "Some follower forces and load stiffness", IJNME 14, 1979;
 // Schweizerhof & Ramm, Comput. Struct. 18, 1984). The nodes are counter-clockwise about the
 // normal on which p acts (p > 0 pushes the flat wing in +z).
-#include "element_types.hpp"
+#include "structure_node/core/element_types.hpp"
 
 namespace aero::structure {
 

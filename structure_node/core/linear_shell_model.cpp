@@ -1,10 +1,10 @@
-#include "linear_shell_model.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
 
 #include <sstream>
 #include <string>
 #include <stdexcept>
 
-#include "bilinear_quad.hpp"
+#include "structure_node/core/bilinear_quad.hpp"
 
 namespace aero::structure {
 

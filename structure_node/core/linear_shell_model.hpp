@@ -4,11 +4,11 @@
 // consistent load vectors.
 #include <vector>
 
-#include "dof_map.hpp"
-#include "element_frame.hpp"
-#include "shell_element.hpp"
-#include "shell_mesh.hpp"
-#include "sparse_assembler.hpp"
+#include "structure_node/core/dof_map.hpp"
+#include "structure_node/core/element_frame.hpp"
+#include "structure_node/core/shell_element.hpp"
+#include "structure_node/core/shell_mesh.hpp"
+#include "structure_node/core/sparse_assembler.hpp"
 
 namespace aero::structure {
 

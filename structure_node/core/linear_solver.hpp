@@ -10,7 +10,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/UmfPackSupport>
 
-#include "sparse_assembler.hpp"
+#include "structure_node/core/sparse_assembler.hpp"
 
 namespace aero::structure {
 

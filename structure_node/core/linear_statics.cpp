@@ -1,6 +1,6 @@
-#include "linear_statics.hpp"
+#include "structure_node/core/linear_statics.hpp"
 
-#include "linear_solver.hpp"
+#include "structure_node/core/linear_solver.hpp"
 
 namespace aero::structure {
 

@@ -1,6 +1,6 @@
 #pragma once
 // Linear statics K u = f of a shell model (CHOLMOD).
-#include "linear_shell_model.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
 
 namespace aero::structure {
 

@@ -1,4 +1,4 @@
-#include "material.hpp"
+#include "structure_node/core/material.hpp"
 
 #include <cmath>
 #include <sstream>

@@ -1,8 +1,8 @@
-#include "membrane_qm6.hpp"
+#include "structure_node/core/membrane_qm6.hpp"
 
 #include <Eigen/Cholesky>
 
-#include "bilinear_quad.hpp"
+#include "structure_node/core/bilinear_quad.hpp"
 
 namespace aero::structure {
 

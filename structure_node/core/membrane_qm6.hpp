@@ -15,7 +15,7 @@
 // rotation (theta_z = omega) costs nothing; any other drilling motion is resisted.
 #include <array>
 
-#include "element_types.hpp"
+#include "structure_node/core/element_types.hpp"
 
 namespace aero::structure {
 

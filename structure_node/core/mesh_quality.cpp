@@ -1,11 +1,11 @@
-#include "mesh_quality.hpp"
+#include "structure_node/core/mesh_quality.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include "bilinear_quad.hpp"
-#include "element_frame.hpp"
+#include "structure_node/core/bilinear_quad.hpp"
+#include "structure_node/core/element_frame.hpp"
 
 namespace aero::structure {
 

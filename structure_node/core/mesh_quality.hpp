@@ -1,7 +1,7 @@
 #pragma once
 // Element quality measures of four-node shells (for the log; thresholds are the user's call).
-#include "element_types.hpp"
-#include "shell_mesh.hpp"
+#include "structure_node/core/element_types.hpp"
+#include "structure_node/core/shell_mesh.hpp"
 
 namespace aero::structure {
 

@@ -1,4 +1,4 @@
-#include "modal_analysis.hpp"
+#include "structure_node/core/modal_analysis.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <Spectra/MatOp/SparseSymMatProd.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 
-#include "linear_solver.hpp"
+#include "structure_node/core/linear_solver.hpp"
 
 namespace aero::structure {
 

@@ -6,7 +6,7 @@
 
 #include <Eigen/Core>
 
-#include "sparse_assembler.hpp"
+#include "structure_node/core/sparse_assembler.hpp"
 
 namespace aero::structure {
 

@@ -1,4 +1,4 @@
-#include "newmark.hpp"
+#include "structure_node/core/newmark.hpp"
 
 #include <stdexcept>
 

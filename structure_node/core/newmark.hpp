@@ -18,7 +18,7 @@
 #include <functional>
 #include <string>
 
-#include "newton_statics.hpp"
+#include "structure_node/core/newton_statics.hpp"
 
 namespace aero::structure {
 

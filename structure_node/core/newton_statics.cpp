@@ -1,4 +1,4 @@
-#include "newton_statics.hpp"
+#include "structure_node/core/newton_statics.hpp"
 
 #include <chrono>
 #include <cmath>

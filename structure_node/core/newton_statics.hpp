@@ -37,8 +37,8 @@
 #include <string>
 #include <vector>
 
-#include "linear_solver.hpp"
-#include "nonlinear_shell_model.hpp"
+#include "structure_node/core/linear_solver.hpp"
+#include "structure_node/core/nonlinear_shell_model.hpp"
 
 namespace aero::structure {
 

@@ -1,13 +1,13 @@
-#include "nonlinear_shell_model.hpp"
+#include "structure_node/core/nonlinear_shell_model.hpp"
 
 #include <algorithm>
 #include <stdexcept>
 #include <string>
 
-#include "corotational_element.hpp"
-#include "follower_pressure.hpp"
-#include "rotation.hpp"
-#include "von_karman_element.hpp"
+#include "structure_node/core/corotational_element.hpp"
+#include "structure_node/core/follower_pressure.hpp"
+#include "structure_node/core/rotation.hpp"
+#include "structure_node/core/von_karman_element.hpp"
 
 namespace aero::structure {
 

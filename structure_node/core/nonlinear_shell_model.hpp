@@ -8,8 +8,8 @@
 // (following the current surface for the nonlinear models, with its optional load stiffness).
 #include <vector>
 
-#include "linear_shell_model.hpp"
-#include "shell_state.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
+#include "structure_node/core/shell_state.hpp"
 
 namespace aero::structure {
 

@@ -1,8 +1,8 @@
-#include "plate_dkq.hpp"
+#include "structure_node/core/plate_dkq.hpp"
 
 #include <cmath>
 
-#include "bilinear_quad.hpp"
+#include "structure_node/core/bilinear_quad.hpp"
 
 namespace aero::structure {
 

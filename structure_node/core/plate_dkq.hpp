@@ -12,7 +12,7 @@
 //   beta_n linear along the edge:  beta_n,k = (beta_n,i + beta_n,j) / 2,
 // which is the explicit H_x, H_y of eq. 12 written through the edge transformation.
 // Curvatures kappa = (beta_x,x, beta_y,y, beta_x,y + beta_y,x); K = int B^T D_b B dA on 2 x 2 Gauss points.
-#include "element_types.hpp"
+#include "structure_node/core/element_types.hpp"
 
 namespace aero::structure {
 

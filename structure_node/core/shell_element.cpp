@@ -1,8 +1,8 @@
-#include "shell_element.hpp"
+#include "structure_node/core/shell_element.hpp"
 
-#include "bilinear_quad.hpp"
-#include "membrane_qm6.hpp"
-#include "plate_dkq.hpp"
+#include "structure_node/core/bilinear_quad.hpp"
+#include "structure_node/core/membrane_qm6.hpp"
+#include "structure_node/core/plate_dkq.hpp"
 
 namespace aero::structure {
 

@@ -12,9 +12,9 @@
 // Call order for one element (what part 2's co-rotation reuses): frame = flat_element_frame(X);
 // K_l = shell_local_stiffness(frame, ...) (element frame, with the warping links);
 // K_g = to_global(frame, K_l). Internal force in the element frame: f_l = K_l u_l.
-#include "element_frame.hpp"
-#include "element_types.hpp"
-#include "material.hpp"
+#include "structure_node/core/element_frame.hpp"
+#include "structure_node/core/element_types.hpp"
+#include "structure_node/core/material.hpp"
 
 namespace aero::structure {
 

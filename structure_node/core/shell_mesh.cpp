@@ -1,4 +1,4 @@
-#include "shell_mesh.hpp"
+#include "structure_node/core/shell_mesh.hpp"
 
 #include <cmath>
 #include <limits>

@@ -5,7 +5,7 @@
 
 #include <Eigen/Core>
 
-#include "geometry/wing_planform.hpp"
+#include "common/geometry/wing_planform.hpp"
 
 namespace aero::structure {
 

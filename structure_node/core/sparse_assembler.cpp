@@ -1,4 +1,4 @@
-#include "sparse_assembler.hpp"
+#include "structure_node/core/sparse_assembler.hpp"
 
 #include <algorithm>
 

@@ -7,8 +7,8 @@
 
 #include <Eigen/SparseCore>
 
-#include "dof_map.hpp"
-#include "element_types.hpp"
+#include "structure_node/core/dof_map.hpp"
+#include "structure_node/core/element_types.hpp"
 
 namespace aero::structure {
 

@@ -1,6 +1,6 @@
-#include "structural_stepper.hpp"
+#include "structure_node/core/structural_stepper.hpp"
 
-#include "error/assert.hpp"
+#include "common/error/assert.hpp"
 
 #include <cmath>
 #include <sstream>

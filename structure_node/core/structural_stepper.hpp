@@ -18,7 +18,7 @@
 // reports the failure and the coupler aborts).
 #include <string>
 
-#include "newmark.hpp"
+#include "structure_node/core/newmark.hpp"
 
 namespace aero::structure {
 

@@ -1,4 +1,4 @@
-#include "surface_strain.hpp"
+#include "structure_node/core/surface_strain.hpp"
 
 #include <cmath>
 #include <stdexcept>

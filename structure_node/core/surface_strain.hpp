@@ -19,7 +19,7 @@
 
 #include <Eigen/Core>
 
-#include "shell_mesh.hpp"
+#include "structure_node/core/shell_mesh.hpp"
 
 namespace aero::structure {
 

@@ -1,7 +1,7 @@
-#include "von_karman_element.hpp"
+#include "structure_node/core/von_karman_element.hpp"
 
-#include "bilinear_quad.hpp"
-#include "membrane_qm6.hpp"
+#include "structure_node/core/bilinear_quad.hpp"
+#include "structure_node/core/membrane_qm6.hpp"
 
 namespace aero::structure {
 

@@ -17,9 +17,9 @@
 // which stopped the delta wing near 0.1 psi; test VonKarmanElement.MembraneEnergyIsASumOfSquares.)
 // Force and tangent are its exact first and second derivatives (tested against central
 // differences).
-#include "element_frame.hpp"
-#include "element_types.hpp"
-#include "material.hpp"
+#include "structure_node/core/element_frame.hpp"
+#include "structure_node/core/element_types.hpp"
+#include "structure_node/core/material.hpp"
 
 namespace aero::structure {
 

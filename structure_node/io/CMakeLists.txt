@@ -4,5 +4,5 @@ find_path(GMSH_INCLUDE_DIR gmsh.h REQUIRED)
 find_library(GMSH_LIBRARY NAMES gmsh REQUIRED)
 
 add_library(structure_io vtu_writer.cpp msh_reader.cpp gmsh_wing_mesher.cpp)
-target_include_directories(structure_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${GMSH_INCLUDE_DIR})
+target_include_directories(structure_io PRIVATE ${GMSH_INCLUDE_DIR})
 target_link_libraries(structure_io PUBLIC structure_core aero_io PRIVATE ${GMSH_LIBRARY})

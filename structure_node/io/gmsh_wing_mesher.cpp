@@ -1,4 +1,4 @@
-#include "gmsh_wing_mesher.hpp"
+#include "structure_node/io/gmsh_wing_mesher.hpp"
 
 #include <cmath>
 #include <cstdlib>
@@ -8,7 +8,7 @@
 
 #include <gmsh.h>
 
-#include "msh_reader.hpp"
+#include "structure_node/io/msh_reader.hpp"
 
 namespace aero::structure::io {
 

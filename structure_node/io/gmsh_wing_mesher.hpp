@@ -2,8 +2,8 @@
 // Unstructured quadrilateral meshes of the wing planform with Gmsh's C++ API (libgmsh): built-in
 // ("geo") kernel, Frontal-Delaunay triangles, Blossom recombination of every triangle. The uniform
 // target size h is adjusted until the element count is close to the request.
-#include "geometry/wing_planform.hpp"
-#include "shell_mesh.hpp"
+#include "common/geometry/wing_planform.hpp"
+#include "structure_node/core/shell_mesh.hpp"
 
 namespace aero::structure::io {
 

@@ -1,4 +1,4 @@
-#include "msh_reader.hpp"
+#include "structure_node/io/msh_reader.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -7,8 +7,8 @@
 
 #include <Eigen/Geometry>
 
-#include "error/failure.hpp"
-#include "io/atomic_file.hpp"
+#include "common/error/failure.hpp"
+#include "common/io/atomic_file.hpp"
 
 namespace aero::structure::io {
 

@@ -5,7 +5,7 @@
 #include <istream>
 #include <string>
 
-#include "shell_mesh.hpp"
+#include "structure_node/core/shell_mesh.hpp"
 
 namespace aero::structure::io {
 

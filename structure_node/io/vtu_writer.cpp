@@ -1,10 +1,10 @@
-#include "vtu_writer.hpp"
+#include "structure_node/io/vtu_writer.hpp"
 
 #include <iomanip>
 #include <sstream>
 #include <stdexcept>
 
-#include "io/atomic_file.hpp"
+#include "common/io/atomic_file.hpp"
 
 namespace aero::structure::io {
 

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "shell_mesh.hpp"
+#include "structure_node/core/shell_mesh.hpp"
 
 namespace aero::structure::io {
 

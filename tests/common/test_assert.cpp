@@ -2,7 +2,7 @@
 // condition, the file and line and the message; with NDEBUG it compiles to nothing. This file is
 // compiled without NDEBUG whatever the build type (tests/common/CMakeLists.txt).
 #undef NDEBUG
-#include "error/assert.hpp"
+#include "common/error/assert.hpp"
 
 #include <gtest/gtest.h>
 

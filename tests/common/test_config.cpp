@@ -5,9 +5,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "config/case_config.hpp"
-#include "config/case_section.hpp"
-#include "units.hpp"
+#include "common/config/case_config.hpp"
+#include "common/config/case_section.hpp"
+#include "common/units.hpp"
 
 using aero::config::ConfigError;
 using aero::config::load_case_config;

@@ -8,12 +8,12 @@
 #include <set>
 #include <sstream>
 
-#include "config/case_config.hpp"
-#include "config/config_doc.hpp"
-#include "config/case_section.hpp"
-#include "config/coupler_section.hpp"
-#include "config/fluid_section.hpp"
-#include "config/structure_section.hpp"
+#include "common/config/case_config.hpp"
+#include "common/config/config_doc.hpp"
+#include "common/config/case_section.hpp"
+#include "common/config/coupler_section.hpp"
+#include "common/config/fluid_section.hpp"
+#include "common/config/structure_section.hpp"
 
 using namespace aero::config;
 

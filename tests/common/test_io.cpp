@@ -15,13 +15,13 @@
 #include <limits>
 #include <sstream>
 
-#include "io/atomic_file.hpp"
-#include "io/crc32.hpp"
-#include "io/json_file.hpp"
-#include "io/line_file.hpp"
-#include "io/record_file.hpp"
-#include "io/step_lines.hpp"
-#include "file_faults.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/io/crc32.hpp"
+#include "common/io/json_file.hpp"
+#include "common/io/line_file.hpp"
+#include "common/io/record_file.hpp"
+#include "common/io/step_lines.hpp"
+#include "tests/common/file_faults.hpp"
 
 namespace fs = std::filesystem;
 using namespace aero::io;

@@ -1,7 +1,7 @@
 // Command-line parsing shared by the three nodes.
 #include <gtest/gtest.h>
 
-#include "cli/node_main.hpp"
+#include "common/cli/node_main.hpp"
 
 using namespace aero::cli;
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "geometry/wing_planform.hpp"
+#include "common/geometry/wing_planform.hpp"
 
 using namespace aero::geometry;
 

@@ -8,7 +8,7 @@
 #include <random>
 
 #include "coupler_node/core/mapping/interface_points.hpp"
-#include "geometry/wing_planform.hpp"
+#include "common/geometry/wing_planform.hpp"
 
 namespace aero::coupler::test {
 

@@ -8,7 +8,7 @@
 
 #include "coupler_node/core/mapping/identity_mapping.hpp"
 #include "coupler_node/core/mapping/interface_mapping.hpp"
-#include "geometry/wing_planform.hpp"
+#include "common/geometry/wing_planform.hpp"
 
 using namespace aero::coupler;
 

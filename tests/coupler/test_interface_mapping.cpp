@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "coupler_node/core/mapping/interface_mapping.hpp"
-#include "mapping_test_points.hpp"
+#include "tests/coupler/mapping_test_points.hpp"
 
 using namespace aero::coupler;
 using aero::coupler::test::wing;

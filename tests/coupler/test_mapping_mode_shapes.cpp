@@ -13,9 +13,9 @@
 #include <cstdio>
 
 #include "coupler_node/core/mapping/interface_mapping.hpp"
-#include "gmsh_wing_mesher.hpp"
-#include "linear_shell_model.hpp"
-#include "modal_analysis.hpp"
+#include "structure_node/io/gmsh_wing_mesher.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
+#include "structure_node/core/modal_analysis.hpp"
 
 using namespace aero;
 

@@ -15,7 +15,7 @@
 #include "coupler_node/core/mapping/interface_mapping.hpp"
 #include "coupler_node/core/mapping/partition_of_unity.hpp"
 #include "coupler_node/core/mapping/thin_plate_spline.hpp"
-#include "mapping_test_points.hpp"
+#include "tests/coupler/mapping_test_points.hpp"
 
 using namespace aero::coupler;
 using aero::coupler::test::grid_points;

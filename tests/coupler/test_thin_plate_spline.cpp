@@ -12,7 +12,7 @@
 #include <random>
 
 #include "coupler_node/core/mapping/thin_plate_spline.hpp"
-#include "mapping_test_points.hpp"
+#include "tests/coupler/mapping_test_points.hpp"
 
 using namespace aero::coupler;
 using aero::coupler::test::grid_points;

@@ -11,7 +11,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "../integration/process.hpp"
+#include "tests/integration/process.hpp"
 
 namespace aero::test {
 

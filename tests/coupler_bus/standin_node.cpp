@@ -34,12 +34,12 @@
 #include <iterator>
 #include <thread>
 
-#include "cli/node_main.hpp"
-#include "io/record_file.hpp"
-#include "log/log.hpp"
-#include "support/bus_setup.hpp"
-#include "support/transport_check.hpp"
-#include "transport/coupling.hpp"
+#include "common/cli/node_main.hpp"
+#include "common/io/record_file.hpp"
+#include "common/log/log.hpp"
+#include "idl/support/bus_setup.hpp"
+#include "idl/support/transport_check.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace {
 

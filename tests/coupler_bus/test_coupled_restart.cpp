@@ -18,9 +18,9 @@
 #include <sstream>
 #include <thread>
 
-#include "coupled_run.hpp"
+#include "tests/coupler_bus/coupled_run.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
-#include "io/json_file.hpp"
+#include "common/io/json_file.hpp"
 
 using aero::test::CoupledRun;
 using namespace aero::coupler;

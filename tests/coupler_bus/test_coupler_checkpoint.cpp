@@ -11,10 +11,10 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "../common/file_faults.hpp"
+#include "tests/common/file_faults.hpp"
 #include "coupler_node/loop/coupler_checkpoint.hpp"
 #include "coupler_node/loop/run_outputs.hpp"
-#include "io/record_file.hpp"
+#include "common/io/record_file.hpp"
 
 using namespace aero::coupler;
 using aero::test::message_of;

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <unistd.h>
 
-#include "config/case_config.hpp"
+#include "common/config/case_config.hpp"
 #include "coupler_node/loop/loop_config.hpp"
 
 using namespace aero;

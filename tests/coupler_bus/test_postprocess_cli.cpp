@@ -13,7 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "io/json_file.hpp"
+#include "common/io/json_file.hpp"
 
 using aero::io::Json;
 using aero::io::json_string;

@@ -30,9 +30,9 @@
 #include <vector>
 #include <unistd.h>
 
-#include "../integration/process.hpp"
-#include "log_files.hpp"
-#include "io/json_file.hpp"
+#include "tests/integration/process.hpp"
+#include "tests/coupler_bus/log_files.hpp"
+#include "common/io/json_file.hpp"
 
 using aero::io::Json;
 using aero::io::json_string;

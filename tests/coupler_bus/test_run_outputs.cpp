@@ -14,7 +14,7 @@
 #include "coupler_node/loop/run_outputs.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
 #include "coupler_node/postprocess/response_report.hpp"
-#include "io/json_file.hpp"
+#include "common/io/json_file.hpp"
 
 using namespace aero::coupler;
 using aero::io::Json;

@@ -26,11 +26,11 @@
 #include <thread>
 #include <unistd.h>
 
-#include "../common/file_faults.hpp"
-#include "../integration/process.hpp"
-#include "log_files.hpp"
+#include "tests/common/file_faults.hpp"
+#include "tests/integration/process.hpp"
+#include "tests/coupler_bus/log_files.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
-#include "io/json_file.hpp"
+#include "common/io/json_file.hpp"
 
 using aero::test::Process;
 using aero::test::SmallDisk;

@@ -12,7 +12,7 @@
 
 #include "coupler_node/loop/step_timing.hpp"
 #include "coupler_node/loop/timing_outputs.hpp"
-#include "timing/timing_record.hpp"
+#include "common/timing/timing_record.hpp"
 
 using namespace aero;
 using namespace aero::coupler;

@@ -6,9 +6,9 @@
 #include <cstdio>
 #include <numbers>
 
-#include "euler_solver.hpp"
-#include "forces.hpp"
-#include "grid_generation.hpp"
+#include "fluid_node/core/euler_solver.hpp"
+#include "fluid_node/core/forces.hpp"
+#include "fluid_node/core/grid_generation.hpp"
 
 namespace aero::fluid::testing {
 

@@ -12,9 +12,9 @@
 #include <cmath>
 #include <memory>
 
-#include "deforming_flow.hpp"
-#include "euler_solver.hpp"
-#include "grid_generation.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
+#include "fluid_node/core/euler_solver.hpp"
+#include "fluid_node/core/grid_generation.hpp"
 
 namespace {
 

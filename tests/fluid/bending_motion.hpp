@@ -5,8 +5,8 @@
 #include <algorithm>
 #include <vector>
 
-#include "grid_generation.hpp"
-#include "grid_motion.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "fluid_node/core/grid_motion.hpp"
 
 namespace aero::fluid::testing {
 

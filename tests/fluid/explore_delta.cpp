@@ -3,9 +3,9 @@
 #include <vector>
 #include <cstdlib>
 #include <cmath>
-#include "euler_solver.hpp"
-#include "forces.hpp"
-#include "grid_generation.hpp"
+#include "fluid_node/core/euler_solver.hpp"
+#include "fluid_node/core/forces.hpp"
+#include "fluid_node/core/grid_generation.hpp"
 using namespace aero::fluid;
 int main(int argc, char** argv) {
   double mach = atof(argv[1]), alpha = atof(argv[2]), cfl = atof(argv[3]);

@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "airfoil_case.hpp"
+#include "tests/fluid/airfoil_case.hpp"
 
 int main(int argc, char** argv) {
   const int ni = atoi(argv[1]), nk = atoi(argv[2]), iters = atoi(argv[3]);

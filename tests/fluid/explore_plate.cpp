@@ -7,7 +7,7 @@
 #include <cstring>
 #include <string>
 
-#include "plate_case.hpp"
+#include "tests/fluid/plate_case.hpp"
 
 using namespace aero::fluid;
 using namespace aero::fluid::testing;

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "grid_generation.hpp"
-#include "grid_motion.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "fluid_node/core/grid_motion.hpp"
 
 using namespace aero::fluid;
 

@@ -15,10 +15,10 @@
 #include <numbers>
 #include <vector>
 
-#include "deforming_flow.hpp"
-#include "forces.hpp"
-#include "grid_generation.hpp"
-#include "theodorsen.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
+#include "fluid_node/core/forces.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "tests/fluid/theodorsen.hpp"
 
 namespace aero::fluid::testing {
 

@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <numbers>
 
-#include "checkpoint.hpp"
-#include "deforming_flow.hpp"
-#include "grid_generation.hpp"
+#include "fluid_node/io/checkpoint.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
+#include "fluid_node/core/grid_generation.hpp"
 
 namespace aero::fluid {
 namespace {

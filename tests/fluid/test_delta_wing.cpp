@@ -7,7 +7,7 @@
 
 #include <cstdio>
 
-#include "delta_case.hpp"
+#include "tests/fluid/delta_case.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -9,11 +9,11 @@
 #include <cmath>
 #include <vector>
 
-#include "diagonal_sweep.hpp"
-#include "euler_kernels.hpp"
-#include "grid_generation.hpp"
-#include "line_bundles.hpp"
-#include "metrics.hpp"
+#include "fluid_node/core/diagonal_sweep.hpp"
+#include "fluid_node/core/euler_kernels.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "fluid_node/core/line_bundles.hpp"
+#include "fluid_node/core/metrics.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "flow_diagnostics.hpp"
-#include "grid.hpp"
+#include "fluid_node/core/flow_diagnostics.hpp"
+#include "fluid_node/core/grid.hpp"
 
 using namespace aero::fluid;
 

@@ -22,15 +22,15 @@
 #include <memory>
 #include <numbers>
 
-#include "../integration/process.hpp"
-#include "case_setup.hpp"
-#include "config/case_config.hpp"
-#include "deforming_flow.hpp"
-#include "forces.hpp"
-#include "geometry/wing_planform.hpp"
-#include "transport/coupling.hpp"
-#include "transport/error.hpp"
-#include "units.hpp"
+#include "tests/integration/process.hpp"
+#include "fluid_node/case_setup.hpp"
+#include "common/config/case_config.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
+#include "fluid_node/core/forces.hpp"
+#include "common/geometry/wing_planform.hpp"
+#include "idl/transport/coupling.hpp"
+#include "idl/transport/error.hpp"
+#include "common/units.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 
 #include <cmath>
 
-#include "euler_solver.hpp"
-#include "grid_generation.hpp"
+#include "fluid_node/core/euler_solver.hpp"
+#include "fluid_node/core/grid_generation.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <cmath>
 
-#include "plate_case.hpp"
+#include "tests/fluid/plate_case.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "grid_generation.hpp"
-#include "metrics.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "fluid_node/core/metrics.hpp"
 
 namespace aero::fluid {
 namespace {
@@ -85,7 +85,7 @@ TEST(AirfoilGrid, RightHandedAndClosed) {
 }  // namespace
 }  // namespace aero::fluid
 
-#include "euler_solver.hpp"
+#include "fluid_node/core/euler_solver.hpp"
 
 namespace aero::fluid {
 namespace {

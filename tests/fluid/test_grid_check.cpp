@@ -11,10 +11,10 @@
 
 #include <unistd.h>
 
-#include "delta_case.hpp"
-#include "grid_check.hpp"
-#include "grid_generation.hpp"
-#include "plot3d.hpp"
+#include "tests/fluid/delta_case.hpp"
+#include "fluid_node/core/grid_check.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "fluid_node/io/plot3d.hpp"
 
 namespace aero::fluid {
 namespace {

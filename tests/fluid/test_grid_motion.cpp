@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "grid_generation.hpp"
-#include "grid_motion.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "fluid_node/core/grid_motion.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "grid_generation.hpp"
-#include "plot3d.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "fluid_node/io/plot3d.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "grid_generation.hpp"
-#include "line_bundles.hpp"
+#include "fluid_node/core/grid_generation.hpp"
+#include "fluid_node/core/line_bundles.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 
-#include "airfoil_case.hpp"
-#include "delta_case.hpp"
-#include "vortex.hpp"
+#include "tests/fluid/airfoil_case.hpp"
+#include "tests/fluid/delta_case.hpp"
+#include "tests/fluid/vortex.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -11,9 +11,9 @@
 #include <numbers>
 #include <vector>
 
-#include "deforming_flow.hpp"
-#include "bending_motion.hpp"
-#include "grid_generation.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
+#include "tests/fluid/bending_motion.hpp"
+#include "fluid_node/core/grid_generation.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -14,9 +14,9 @@
 #include <numbers>
 #include <vector>
 
-#include "bending_motion.hpp"
-#include "delta_case.hpp"
-#include "deforming_flow.hpp"
+#include "tests/fluid/bending_motion.hpp"
+#include "tests/fluid/delta_case.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -12,10 +12,10 @@
 #include <cmath>
 #include <cstdio>
 
-#include "deforming_flow.hpp"
-#include "forced_motion.hpp"
-#include "forces.hpp"
-#include "grid_generation.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
+#include "fluid_node/core/forced_motion.hpp"
+#include "fluid_node/core/forces.hpp"
+#include "fluid_node/core/grid_generation.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "plate_case.hpp"
-#include "theodorsen.hpp"
+#include "tests/fluid/plate_case.hpp"
+#include "tests/fluid/theodorsen.hpp"
 
 namespace aero::fluid {
 namespace {

@@ -7,7 +7,7 @@
 // subiterations, the plunging plate converges at dt_s = dt).
 #include <gtest/gtest.h>
 
-#include "von_neumann.hpp"
+#include "tests/fluid/von_neumann.hpp"
 
 namespace aero::fluid::vonneumann {
 namespace {

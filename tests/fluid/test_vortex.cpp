@@ -7,7 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "vortex.hpp"
+#include "tests/fluid/vortex.hpp"
 
 namespace aero::fluid {
 namespace {

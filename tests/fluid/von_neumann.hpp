@@ -25,7 +25,7 @@
 
 #include <Eigen/Dense>
 
-#include "euler_solver.hpp"
+#include "fluid_node/core/euler_solver.hpp"
 
 namespace aero::fluid::vonneumann {
 

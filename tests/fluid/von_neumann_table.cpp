@@ -8,7 +8,7 @@
 #include <cstdlib>
 #include <initializer_list>
 
-#include "von_neumann.hpp"
+#include "tests/fluid/von_neumann.hpp"
 
 using aero::fluid::vonneumann::analyse;
 using aero::fluid::vonneumann::Case;

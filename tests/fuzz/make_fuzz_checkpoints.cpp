@@ -12,9 +12,9 @@
 #include <limits>
 #include <string>
 
-#include "case_setup.hpp"
-#include "checkpoint.hpp"
-#include "config/case_config.hpp"
+#include "fluid_node/case_setup.hpp"
+#include "fluid_node/io/checkpoint.hpp"
+#include "common/config/case_config.hpp"
 
 using namespace aero;
 

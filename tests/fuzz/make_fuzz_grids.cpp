@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "case_setup.hpp"
-#include "config/case_config.hpp"
-#include "plot3d.hpp"
+#include "fluid_node/case_setup.hpp"
+#include "common/config/case_config.hpp"
+#include "fluid_node/io/plot3d.hpp"
 
 using namespace aero;
 

@@ -12,7 +12,7 @@
 #include <iterator>
 #include <string>
 
-#include "checkpoint.hpp"
+#include "fluid_node/io/checkpoint.hpp"
 
 using namespace aero;
 

@@ -16,7 +16,7 @@
 
 #include <gtest/gtest.h>
 
-#include "process.hpp"
+#include "tests/integration/process.hpp"
 
 namespace aero::test {
 

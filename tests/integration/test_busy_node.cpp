@@ -10,7 +10,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "../coupler_bus/coupled_run.hpp"
+#include "tests/coupler_bus/coupled_run.hpp"
 
 namespace aero::test {
 namespace {

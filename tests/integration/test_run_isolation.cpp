@@ -15,8 +15,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "../coupler_bus/coupled_run.hpp"
-#include "node_run.hpp"
+#include "tests/coupler_bus/coupled_run.hpp"
+#include "tests/integration/node_run.hpp"
 
 namespace aero::test {
 namespace {

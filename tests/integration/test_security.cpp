@@ -17,8 +17,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "node_run.hpp"
-#include "transport/coupling.hpp"
+#include "tests/integration/node_run.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::test {
 namespace {

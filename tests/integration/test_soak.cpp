@@ -11,7 +11,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "node_run.hpp"
+#include "tests/integration/node_run.hpp"
 
 namespace aero::test {
 namespace {

@@ -10,8 +10,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "error/failure.hpp"
-#include "node_run.hpp"
+#include "common/error/failure.hpp"
+#include "tests/integration/node_run.hpp"
 
 namespace aero::test {
 namespace {

@@ -5,7 +5,7 @@
 
 #include <Eigen/Dense>
 
-#include "linear_shell_model.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
 
 namespace aero::structure::test {
 

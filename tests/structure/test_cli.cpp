@@ -10,7 +10,7 @@
 
 #include <unistd.h>
 
-#include "io/json_file.hpp"
+#include "common/io/json_file.hpp"
 
 namespace fs = std::filesystem;
 

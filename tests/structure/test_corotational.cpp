@@ -7,9 +7,9 @@
 
 #include <Eigen/Geometry>
 
-#include "corotational_element.hpp"
-#include "rotation.hpp"
-#include "shell_element.hpp"
+#include "structure_node/core/corotational_element.hpp"
+#include "structure_node/core/rotation.hpp"
+#include "structure_node/core/shell_element.hpp"
 
 using namespace aero::structure;
 
@@ -187,7 +187,7 @@ TEST(CorotationalElement, ProjectorFiltersRigidMotionAndUndeformedIsStressFree) 
   }
 }
 
-#include "nonlinear_shell_model.hpp"
+#include "structure_node/core/nonlinear_shell_model.hpp"
 
 TEST(NonlinearShellModel, AssembledTangentsWithFollowerPressureMatchCentralDifference) {
   // A skewed 3 x 3 plate clamped on one edge, at a finite deformed state, under a follower

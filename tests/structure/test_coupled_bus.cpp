@@ -19,13 +19,13 @@
 #include <memory>
 #include <optional>
 
-#include "../integration/process.hpp"
-#include "initial_condition.hpp"
-#include "model_setup.hpp"
-#include "modal_analysis.hpp"
-#include "node_checkpoint.hpp"
-#include "structural_stepper.hpp"
-#include "transport/coupling.hpp"
+#include "tests/integration/process.hpp"
+#include "structure_node/initial_condition.hpp"
+#include "structure_node/model_setup.hpp"
+#include "structure_node/core/modal_analysis.hpp"
+#include "structure_node/node_checkpoint.hpp"
+#include "structure_node/core/structural_stepper.hpp"
+#include "idl/transport/coupling.hpp"
 
 using aero::test::Process;
 using namespace aero;

@@ -8,8 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "modal_analysis.hpp"
-#include "newmark.hpp"
+#include "structure_node/core/modal_analysis.hpp"
+#include "structure_node/core/newmark.hpp"
 
 using namespace aero::structure;
 

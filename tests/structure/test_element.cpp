@@ -6,8 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include "linear_solver.hpp"
-#include "shell_test_util.hpp"
+#include "structure_node/core/linear_solver.hpp"
+#include "tests/structure/shell_test_util.hpp"
 
 using namespace aero::structure;
 using namespace aero::structure::test;

@@ -16,8 +16,8 @@
 #include <string>
 #include <vector>
 
-#include "../integration/process.hpp"
-#include "io/json_file.hpp"
+#include "tests/integration/process.hpp"
+#include "common/io/json_file.hpp"
 
 using aero::test::Process;
 namespace fs = std::filesystem;

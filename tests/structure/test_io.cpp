@@ -8,9 +8,9 @@
 
 #include <unistd.h>
 
-#include "gmsh_wing_mesher.hpp"
-#include "msh_reader.hpp"
-#include "vtu_writer.hpp"
+#include "structure_node/io/gmsh_wing_mesher.hpp"
+#include "structure_node/io/msh_reader.hpp"
+#include "structure_node/io/vtu_writer.hpp"
 
 using namespace aero::structure;
 namespace fs = std::filesystem;

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "material.hpp"
+#include "structure_node/core/material.hpp"
 
 using aero::structure::ShellMaterial;
 

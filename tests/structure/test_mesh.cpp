@@ -3,8 +3,8 @@
 
 #include <Eigen/Geometry>
 
-#include "mesh_quality.hpp"
-#include "shell_mesh.hpp"
+#include "structure_node/core/mesh_quality.hpp"
+#include "structure_node/core/shell_mesh.hpp"
 
 using namespace aero::structure;
 namespace geo = aero::geometry;

@@ -11,10 +11,10 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "geometry/wing_planform.hpp"
-#include "modal_analysis.hpp"
-#include "newmark.hpp"
-#include "structural_stepper.hpp"
+#include "common/geometry/wing_planform.hpp"
+#include "structure_node/core/modal_analysis.hpp"
+#include "structure_node/core/newmark.hpp"
+#include "structure_node/core/structural_stepper.hpp"
 
 using namespace aero::structure;
 

@@ -8,10 +8,10 @@
 
 #include <Eigen/QR>
 
-#include "geometry/wing_planform.hpp"
-#include "newton_statics.hpp"
-#include "shell_element.hpp"
-#include "von_karman_element.hpp"
+#include "common/geometry/wing_planform.hpp"
+#include "structure_node/core/newton_statics.hpp"
+#include "structure_node/core/shell_element.hpp"
+#include "structure_node/core/von_karman_element.hpp"
 
 using namespace aero::structure;
 

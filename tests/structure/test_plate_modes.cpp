@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "linear_shell_model.hpp"
-#include "modal_analysis.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
+#include "structure_node/core/modal_analysis.hpp"
 
 using namespace aero::structure;
 

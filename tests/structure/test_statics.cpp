@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "linear_shell_model.hpp"
-#include "linear_statics.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
+#include "structure_node/core/linear_statics.hpp"
 
 using namespace aero::structure;
 

@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "structural_stepper.hpp"
+#include "structure_node/core/structural_stepper.hpp"
 
 using namespace aero::structure;
 

@@ -6,8 +6,8 @@
 
 #include <Eigen/Geometry>
 
-#include "shell_mesh.hpp"
-#include "surface_strain.hpp"
+#include "structure_node/core/shell_mesh.hpp"
+#include "structure_node/core/surface_strain.hpp"
 
 using namespace aero::structure;
 

@@ -5,9 +5,9 @@
 
 #include <cstdio>
 
-#include "gmsh_wing_mesher.hpp"
-#include "linear_shell_model.hpp"
-#include "modal_analysis.hpp"
+#include "structure_node/io/gmsh_wing_mesher.hpp"
+#include "structure_node/core/linear_shell_model.hpp"
+#include "structure_node/core/modal_analysis.hpp"
 
 using namespace aero::structure;
 

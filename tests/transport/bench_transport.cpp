@@ -18,7 +18,7 @@
 #include <unistd.h>
 #include <vector>
 
-#include "transport/coupling.hpp"
+#include "idl/transport/coupling.hpp"
 
 using namespace aero::transport;
 

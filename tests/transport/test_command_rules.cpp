@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "support/command_rules.hpp"
+#include "idl/support/command_rules.hpp"
 
 using aero::bus::CommandRules;
 using aero::bus::SubiterationKind;

@@ -2,8 +2,8 @@
 // each topic in one participant, every field compared after the trip.
 #include <gtest/gtest.h>
 
-#include "test_util.hpp"
-#include "transport/coupling.hpp"
+#include "tests/transport/test_util.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::transport {
 namespace {

@@ -8,8 +8,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "test_util.hpp"
-#include "transport/coupling.hpp"
+#include "tests/transport/test_util.hpp"
+#include "idl/transport/coupling.hpp"
 
 namespace aero::transport {
 namespace {

@@ -3,7 +3,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include "support/transport_check.hpp"
+#include "idl/support/transport_check.hpp"
 
 namespace aero::bus::check {
 namespace {

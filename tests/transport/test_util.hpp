@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "transport/session.hpp"
+#include "idl/transport/session.hpp"
 
 namespace aero::transport::test {
 

@@ -24,8 +24,8 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "../integration/process.hpp"
-#include "support/transport_check.hpp"
+#include "tests/integration/process.hpp"
+#include "idl/support/transport_check.hpp"
 
 using aero::test::Process;
 namespace fs = std::filesystem;

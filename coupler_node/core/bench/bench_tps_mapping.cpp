@@ -17,7 +17,7 @@
 #include "coupler_node/core/mapping/interface_mapping.hpp"
 #include "coupler_node/core/mapping/planar_frame.hpp"
 #include "coupler_node/core/mapping/thin_plate_spline.hpp"
-#include "geometry/wing_planform.hpp"
+#include "common/geometry/wing_planform.hpp"
 
 namespace {
 

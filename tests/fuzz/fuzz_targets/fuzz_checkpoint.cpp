@@ -9,10 +9,10 @@
 #include <cstring>
 #include <string>
 
-#include "checkpoint.hpp"
-#include "fuzz_input.hpp"
-#include "io/atomic_file.hpp"
-#include "io/crc32.hpp"
+#include "fluid_node/io/checkpoint.hpp"
+#include "tests/fuzz/fuzz_targets/fuzz_input.hpp"
+#include "common/io/atomic_file.hpp"
+#include "common/io/crc32.hpp"
 
 namespace {
 

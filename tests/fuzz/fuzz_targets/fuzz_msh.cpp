@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "msh_reader.hpp"
+#include "structure_node/io/msh_reader.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));

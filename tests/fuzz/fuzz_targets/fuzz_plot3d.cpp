@@ -3,8 +3,8 @@
 // a finding.
 #include <stdexcept>
 
-#include "fuzz_input.hpp"
-#include "plot3d.hpp"
+#include "tests/fuzz/fuzz_targets/fuzz_input.hpp"
+#include "fluid_node/io/plot3d.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string path = aero::fuzz::input_file(data, size, ".xyz");
