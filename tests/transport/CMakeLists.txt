@@ -2,7 +2,12 @@
 # the round-trip benchmark (not a test: scripts/bench_transport.sh runs it).
 add_executable(transport_unit_tests test_command_rules.cpp test_round_trip.cpp test_session.cpp test_transport_check.cpp)
 target_link_libraries(transport_unit_tests PRIVATE aero_transport GTest::gmock GTest::gtest_main)
-gtest_discover_tests(transport_unit_tests PROPERTIES LABELS unit TIMEOUT 60)
+# TransportHandshake.NamesTheNodeThatDidNotAppearAndWhere asserts a wall time (a 0.5 s wait
+# given up within 3 s): RUN_SERIAL, like every test that asserts a timing.
+gtest_discover_tests(transport_unit_tests TEST_FILTER "-TransportHandshake.NamesTheNodeThatDidNotAppearAndWhere"
+  PROPERTIES LABELS unit TIMEOUT 60)
+gtest_discover_tests(transport_unit_tests TEST_FILTER "TransportHandshake.NamesTheNodeThatDidNotAppearAndWhere"
+  PROPERTIES LABELS unit TIMEOUT 60 RUN_SERIAL TRUE)
 
 add_executable(bench_transport bench_transport.cpp)
 target_link_libraries(bench_transport PRIVATE aero_transport)
