@@ -3,7 +3,7 @@
 // generator and the structural mesher, so that the "matched" structural mesh (paper section 3:
 // 3600 shell elements whose nodes coincide with the fluid surface points) stays matched.
 //
-// Frame (global, ../shared/ARCHITECTURE.md): x streamwise, y spanwise from the root, z normal;
+// Frame (global, docs/protocol.md): x streamwise, y spanwise from the root, z normal;
 // the undeformed wing lies in z = 0 with its root leading edge at the origin. All lengths [m].
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// QoS profiles of the coupling topics (../shared/ARCHITECTURE.md, docs/protocol.md):
+// QoS profiles of the coupling topics (docs/protocol.md, "Topics and QoS"):
 //   bulk   : RELIABLE, KEEP_ALL, VOLATILE            (displacement, pressure, loads, command, status)
 //   latched: RELIABLE, KEEP_LAST 1, TRANSIENT_LOCAL   (interface meshes, announcements)
 // Both with liveliness AUTOMATIC and the run's lease, so that a reader notices a dead writer

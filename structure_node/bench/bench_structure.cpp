@@ -1,6 +1,6 @@
 // Speed of the linear shell model on the paper's baseline wing: 61 x 61 matched mesh, 3600
-// elements, 21960 free DOFs. Targets (issue 3): assembly + factorization < 20 ms, ten modes < 1 s,
-// one core.
+// elements, 21960 free DOFs. Targets (docs/structure.md, "Speed"): assembly + factorization < 20 ms,
+// ten modes < 1 s, one core.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -92,7 +92,8 @@ ShellState deformed_wing(const NonlinearShellModel& nl) {
   return solve_static_path(nl, load, {1.0}, {}, {}).back().state;
 }
 
-// One co-rotational element: internal force and consistent tangent (issue 4).
+// One co-rotational element: internal force and consistent tangent (corotational_element.hpp;
+// Felippa & Haugen 2005).
 void BM_CorotationalElement(benchmark::State& state) {
   const LinearShellModel& m = baseline_wing();
   const ElementFrame& f0 = m.frames()[17];
@@ -148,7 +149,8 @@ void BM_CorotationalAssembly(benchmark::State& state) {
 BENCHMARK(BM_CorotationalAssembly)->Unit(benchmark::kMillisecond);
 
 // One Newton iteration of the co-rotational model on the 3600-element wing: assembly of the
-// internal force and tangent, CHOLMOD factorization, solve (issue 4 target: < 30 ms, one core).
+// internal force and tangent, CHOLMOD factorization, solve (target < 30 ms, one core: docs/structure.md,
+// "Speed of part 2").
 void BM_CorotationalNewtonIteration(benchmark::State& state) {
   const LinearShellModel& m = baseline_wing();
   const NonlinearShellModel nl(m, ModelKind::corotational);

@@ -13,7 +13,7 @@
 //  - Deformational displacements in that frame (Felippa & Haugen, Eqs. 4.3-4.6):
 //      u_d,a = R_c (x_a - c) - X_a^0            (X_a^0 node a in the undeformed element frame)
 //      theta_d,a = log(R_c R_a R_0^T)           (R_a the nodal rotation, R_0 the undeformed frame)
-//  - Internal energy of the small-strain element (issue 3's QM6 + DKQ, with its warping links):
+//  - Internal energy of the small-strain element (shell_element.hpp: QM6 + DKQ, with its warping links):
 //      Pi = 1/2 d^T K_l d,  f_l = K_l d.
 //  - Global internal force f = B^T f_l with B = dd/dq, q = (du_a, dphi_a) the global translations
 //    and spatial rotation increments (R_a <- exp(dphi_a) R_a). B contains what Felippa & Haugen

@@ -1,6 +1,6 @@
 #pragma once
 // The three structural models on one mesh, one DOF map and one interface:
-//   linear        f_int = K q (issue 3)
+//   linear        f_int = K q (the small-strain flat shell, shell_element.hpp)
 //   corotational  element-independent co-rotation of the same element (corotational_element.hpp)
 //   von-karman    total Lagrangian von Karman plate (von_karman_element.hpp)
 // Each gives the internal force and the consistent tangent at a state, the update of a state by

@@ -6,7 +6,7 @@
 //   eps_xx = u_x + w_x^2 / 2,  eps_yy = v_y + w_y^2 / 2,  gamma_xy = u_y + v_x + w_x w_y,
 // curvatures linear (DKQ). Energy of the element:
 //   Pi = 1/2 q^T K_l q + int t [ eps_L^T C eps_N + 1/2 eps_N^T C eps_N ] dA
-// with K_l the linear element of issue 3 (QM6 + drilling + DKQ), eps_L the linear membrane strain,
+// with K_l the linear element (shell_element.hpp: QM6 + drilling + DKQ), eps_L the linear membrane strain,
 // eps_N = (w_x^2/2, w_y^2/2, w_x w_y) from the bilinear interpolation of the
 // nodal w (the DKQ has no interior w field) on 2 x 2 Gauss points. eps_L is the QM6 strain with its
 // incompatible modes condensed (membrane_qm6.hpp: qm6_condensed_strain, on the mean-plane

@@ -75,8 +75,8 @@ TEST_F(CaseFile, ValidFileResolvesDefaultsAndConvertsPsiOnce) {
 }
 
 TEST_F(CaseFile, FreeStreamFromMachTemperatureAndDynamicPressure) {
-  // Case file (delta_wing_case.md): T = 270 K gives a = 329 m/s and U = 286 m/s at M = 0.87;
-  // p = q / (0.7 M^2). The case file quotes 3 digits and truncates U (0.87 x 329.4 = 286.6), so
+  // Case data (docs/references.md, working values): T = 270 K gives a = 329 m/s and U = 286 m/s at M = 0.87;
+  // p = q / (0.7 M^2). It quotes 3 digits and truncates U (0.87 x 329.4 = 286.6), so
   // compare to within one unit of the last quoted digit, and check the formulas exactly.
   const auto c = load_case_config(write(kValid)).case_;
   EXPECT_NEAR(c.speed_of_sound_m_s(), 329.0, 1.0);

@@ -8,7 +8,7 @@
 using namespace aero::geometry;
 
 TEST(Planform, TipChordMatchesTheCaseFile) {
-  // delta_wing_case.md: tip chord 15 - 9 (tan 47.8 + tan 8.7) = 3.70 in.
+  // docs/references.md (working values): tip chord 15 - 9 (tan 47.8 + tan 8.7) = 3.70 in.
   CroppedDeltaPlanform p;
   EXPECT_NEAR(p.tip_chord_m() / 0.0254, 3.70, 0.005);
 }

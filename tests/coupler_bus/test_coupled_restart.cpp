@@ -6,7 +6,8 @@
 // continued), NOT OF THE PHYSICS.
 // Reference: the uninterrupted run of the same case. The restarted run repeats the same
 // floating-point operations on restored copies of the same numbers, so its history should equal
-// the uninterrupted one exactly; 1e-10 relative (issue 7) is asserted and the difference printed.
+// the uninterrupted one exactly (docs/coupling.md section 6, "Restart"); 1e-10 relative is asserted
+// and the difference printed (0 so far: that section's verification table).
 // DDS domains 160..169: used by no other test.
 #include <gtest/gtest.h>
 

@@ -3,8 +3,8 @@
 //  - restart: a run of 8 steps checkpointed at 4, restarted with --restart --from-step 4, gives
 //    history.csv and iterations.log equal to the uninterrupted run's, byte for byte (reference:
 //    that run; the continuation repeats the same operations on reloaded copies of the same
-//    numbers; issue 7 asks 1e-10 relative);
-// and the faults of issue 7:
+//    numbers: docs/coupling.md section 6, "Restart"; stricter than 1e-10 relative);
+// and the faults (docs/coupling.md section 6, "Faults"):
 //  - structure_node killed mid-run (SIGKILL): coupler_node and fluid_node stop by themselves
 //    within the liveliness lease (+1 s to wind down), the coupler's message names structure_node,
 //    run.sh exits non-zero naming it, and no process of the run is left;

@@ -1,7 +1,7 @@
 // scripts/run.sh as users run it, with the analytic stand-ins (standin_node.cpp, NOT solvers)
 // behind the fluid_node and structure_node names (wrapper scripts in a temporary bin folder;
 // AEROELASTIC_BIN points there): live progress, post-processing on completion, --restart,
-// and the faults of issue 7:
+// and the faults (docs/coupling.md section 6, "Faults"):
 //  - the structure node killed mid-run (SIGKILL): the coupler and the fluid node stop by
 //    themselves within the liveliness lease (+1 s), run.sh names structure_node, exits
 //    non-zero, and no process of the run is left;

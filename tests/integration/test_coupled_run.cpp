@@ -143,7 +143,7 @@ TEST(CoupledRun, RestartReproducesTheUninterruptedRun) {
   // 20 steps with a checkpoint every 10; then the same run restarted from the checkpoint of
   // step 10 in the first run's folder. Each node re-reads its own committed state and the
   // coupler its predictor and acceleration history, so steps 11..20 must repeat the
-  // uninterrupted run to round-off (1e-10 relative, issue 7).
+  // uninterrupted run (docs/coupling.md section 6, "Restart"; asserted to 1e-10 relative).
   NodeRun first(14, "-full");
   auto args = small_case(20, "corotational", 0.05);
   for (const auto& s : sets({"coupler.checkpoint_interval=10"})) args.push_back(s);
