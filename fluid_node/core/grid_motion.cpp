@@ -319,16 +319,17 @@ namespace {
 
 /// Thomas factorization of the tridiagonal rows (a_m, b_m, c_m) of one line, stored at the
 /// line's nodes (3 per node, node m at fac + 3 * node[m]): a_m / p_m, 1 / p_m, c_m / p_m with the
-/// pivots p_0 = b_0, p_m = b_m - a_m c_{m-1} / p_{m-1}.
+/// pivots p_0 = b_0, p_m = b_m - a_m c_{m-1} / p_{m-1}. c_m / p_m is the Thomas algorithm's
+/// modified superdiagonal (c'_m), `c_over_p` below.
 void factor_line(const double* a, const double* b, const double* c, int n, const std::size_t* node, double* fac) {
-  double cp = 0.0;
+  double c_over_p = 0.0;  // of the row before
   for (int m = 0; m < n; ++m) {
-    const double piv = 1.0 / (b[m] - (m > 0 ? a[m] * cp : 0.0));
+    const double piv = 1.0 / (b[m] - (m > 0 ? a[m] * c_over_p : 0.0));
     double* f = fac + 3 * node[m];
     f[0] = m > 0 ? a[m] * piv : 0.0;
     f[1] = piv;
     f[2] = c[m] * piv;
-    cp = f[2];
+    c_over_p = f[2];
   }
 }
 
@@ -350,11 +351,11 @@ inline void solve_line(double* D, std::ptrdiff_t sd, const double* fac, std::ptr
     d[2] = p2;
   }
   for (int m = n - 2; m >= 0; --m) {
-    const double cp = fac[m * sf + 2];
+    const double c_over_p = fac[m * sf + 2];
     double* d = D + m * sd;
-    d[0] -= cp * d[sd + 0];
-    d[1] -= cp * d[sd + 1];
-    d[2] -= cp * d[sd + 2];
+    d[0] -= c_over_p * d[sd + 0];
+    d[1] -= c_over_p * d[sd + 1];
+    d[2] -= c_over_p * d[sd + 2];
   }
 }
 
@@ -495,9 +496,9 @@ void AlgebraicGridMotion::diffuse_blend(StructuredGrid& out) {
           for (int j = n1 - 2; j >= 0; --j) {
             const std::ptrdiff_t r = j * sj;
             for (int i = ia; i < ib; ++i) {
-              const double cp = f[r + 3 * i + 2];
+              const double c_over_p = f[r + 3 * i + 2];
               double* d = D + r + 3 * i;
-              for (int c = 0; c < 3; ++c) d[c] -= cp * d[c + sj];
+              for (int c = 0; c < 3; ++c) d[c] -= c_over_p * d[c + sj];
             }
           }
         }

@@ -1,5 +1,5 @@
 // Development driver for the quasi-2D plunging plate (docs/fluid.md: Theodorsen table and the
-// subiteration / dt_s table). Prints the fitted lift amplitude and phase against Theodorsen.
+// subiteration / dtau table). Prints the fitted lift amplitude and phase against Theodorsen.
 //   fluid_explore_plate k=0.2 periods=4 steps=64 subits=3 ratio=0.25 tol=0 amp=0.1 mach=0.3
 //                       nup=20 nc=41 ndown=40 nk=48 nspan=3 up=10 down=20 normal=10 wall=5e-3 print=0
 #include <cstdio>
@@ -30,7 +30,7 @@ int main(int argc, char** argv) {
     else if (key == "fit") pc.fit_periods = static_cast<int>(v);
     else if (key == "steps") pc.steps_per_period = static_cast<int>(v);
     else if (key == "subits") pc.subiterations = static_cast<int>(v);
-    else if (key == "ratio") pc.dts_ratio = v;
+    else if (key == "ratio") pc.dtau_ratio = v;
     else if (key == "tol") pc.tolerance = v;
     else if (key == "amp") pc.amplitude_b = v;
     else if (key == "mach") pc.mach = v;
@@ -78,9 +78,9 @@ int main(int argc, char** argv) {
   const double th_amp = std::abs(th), th_ph = std::arg(th) * 180.0 / std::numbers::pi;
   if (print)
     for (std::size_t n = 0; n < r.t.size(); ++n) std::printf("%.6f %.8e\n", r.t[n], r.cl[n]);
-  std::printf("k %.3f M %.2f nodes %d steps/period %d subits %d (mean %.2f) dt_s/dt %.3f: |C_L|/(h0/b) %.5f (Theodorsen %.5f, %+.2f%%), "
+  std::printf("k %.3f M %.2f nodes %d steps/period %d subits %d (mean %.2f) dtau/dt %.3f: |C_L|/(h0/b) %.5f (Theodorsen %.5f, %+.2f%%), "
               "phase %.2f deg (Theodorsen %.2f, %+.2f deg), mean C_L %.2e, fit misfit %.2e, residual %.2e (drop %.2f orders per step), %.1f s\n",
-              pc.k, pc.mach, r.nodes, pc.steps_per_period, pc.subiterations, r.mean_subiterations, pc.dts_ratio,
+              pc.k, pc.mach, r.nodes, pc.steps_per_period, pc.subiterations, r.mean_subiterations, pc.dtau_ratio,
               r.cl_per_amplitude, th_amp, 100.0 * (r.cl_per_amplitude / th_amp - 1.0), r.phase_deg, th_ph,
               wrap_phase((r.phase_deg - th_ph) * std::numbers::pi / 180.0) * 180.0 / std::numbers::pi, r.fit.mean,
               r.fit.rms_misfit, r.max_last_residual, r.mean_residual_drop, r.seconds);

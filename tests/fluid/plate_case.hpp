@@ -29,9 +29,9 @@ struct PlungeCase {
   double periods = 4.0;      ///< simulated periods
   int fit_periods = 1;       ///< last periods used for the fit
   int steps_per_period = 64;
-  int subiterations = 3;    ///< per step (maximum when tolerance > 0)
-  double tolerance = 0.0;   ///< > 0: stop the subiterations below this density residual
-  double dts_ratio = 0.25;  ///< dt_s / dt
+  int subiterations = 3;     ///< per step (maximum when tolerance > 0)
+  double tolerance = 0.0;    ///< > 0: stop the subiterations below this density residual
+  double dtau_ratio = 0.25;  ///< dtau / dt
   double phi = 0.5;
   PlateSlotGridSpec grid;
   int trace_step = -1;       ///< >= 0: print every subiteration residual of this step (stdout)
@@ -81,7 +81,7 @@ inline PlungeResult run_plunge(const PlungeCase& pc) {
     double r = 0.0, r_first = 0.0;
     int used = 0;
     for (int p = 0; p < pc.subiterations; ++p) {
-      r = flow.subiteration(pc.dts_ratio * dt);
+      r = flow.subiteration(pc.dtau_ratio * dt);
       if (p == 0) r_first = r;
       if (n == pc.trace_step) std::printf("step %d subiteration %d residual %.4e\n", n, p + 1, r);
       ++used;

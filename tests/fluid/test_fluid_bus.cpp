@@ -4,7 +4,7 @@
 //
 // Reference for the pressures: the same flow computed in this process from the core classes
 // (EulerSolver steady start with local time stepping, then DeformingGridFlow with
-// dt = dt_s U_inf / c_r, paper Eq. 3), and p [Pa] = (Cp_lower - Cp_upper) q_inf. The node and the
+// dt = [coupler] dt_s U_inf / c_r, paper Eq. 3), and p [Pa] = (Cp_lower - Cp_upper) q_inf. The node and the
 // reference run the same arithmetic in the same order on one thread, and DDS carries doubles
 // unchanged, so the comparison is bitwise (EXPECT_EQ on doubles), except where the dynamic
 // pressure differs (test SteadyStartFileIsReusedAtAnotherDynamicPressure: relative 1e-12, the
@@ -505,7 +505,7 @@ TEST(FluidNodeCoupledMode, HashesSayWhichSettingsDefineTheFlow) {
 
 TEST(FluidNodeCoupledMode, BlownUpFlowFailsNamingTheGridNodeAndPosition) {
   // The whole wing jumping between z = +-3 cm every step of 1e-4 s (600 m/s, twice U_inf) with a
-  // huge subiteration step (dt_s = 100 dt): the flow loses positivity or finiteness within a few
+  // huge subiteration step (dtau = 100 dt): the flow loses positivity or finiteness within a few
   // steps, and the node names the grid node and its position in metres.
   const auto cfg = config::load_case_config(kCase, small_case());
   const auto pts = geometry::wing_surface_points(cfg.case_.planform, cfg.case_.surface);

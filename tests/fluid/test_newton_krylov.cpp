@@ -34,7 +34,7 @@ void use_gmres(EulerSolver& s, int m, double forcing, int cycles) {
 
 // ------------------------------------------------------------------------------------------------
 // The coupled step on the coarse wing (the setup of SubiterationConvergence.*): M 0.87, alpha 0,
-// 41x31x45, bending 4 mm at 19.1 Hz, dt = 0.30 c_r/U (131 steps a period), dt_s = dt, CFL_tau 20,
+// 41x31x45, bending 4 mm at 19.1 Hz, dt = 0.30 c_r/U (131 steps a period), dtau = dt, CFL_tau 20,
 // 20 warm steps of 10 factored subiterations, no first-iterate extrapolation; then step 21 with
 // either method from the same warm state.
 

@@ -1,10 +1,10 @@
 // Within-step convergence of the Newton-like subiterations (paper Eq. 3) at the coupled time step
-// on the coarse delta wing, with dt_s = dt: the paper's uniform subiteration step against the
+// on the coarse delta wing, with dtau = dt: the paper's uniform subiteration step against the
 // dual-time bound of pseudo_time_step() (Jameson, AIAA 91-1596). docs/fluid.md, "Subiterations at
 // the coupled time step", gives the von Neumann analysis behind it: at this step the directional
 // Courant numbers reach about 100 (xi), 17 (eta) and 350 (zeta), the factorization error of the
 // three-factor scheme is not removed by the subiterations and the amplification factor of the
-// paper's scheme exceeds 1 (1.027 for r = dt_s/dt = 1 at the worst node; test_von_neumann.cpp);
+// paper's scheme exceeds 1 (1.027 for r = dtau/dt = 1 at the worst node; test_von_neumann.cpp);
 // the bound brings it below 1 (0.94-0.99 for CFL_tau 5-20).
 #include <gtest/gtest.h>
 
@@ -36,7 +36,7 @@ struct StepConvergence {
 /// The coupled default case's step on the coarse wing: M 0.87, alpha 0 (the uniform stream is the
 /// exact steady flow), dt = 0.4 ms = 0.30 c_r/U_inf, bending at 19.1 Hz (131 steps a period) with
 /// a 4 mm tip amplitude; `warm_steps` steps of `warm_subits` subiterations, then one step of
-/// `subits` subiterations whose update norms are returned. dt_s = dt.
+/// `subits` subiterations whose update norms are returned. dtau = dt.
 StepConvergence run(double pseudo_cfl, bool extrapolate, int warm_steps, int warm_subits, int subits) {
   const auto sp = coarse_delta_spec();
   const auto g = make_delta_wing_grid(sp);
@@ -78,9 +78,9 @@ TEST(SubiterationConvergence, DualTimeBoundConvergesAtDtsEqualDtOnTheCoarseWing)
   ASSERT_TRUE(bound.positive) << "negative density or pressure with the dual-time bound";
   ASSERT_EQ(bound.update_rms.size(), 20u);
   const double drop = orders(bound.update_rms);
-  std::printf("CFL_tau 20, dt_s = dt: update RMS %.3e -> %.3e, %.2f orders in 20 subiterations\n",
+  std::printf("CFL_tau 20, dtau = dt: update RMS %.3e -> %.3e, %.2f orders in 20 subiterations\n",
               bound.update_rms.front(), bound.update_rms.back(), drop);
-  EXPECT_GE(drop, 1.0) << "the dual-time subiterations do not converge at dt_s = dt";
+  EXPECT_GE(drop, 1.0) << "the dual-time subiterations do not converge at dtau = dt";
   for (std::size_t p = 1; p < bound.update_rms.size(); ++p)
     EXPECT_LT(bound.update_rms[p], 2.0 * bound.update_rms[p - 1]) << "subiteration " << p + 1;
 }

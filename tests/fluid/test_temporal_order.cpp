@@ -6,7 +6,7 @@
 // from three step sizes dt, dt/2, dt/4 gives the observed order
 //   p = log2(|C_L(dt) - C_L(dt/2)| / |C_L(dt/2) - C_L(dt/4)|),
 // required >= 1.8 for phi = 1/2 and about 1 for phi = 0. Subiterations run until the residual
-// of Eq. 3 is below 1e-8 with dt_s = dt / 4 (so the factorisation error is gone).
+// of Eq. 3 is below 1e-8 with dtau = dt / 4 (so the factorisation error is gone).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -22,7 +22,7 @@ namespace {
 
 constexpr double kRootChordM = 0.381;
 constexpr double kTolerance = 1e-8;  // RMS density residual of Eq. 3 ending the subiterations
-constexpr double kDtsRatio = 0.25;   // dt_s / dt: converges about an order per 10 subiterations here
+constexpr double kDtauRatio = 0.25;  // dtau / dt: converges about an order per 10 subiterations here
 
 double lift_at_end(double phi, int steps, double t_end) {
   DeltaWingGridSpec sp;
@@ -56,7 +56,7 @@ double lift_at_end(double phi, int steps, double t_end) {
     fm.displacement((n + 1) * dt, pts, kRootChordM, d);
     flow.move_grid(d);
     for (int p = 0; p < 120; ++p) {
-      const double r = flow.subiteration(dt * kDtsRatio);
+      const double r = flow.subiteration(dt * kDtauRatio);
       if (p > 0 && r <= kTolerance) break;
       if (p == 119) ADD_FAILURE() << "subiterations did not converge: residual " << r << " in step " << n;
     }

@@ -5,7 +5,7 @@
 // Quasi-2D case with the wing's slot topology: make_plate_slot_grid (zero-thickness plate in a
 // slot that spans the whole block, symmetry planes on both spanwise faces, 3 spanwise planes).
 // h(t) = h0 sin(omega t), h0 = 0.1 b, started from the uniform stream; 3 periods of 64 steps,
-// 20 subiterations with dt_s = dt/4, lift fitted (mean + sin + cos, least squares) over the last
+// 20 subiterations with dtau = dt/4, lift fitted (mean + sin + cos, least squares) over the last
 // period. Requirement of the issue: |C_L| within 8 % and phase within 8 degrees of the
 // incompressible theory. Compressibility (M = 0.3, beta = 0.954) is NOT corrected for: see
 // docs/fluid.md (the steady lift slope of this grid is 0.99 x 2 pi = 0.946 x 2 pi / beta).
@@ -32,11 +32,11 @@ PlungeCase theodorsen_case(double k) {
   pc.periods = 3.0;
   pc.fit_periods = 1;
   pc.steps_per_period = 64;
-  // 20 subiterations at dt_s = dt/4 (docs/fluid.md, subiteration table): with 10 at dt/2 the
+  // 20 subiterations at dtau = dt/4 (docs/fluid.md, subiteration table): with 10 at dt/2 the
   // lift at k = 0.1 (dt = 0.49 c/U) is 6.2 % low from unconverged subiterations (also on a domain
   // of 40 chords), with 20 at dt/4 1.7 %.
   pc.subiterations = 20;
-  pc.dts_ratio = 0.25;
+  pc.dtau_ratio = 0.25;
   pc.grid.chord_clustering = 1.0;  // cosine: resolves the LE and TE (steady slope 0.99 x 2 pi)
   pc.grid.normal = 20.0;
   pc.grid.upstream = 20.0;

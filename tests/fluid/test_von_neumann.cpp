@@ -3,8 +3,8 @@
 // numbers of the coupled time step, and the dual-time bound of pseudo_time_step() (euler_solver.hpp)
 // makes it converge at every Courant number. Reference values: the spectral radius rho(G) of the
 // linearised subiteration error, computed here; the divergence at (58, 9, 192) and its absence in
-// 2D are the observations of docs/fluid.md (the delta wing diverges for dt_s >= dt/2 with 15-20
-// subiterations, the plunging plate converges at dt_s = dt).
+// 2D are the observations of docs/fluid.md (the delta wing diverges for dtau >= dt/2 with 15-20
+// subiterations, the plunging plate converges at dtau = dt).
 #include <gtest/gtest.h>
 
 #include "tests/fluid/von_neumann.hpp"
@@ -55,7 +55,7 @@ TEST(VonNeumann, PseudoTimeBoundConvergesAtEveryCourantNumber) {
 }
 
 TEST(VonNeumann, SmoothErrorDecaysAsOneMinusTheEffectiveStepRatio) {
-  // theta = 0: G = 1 - h (1 + phi) / dt; with the paper's step h = dt_s / (1 + phi), 1 - r.
+  // theta = 0: G = 1 - h (1 + phi) / dt; with the paper's step h = dtau / (1 + phi), 1 - r.
   for (double r : {1.0, 0.5, 0.25}) EXPECT_NEAR(analyse(at({0.5, 0.5, 0.5}, r, 0.0)).smooth_rate, 1.0 - r, 1e-14);
 }
 

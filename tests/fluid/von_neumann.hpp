@@ -13,7 +13,7 @@
 //   L   = sum_d [ i A_d sin(theta_d) / D_d + (s_d / D_d) 16 k4 sin^4(theta_d / 2) I ],
 //   M   = prod_{d = xi, eta, zeta} [ I + h ( i A_d sin(theta_d) / D_d + c (s_d / D_d) 16 k4 sin^4(theta_d / 2) I ) ],
 // with s_d = |u_d| + a the spectral radius, D_d the grid spacing, c = implicit_dissipation and h
-// the subiteration step of EulerSolver (pseudo_time_step in euler_solver.hpp): phi_i dt_s in the
+// the subiteration step of EulerSolver (pseudo_time_step in euler_solver.hpp): phi_i dtau in the
 // paper's scheme, bounded by the local pseudo-time Courant number CFL_tau when that is set. The
 // directional Courant numbers nu_d = dt s_d / D_d are the inputs. rho(G) < 1 at every wave number
 // is the condition for the subiterations to converge; at theta = 0, G = 1 - h (1 + phi) / dt (the
@@ -33,7 +33,7 @@ struct Case {
   double mach = 0.87;                      ///< uniform stream along xi [-]
   std::array<double, 3> courant{1, 1, 1};  ///< nu_d = dt (|u_d| + a) / D_d [-]
   double phi = 0.5;                        ///< Eq. 3 [-]
-  double dt_ratio = 1.0;                   ///< r = dt_s / dt [-]
+  double dt_ratio = 1.0;                   ///< r = dtau / dt [-]
   double pseudo_cfl = 0.0;                 ///< CFL_tau of the pseudo-time bound, 0 = none [-]
   double k4 = 1.0 / 32.0;                  ///< JST fourth-difference coefficient [-]
   double implicit_dissipation = 2.0;       ///< c [-]

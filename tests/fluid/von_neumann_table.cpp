@@ -1,5 +1,5 @@
 // fluid_von_neumann: spectral radius of the subiteration error of paper Eq. 3 (von_neumann.hpp)
-// for given directional Courant numbers, dt_s/dt and pseudo-time Courant number. docs/fluid.md
+// for given directional Courant numbers, dtau/dt and pseudo-time Courant number. docs/fluid.md
 // ("Subiterations at the coupled time step") quotes its tables.
 //
 //   fluid_von_neumann                         the tables of docs/fluid.md
@@ -33,7 +33,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   std::printf("M = 0.87, phi = 1/2, k4 = 1/32, implicit dissipation 2 (von_neumann.hpp)\n");
-  std::printf("1. The paper's step (no bound), the coarse wing's largest Courant numbers, r = dt_s/dt:\n");
+  std::printf("1. The paper's step (no bound), the coarse wing's largest Courant numbers, r = dtau/dt:\n");
   for (double r : {1.0, 0.5, 0.25}) {
     Case c;
     c.courant = {58, 9, 192};
