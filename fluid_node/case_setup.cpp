@@ -35,8 +35,6 @@ DeltaWingGridSpec delta_spec(const config::CaseConfig& cfg) {
   return s;
 }
 
-bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
-
 }  // namespace
 
 StructuredGrid make_case_grid(const config::CaseConfig& cfg) {
@@ -201,33 +199,6 @@ void write_flow_vts(const std::string& path, const EulerSolver& solver, const co
 void write_flow_collection(const std::string& run_dir, long step, const config::CaseConfig& cfg) {
   const std::string text = vtk::collection_text(vtk::scan_series(run_dir, "flow_step_", ".vts", step, cfg.coupler.dt_s));
   ::aero::io::write_file_atomic(run_dir + "/flow.pvd", text);
-}
-
-std::string config_hash_without(const config::CaseConfig& cfg, const std::vector<std::string>& skipped) {
-  auto skip = [&](const std::string& name) {
-    for (const auto& pattern : skipped) {
-      if (!pattern.empty() && pattern.back() == '*') {
-        if (starts_with(name, pattern.substr(0, pattern.size() - 1).c_str())) return true;
-      } else if (name == pattern) {
-        return true;
-      }
-    }
-    return false;
-  };
-  std::istringstream in(cfg.resolved_toml);
-  std::string line, section, kept;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (line[0] == '[') {
-      section = line.substr(1, line.find(']') - 1);
-      continue;
-    }
-    const std::string name = section + "." + line.substr(0, line.find(' '));
-    if (!skip(name)) kept += section + "." + line + "\n";
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(config::fnv1a64(kept)));
-  return buf;
 }
 
 std::string steady_flow_hash(const config::CaseConfig& cfg) { return cfg.steady_flow_hash_hex(); }

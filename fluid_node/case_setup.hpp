@@ -80,9 +80,6 @@ void write_flow_vts(const std::string& path, const EulerSolver& solver, const co
 /// n [coupler] dt_s of each (ParaView opens the series as one animation).
 void write_flow_collection(const std::string& run_dir, long step, const config::CaseConfig& cfg);
 
-/// 16 hex digits: FNV-1a of the resolved configuration's "section.key = value" lines without
-/// those named in `skipped` ("section.key", "section.prefix*" or "section.*").
-std::string config_hash_without(const config::CaseConfig& cfg, const std::vector<std::string>& skipped);
 /// 16 hex digits identifying the settings that define the non-dimensional steady flow
 /// (CaseConfig::steady_flow_hash: the [case] and [fluid] keys declared SteadyFlow::defines, the
 /// "steady flow" column of docs/configuration.md; not the dimensional free stream, the unsteady

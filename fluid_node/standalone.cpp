@@ -169,10 +169,10 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
   ForceReference ref;
   ref.area = slot_planform_area(g0);
   ref.moment_point = {0.25, 0.0, 0.0};
-  // A forced-motion checkpoint fits a case with the same keys except the simulated length.
-  const std::string forced_hash =
-      config_hash_without(cfg, {"case.name", "case.dds_domain", "fluid.forced_periods", "fluid.threads", "fluid.write_vtk",
-                                "fluid.vtk_interval", "fluid.steady_start_file", "structure.*", "coupler.*"});
+  // A forced-motion checkpoint fits a case with the same restart hash (CaseConfig::restart_hash,
+  // the rule of the coupled restarts): every key but those declared "may change", forced_periods
+  // (the run's length) among them.
+  const std::string forced_hash = cfg.restart_hash_hex();
   std::optional<CommittedState> restart;
   if (args.has("restart")) {
     const std::string path = args.value("restart");
@@ -180,8 +180,9 @@ int run_forced_motion(const cli::NodeArgs& args, const config::CaseConfig& cfg) 
     restart = io::read_checkpoint(path, g0.n, &ci);  // throws naming the file
     if (ci.config_hash != forced_hash)
       throw Failure(ExitCode::input, "fluid: --restart '" + path + "': written by a run of another case (hash '" + ci.config_hash +
-                                         "', this case '" + forced_hash + "'): use the case file of that run; only [fluid] "
-                                                                          "forced_periods may change");
+                                         "', this case '" + forced_hash + "'): use the case file of that run; only the keys that "
+                                                                          "docs/configuration.md marks 'may change' "
+                                                                          "(forced_periods among them) may differ");
     if (restart->dt != dt)
       throw Failure(ExitCode::input, "fluid: --restart '" + path + "': written with another time step");
     if (restart->step >= steps)

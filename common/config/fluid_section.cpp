@@ -73,7 +73,9 @@ const KeyTable<FluidSection>& fluid_keys() {
            "... or once the density residual is this small (a flow steady to round-off, e.g. the free stream of the "
            "flat plate at alpha = 0, cannot drop so many orders)",
            steady);
-    k.integer("threads", &S::threads, Range::closed(0, 1024), "-", "OpenMP threads; 0: the OpenMP default");
+    k.integer("threads", &S::threads, Range::closed(0, 1024), "-",
+              "OpenMP threads; 0: the OpenMP default. A restart keeps the count: the `factored` subiterations give "
+              "the same bits on any count, `gmres` does not (its sums are formed per thread; ctest -R ThreadCount)");
     k.boolean("write_vtk", &S::write_vtk, "write `flow.vts` and the surface files to the run folder", may_change);
     // --- coupled bus mode
     k.integer("subiterations_per_exchange", &S::subiterations_per_exchange, Range::closed(1, 100), "-",
@@ -113,7 +115,8 @@ const KeyTable<FluidSection>& fluid_keys() {
     k.string("forced_mode_file", &S::forced_mode_file,
              "mode: CSV `i_chord,j_span,dx_m,dy_m,dz_m` (a header line, then every wing-surface point) [m per unit "
              "modal amplitude]");
-    k.real("forced_periods", &S::forced_periods, Range{0.0, 1000.0, true, false}, "-", "simulated periods");
+    k.real("forced_periods", &S::forced_periods, Range{0.0, 1000.0, true, false}, "-",
+           "simulated periods (a `--forced-motion --restart` may raise it: the run's length)", may_change);
     k.integer("forced_steps_per_period", &S::forced_steps_per_period, Range::closed(4, 100000), "-",
               "physical time steps per period");
     return k;

@@ -151,7 +151,7 @@ TEST(RestartHash, OnlyTheKeysDeclaredMayChangeLeaveIt) {
                                 "coupler.progress_interval=7", "coupler.history_flush_interval=3",
                                 "coupler.node_timeout_s=90.0", "coupler.liveliness_lease_s=5.0",
                                 "fluid.vtk_interval=5", "fluid.write_vtk=false", "fluid.steady_start_file=\"s.bin\"",
-                                "structure.vtk_interval=2"};
+                                "fluid.forced_periods=5.0", "structure.vtk_interval=2"};
   EXPECT_EQ(leaving_hash_unchanged(restart_hash, may_change), may_change);
   // ... while the handshake still sees every key but restart_step ...
   const Overrides handshake_same = {"coupler.restart_step=3"};

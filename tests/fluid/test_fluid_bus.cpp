@@ -9,7 +9,7 @@
 // unchanged, so the comparison is bitwise (EXPECT_EQ on doubles), except where the dynamic
 // pressure differs (test SteadyStartFileIsReusedAtAnotherDynamicPressure: relative 1e-12, the
 // rounding of q_inf = rho U^2 / 2 formed from another rho).
-// Domain ids 180..186 (the other DDS tests: 100..139 transport, 150..155 integration, 170..178
+// Domain ids 180..189 (the other DDS tests: 100..139 transport, 150..155 integration, 170..178
 // coupler_bus, 190..195 structure, 200..229 the transport benchmark).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -531,4 +531,89 @@ TEST(FluidNodeCoupledMode, BlownUpFlowFailsNamingTheGridNodeAndPosition) {
   std::printf("blown-up flow: %s\n", m.c_str());
   EXPECT_NE(run.wait(), 0) << run.log();
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
+
+namespace {
+
+/// The pressures and the load changes (the residual the coupler tests) of 4 steps x 2
+/// subiterations of the prescribed motion, with `threads` OpenMP threads ([fluid] threads).
+struct ThreadRun {
+  std::vector<std::vector<double>> pressures;
+  std::vector<double> load_changes;
+};
+
+ThreadRun run_with_threads(int domain, const std::vector<std::string>& sets, int threads) {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const fs::path dir = fs::temp_directory_path() / ("aero_fluid_bus_" + std::string(info->name()) + "_" +
+                                                    std::to_string(domain) + "_t" + std::to_string(threads) + "_" +
+                                                    std::to_string(::getpid()));
+  fs::remove_all(dir);
+  std::vector<std::string> s = sets;
+  s.push_back("fluid.threads=" + std::to_string(threads));
+  FluidRun run(domain, dir, small_case(s), "-t" + std::to_string(threads));
+  run.init();
+  ThreadRun r;
+  for (int n = 1; n <= 4; ++n) {
+    for (int p = 1; p <= 2; ++p) {
+      Status st;
+      r.pressures.push_back(run.subiterate(n, p, displacement(run.cfg(), n, p), &st));
+      r.load_changes.push_back(st.residual);
+    }
+    run.commit(n);
+  }
+  run.stop(4);
+  EXPECT_EQ(run.wait(), 0) << run.log();
+  EXPECT_NE(run.log().find(std::to_string(threads) + " threads"), std::string::npos) << run.log();
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+  return r;
+}
+
+}  // namespace
+
+/// Largest |a - b| over the largest |a| of all the pressures; counts the differing values.
+double thread_difference(const ThreadRun& one, const ThreadRun& two, long* differing) {
+  double diff = 0.0, scale = 0.0;
+  *differing = 0;
+  for (std::size_t k = 0; k < one.pressures.size(); ++k)
+    for (std::size_t q = 0; q < one.pressures[k].size(); ++q) {
+      const double a = one.pressures[k][q], b = two.pressures[k][q];
+      if (!(a == b)) ++*differing;
+      diff = std::max(diff, std::abs(a - b));
+      scale = std::max(scale, std::abs(a));
+    }
+  return diff / scale;
+}
+
+// [fluid] threads enters the restart hash (a restart keeps the thread count) because of this
+// pair of tests. The reference of each: the same case on one thread; 4 steps x 2 subiterations.
+// The factored subiterations (EulerSolver: pointwise residual, line sweeps) and the grid motion
+// compute each value of the state from its own node or line, whatever the thread count (their
+// OpenMP reductions are norms that are only reported or tested against a bound), so 2 threads
+// give the pressures and load changes of 1 to the bit, with the grid translated or diffused ...
+TEST(FluidNodeCoupledMode, ThreadCountLeavesTheFactoredSubiterationsBitwiseTheSame) {
+  int domain = 187;
+  for (const auto& sets : {std::vector<std::string>{}, std::vector<std::string>{"fluid.grid_deformation=\"diffuse\""}}) {
+    const ThreadRun one = run_with_threads(domain, sets, 1), two = run_with_threads(domain, sets, 2);
+    ++domain;
+    long differing = 0;
+    const double rel = thread_difference(one, two, &differing);
+    EXPECT_EQ(differing, 0) << (sets.empty() ? "translate" : sets[0]) << ": largest relative difference " << rel;
+    for (std::size_t k = 0; k < one.load_changes.size(); ++k) EXPECT_EQ(one.load_changes[k], two.load_changes[k]);
+  }
+}
+
+// ... while the GMRES subiterations (NewtonKrylov) form their dot products per thread and add
+// the partial sums in thread order: another thread count changes the last digits (measured:
+// 791 of 792 pressures, up to 1.1e-10 of the largest |p| after 4 steps). Should this test fail on
+// "no difference", the thread count no longer changes any result and [fluid] threads can be
+// declared Restart::may_change (common/config/fluid_section.cpp).
+TEST(FluidNodeCoupledMode, ThreadCountChangesTheGmresSubiterationsInTheLastDigits) {
+  const std::vector<std::string> sets = {"fluid.subiteration_method=\"gmres\""};
+  const ThreadRun one = run_with_threads(189, sets, 1), two = run_with_threads(189, sets, 2);
+  long differing = 0;
+  const double rel = thread_difference(one, two, &differing);
+  std::printf("gmres subiterations, 2 threads against 1: %ld of %zu pressures differ, up to %.2e of the largest |p|\n",
+              differing, one.pressures.size() * one.pressures[0].size(), rel);
+  EXPECT_GT(differing, 0) << "gmres on 2 threads gives the bits of 1 thread: see the comment above";
+  EXPECT_LT(rel, 1e-6) << "more than round-off grown over 4 steps";
 }
