@@ -1,7 +1,10 @@
 // coupler_bus_standin: an ANALYTIC STAND-IN for fluid_node and structure_node in the "coupled"
-// bus mode, for testing the coupler's DDS side (coupler_node/coupled_bus.cpp) before the physics
-// nodes run that mode. NOT a solver and not physics: a pointwise linear model with a closed-form
+// bus mode, for testing the coupler's DDS side (coupler_node/coupled_bus.cpp), its restart and the
+// launch scripts against a known coupled solution. NOT a solver and not physics: a pointwise linear model with a closed-form
 // coupled solution, chosen so that plain (omega = 1) iteration diverges.
+// It runs the physics nodes' command loop (idl/support/node_command_loop.hpp: the protocol rules,
+// the timing records, SIGTERM between commands and the FAILED reports of fluid_node and
+// structure_node) with this model where they have their solver.
 //   --role structure:  u_z = c p_s at every structure node      (c = 1e-6 m/Pa, "flexibility")
 //   --role fluid:      p = q0 sin(2 pi f t) - k_f u_z at every fluid point
 //                      (q0 = 1000 Pa, f = 50 Hz, k_f = 1.5e6 Pa/m; c k_f = 1.5 > 1)
@@ -32,12 +35,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <thread>
 
 #include "common/cli/node_main.hpp"
 #include "common/io/record_file.hpp"
 #include "common/log/log.hpp"
 #include "idl/support/bus_setup.hpp"
+#include "idl/support/node_command_loop.hpp"
 #include "idl/support/transport_check.hpp"
 #include "idl/transport/coupling.hpp"
 
@@ -71,138 +76,140 @@ std::vector<double> read_checkpoint(const std::string& path, const std::string& 
   return f.reals("state", static_cast<long long>(n));
 }
 
-int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
+/// The interface mesh a stand-in publishes (see the top of the file).
+aero::transport::InterfaceMesh standin_mesh(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg,
+                                            bool fluid) {
+  using aero::transport::InterfaceMesh;
+  const InterfaceMesh structure = aero::bus::check::structure_mesh(cfg);
+  if (!fluid) return structure;
+  if (!args.has("coincident")) return aero::bus::check::fluid_mesh(cfg);
+  InterfaceMesh r = structure;  // the same points, numbered backwards
+  const std::size_t n = structure.n_points();
+  for (std::size_t i = 0; i < n; ++i)
+    for (int c = 0; c < 3; ++c) r.coordinates_m[3 * i + c] = structure.coordinates_m[3 * (n - 1 - i) + c];
+  r.quads.clear();
+  return r;
+}
+
+/// A stand-in under the shared command loop of the physics nodes (idl/support/node_command_loop.hpp,
+/// with its protocol rules, timing records and SIGTERM handling): In/Out are the fluid's
+/// Displacement/SurfacePressure or the structure's StructuralLoads/Displacement.
+template <class In, class Out>
+class StandIn final : public aero::bus::CoupledNode<In, Out> {
+ public:
+  StandIn(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg, std::string me, std::string run_dir,
+          bool fluid)
+      : cfg_(cfg), me_(std::move(me)), run_dir_(std::move(run_dir)), mesh_(standin_mesh(args, cfg, fluid)) {
+    n_ = mesh_.n_points();
+    committed_.assign(n_, 0.0);
+    working_.assign(n_, 0.0);
+    memory_ = !fluid && args.has("memory") ? std::stod(args.value("memory")) : 0.0;
+    nan_at_ = fluid && args.has("nan-at-step") ? args.integer("nan-at-step") : -1;
+    die_at_ = args.has("die-at-step") ? args.integer("die-at-step") : -1;
+    delay_ms_ = args.has("delay-ms") ? args.integer("delay-ms") : 0;
+    busy_s_ = args.has("busy-s") ? std::stod(args.value("busy-s")) : 0.0;
+    aero::log::info("analytic stand-in (NOT a solver) for ", me_, ": ", n_, " interface points");
+  }
+
+  aero::transport::InterfaceMesh mesh() override { return mesh_; }
+  void init() override {}
+  void restart(std::int32_t step) override {
+    committed_ = read_checkpoint(checkpoint_file(run_dir_, me_, step), cfg_.restart_hash_hex(), step, n_);
+    aero::log::info("stand-in restarted from step ", step);
+  }
+  aero::bus::SubiterationAnswer subiterate(const aero::transport::Command& c, aero::bus::SubiterationKind, const In& in,
+                                           Out& out, aero::timing::NodeTimer&) override {
+    const std::int32_t step = c.header.step, sub = c.header.subiteration;
+    if (step == die_at_) {
+      aero::log::info("stand-in killing itself (SIGKILL) at step ", step, " as --die-at-step asks");
+      std::raise(SIGKILL);
+    }
+    if (delay_ms_ > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms_));
+    if (busy_s_ > 0.0) {
+      aero::log::info("stand-in computing step ", step, " subiteration ", sub, " for ", busy_s_, " s (--busy-s)");
+      volatile double x = 1.0;
+      const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(busy_s_);
+      while (std::chrono::steady_clock::now() < until) x = x * 1.0000001 + 1e-9;
+    }
+    answer(c, in, out);
+    return {0.0, 1};
+  }
+  void commit(std::int32_t) override { committed_ = working_; }
+  void checkpoint(std::int32_t step) override {
+    write_checkpoint(checkpoint_file(run_dir_, me_, step), cfg_.restart_hash_hex(), step, committed_);
+    ++checkpoints_;
+  }
+  std::string summary() override { return "stand-in: " + std::to_string(checkpoints_) + " checkpoints"; }
+
+ private:
+  /// The fluid: p = q0 sin(2 pi f t) - k_f u_z at every point.
+  void answer(const aero::transport::Command& c, const aero::transport::Displacement& d,
+              aero::transport::SurfacePressure& p) {
+    const std::int32_t step = c.header.step, sub = c.header.subiteration;
+    if (d.translation_m.size() != 3 * n_) throw std::runtime_error("displacement of the wrong size");
+    p.pressure_jump_pa.resize(n_);
+    const double forcing = kQ0 * std::sin(2.0 * std::acos(-1.0) * kF * c.header.time_s);
+    for (std::size_t i = 0; i < n_; ++i) p.pressure_jump_pa[i] = forcing - kKf * d.translation_m[3 * i + 2];
+    if (step == nan_at_) p.pressure_jump_pa[n_ / 2] = std::nan("");
+    for (std::size_t i = 0; i < n_; ++i)
+      if (!std::isfinite(p.pressure_jump_pa[i]))
+        throw std::runtime_error("fluid_node (stand-in): NaN pressure jump at step " + std::to_string(step) +
+                                 ", subiteration " + std::to_string(sub) + ", fluid point " + std::to_string(i) + " at (" +
+                                 std::to_string(mesh_.coordinates_m[3 * i]) + ", " +
+                                 std::to_string(mesh_.coordinates_m[3 * i + 1]) + ", " +
+                                 std::to_string(mesh_.coordinates_m[3 * i + 2]) +
+                                 ") m (the flow diverged there; reduce dt)");
+    working_ = p.pressure_jump_pa;
+  }
+  /// The structure: u_z = c p_s + b u_z(committed) at every node.
+  void answer(const aero::transport::Command&, const aero::transport::StructuralLoads& l,
+              aero::transport::Displacement& d) {
+    if (l.pressure_jump_pa.size() != n_) throw std::runtime_error("loads of the wrong size");
+    d.translation_m.assign(3 * n_, 0.0);
+    for (std::size_t i = 0; i < n_; ++i) {
+      working_[i] = kC * l.pressure_jump_pa[i] + memory_ * committed_[i];
+      d.translation_m[3 * i + 2] = working_[i];
+    }
+  }
+
+  const aero::config::CaseConfig& cfg_;
+  std::string me_, run_dir_;
+  aero::transport::InterfaceMesh mesh_;
+  std::size_t n_ = 0;
+  // The committed state (structure: u_z per node; fluid: the last committed pressure jumps, kept
+  // only to be checkpointed) and the working state of the current step.
+  std::vector<double> committed_, working_;
+  double memory_ = 0.0, busy_s_ = 0.0;
+  int nan_at_ = -1, die_at_ = -1, delay_ms_ = 0, checkpoints_ = 0;
+};
+
+/// The stand-in of one role on the bus: it receives In on `in_topic` and answers Out on `out_topic`.
+template <class In, class Out>
+int run_role(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg, bool fluid, const char* mesh_topic,
+             const char* in_topic, const char* out_topic, const char* in_what) {
   using namespace aero;
   using namespace aero::transport;
-  const std::string role = args.value("role");
-  if (role != "fluid" && role != "structure") throw cli::UsageError("--role must be fluid or structure");
-  const bool fluid = role == "fluid";
   const std::string me = fluid ? kFluidNode : kStructureNode;
   const bus::BusSetup setup = bus::bus_setup(args, cfg, me, "coupled");
   Session session(setup.session);
   NodeLink link(session, setup.timeout_s);
-  auto& mesh_out =
-      session.writer<InterfaceMesh>(fluid ? topics::kFluidMesh : topics::kStructureMesh, QosKind::latched, {{kCouplerNode}});
-  Reader<Displacement>* d_in = nullptr;
-  Writer<SurfacePressure>* p_out = nullptr;
-  Reader<StructuralLoads>* l_in = nullptr;
-  Writer<Displacement>* d_out = nullptr;
-  if (fluid) {
-    d_in = &session.reader<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kCouplerNode}});
-    p_out = &session.writer<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kCouplerNode}});
-  } else {
-    l_in = &session.reader<StructuralLoads>(topics::kStructureLoads, QosKind::bulk, {{kCouplerNode}});
-    d_out = &session.writer<Displacement>(topics::kStructureDisplacement, QosKind::bulk, {{kCouplerNode}});
-  }
-  try {
-    link.join();
-    InterfaceMesh mesh = bus::check::structure_mesh(cfg);
-    if (fluid) {
-      if (args.has("coincident")) {
-        InterfaceMesh r = mesh;  // the same points, numbered backwards
-        const std::size_t n = mesh.n_points();
-        for (std::size_t i = 0; i < n; ++i)
-          for (int c = 0; c < 3; ++c) r.coordinates_m[3 * i + c] = mesh.coordinates_m[3 * (n - 1 - i) + c];
-        r.quads.clear();
-        mesh = r;
-      } else {
-        mesh = bus::check::fluid_mesh(cfg);
-      }
-    }
-    mesh.header = session.header(0, 0, 0.0);
-    mesh_out.write(mesh);
-    const std::size_t n = mesh.n_points();
-    log::info("analytic stand-in (NOT a solver) for ", me, ": ", n, " interface points");
-    int checkpoints = 0;
-    const double memory = !fluid && args.has("memory") ? std::stod(args.value("memory")) : 0.0;
-    // The committed state (structure: u_z per node; fluid: the last committed pressure jumps,
-    // kept only to be checkpointed) and the working state of the current step.
-    std::vector<double> committed(n, 0.0), working(n, 0.0);
-    const int nan_at = fluid && args.has("nan-at-step") ? args.integer("nan-at-step") : -1;
-    const int die_at = args.has("die-at-step") ? args.integer("die-at-step") : -1;
-    const int delay_ms = args.has("delay-ms") ? args.integer("delay-ms") : 0;
-    const double busy_s = args.has("busy-s") ? std::stod(args.value("busy-s")) : 0.0;
-    for (;;) {
-      const Command c = link.next_command();
-      const std::int32_t step = c.header.step, sub = c.header.subiteration;
-      switch (c.kind) {
-        case CommandKind::init: link.report(c, NodeState::ready); break;
-        case CommandKind::restart:
-          committed = read_checkpoint(checkpoint_file(setup.run_dir, me, step), cfg.restart_hash_hex(), step, n);
-          log::info("stand-in restarted from step ", step);
-          link.report(c, NodeState::ready);
-          break;
-        case CommandKind::subiterate: {
-          if (step == die_at) {
-            log::info("stand-in killing itself (SIGKILL) at step ", step, " as --die-at-step asks");
-            std::raise(SIGKILL);
-          }
-          if (delay_ms > 0) std::this_thread::sleep_for(std::chrono::milliseconds(delay_ms));
-          if (busy_s > 0.0) {
-            log::info("stand-in computing step ", step, " subiteration ", sub, " for ", busy_s, " s (--busy-s)");
-            volatile double x = 1.0;
-            const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(busy_s);
-            while (std::chrono::steady_clock::now() < until) x = x * 1.0000001 + 1e-9;
-          }
-          if (fluid) {
-            const Displacement d = session.await(*d_in, {step, sub, kCouplerNode}, setup.timeout_s, "displacement");
-            if (d.translation_m.size() != 3 * n) throw std::runtime_error("displacement of the wrong size");
-            SurfacePressure p;
-            p.pressure_jump_pa.resize(n);
-            const double forcing = kQ0 * std::sin(2.0 * std::acos(-1.0) * kF * c.header.time_s);
-            for (std::size_t i = 0; i < n; ++i) p.pressure_jump_pa[i] = forcing - kKf * d.translation_m[3 * i + 2];
-            if (step == nan_at) p.pressure_jump_pa[n / 2] = std::nan("");
-            for (std::size_t i = 0; i < n; ++i)
-              if (!std::isfinite(p.pressure_jump_pa[i]))
-                throw std::runtime_error(
-                    "fluid_node (stand-in): NaN pressure jump at step " + std::to_string(step) + ", subiteration " +
-                    std::to_string(sub) + ", fluid point " + std::to_string(i) + " at (" +
-                    std::to_string(mesh.coordinates_m[3 * i]) + ", " + std::to_string(mesh.coordinates_m[3 * i + 1]) +
-                    ", " + std::to_string(mesh.coordinates_m[3 * i + 2]) + ") m (the flow diverged there; reduce dt)");
-            working = p.pressure_jump_pa;
-            p.header = session.header(step, sub, c.header.time_s);
-            p_out->write(p);
-            link.report(c, NodeState::subiterated, "", 0.0, 1);
-          } else {
-            const StructuralLoads l = session.await(*l_in, {step, sub, kCouplerNode}, setup.timeout_s, "loads");
-            if (l.pressure_jump_pa.size() != n) throw std::runtime_error("loads of the wrong size");
-            Displacement d;
-            d.translation_m.assign(3 * n, 0.0);
-            for (std::size_t i = 0; i < n; ++i) {
-              working[i] = kC * l.pressure_jump_pa[i] + memory * committed[i];
-              d.translation_m[3 * i + 2] = working[i];
-            }
-            d.header = session.header(step, sub, c.header.time_s);
-            d_out->write(d);
-            link.report(c, NodeState::subiterated, "", 0.0, 1);
-          }
-          break;
-        }
-        case CommandKind::commit:
-          committed = working;
-          link.report(c, NodeState::committed);
-          break;
-        case CommandKind::checkpoint:
-          write_checkpoint(checkpoint_file(setup.run_dir, me, step), cfg.restart_hash_hex(), step, committed);
-          ++checkpoints;
-          link.report(c, NodeState::checkpointed);
-          break;
-        case CommandKind::stop:
-          link.report(c, NodeState::stopped);
-          link.flush(setup.timeout_s);
-          log::info("stand-in stopping; ", checkpoints, " checkpoints");
-          return 0;
-        default: throw std::runtime_error(std::string("the stand-in does not implement ") + to_string(c.kind));
-      }
-    }
-  } catch (const RunAborted&) {
-    throw;
-  } catch (const PeerLost&) {
-    throw;
-  } catch (const std::exception& e) {
-    link.report_failure(e.what());
-    throw;
-  }
+  const bus::NodeTopics<In, Out> endpoints{session.writer<InterfaceMesh>(mesh_topic, QosKind::latched, {{kCouplerNode}}),
+                                           session.reader<In>(in_topic, QosKind::bulk, {{kCouplerNode}}),
+                                           session.writer<Out>(out_topic, QosKind::bulk, {{kCouplerNode}}), in_what};
+  return bus::run_command_loop<In, Out>(
+      session, link, endpoints, [&] { return std::make_unique<StandIn<In, Out>>(args, cfg, me, setup.run_dir, fluid); },
+      me, cfg.coupler.dt_s, cfg.file);
+}
+
+int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
+  using namespace aero::transport;
+  const std::string role = args.value("role");
+  if (role != "fluid" && role != "structure") throw aero::cli::UsageError("--role must be fluid or structure");
+  if (role == "fluid")
+    return run_role<Displacement, SurfacePressure>(args, cfg, true, topics::kFluidMesh, topics::kFluidDisplacement,
+                                                   topics::kFluidPressure, "displacement");
+  return run_role<StructuralLoads, Displacement>(args, cfg, false, topics::kStructureMesh, topics::kStructureLoads,
+                                                 topics::kStructureDisplacement, "loads");
 }
 
 }  // namespace

@@ -69,7 +69,7 @@ TEST(CoupledModeOverDds, ThinPlateSplineRunMatchesTheStandInsCoupledSolution) {
   EXPECT_EQ(json_string(s, "status"), "completed");
   EXPECT_EQ(s.at("steps_done"), 40);
   EXPECT_TRUE(fs::exists(run.dir() / "iterations.log"));
-  // The stand-ins send no timing record: their round trips are counted as their work.
+  // timing.csv: a line a step (the stand-ins send the timing records of the nodes' command loop).
   std::ifstream timing(run.dir() / "timing.csv");
   std::string line;
   int lines = 0;

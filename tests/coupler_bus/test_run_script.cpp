@@ -300,7 +300,8 @@ TEST(RunScript, SigtermStopsTheRunCleanlyAndSummarySaysStopped) {
   EXPECT_NE(run->log().find("run.sh: the run was stopped: stopped by SIGTERM"), std::string::npos) << run->log();
   EXPECT_TRUE(whole_lines(slurp(out / "iterations.log"), 10));
   EXPECT_NO_THROW(read_history_csv((out / "history.csv").string()));
-  EXPECT_NE(slurp(out / "fluid_node.log").find("stand-in stopping"), std::string::npos) << "the nodes were told to stop";
+  // The command loop's line at STOP (node_command_loop.hpp): the nodes were told to stop.
+  EXPECT_NE(slurp(out / "fluid_node.log").find("checkpoints; stopping ("), std::string::npos) << "the nodes were told to stop";
   EXPECT_TRUE(processes_naming(out.string()).empty()) << processes_naming(out.string()).front();
   if (!::testing::Test::HasFailure()) fs::remove_all(out);
 }
