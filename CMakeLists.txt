@@ -73,6 +73,30 @@ if(AEROELASTIC_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()
 find_package(benchmark REQUIRED)
+# MPI (Open MPI from Debian): the fluid node over several ranks (fluid_node/mpi, docs/fluid.md
+# "Parallel (MPI)"). Built when found; -DAEROELASTIC_MPI=OFF leaves it out (the node then runs
+# on one process, as before).
+option(AEROELASTIC_MPI "Build the fluid node's MPI domain decomposition when MPI is found" ON)
+set(AEROELASTIC_HAVE_MPI OFF)
+if(AEROELASTIC_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    set(AEROELASTIC_HAVE_MPI ON)
+    # /usr/bin, not /bin (Debian's merged /usr): Open MPI takes the prefix from the path it is
+    # started by and refuses "/" ("a prefix that only contained slashes").
+    find_program(AEROELASTIC_MPIEXEC NAMES mpirun mpiexec PATHS /usr/bin NO_DEFAULT_PATH)
+    find_program(AEROELASTIC_MPIEXEC NAMES mpirun mpiexec)
+    # Every mpirun of the tests: shared memory and loopback only (no other interface is probed or
+    # used), no remote launch agent, root allowed, more ranks than cores allowed, one thread a rank.
+    # scripts/mpi_lib.sh holds the same options for the scripts.
+    set(AEROELASTIC_MPIRUN ${AEROELASTIC_MPIEXEC} --allow-run-as-root --oversubscribe --bind-to none
+        --mca pml ob1 --mca btl self,vader --mca mtl ^ofi,psm,psm2 --mca osc ^ucx
+        --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo --mca plm_rsh_agent false
+        -x OMP_NUM_THREADS=1)
+  else()
+    message(STATUS "MPI not found: the fluid node is built without MPI (scripts/setup.sh installs libopenmpi-dev)")
+  endif()
+endif()
 
 enable_testing()
 

@@ -49,6 +49,7 @@ packages=(
   iproute2 procps          # two-host test (network namespaces), process control
   tcpdump                  # two-host test: the secure run's veth traffic carries no payload in clear
   clang-format             # scripts/format.sh: the C++ style (.clang-format)
+  openmpi-bin libopenmpi-dev   # the fluid node over MPI ranks (optional at build time: -DAEROELASTIC_MPI=OFF)
 )
 # Optional (--paraview): ParaView for the VTK output (flow.pvd, wing.pvd, structure_modes.vtu);
 # pvpython renders offscreen under the virtual X server (xvfb-run).

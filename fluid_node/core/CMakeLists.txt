@@ -2,6 +2,7 @@
 # conditions, forces). No DDS, no configuration files, no file I/O.
 add_library(fluid_core
   grid.cpp
+  block_decomposition.cpp
   grid_check.cpp
   grid_generation.cpp
   metrics.cpp

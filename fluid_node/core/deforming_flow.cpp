@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 namespace aero::fluid {
 
@@ -18,6 +19,16 @@ DeformingGridFlow::DeformingGridFlow(EulerSolver solver, AlgebraicGridMotion mot
   jinv_nm1_ = jinv_n_;
 }
 
+DeformingGridFlow::DeformingGridFlow(EulerSolver solver, AlgebraicGridMotion motion, double dt, const IndexBox& box)
+    : DeformingGridFlow(std::move(solver), std::move(motion), dt) {
+  const StructuredGrid& g = solver_.grid();
+  if (box.size(0) != g.n[0] || box.size(1) != g.n[1] || box.size(2) != g.n[2] || !solver_.block_exchange())
+    throw std::invalid_argument("deforming flow: the block's box does not match its solver, or set_block() was not called");
+  box_ = box;
+  whole_.n = motion_.grid_size();
+  whole_.xyz = motion_.reference_coordinates();
+}
+
 void DeformingGridFlow::begin_step() {
   solver_.begin_step();
   moved_ = false;
@@ -25,13 +36,20 @@ void DeformingGridFlow::begin_step() {
 
 DeformationCheck DeformingGridFlow::move_grid(const std::vector<double>& d) {
   StructuredGrid& g = solver_.mutable_grid();
-  DeformationCheck chk = motion_.deform_unchecked(d, g);
+  DeformationCheck chk = motion_.deform_unchecked(d, box_ ? whole_ : g);
+  if (box_) copy_box_to_block(whole_.n, whole_.xyz.data(), *box_, 3, g.xyz.data());
   // x_t^{n+1} with the phi of Eq. 3 (backward Euler on the first step after a start).
   const double phi = solver_.has_previous_level() ? solver_.parameters().phi : 0.0;
   const double a = (1.0 + phi) / dt_, b = -(1.0 + 2.0 * phi) / dt_, c = phi / dt_;
   const std::size_t n = gv_.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t q = 0; q < n; ++q) gv_[q] = a * g.xyz[q] + b * xn_[q] + c * xnm1_[q];
+  if (box_) {
+    block_metrics(chk);
+    solver_.apply_boundary_conditions();
+    moved_ = true;
+    return chk;
+  }
   try {
     solver_.update_metrics(gv_);
   } catch (const std::runtime_error&) {
@@ -67,6 +85,50 @@ DeformationCheck DeformingGridFlow::move_grid(const std::vector<double>& d) {
   solver_.apply_boundary_conditions();
   moved_ = true;
   return chk;
+}
+
+void DeformingGridFlow::block_metrics(DeformationCheck& chk) {
+  BlockExchange& ex = *solver_.block_exchange();
+  StructuredGrid& g = solver_.mutable_grid();
+  // A fold anywhere stops every block with the same message: each holds the whole deformed grid.
+  std::string failure;
+  try {
+    solver_.update_metrics(gv_);
+  } catch (const std::runtime_error& e) {
+    failure = e.what();
+  }
+  double failed = failure.empty() ? 0.0 : 1.0;
+  ex.max(&failed, 1);
+  if (failed > 0.0) {
+    std::copy(xn_.begin(), xn_.end(), g.xyz.begin());
+    motion_.check(whole_);  // throws GridFoldError naming the node
+    throw std::runtime_error(failure.empty() ? "fluid: the metric update failed on another rank" : failure + " (rank " + std::to_string(ex.rank()) + ")");
+  }
+  // Smallest volume and volume ratio over the owned nodes of all blocks.
+  const auto& v0 = motion_.reference_volumes();
+  const BlockPlacement& pl = solver_.placement();
+  const IndexBox& o = pl.owned;
+  const double* jinv = solver_.metrics().component(kJinv);
+  double vmin = 1e300, rmin = 1e300;
+  std::int64_t at = 0;
+  for (int k = o.lo[2]; k <= o.hi[2]; ++k)
+    for (int j = o.lo[1]; j <= o.hi[1]; ++j)
+      for (int i = o.lo[0]; i <= o.hi[0]; ++i) {
+        const std::int64_t q = (i + pl.offset[0]) + static_cast<std::int64_t>(whole_.n[0]) * ((j + pl.offset[1]) + static_cast<std::int64_t>(whole_.n[1]) * (k + pl.offset[2]));
+        const double v = jinv[g.index(i, j, k)], r = v / v0[static_cast<std::size_t>(q)];
+        vmin = std::min(vmin, v);
+        if (r < rmin) {
+          rmin = r;
+          at = q;
+        }
+      }
+  double neg = -vmin;
+  ex.max(&neg, 1);
+  ex.min_location(rmin, at);
+  chk.min_jinv = -neg;
+  chk.min_jinv_ratio = rmin;
+  chk.at = {static_cast<int>(at % whole_.n[0]), static_cast<int>((at / whole_.n[0]) % whole_.n[1]),
+            static_cast<int>(at / (static_cast<std::int64_t>(whole_.n[0]) * whole_.n[1]))};
 }
 
 double DeformingGridFlow::subiteration(double dtau) {

@@ -21,6 +21,7 @@
 // repeated from the committed state any number of times: identical displacements give bitwise
 // identical results.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "fluid_node/core/euler_solver.hpp"
@@ -42,6 +43,12 @@ class DeformingGridFlow {
   /// `dt`: non-dimensional physical time step. The solver's current grid is the reference and
   /// x^n = x^{n-1}; its state is U^n = U^{n-1}.
   DeformingGridFlow(EulerSolver solver, AlgebraicGridMotion motion, double dt);
+  /// One block of a decomposed grid (docs/fluid.md, "Parallel (MPI)"): `solver` is the block's
+  /// (EulerSolver::set_block done), `box` its extended box in the whole grid, and `motion` deforms
+  /// the whole grid: every block computes the whole deformation (the same on every rank) and takes
+  /// its box, so the coordinates of the overlap are those of the owners. The deformation check and
+  /// the volume statistics of move_grid() are then over the whole grid (collective).
+  DeformingGridFlow(EulerSolver solver, AlgebraicGridMotion motion, double dt, const IndexBox& box);
 
   [[nodiscard]] EulerSolver& solver() { return solver_; }
   [[nodiscard]] const EulerSolver& solver() const { return solver_; }
@@ -63,6 +70,9 @@ class DeformingGridFlow {
   void commit();
 
   [[nodiscard]] const std::vector<double>& grid_velocity() const { return gv_; }
+  /// The coordinates of the whole grid after the last move_grid() (a block: the whole
+  /// deformation it computed; the whole grid: its coordinates) [root chords].
+  [[nodiscard]] const std::vector<double>& whole_coordinates() const { return box_ ? whole_.xyz : solver_.grid().xyz; }
   [[nodiscard]] const std::vector<double>& coordinates_n() const { return xn_; }
   [[nodiscard]] const std::vector<double>& coordinates_nm1() const { return xnm1_; }
   [[nodiscard]] const std::vector<double>& jinv_n() const { return jinv_n_; }
@@ -82,6 +92,10 @@ class DeformingGridFlow {
   std::int64_t step_ = 0;
   std::vector<double> xn_, xnm1_, gv_, jinv_n_, jinv_nm1_;
   bool moved_ = false;
+  std::optional<IndexBox> box_;  ///< a block's extended box; empty for the whole grid
+  StructuredGrid whole_;         ///< a block's scratch for the deformed whole grid (coordinates only)
+  /// move_grid on a block: the metric update and the volume statistics over all blocks.
+  void block_metrics(DeformationCheck& chk);
 };
 
 }  // namespace aero::fluid

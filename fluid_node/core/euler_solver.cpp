@@ -24,6 +24,9 @@ EulerSolver::EulerSolver(StructuredGrid grid, SchemeParameters par, FreeStream f
   R_.assign(NC * np, 0.0);
   hJ_.assign(np, 0.0);
   bc_.assign(np, 0);
+  owned_.assign(np, 1);
+  placement_.global_n = grid_.n;
+  placement_.owned = {{0, 0, 0}, {grid_.n[0] - 1, grid_.n[1] - 1, grid_.n[2] - 1}};
   for (int k = 0; k < grid_.n[2]; ++k)
     for (int j = 0; j < grid_.n[1]; ++j)
       for (int i = 0; i < grid_.n[0]; ++i) {
@@ -55,6 +58,19 @@ void EulerSolver::ensure_scratch() {
 
 void EulerSolver::update_metrics(const std::vector<double>& grid_velocity) {
   compute_metrics(grid_, grid_velocity, metrics_, metric_ws_);
+}
+
+void EulerSolver::set_block(const BlockPlacement& placement, BlockExchange* exchange) {
+  const IndexBox& o = placement.owned;
+  for (std::size_t d = 0; d < 3; ++d)
+    if (o.lo[d] < 0 || o.hi[d] >= grid_.n[d] || o.lo[d] > o.hi[d] || placement.offset[d] < 0 ||
+        placement.offset[d] + grid_.n[d] > placement.global_n[d])
+      throw std::invalid_argument("fluid: the block placement does not fit the block's grid");
+  placement_ = placement;
+  exchange_ = exchange;
+  for (int k = 0; k < grid_.n[2]; ++k)
+    for (int j = 0; j < grid_.n[1]; ++j)
+      for (int i = 0; i < grid_.n[0]; ++i) owned_[grid_.index(i, j, k)] = o.contains(i, j, k) ? 1 : 0;
 }
 
 void EulerSolver::set_uniform(const Primitive& q) {
@@ -208,8 +224,10 @@ void EulerSolver::scale_nodes(std::size_t p0, std::size_t p1, double cfl, double
       continue;
     }
     const double J = 1.0 / jinv[p];
-    sum += (J * r[kRho]) * (J * r[kRho]);
-    ++count;
+    if (owned_[p]) {
+      sum += (J * r[kRho]) * (J * r[kRho]);
+      ++count;
+    }
     double hj;
     if (cfl > 0.0) {
       const double* u = U_.data() + NC * p;
@@ -226,8 +244,24 @@ void EulerSolver::scale_nodes(std::size_t p0, std::size_t p1, double cfl, double
       hj = phii * dtau * J;
     }
     hJ_[p] = hj;
-    for (int c = 0; c < NC; ++c) r[c] *= -hj;
+    // An overlap node of a block: its right-hand side is computed with the block's own closure
+    // (the extrapolated ghosts at the extended box's faces), not the whole grid's, so it is set to
+    // zero: the line solves then carry the owned nodes' corrections into the overlap, and the
+    // whole grid's solution is a fixed point of the blocks' subiterations. (Every node is owned
+    // on a whole grid.)
+    const double scale = owned_[p] ? -hj : 0.0;
+    for (int c = 0; c < NC; ++c) r[c] *= scale;
   }
+}
+
+double EulerSolver::residual_rms(double sum, std::size_t count) const {
+  if (exchange_) {
+    double v[2] = {sum, static_cast<double>(count)};
+    exchange_->sum(v, 2);
+    sum = v[0];
+    count = static_cast<std::size_t>(v[1]);
+  }
+  return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
 }
 
 double EulerSolver::scale_residual(double cfl, double dtau, double phi) {
@@ -238,7 +272,7 @@ double EulerSolver::scale_residual(double cfl, double dtau, double phi) {
 #pragma omp parallel for schedule(static) reduction(+ \
                                                     : sum, count)
   for (int k = 0; k < nk; ++k) scale_nodes(plane * static_cast<std::size_t>(k), plane * static_cast<std::size_t>(k + 1), cfl, dtau, phi, sum, count);
-  return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
+  return residual_rms(sum, count);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -282,7 +316,7 @@ double EulerSolver::implicit_side(double cfl, double dtau, double phi) {
     for_bundles_of_plane(1, k, [&](const LineBundle& b) { diagonal_sweep(ae, b, work); });
   }
   implicit_sweep(2);
-  return count ? std::sqrt(sum / static_cast<double>(count)) : 0.0;
+  return residual_rms(sum, count);
 }
 
 void EulerSolver::update(bool limited_update) {
@@ -312,7 +346,7 @@ void EulerSolver::update(bool limited_update) {
       }
       if (alpha < 1.0) {
         for (int c = 0; c < NC; ++c) du[c] *= alpha;
-        ++limited;
+        limited += owned_[p];
       }
     }
     double s2 = 0.0, c2 = 0.0;
@@ -321,10 +355,20 @@ void EulerSolver::update(bool limited_update) {
       s2 += du[c] * du[c];
       c2 += (u[c] - un[c]) * (u[c] - un[c]);
     }
+    if (!owned_[p]) continue;  // an overlap node: its owner counts it
     sum += s2;
     change += c2;
     mx = std::max(mx, s2);
     ++count;
+  }
+  if (exchange_) {
+    double v[4] = {sum, change, static_cast<double>(count), static_cast<double>(limited)};
+    exchange_->sum(v, 4);
+    exchange_->max(&mx, 1);
+    sum = v[0];
+    change = v[1];
+    count = static_cast<std::size_t>(v[2]);
+    limited = static_cast<std::size_t>(v[3]);
   }
   const double n = count ? static_cast<double>(count) : 1.0;
   update_norm_ = {std::sqrt(sum / n), std::sqrt(mx), std::sqrt(change / n), limited};
@@ -360,6 +404,10 @@ double EulerSolver::directional_courant_numbers(double dt, std::array<CourantSta
 }
 
 void EulerSolver::check_positivity() const {
+  if (exchange_) {
+    check_block_positivity();
+    return;
+  }
   const std::size_t np = grid_.points();
   std::size_t bad = np;
 #pragma omp parallel for schedule(static) reduction(min \
@@ -382,6 +430,49 @@ void EulerSolver::check_positivity() const {
   throw PositivityError(m.str());
 }
 
+void EulerSolver::check_block_positivity() const {
+  // The first bad node in the global order over all blocks (the overlap holds the owners' values
+  // after the boundary conditions, so a node seen by two blocks is the same node).
+  const auto& gn = placement_.global_n;
+  const auto& off = placement_.offset;
+  const int n0 = grid_.n[0], n1 = grid_.n[1], n2 = grid_.n[2];
+  const double none = static_cast<double>(gn[0]) * gn[1] * gn[2];
+  double bad = none;
+#pragma omp parallel for schedule(static) reduction(min \
+                                                    : bad)
+  for (int k = 0; k < n2; ++k)
+    for (int j = 0; j < n1; ++j)
+      for (int i = 0; i < n0; ++i) {
+        const double* u = U_.data() + NC * grid_.index(i, j, k);
+        if (u[kRho] > 0.0 && pressure(u, par_.gamma) > 0.0) continue;
+        const double g = static_cast<double>(i + off[0]) + gn[0] * (static_cast<double>(j + off[1]) + gn[1] * static_cast<double>(k + off[2]));
+        bad = std::min(bad, g);
+      }
+  double neg = -bad;
+  exchange_->max(&neg, 1);
+  bad = -neg;
+  if (bad == none) return;
+  const auto g = static_cast<std::int64_t>(bad);
+  const int gi = static_cast<int>(g % gn[0]), gj = static_cast<int>((g / gn[0]) % gn[1]), gk = static_cast<int>(g / (static_cast<std::int64_t>(gn[0]) * gn[1]));
+  const int li = gi - off[0], lj = gj - off[1], lk = gk - off[2];
+  const bool mine = placement_.owned.contains(li, lj, lk);
+  double owner = mine ? placement_.rank : -1.0;
+  exchange_->max(&owner, 1);
+  std::ostringstream m;
+  m << "fluid: non-positive ";
+  if (mine) {
+    const std::size_t p = grid_.index(li, lj, lk);
+    const double* u = U_.data() + NC * p;
+    const double* x = grid_.xyz.data() + 3 * p;
+    m << (u[kRho] > 0.0 ? "pressure" : "density") << " at node (" << gi << "," << gj << "," << gk << ") x = (" << x[0] << "," << x[1]
+      << "," << x[2] << "): rho = " << u[kRho] << ", p = " << pressure(u, par_.gamma) << " (non-dimensional)";
+  } else {
+    m << "density or pressure at node (" << gi << "," << gj << "," << gk << ")";
+  }
+  m << " on rank " << static_cast<int>(owner) << "; reduce the CFL number or the time step";
+  throw PositivityError(m.str());
+}
+
 double EulerSolver::steady_iteration(double cfl) {
   compute_residual(0.0, 0.0);
   const double res = implicit_side(cfl, 0.0, 0.0);
@@ -393,7 +484,13 @@ double EulerSolver::steady_iteration(double cfl) {
 
 double EulerSolver::subiteration(double dt, double dtau) {
   const double phi = step_phi();
-  if (par_.subiteration_method == SubiterationMethod::gmres) return krylov_.subiteration(*this, dt, dtau, phi);
+  if (par_.subiteration_method == SubiterationMethod::gmres) {
+    if (exchange_)
+      throw std::invalid_argument(
+          "fluid: subiteration_method = \"gmres\" runs on one block only (its Krylov vectors are not decomposed); "
+          "use \"factored\" with several MPI ranks");
+    return krylov_.subiteration(*this, dt, dtau, phi);
+  }
   compute_residual(dt, phi);
   const double res = implicit_side(0.0, dtau, phi);
   update(true);

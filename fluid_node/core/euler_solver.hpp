@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "fluid_node/core/block_decomposition.hpp"
+#include "fluid_node/core/block_exchange.hpp"
 #include "fluid_node/core/conserved.hpp"
 #include "fluid_node/core/diagonal_sweep.hpp"
 #include "fluid_node/core/flux_difference.hpp"
@@ -135,6 +137,18 @@ class EulerSolver {
   /// Throws std::invalid_argument on a size mismatch.
   void restore_levels(const std::vector<double>& un, const std::vector<double>& unm1, bool have_previous);
 
+  /// Makes this solver one block of a decomposed grid (block_decomposition.hpp): its grid is the
+  /// extended block, `placement` says which nodes it owns and where they lie in the whole grid,
+  /// and `exchange` (kept, not owned; it must outlive the solver) fills the overlap after every
+  /// boundary-condition pass and sums the norms over the blocks. Residual and update norms then
+  /// count the owned nodes, over all blocks; the positivity check names the global node and the
+  /// rank. Without this call the solver is the whole grid (the single-block code, unchanged).
+  /// Throws std::invalid_argument when the placement does not fit the grid.
+  void set_block(const BlockPlacement& placement, BlockExchange* exchange);
+  [[nodiscard]] const BlockPlacement& placement() const { return placement_; }
+  /// The exchange of set_block(), or nullptr for a whole grid.
+  [[nodiscard]] BlockExchange* block_exchange() const { return exchange_; }
+
   /// Recomputes the metrics (e.g. after the grid coordinates changed). `grid_velocity`: 3 per node
   /// [root chords per unit time], empty for a fixed grid.
   void update_metrics(const std::vector<double>& grid_velocity = {});
@@ -176,8 +190,11 @@ class EulerSolver {
   /// U += Delta U on the nodes not set by boundary conditions; with `limited_update` the safety
   /// net of SchemeParameters::update_limit applies (subiterations; steady iterations do not use it).
   void update(bool limited_update = false);
+  /// The boundary conditions of the face patches and the wing slot; on a block, then the
+  /// interface values from the neighbouring blocks (BlockExchange::exchange, collective).
   void apply_boundary_conditions();
-  /// Throws PositivityError naming the first node with rho <= 0 or p <= 0 and its values.
+  /// Throws PositivityError naming the first node with rho <= 0 or p <= 0 and its values (on a
+  /// block: the first in the global node order over all blocks, with its rank; collective).
   void check_positivity() const;
 
   /// Norms of the update of the last steady iteration or subiteration.
@@ -218,6 +235,9 @@ class EulerSolver {
   [[nodiscard]] FluxDifferenceArgs flux_args(int d, double dt, double phi);
   [[nodiscard]] DiagonalSweepArgs sweep_args(int d);
   /// The row scale of the nodes p0..p1-1 (scale_residual); adds their (J R_rho)^2 and count.
+  /// sqrt(sum / count) of the owned nodes, summed over the blocks.
+  [[nodiscard]] double residual_rms(double sum, std::size_t count) const;
+  void check_block_positivity() const;
   void scale_nodes(std::size_t p0, std::size_t p1, double cfl, double dtau, double phi, double& sum, std::size_t& count);
 
   StructuredGrid grid_;
@@ -227,6 +247,10 @@ class EulerSolver {
   MetricWorkspace metric_ws_;
   std::vector<double> U_, Un_, Unm1_, R_, hJ_;
   std::vector<unsigned char> bc_;
+  /// 1 where the node is owned (counted in the norms): every node of a whole grid.
+  std::vector<unsigned char> owned_;
+  BlockPlacement placement_;
+  BlockExchange* exchange_ = nullptr;
   std::array<LineBundles, 3> lines_;
   std::vector<std::vector<LanePack>> scratch_;  ///< per thread, for the line passes
   bool have_previous_level_ = false;            ///< U^{n-1} valid; the first step after a start is phi = 0

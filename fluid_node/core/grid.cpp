@@ -33,7 +33,9 @@ void StructuredGrid::validate() const {
   if (xyz.size() != 3 * points()) msg << "grid: " << xyz.size() << " coordinates for " << points() << " nodes; ";
   if (slot) {
     const auto& s = *slot;
-    if (s.k_lower < 2 || s.k_lower + 3 > n[2] - 1 || s.i0 < 1 || s.i1 > n[0] - 2 || s.i0 > s.i1 || s.j0 < 0 ||
+    // On a block of a decomposed grid the planform may reach a cut face (an interface).
+    const int i_min = interface[0][0] ? 0 : 1, i_max = interface[0][1] ? n[0] - 1 : n[0] - 2;
+    if (s.k_lower < 2 || s.k_lower + 3 > n[2] - 1 || s.i0 < i_min || s.i1 > i_max || s.i0 > s.i1 || s.j0 < 0 ||
         s.j1 > n[1] - 1 || s.j0 > s.j1)
       msg << "grid: slot k=" << s.k_lower << " i=[" << s.i0 << "," << s.i1 << "] j=[" << s.j0 << "," << s.j1
           << "] does not fit inside the block " << n[0] << "x" << n[1] << "x" << n[2] << "; ";
@@ -42,7 +44,8 @@ void StructuredGrid::validate() const {
     // wall normal lies in the plane), and the flow can be two-dimensional.
     for (int side = 0; side < 2 && !periodic[1]; ++side) {
       if ((side == 0 ? s.j0 : s.j1) != (side == 0 ? 0 : n[1] - 1)) continue;
-      if (side == 0 && s.j1 < n[1] - 1) continue;  // wing root on the y = 0 face: the delta wing's case
+      if (interface[1][static_cast<std::size_t>(side)]) continue;  // the face of a neighbouring block
+      if (side == 0 && s.j1 < n[1] - 1) continue;                  // wing root on the y = 0 face: the delta wing's case
       bool sym = false;
       for (const auto& p : patches)
         if (p.dir == 1 && p.side == side && p.type == BcType::symmetry) sym = true;
@@ -56,7 +59,8 @@ void StructuredGrid::validate() const {
   for (int d = 0; d < 3; ++d) {
     if (periodic[static_cast<std::size_t>(d)]) continue;
     const int ta = d == 0 ? 1 : 0, tb = d == 2 ? 1 : 2;
-    for (int side = 0; side < 2; ++side)
+    for (int side = 0; side < 2; ++side) {
+      if (interface[static_cast<std::size_t>(d)][static_cast<std::size_t>(side)]) continue;
       for (int b = 0; b < n[static_cast<std::size_t>(tb)]; ++b)
         for (int a = 0; a < n[static_cast<std::size_t>(ta)]; ++a) {
           bool covered = false;
@@ -73,6 +77,7 @@ void StructuredGrid::validate() const {
             throw std::invalid_argument(m.str());
           }
         }
+    }
   }
 }
 

@@ -59,6 +59,10 @@ struct StructuredGrid {
   std::array<std::array<double, 3>, 3> period_offset{};  ///< x(node n[d]) - x(node 0) per periodic d
   std::vector<FacePatch> patches;
   std::optional<Slot> slot;
+  /// Faces [dir][side] that are interfaces to a neighbouring block of a decomposed grid
+  /// (block_decomposition.hpp): no patch; their nodes are boundary nodes of the implicit
+  /// operator whose values come from the owning block. All false for a whole grid.
+  std::array<std::array<bool, 2>, 3> interface {};
 
   [[nodiscard]] std::size_t points() const {
     return static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]) * static_cast<std::size_t>(n[2]);
@@ -77,7 +81,7 @@ struct StructuredGrid {
   int segments(int dir, int a, int b, std::array<Segment, 2>& out) const;
 
   /// Throws std::invalid_argument naming the problem when sizes, patches or the slot are
-  /// inconsistent, or a non-periodic face node is not covered by any patch.
+  /// inconsistent, or a node of a non-periodic face that is not an interface is covered by no patch.
   void validate() const;
 };
 

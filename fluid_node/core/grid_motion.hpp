@@ -123,6 +123,8 @@ class AlgebraicGridMotion {
   [[nodiscard]] int n_span() const { return ns_; }
   [[nodiscard]] const WingPlane& plane() const { return plane_; }
   [[nodiscard]] const std::vector<double>& reference_coordinates() const { return x0_; }
+  /// Size of the (whole) grid it deforms.
+  [[nodiscard]] const std::array<int, 3>& grid_size() const { return n_; }
   [[nodiscard]] double root_chord_m() const { return cr_; }
   [[nodiscard]] const DeformationOptions& options() const { return opt_; }
 

@@ -1,6 +1,6 @@
 # Fluid core tests. Labels: unit (fast), verification (physics, default run), long (excluded from
 # the default run: ctest -L long).
-add_executable(fluid_unit_tests test_grid.cpp test_grid_check.cpp test_line_bundles.cpp test_diagonal_sweep.cpp test_io.cpp test_grid_motion.cpp
+add_executable(fluid_unit_tests test_grid.cpp test_block_decomposition.cpp test_grid_check.cpp test_line_bundles.cpp test_diagonal_sweep.cpp test_io.cpp test_grid_motion.cpp
   test_theodorsen_unit.cpp test_generalized_force.cpp test_flow_diagnostics.cpp test_von_neumann.cpp)
 target_link_libraries(fluid_unit_tests PRIVATE fluid_core fluid_io Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
