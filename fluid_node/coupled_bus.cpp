@@ -23,6 +23,15 @@
 // fluid_node, the step, the subiteration and, for a non-finite state, the node (i, j, k) and its
 // position (x, y, z) [m]. The command loop and its rules (order, dt) are
 // idl/support/node_command_loop.hpp; CoupledFluid answers the commands it has checked.
+//
+// On several MPI ranks (mpirun -np N fluid_node ..., docs/fluid.md "Parallel (MPI)") every rank
+// holds one block of the grid; rank 0 alone joins the bus and runs the command loop, and each of
+// its handlers first tells the other ranks (FlowRanks::broadcast of an Op) to run the same
+// handler, collectively: the displacement is broadcast, the wing-surface pressures, the forces'
+// state and the checkpoints are gathered to rank 0, which writes every file. A failure that every
+// rank sees (non-finite or non-positive state, folded grid) is FAILED on the bus from rank 0,
+// then MPI_Abort ends all ranks; any other failure on another rank ends all ranks by MPI_Abort
+// at once (the coupler then reports the node lost).
 #include "fluid_node/coupled_bus.hpp"
 
 #include <omp.h>
@@ -35,8 +44,10 @@
 #include <optional>
 #include <sstream>
 
+#include "fluid_node/core/block_decomposition.hpp"
 #include "fluid_node/case_setup.hpp"
 #include "fluid_node/io/checkpoint.hpp"
+#include "fluid_node/flow_ranks.hpp"
 #include "common/io/line_file.hpp"
 #include "common/io/step_lines.hpp"
 #include "fluid_node/core/deforming_flow.hpp"
@@ -108,20 +119,42 @@ class History {
   long rows_ = 0;
 };
 
+/// What rank 0 tells the other ranks to run (several MPI ranks).
+enum class Op : std::int64_t { init,
+                               restart,
+                               subiterate,
+                               commit,
+                               checkpoint,
+                               stop };
+
+/// The solver of this process: the whole grid, or this rank's block of it.
+EulerSolver working_solver(const config::CaseConfig& cfg, const StructuredGrid& whole, FlowRanks* ranks) {
+  if (!ranks) return EulerSolver(whole, make_scheme_parameters(cfg), case_free_stream(cfg));
+  if (cfg.fluid.subiteration_method != "factored")
+    throw Failure(ExitCode::usage, cfg.file + ": [fluid] subiteration_method = \"" + cfg.fluid.subiteration_method +
+                                       "\" runs on one process only; use \"factored\" on several MPI ranks");
+  const BlockDecomposition& dec = ranks->decomposition();
+  EulerSolver s(block_grid(whole, dec.extended(ranks->rank())), make_scheme_parameters(cfg), case_free_stream(cfg));
+  s.set_block(block_placement(dec, ranks->rank()), &ranks->exchange());
+  return s;
+}
+
 /// The fluid node's coupled-mode state and one handler per command (node_command_loop.hpp has
 /// checked the command's order and dt before each call).
 class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure> {
  public:
-  CoupledFluid(const config::CaseConfig& cfg, std::string run_dir)
+  CoupledFluid(const config::CaseConfig& cfg, std::string run_dir, FlowRanks* ranks = nullptr)
       : cfg_(cfg),
         run_dir_(std::move(run_dir)),
         sc_(flow_scales(cfg)),
         dt_(cfg.coupler.dt_s / sc_.time_s),
         dtau_(dt_ * cfg.fluid.dt_subiteration_ratio),
-        solver_(make_case_grid(cfg), make_scheme_parameters(cfg), case_free_stream(cfg)),
-        g0_(solver_.grid()),
+        ranks_(ranks),
+        g0_(make_case_grid(cfg)),
+        solver_(working_solver(cfg, g0_, ranks)),
         points_(geometry::wing_surface_points(cfg.case_.planform, cfg.case_.surface)),
         ref_(wing_force_reference(g0_)) {
+    if (ranks_ && ranks_->root()) mirror_.emplace(g0_, make_scheme_parameters(cfg), case_free_stream(cfg));
     if (!g0_.slot) throw std::runtime_error("fluid_node: the coupled mode needs the wing slot in the grid");
     const Slot& s = *g0_.slot;
     const std::size_t slot_points = static_cast<std::size_t>(s.i1 - s.i0 + 1) * static_cast<std::size_t>(s.j1 - s.j0 + 1);
@@ -140,27 +173,284 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
 
   void init() override {
     const auto& f = cfg_.fluid;
+    command(Op::init);
     if (!f.steady_start_file.empty()) {
       read_steady_start(f.steady_start_file);
     } else {
       log::info("fluid: steady start at M = ", cfg_.case_.mach, ", alpha = ", cfg_.case_.alpha_deg, " deg on ", g0_.n[0],
                 " x ", g0_.n[1], " x ", g0_.n[2], " nodes (", omp_get_max_threads(), " threads)");
       const SteadyStartResult st = converge_steady(solver_, f, true);
-      log::info("fluid: steady start ", st.iterations, " iterations, residual drop ", st.drop_orders, " orders, CL ",
-                integrate_forces(solver_, ref_).cl);
-      if (st.drop_orders < f.steady_residual_drop_orders && !st.at_floor)
-        log::warn("fluid: the steady residual fell only ", st.drop_orders, " orders (asked for ",
-                  f.steady_residual_drop_orders, "): raise [fluid] steady_max_iterations");
       solver_.set_time_levels_from_state();
-      const CommittedState s{solver_.level_n(), solver_.level_nm1(), g0_.xyz, g0_.xyz, false, 0, 0.0, 0.0};
-      const std::string path = run_dir_ + "/steady_flow.bin";
-      io::write_checkpoint(path, g0_.n, s, info(), io::StateFile::steady_flow);
-      log::info("fluid: steady flow saved to ", path, " (reusable as [fluid] steady_start_file for any dynamic pressure)");
+      sync_whole(solver_, g0_.xyz);
+      if (root()) {
+        log::info("fluid: steady start ", st.iterations, " iterations, residual drop ", st.drop_orders, " orders, CL ",
+                  integrate_forces(io_solver(), ref_).cl);
+        if (st.drop_orders < f.steady_residual_drop_orders && !st.at_floor)
+          log::warn("fluid: the steady residual fell only ", st.drop_orders, " orders (asked for ",
+                    f.steady_residual_drop_orders, "): raise [fluid] steady_max_iterations");
+        const auto& u = io_solver().state();
+        const CommittedState s{u, u, g0_.xyz, g0_.xyz, false, 0, 0.0, 0.0};
+        const std::string path = run_dir_ + "/steady_flow.bin";
+        io::write_checkpoint(path, g0_.n, s, info(), io::StateFile::steady_flow);
+        log::info("fluid: steady flow saved to ", path, " (reusable as [fluid] steady_start_file for any dynamic pressure)");
+      }
     }
     start_flow(0);
   }
 
   void restart(std::int32_t k) override {
+    CommittedState s;
+    if (root()) s = read_restart(k);
+    command(Op::restart, k);
+    start_flow(k);
+    flow_->restore(ranks_ ? scatter_committed(s) : s);
+    log::info("fluid: restarted from ", checkpoint_path(k), " (step ", k, ", t = ", flow_->time() * sc_.time_s, " s)");
+  }
+
+  /// One global subiteration; fills the pressure jump [Pa] of `out`. Answers the surface-load
+  /// change of the last flow subiteration and the flow subiterations used. The grid motion
+  /// (grid_s) and the flow subiterations (flow_s) are timed into `timer`.
+  bus::SubiterationAnswer subiterate(const Command& c, bus::SubiterationKind kind, const Displacement& d,
+                                     SurfacePressure& out, timing::NodeTimer& timer) override {
+    check_displacement(d, c.header.step, c.header.subiteration);
+    command(Op::subiterate, static_cast<std::int64_t>(kind), c.header.step, c.header.subiteration);
+    return subiterate_collective(c.header.step, c.header.subiteration, kind, d.translation_m, out.pressure_jump_pa, &timer);
+  }
+
+  /// The body of subiterate() on every rank (`displacement_m` is rank 0's, broadcast; `pressure`
+  /// is filled on rank 0).
+  bus::SubiterationAnswer subiterate_collective(std::int32_t step, std::int32_t sub, bus::SubiterationKind kind,
+                                                const std::vector<double>& displacement_m, std::vector<double>& pressure,
+                                                timing::NodeTimer* timer) {
+    pressure.resize(points_.size());
+    if (ranks_) {
+      displacement_ = displacement_m;
+      ranks_->broadcast(displacement_);
+    }
+    const std::vector<double>& disp = ranks_ ? displacement_ : displacement_m;
+    auto& u = flow_->solver().state();
+    if (kind == bus::SubiterationKind::first) {
+      flow_->begin_step();  // U^p = U^n (or extrapolated)
+      limited_ = false;
+    } else if (kind == bus::SubiterationKind::next) {
+      std::copy(u.begin(), u.end(), u_before_.begin());  // the iterate after p - 1, kept for repeats
+    } else {
+      std::copy(u_before_.begin(), u_before_.end(), u.begin());  // repeat p from the same iterate
+    }
+    DeformationCheck chk;
+    auto t0 = timing::Clock::now();
+    try {
+      chk = flow_->move_grid(disp);
+    } catch (const GridFoldError& e) {
+      throw StepFailure(where(step, sub) + "the displacement folds the fluid grid: " + e.what() +
+                            " (a smaller [coupler] dt_s or stronger relaxation keeps the subiterates smaller)",
+                        ExitCode::numerical);
+    }
+    if (timer) timer->stage("grid_s", timing::seconds_since(t0));
+    t0 = timing::Clock::now();
+    // Up to subiterations_per_exchange Newton-like subiterations, fewer once the surface load has
+    // converged: the change of the pressure jump over the wing in the last subiteration, relative
+    // to the jump itself (surface_load_change), at or below [fluid] subiteration_tolerance. That
+    // change is the residual the coupler tests (ConvergenceCriterion::fluid_tolerance), the
+    // measure of what the fluid passes on. (Several ranks: rank 0 decides and tells the others.)
+    const double tol = cfg_.fluid.subiteration_tolerance;
+    double rel = 0.0;
+    used_ = 0;
+    surface_jump(previous_);
+    for (int q = 1; q <= cfg_.fluid.subiterations_per_exchange; ++q) {
+      double res = 0.0;
+      try {
+        res = flow_->subiteration(dtau_);
+      } catch (const PositivityError& e) {
+        throw StepFailure(where(step, sub) + "fluid subiteration " + std::to_string(q) + ": " +
+                              (ranks_ ? std::string() : first_bad_node() + " (") + e.what() + (ranks_ ? "" : ")") +
+                              "; lower [coupler] dt_s or [fluid] subiteration_cfl",
+                          ExitCode::numerical);
+      }
+      ++subiterations_done_;
+      ++used_;
+      check_finite(res, step, sub, q);
+      if (flow_->solver().last_update_norm().limited_nodes > 0) limited_ = true;
+      surface_jump(pressure);
+      std::int64_t stop = 0;
+      if (root()) {
+        rel = surface_load_change(pressure, previous_, sc_.dynamic_pressure_pa());
+        stop = tol > 0.0 && rel <= tol ? 1 : 0;
+      }
+      if (ranks_) ranks_->broadcast(&stop, 1);
+      std::swap(pressure, previous_);
+      if (stop) break;
+    }
+    std::swap(pressure, previous_);  // the jump of the last subiteration
+    if (timer) timer->stage("flow_s", timing::seconds_since(t0));
+    residual_ = rel;
+    min_ratio_ = chk.min_jinv_ratio;
+    return {rel, used_};
+  }
+
+  void commit(std::int32_t) override {
+    command(Op::commit);
+    flow_->commit();
+    if (limited_) ++limited_steps_;
+    if (limited_ && root()) {
+      log::warn("fluid: step ", flow_->step(), ": the update limit ([fluid] update_limit) scaled down the updates of some "
+                                               "nodes: the subiterations were running away (",
+                limited_steps_, " such steps so far)");
+    }
+    sync_whole(flow_->solver(), flow_->whole_coordinates());
+    const int vi = cfg_.fluid.vtk_interval;
+    const bool vtk = vi > 0 && flow_->step() % vi == 0;
+    std::vector<double> gv;
+    if (vtk && ranks_) {
+      if (root()) gv.resize(3 * g0_.points());
+      ranks_->gather(flow_->grid_velocity().data(), 3, whole_box(), gv.data());
+    }
+    if (!root()) return;
+    const ForceCoefficients fc = integrate_forces(io_solver(), ref_);
+    if (!history_) history_.emplace(run_dir_ + "/fluid_history.csv", history_from_);
+    history_->row(flow_->step(), flow_->time() * sc_.time_s, fc, residual_, min_ratio_);
+    if (vtk) {
+      char name[64];
+      std::snprintf(name, sizeof name, "/flow_step_%06lld.vts", static_cast<long long>(flow_->step()));
+      write_flow_vts(run_dir_ + name, io_solver(), cfg_, ranks_ ? &gv : &flow_->grid_velocity());
+      write_flow_collection(run_dir_, flow_->step(), cfg_);
+    }
+    if (flow_->step() % 10 == 0)
+      log::info("fluid: step ", flow_->step(), " t = ", flow_->time() * sc_.time_s, " s, CL ", fc.cl, ", residual ",
+                residual_, ", min volume ratio ", min_ratio_);
+  }
+
+  void checkpoint(std::int32_t step) override {
+    command(Op::checkpoint, step);
+    const CommittedState s = ranks_ ? gather_committed() : flow_->committed();
+    if (!root()) return;
+    fs::create_directories(run_dir_ + "/checkpoints");
+    const std::string path = checkpoint_path(step);
+    io::write_checkpoint(path, g0_.n, s, info());
+    flush();
+    log::info("fluid: checkpoint of step ", step, " in ", path);
+  }
+
+  /// Several ranks, ranks other than 0: runs the handlers rank 0 tells it to, until STOP.
+  /// Failures that every rank sees (the flow, the grid) wait for rank 0's MPI_Abort; any other
+  /// ends all ranks at once.
+  int serve() {
+    for (;;) {
+      std::int64_t op[4] = {0, 0, 0, 0};
+      ranks_->broadcast(op, 4);
+      try {
+        switch (static_cast<Op>(op[0])) {
+          case Op::init: init(); break;
+          case Op::restart: restart(static_cast<std::int32_t>(op[1])); break;
+          case Op::subiterate: {
+            std::vector<double> none, pressure;
+            subiterate_collective(static_cast<std::int32_t>(op[2]), static_cast<std::int32_t>(op[3]),
+                                  static_cast<bus::SubiterationKind>(op[1]), none, pressure, nullptr);
+            break;
+          }
+          case Op::commit: commit(0); break;
+          case Op::checkpoint: checkpoint(static_cast<std::int32_t>(op[1])); break;
+          case Op::stop: return 0;
+        }
+      } catch (const StepFailure& e) {
+        if (e.kind() != ExitCode::numerical) throw;
+        log::debug("fluid: rank ", ranks_->rank(), ": ", e.what(), " (rank 0 reports it)");
+        for (;;) ranks_->broadcast(op, 4);  // until rank 0's MPI_Abort
+      }
+    }
+  }
+
+  std::string summary() override {
+    return "fluid: " + std::to_string(committed_step()) + " steps committed, " + std::to_string(subiterations_done_) +
+           " fluid subiterations, " + std::to_string(limited_steps_) + " steps with limited updates";
+  }
+
+  void flush() override {
+    if (history_) history_->flush();
+  }
+
+ private:
+  [[nodiscard]] bool root() const { return !ranks_ || ranks_->root(); }
+  /// Rank 0 of several: tells the other ranks to run handler `op` (serve()).
+  void command(Op op, std::int64_t a = 0, std::int64_t b = 0, std::int64_t c = 0) {
+    if (!ranks_ || !ranks_->root()) return;
+    std::int64_t m[4] = {static_cast<std::int64_t>(op), a, b, c};
+    ranks_->broadcast(m, 4);
+  }
+  [[nodiscard]] IndexBox whole_box() const { return {{0, 0, 0}, {g0_.n[0] - 1, g0_.n[1] - 1, g0_.n[2] - 1}}; }
+  /// The solver the outputs read: the flow's (one process) or rank 0's mirror.
+  [[nodiscard]] const EulerSolver& io_solver() const { return mirror_ ? *mirror_ : flow_ ? flow_->solver()
+                                                                                         : solver_; }
+  /// Several ranks: rank 0's mirror gets the whole state of `s` (this rank's block) and the
+  /// whole-grid coordinates `xyz`. Collective.
+  void sync_whole(const EulerSolver& s, const std::vector<double>& xyz) {
+    if (!ranks_) return;
+    ranks_->gather(s.state().data(), kNumCons, whole_box(), mirror_ ? mirror_->state().data() : nullptr);
+    if (mirror_) mirror_->mutable_grid().xyz = xyz;
+  }
+  /// The pressure jump [Pa] at the wing-surface points (rank 0; several ranks: the two slot
+  /// planes are gathered into the mirror first). Collective.
+  void surface_jump(std::vector<double>& out) {
+    if (ranks_) {
+      const Slot& sl = *g0_.slot;
+      const IndexBox planes{{sl.i0, sl.j0, sl.k_lower}, {sl.i1, sl.j1, sl.k_lower + 1}};
+      ranks_->gather(flow_->solver().state().data(), kNumCons, planes, mirror_ ? mirror_->state().data() : nullptr);
+    }
+    if (root()) surface_pressure_jump_pa(io_solver(), sc_, out);
+  }
+  /// Several ranks: the committed state of the whole grid on rank 0 (empty elsewhere). Collective.
+  [[nodiscard]] CommittedState gather_committed() {
+    const CommittedState b = flow_->committed();
+    CommittedState w = b;
+    const std::size_t np = g0_.points();
+    w.un.assign(root() ? kNumCons * np : 0, 0.0);
+    w.unm1.assign(w.un.size(), 0.0);
+    w.xn.assign(root() ? 3 * np : 0, 0.0);
+    w.xnm1.assign(w.xn.size(), 0.0);
+    ranks_->gather(b.un.data(), kNumCons, whole_box(), w.un.data());
+    ranks_->gather(b.unm1.data(), kNumCons, whole_box(), w.unm1.data());
+    ranks_->gather(b.xn.data(), 3, whole_box(), w.xn.data());
+    ranks_->gather(b.xnm1.data(), 3, whole_box(), w.xnm1.data());
+    return w;
+  }
+  /// Several ranks: this rank's block of rank 0's whole committed state `w`. Collective.
+  [[nodiscard]] CommittedState scatter_committed(const CommittedState& w) {
+    const std::size_t nb = flow_->solver().grid().points();
+    CommittedState b;
+    b.un.resize(kNumCons * nb);
+    b.unm1.resize(kNumCons * nb);
+    b.xn.resize(3 * nb);
+    b.xnm1.resize(3 * nb);
+    ranks_->scatter(w.un.data(), kNumCons, b.un.data());
+    ranks_->scatter(w.unm1.data(), kNumCons, b.unm1.data());
+    ranks_->scatter(w.xn.data(), 3, b.xn.data());
+    ranks_->scatter(w.xnm1.data(), 3, b.xnm1.data());
+    std::vector<double> scalars{w.have_previous ? 1.0 : 0.0, static_cast<double>(w.step), w.time, w.dt};
+    ranks_->broadcast(scalars);
+    b.have_previous = scalars[0] != 0.0;
+    b.step = static_cast<std::int64_t>(scalars[1]);
+    b.time = scalars[2];
+    b.dt = scalars[3];
+    return b;
+  }
+
+  [[nodiscard]] std::string checkpoint_path(std::int64_t step) const {
+    char name[64];
+    std::snprintf(name, sizeof name, "/checkpoints/%s_step_%06lld.bin", kFluidNode, static_cast<long long>(step));
+    return run_dir_ + name;
+  }
+
+  [[nodiscard]] io::CheckpointInfo info() const {
+    io::CheckpointInfo ci;
+    ci.mach = cfg_.case_.mach;
+    ci.alpha_deg = cfg_.case_.alpha_deg;
+    ci.config_hash = cfg_.restart_hash_hex();
+    ci.steady_flow_hash = steady_flow_hash(cfg_);
+    return ci;
+  }
+
+  /// Reads and checks checkpoint k (rank 0); throws StepFailure naming the file.
+  [[nodiscard]] CommittedState read_restart(std::int32_t k) const {
     const std::string path = checkpoint_path(k);
     io::CheckpointInfo ci;
     CommittedState s;
@@ -184,131 +474,24 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
                         ExitCode::input);
     if (s.dt != dt_)
       throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written with another time step", ExitCode::input);
-    start_flow(k);
-    flow_->restore(s);
-    log::info("fluid: restarted from ", path, " (step ", k, ", t = ", flow_->time() * sc_.time_s, " s)");
-  }
-
-  /// One global subiteration; fills the pressure jump [Pa] of `out`. Answers the surface-load
-  /// change of the last flow subiteration and the flow subiterations used. The grid motion
-  /// (grid_s) and the flow subiterations (flow_s) are timed into `timer`.
-  bus::SubiterationAnswer subiterate(const Command& c, bus::SubiterationKind kind, const Displacement& d,
-                                     SurfacePressure& out, timing::NodeTimer& timer) override {
-    const std::int32_t step = c.header.step, sub = c.header.subiteration;
-    std::vector<double>& pressure = out.pressure_jump_pa;
-    pressure.resize(points_.size());
-    check_displacement(d, step, sub);
-    auto& u = flow_->solver().state();
-    if (kind == bus::SubiterationKind::first) {
-      flow_->begin_step();  // U^p = U^n (or extrapolated)
-      limited_ = false;
-    } else if (kind == bus::SubiterationKind::next) {
-      std::copy(u.begin(), u.end(), u_before_.begin());  // the iterate after p - 1, kept for repeats
-    } else {
-      std::copy(u_before_.begin(), u_before_.end(), u.begin());  // repeat p from the same iterate
-    }
-    DeformationCheck chk;
-    auto t0 = timing::Clock::now();
-    try {
-      chk = flow_->move_grid(d.translation_m);
-    } catch (const GridFoldError& e) {
-      throw StepFailure(where(step, sub) + "the displacement folds the fluid grid: " + e.what() +
-                            " (a smaller [coupler] dt_s or stronger relaxation keeps the subiterates smaller)",
-                        ExitCode::numerical);
-    }
-    timer.stage("grid_s", timing::seconds_since(t0));
-    t0 = timing::Clock::now();
-    // Up to subiterations_per_exchange Newton-like subiterations, fewer once the surface load has
-    // converged: the change of the pressure jump over the wing in the last subiteration, relative
-    // to the jump itself (surface_load_change), at or below [fluid] subiteration_tolerance. That
-    // change is the residual the coupler tests (ConvergenceCriterion::fluid_tolerance), the
-    // measure of what the fluid passes on.
-    const double tol = cfg_.fluid.subiteration_tolerance;
-    double rel = 0.0;
-    used_ = 0;
-    surface_pressure_jump_pa(flow_->solver(), sc_, previous_);
-    for (int q = 1; q <= cfg_.fluid.subiterations_per_exchange; ++q) {
-      double res = 0.0;
-      try {
-        res = flow_->subiteration(dtau_);
-      } catch (const PositivityError& e) {
-        throw StepFailure(where(step, sub) + "fluid subiteration " + std::to_string(q) + ": " + first_bad_node() + " (" +
-                              e.what() + "); lower [coupler] dt_s or [fluid] subiteration_cfl",
-                          ExitCode::numerical);
-      }
-      ++subiterations_done_;
-      ++used_;
-      check_finite(res, step, sub, q);
-      if (flow_->solver().last_update_norm().limited_nodes > 0) limited_ = true;
-      surface_pressure_jump_pa(flow_->solver(), sc_, pressure);
-      rel = surface_load_change(pressure, previous_, sc_.dynamic_pressure_pa());
-      std::swap(pressure, previous_);
-      if (tol > 0.0 && rel <= tol) break;
-    }
-    std::swap(pressure, previous_);  // the jump of the last subiteration
-    timer.stage("flow_s", timing::seconds_since(t0));
-    residual_ = rel;
-    min_ratio_ = chk.min_jinv_ratio;
-    return {rel, used_};
-  }
-
-  void commit(std::int32_t) override {
-    flow_->commit();
-    if (limited_) {
-      ++limited_steps_;
-      log::warn("fluid: step ", flow_->step(), ": the update limit ([fluid] update_limit) scaled down the updates of some "
-                                               "nodes: the subiterations were running away (",
-                limited_steps_, " such steps so far)");
-    }
-    const ForceCoefficients fc = integrate_forces(flow_->solver(), ref_);
-    if (!history_) history_.emplace(run_dir_ + "/fluid_history.csv", history_from_);
-    history_->row(flow_->step(), flow_->time() * sc_.time_s, fc, residual_, min_ratio_);
-    const int vi = cfg_.fluid.vtk_interval;
-    if (vi > 0 && flow_->step() % vi == 0) {
-      char name[64];
-      std::snprintf(name, sizeof name, "/flow_step_%06lld.vts", static_cast<long long>(flow_->step()));
-      write_flow_vts(run_dir_ + name, flow_->solver(), cfg_, &flow_->grid_velocity());
-      write_flow_collection(run_dir_, flow_->step(), cfg_);
-    }
-    if (flow_->step() % 10 == 0)
-      log::info("fluid: step ", flow_->step(), " t = ", flow_->time() * sc_.time_s, " s, CL ", fc.cl, ", residual ",
-                residual_, ", min volume ratio ", min_ratio_);
-  }
-
-  void checkpoint(std::int32_t step) override {
-    fs::create_directories(run_dir_ + "/checkpoints");
-    const std::string path = checkpoint_path(step);
-    io::write_checkpoint(path, g0_.n, flow_->committed(), info());
-    flush();
-    log::info("fluid: checkpoint of step ", step, " in ", path);
-  }
-
-  std::string summary() override {
-    return "fluid: " + std::to_string(committed_step()) + " steps committed, " + std::to_string(subiterations_done_) +
-           " fluid subiterations, " + std::to_string(limited_steps_) + " steps with limited updates";
-  }
-
-  void flush() override {
-    if (history_) history_->flush();
-  }
-
- private:
-  [[nodiscard]] std::string checkpoint_path(std::int64_t step) const {
-    char name[64];
-    std::snprintf(name, sizeof name, "/checkpoints/%s_step_%06lld.bin", kFluidNode, static_cast<long long>(step));
-    return run_dir_ + name;
-  }
-
-  [[nodiscard]] io::CheckpointInfo info() const {
-    io::CheckpointInfo ci;
-    ci.mach = cfg_.case_.mach;
-    ci.alpha_deg = cfg_.case_.alpha_deg;
-    ci.config_hash = cfg_.restart_hash_hex();
-    ci.steady_flow_hash = steady_flow_hash(cfg_);
-    return ci;
+    return s;
   }
 
   void read_steady_start(const std::string& path) {
+    CommittedState s;
+    if (root()) s = read_steady_file(path);
+    if (ranks_) {
+      solver_.state().resize(kNumCons * solver_.grid().points());
+      ranks_->scatter(s.un.data(), kNumCons, solver_.state().data());
+    } else {
+      solver_.state() = s.un;
+    }
+    solver_.set_time_levels_from_state();
+    sync_whole(solver_, g0_.xyz);
+    if (root()) log::info("fluid: steady flow read from ", path, ", CL ", integrate_forces(io_solver(), ref_).cl);
+  }
+
+  [[nodiscard]] CommittedState read_steady_file(const std::string& path) const {
     const std::string key = cfg_.file + ": [fluid] steady_start_file '" + path + "': ";
     io::CheckpointInfo ci;
     CommittedState s;
@@ -332,14 +515,16 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
     if (s.step != 0)
       throw StepFailure(where(0, 0) + key + "a checkpoint of step " + std::to_string(s.step) + ", not a steady flow",
                         ExitCode::input);
-    solver_.state() = s.un;
-    solver_.set_time_levels_from_state();
-    log::info("fluid: steady flow read from ", path, ", CL ", integrate_forces(solver_, ref_).cl);
+    return s;
   }
 
   void start_flow(std::int64_t restart_step) {
-    log_courant_numbers(solver_, dt_);
-    flow_.emplace(std::move(solver_), AlgebraicGridMotion(g0_, *g0_.slot, sc_.length_m, deformation_options(cfg_)), dt_);
+    if (root()) log_courant_numbers(solver_, dt_);  // several ranks: rank 0's block
+    AlgebraicGridMotion motion(g0_, *g0_.slot, sc_.length_m, deformation_options(cfg_));
+    if (ranks_)
+      flow_.emplace(std::move(solver_), std::move(motion), dt_, ranks_->decomposition().extended(ranks_->rank()));
+    else
+      flow_.emplace(std::move(solver_), std::move(motion), dt_);
     u_before_.assign(flow_->solver().state().size(), 0.0);
     history_from_ = restart_step;  // the file is opened (a restart: cut back) at the first COMMIT
     log::info("fluid: time stepping with dt = ", cfg_.coupler.dt_s, " s (", dt_, " c_r/U_inf), dtau/dt = ",
@@ -399,6 +584,36 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
     const auto& u = flow_->solver().state();
     bool ok = std::isfinite(res);
     for (std::size_t k = 0; ok && k < u.size(); ++k) ok = std::isfinite(u[k]);
+    if (ranks_) {
+      // Several ranks: every rank fails alike; the first non-finite node in the global order.
+      const BlockPlacement& pl = flow_->solver().placement();
+      const auto& g = flow_->solver().grid();
+      double first = ok ? 1e300 : static_cast<double>(g0_.points());
+      for (std::size_t k = 0; !ok && k < u.size(); ++k)
+        if (!std::isfinite(u[k])) {
+          const std::size_t p = k / kNumCons;
+          const int i = static_cast<int>(p % static_cast<std::size_t>(g.n[0])) + pl.offset[0];
+          const int j = static_cast<int>((p / static_cast<std::size_t>(g.n[0])) % static_cast<std::size_t>(g.n[1])) + pl.offset[1];
+          const int kk = static_cast<int>(p / (static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1]))) + pl.offset[2];
+          first = static_cast<double>(g0_.index(i, j, kk));
+          break;
+        }
+      std::int64_t rank = ranks_->rank();
+      ranks_->exchange().min_location(first, rank);
+      if (first >= 1e300 && std::isfinite(res)) return;
+      std::ostringstream o;
+      o << where(step, sub) << "fluid subiteration " << q << ": ";
+      if (first < 1e300) {
+        const auto gp = static_cast<std::size_t>(first);
+        const std::size_t ni = static_cast<std::size_t>(g0_.n[0]), nj = static_cast<std::size_t>(g0_.n[1]);
+        o << "the flow is not finite at grid node (i, j, k) = (" << gp % ni << ", " << (gp / ni) % nj << ", " << gp / (ni * nj)
+          << ") (undeformed position " << xyz_text(g0_.xyz.data() + 3 * gp, sc_.length_m) << ") on rank " << rank;
+      } else {
+        o << "the density residual is not finite";
+      }
+      o << "; residual " << res << ": lower [coupler] dt_s or [fluid] dt_subiteration_ratio";
+      throw StepFailure(o.str(), ExitCode::numerical);
+    }
     if (ok) return;
     std::ostringstream o;
     o << where(step, sub) << "fluid subiteration " << q << ": ";
@@ -412,16 +627,21 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
   std::string run_dir_;
   FlowScales sc_;
   double dt_, dtau_;    // non-dimensional physical step and pseudo-time (subiteration) step dtau
-  EulerSolver solver_;  // until INIT/RESTART moves it into flow_
-  StructuredGrid g0_;   // the undeformed (reference) grid
+  FlowRanks* ranks_;    // several MPI ranks, or nullptr
+  StructuredGrid g0_;   // the undeformed (reference) whole grid
+  EulerSolver solver_;  // the whole grid or this rank's block, until INIT/RESTART moves it into flow_
+  /// Several ranks, rank 0: the whole grid's solver that the outputs read (state and coordinates
+  /// gathered from the blocks when needed; its metrics are the undeformed grid's).
+  std::optional<EulerSolver> mirror_;
   std::vector<geometry::SurfacePoint> points_;
   ForceReference ref_;
   std::optional<DeformingGridFlow> flow_;
   std::optional<History> history_;
-  std::int64_t history_from_ = 0;  // the restart step whose history the first COMMIT keeps
-  std::vector<double> u_before_;   // the iterate before the current global subiteration (p > 1)
-  std::vector<double> previous_;   // pressure jump of the previous fluid subiteration [Pa]
-  bool limited_ = false;           // the update limit acted in this step
+  std::int64_t history_from_ = 0;     // the restart step whose history the first COMMIT keeps
+  std::vector<double> u_before_;      // the iterate before the current global subiteration (p > 1)
+  std::vector<double> displacement_;  // several ranks: the broadcast displacement [m]
+  std::vector<double> previous_;      // pressure jump of the previous fluid subiteration [Pa]
+  bool limited_ = false;              // the update limit acted in this step
   long limited_steps_ = 0;
   double residual_ = 0.0, min_ratio_ = 0.0;
   long subiterations_done_ = 0;
@@ -431,8 +651,29 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
 }  // namespace
 
 int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
-  const bus::BusSetup setup = bus::bus_setup(args, cfg, kFluidNode, kCoupledMode);
   if (cfg.fluid.threads > 0) omp_set_num_threads(cfg.fluid.threads);
+  std::unique_ptr<FlowRanks> ranks;
+  try {
+    ranks = start_flow_ranks(make_case_grid(cfg), cfg.fluid.decomposition);
+  } catch (const std::invalid_argument& e) {
+    throw Failure(ExitCode::usage, cfg.file + ": " + e.what());
+  }
+  if (ranks && !ranks->root()) {
+    // Not a DDS participant: runs what rank 0 says; a failure of its own ends every rank.
+    log::set_level(log::Level::warn);
+    try {
+      CoupledFluid node(cfg, "", ranks.get());
+      return node.serve();
+    } catch (const std::exception& e) {
+      log::error("fluid_node rank ", ranks->rank(), ": ", e.what(), "; ending every rank of the fluid node");
+      const auto* f = dynamic_cast<const Failure*>(&e);
+      ranks->abort(f ? code(f->kind()) : code(ExitCode::internal));
+    }
+  }
+  const bus::BusSetup setup = bus::bus_setup(args, cfg, kFluidNode, kCoupledMode);
+  if (ranks)
+    log::info("fluid: ", ranks->size(), " MPI ranks, decomposition ", ranks->decomposition().describe(), " (", omp_get_max_threads(),
+              " threads a rank)");
 
   Session session(setup.session);
   NodeLink link(session, setup.timeout_s);
@@ -441,9 +682,24 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       session.reader<Displacement>(topics::kFluidDisplacement, QosKind::bulk, {{kCouplerNode}}),
       session.writer<SurfacePressure>(topics::kFluidPressure, QosKind::bulk, {{kCouplerNode}}),
       "the displacement of the fluid points"};
-  return bus::run_command_loop<Displacement, SurfacePressure>(
-      session, link, endpoints, [&] { return std::make_unique<CoupledFluid>(cfg, setup.run_dir); }, kFluidNode,
-      cfg.coupler.dt_s, cfg.file);
+  try {
+    const int rc = bus::run_command_loop<Displacement, SurfacePressure>(
+        session, link, endpoints, [&] { return std::make_unique<CoupledFluid>(cfg, setup.run_dir, ranks.get()); },
+        kFluidNode, cfg.coupler.dt_s, cfg.file);
+    if (ranks && rc == 0) {
+      std::int64_t stop[4] = {static_cast<std::int64_t>(Op::stop), 0, 0, 0};  // CoupledFluid::serve()
+      ranks->broadcast(stop, 4);
+    }
+    if (ranks && rc != 0) ranks->abort(rc);
+    return rc;
+  } catch (const std::exception& e) {
+    if (!ranks) throw;
+    // FAILED is on the bus (run_command_loop reported it): let it out, then end every rank.
+    link.flush(setup.timeout_s);
+    log::error(e.what());
+    const auto* f = dynamic_cast<const Failure*>(&e);
+    ranks->abort(f ? code(f->kind()) : code(ExitCode::internal));
+  }
 }
 
 }  // namespace aero::fluid

@@ -19,6 +19,8 @@ launch_usage_options() {
                       history.csv / iterations.log are cut back to step K and continued; this
                       launch's logs are <node>.restart-K.log
   --no-postprocess    do not run scripts/postprocess.sh at the end
+  --fluid-ranks N     run the fluid node on N MPI ranks of this host (mpirun -np N, shared memory;
+                      [fluid] decomposition chooses the blocks; docs/fluid.md "Parallel (MPI)")
   AEROELASTIC_BIN     environment: folder of the executables (default build/bin; PREFIX/bin
                       when run from an installation, cmake --install build --prefix PREFIX)
   Exit status: 0 completed (and post-processed); else the code of the node that failed, 128 + N
@@ -34,6 +36,7 @@ launch_parse() {
   from_step=""
   postprocess=1
   case_given=0
+  fluid_ranks=1
   while (($#)); do
     case "$1" in
       --out) out=$2; shift ;;
@@ -43,6 +46,10 @@ launch_parse() {
       --restart) restart_dir=$2; shift ;;
       --from-step) from_step=$2; shift ;;
       --no-postprocess) postprocess=0 ;;
+      --fluid-ranks) fluid_ranks=$2; shift
+        if ! [[ "$fluid_ranks" =~ ^[0-9]+$ ]] || ((fluid_ranks < 1)); then
+          echo "$script: --fluid-ranks '$fluid_ranks': give a rank count >= 1" >&2; exit 2
+        fi ;;
       -h|--help) launch_help; exit 0 ;;
       --*) echo "$script: unknown option '$1' (see --help)" >&2; exit 2 ;;
       *) case_file=$1; case_given=1 ;;

@@ -3,6 +3,7 @@
 # DDS, after setting up (scripts/setup.sh) when the executables are missing.
 #
 #   scripts/run.sh [CASE.toml] [--out DIR] [--structure MODEL] [--q-psi Q] [--set SEC.KEY=VALUE ...]
+#                  [--fluid-ranks N]
 #   scripts/run.sh --restart RUN_DIR --from-step K [--no-postprocess]
 #
 # Every run gets a fresh DDS domain id and run id (the DDS partition), so runs side by side never
@@ -21,17 +22,25 @@ script=run.sh
 bin=$aero_bin
 # shellcheck source=launch_lib.sh
 . "$here/scripts/launch_lib.sh"
+# shellcheck source=mpi_lib.sh
+. "$here/scripts/mpi_lib.sh"
 
 launch_help() {
   awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
   launch_usage_options
 }
 
-# One node on this host, over the loopback profile (the nodes' default).
+# One node on this host, over the loopback profile (the nodes' default); the fluid node on
+# --fluid-ranks MPI ranks under mpirun (rank 0 is its DDS participant).
 start_node() {
   local n=$1 log=$2
   shift 2
-  setsid "$bin/$n" "$@" >"$log" 2>&1 &
+  if [ "$n" = fluid_node ] && ((fluid_ranks > 1)); then
+    mpi_local_command "$fluid_ranks" || exit 2
+    setsid "${mpi_cmd[@]}" "$bin/$n" "$@" >"$log" 2>&1 &
+  else
+    setsid "$bin/$n" "$@" >"$log" 2>&1 &
+  fi
 }
 
 launch_parse "$@"

@@ -46,6 +46,12 @@ for a in "$@"; do
   esac
 done
 launch_parse "${launch_args[@]}"
+if ((fluid_ranks > 1)); then
+  # Not yet: the fluid ranks across the two namespaces (Open MPI over the veth pair, a hostfile
+  # and a launch agent for ip netns exec) is open work (issue 15).
+  echo "$script: --fluid-ranks is not available here yet; use scripts/run.sh --fluid-ranks N on one host" >&2
+  exit 2
+fi
 if ((capture)) && ! command -v tcpdump >/dev/null 2>&1; then
   echo "$script: --capture needs tcpdump (scripts/setup.sh installs it)" >&2
   exit 77

@@ -76,6 +76,11 @@ const KeyTable<FluidSection>& fluid_keys() {
     k.integer("threads", &S::threads, Range::closed(0, 1024), "-",
               "OpenMP threads; 0: the OpenMP default. A restart keeps the count: the `factored` subiterations give "
               "the same bits on any count, `gmres` does not (its sums are formed per thread; ctest -R ThreadCount)");
+    k.string("decomposition", &S::decomposition,
+             "blocks of the fluid grid over the MPI ranks of `mpirun -np N fluid_node` (docs/fluid.md \"Parallel "
+             "(MPI)\"): `\"auto\"` (balanced, cuts off the wing slot's planes and preferably outside the planform) or "
+             "`\"PxQxR\"`, the blocks along i, j, k (P Q R = N); a count, not a length [-]; one rank: ignored",
+             may_change);
     k.boolean("write_vtk", &S::write_vtk, "write `flow.vts` and the surface files to the run folder", may_change);
     // --- coupled bus mode
     k.integer("subiterations_per_exchange", &S::subiterations_per_exchange, Range::closed(1, 100), "-",

@@ -42,6 +42,7 @@ struct FluidSection {
   double steady_residual_drop_orders = 10.0;
   double steady_residual_floor = 1.0e-12;
   int threads = 0;
+  std::string decomposition = "auto";
   bool write_vtk = true;
   // --- coupled bus mode ([coupler] mode = "coupled", fluid_node/coupled_bus.cpp)
   int subiterations_per_exchange = 4;

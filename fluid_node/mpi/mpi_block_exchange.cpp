@@ -138,15 +138,15 @@ void MpiBlockExchange::gather_owned(const double* block, int ncomp, const IndexB
   }
 }
 
-void MpiBlockExchange::scatter_extended(const std::vector<double>& whole, int ncomp, double* block) const {
+void MpiBlockExchange::scatter_extended(const double* whole, int ncomp, double* block) const {
   if (rank_ == 0) {
     for (int s = 1; s < size_; ++s) {
       const IndexBox e = dec_.extended(s);
       std::vector<double> out(static_cast<std::size_t>(ncomp) * e.points());
-      copy_box_to_block(dec_.n, whole.data(), e, ncomp, out.data());
+      copy_box_to_block(dec_.n, whole, e, ncomp, out.data());
       check(MPI_Send(out.data(), static_cast<int>(out.size()), MPI_DOUBLE, s, 17, comm_), "MPI_Send");
     }
-    copy_box_to_block(dec_.n, whole.data(), ext_, ncomp, block);
+    copy_box_to_block(dec_.n, whole, ext_, ncomp, block);
     return;
   }
   check(MPI_Recv(block, static_cast<int>(static_cast<std::size_t>(ncomp) * ext_.points()), MPI_DOUBLE, 0, 17, comm_, MPI_STATUS_IGNORE),

@@ -53,7 +53,7 @@ class MpiBlockExchange final : public BlockExchange {
   void gather_owned(const double* block, int ncomp, const IndexBox& region, double* whole) const;
   /// Every rank gets its extended box of the whole-grid array held by rank 0 (`whole` is read on
   /// rank 0 only; `block` must hold ncomp values per node of the extended box).
-  void scatter_extended(const std::vector<double>& whole, int ncomp, double* block) const;
+  void scatter_extended(const double* whole, int ncomp, double* block) const;
 
  private:
   struct Transfer {

@@ -22,3 +22,13 @@ set_tests_properties(fluid_mpi_blocks_np2 fluid_mpi_blocks_np3 PROPERTIES LABELS
                      FIXTURES_REQUIRED fluid_mpi_reference PROCESSORS 2)
 set_tests_properties(fluid_mpi_blocks_np3_steady fluid_mpi_blocks_np4 PROPERTIES LABELS long TIMEOUT 1800
                      FIXTURES_REQUIRED fluid_mpi_reference PROCESSORS 2)
+
+# The coupled run with the fluid on 2 ranks against 1 (scripts/run.sh --fluid-ranks 2).
+add_test(NAME fluid_mpi_coupled_ranks
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_ranks.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_CURRENT_BINARY_DIR}/coupled_ranks)
+set_tests_properties(fluid_mpi_coupled_ranks PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2)
+
+# Benchmark (not a test): scripts/bench_fluid_mpi.sh.
+add_executable(fluid_mpi_bench bench_fluid_mpi.cpp)
+target_link_libraries(fluid_mpi_bench PRIVATE fluid_core fluid_mpi)

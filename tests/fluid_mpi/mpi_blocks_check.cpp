@@ -290,7 +290,7 @@ int run_compare(const std::string& dir, const std::string& counts, bool with_ste
   // 2. Unsteady, converged subiterations on the deforming grid, from the single-block steady flow.
   {
     std::vector<double> u0(kNumCons * b.grid.points());
-    b.ex.scatter_extended(ref.steady_u, kNumCons, u0.data());
+    b.ex.scatter_extended(ref.steady_u.data(), kNumCons, u0.data());
     if (rank == 0)
       std::printf("unsteady: dt | subiterations | last update RMS, 1 block / %d blocks | RMS |U_N - U_1| | estimated "
                   "distance to the fixed point, both runs | max |U_N - U_1| / max |U_1|\n",

@@ -1,0 +1,177 @@
+// Benchmark (not a test) of the fluid solver on MPI ranks (docs/fluid.md, "Parallel (MPI)");
+// scripts/bench_fluid_mpi.sh runs it.
+//
+//   fluid_mpi_bench run NI NJ NK SUBITERATIONS      (alone: one block, OpenMP threads of
+//                                                    OMP_NUM_THREADS; under mpirun: one block a rank)
+//       the steady flow start (free stream at M 0.87, alpha 1 deg, 30 steady iterations), then
+//       SUBITERATIONS subiterations of the coupled step (dt = 0.30, dual-time bound CFL_tau 20)
+//       on the bending-deformed delta wing grid NI x NJ x NK; prints the wall time per
+//       subiteration (the slowest rank), the halo messages and bytes a rank sends per
+//       subiteration (largest and mean over the ranks) and the reductions per subiteration.
+//   fluid_mpi_bench model NI NJ NK RANKS LATENCY_S BANDWIDTH_B_S T1_S_PER_SUBITERATION
+//       the decomposition of that grid into RANKS blocks (decompose(), no MPI) and the model of
+//       one subiteration on RANKS ranks: compute time T1 x (largest extended block / whole grid),
+//       plus per exchange max over ranks of (messages x LATENCY + bytes / BANDWIDTH), plus the
+//       reductions at LATENCY x log2(RANKS) each.
+#include <mpi.h>
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "fluid_node/core/block_decomposition.hpp"
+#include "fluid_node/core/deforming_flow.hpp"
+#include "fluid_node/mpi/mpi_block_exchange.hpp"
+#include "tests/fluid/bending_motion.hpp"
+#include "tests/fluid/delta_case.hpp"
+
+namespace aero::fluid {
+namespace {
+
+constexpr double kRootChordM = 0.381;
+/// Allreduce-type calls per factored subiteration on a block: the residual RMS (scale_residual),
+/// the update norms (sum and max) and the positivity check (max).
+constexpr int kReductionsPerSubiteration = 4;
+
+DeltaWingGridSpec spec(int ni, int nj, int nk) {
+  DeltaWingGridSpec s = testing::coarse_delta_spec();
+  s.n = {ni, nj, nk};
+  // The case files' wing-point counts for the medium and baseline grids (coarse otherwise).
+  if (ni >= 141) {
+    s.surface.n_chord = 61;
+    s.surface.n_span = 61;
+    s.wall_spacing = 5e-5;
+  } else if (ni >= 71) {
+    s.surface.n_chord = 31;
+    s.surface.n_span = 29;
+    s.wall_spacing = 1e-3;
+  }
+  return s;
+}
+
+/// Messages and bytes one exchange of 5 values per node costs rank b of `dec` (what it sends).
+void exchange_cost(const BlockDecomposition& dec, int b, long& messages, double& bytes) {
+  messages = 0;
+  bytes = 0.0;
+  const IndexBox own = dec.owned(b);
+  for (int s = 0; s < dec.blocks(); ++s) {
+    if (s == b) continue;
+    const IndexBox out = intersect(dec.extended(s), own);
+    if (out.empty()) continue;
+    ++messages;
+    bytes += 8.0 * kNumCons * static_cast<double>(out.points());
+  }
+}
+
+int run(int ni, int nj, int nk, int subits, bool mpi) {
+  int rank = 0, size = 1;
+  if (mpi) {
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    MPI_Comm_size(MPI_COMM_WORLD, &size);
+  }
+  const DeltaWingGridSpec sp = spec(ni, nj, nk);
+  const StructuredGrid g = make_delta_wing_grid(sp);
+  const WingPlane w = testing::wing_plane(sp);
+  SchemeParameters par;
+  par.pseudo_cfl = 20.0;
+  const FreeStream fs{0.87, std::acos(-1.0) / 180.0};
+  const BlockDecomposition dec = decompose(g, size);
+  std::optional<MpiBlockExchange> ex;
+  if (mpi) ex.emplace(MPI_COMM_WORLD, dec);
+  const IndexBox box = dec.extended(rank);
+  EulerSolver s(mpi ? block_grid(g, box) : g, par, fs);
+  if (mpi) s.set_block(block_placement(dec, rank), &*ex);
+  s.apply_boundary_conditions();
+  for (int it = 0; it < 30; ++it) s.steady_iteration(10.0);
+  s.set_time_levels_from_state();
+  std::optional<DeformingGridFlow> flow;
+  if (mpi)
+    flow.emplace(std::move(s), AlgebraicGridMotion(g, w, kRootChordM), 0.30, box);
+  else
+    flow.emplace(std::move(s), AlgebraicGridMotion(g, w, kRootChordM), 0.30);
+  flow->begin_step();
+  flow->move_grid(testing::bending(g, w, 0.004));
+  flow->subiteration(0.30);  // warm-up
+  if (mpi) {
+    ex->reset_counters();
+    MPI_Barrier(MPI_COMM_WORLD);
+  }
+  const double t0 = mpi ? MPI_Wtime() : omp_get_wtime();
+  for (int p = 0; p < subits; ++p) flow->subiteration(0.30);
+  double t = (mpi ? MPI_Wtime() : omp_get_wtime()) - t0;
+  double msgs = 0, bytes = 0, msgs_mean = 0, bytes_mean = 0, exchanges = 0, reductions = 0;
+  if (mpi) {
+    MPI_Allreduce(MPI_IN_PLACE, &t, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    const auto& c = ex->counters();
+    double v[4] = {static_cast<double>(c.messages) / subits, static_cast<double>(c.bytes) / subits,
+                   static_cast<double>(c.exchanges) / subits, static_cast<double>(c.reductions) / subits};
+    double mx[4], sm[4];
+    MPI_Allreduce(v, mx, 4, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
+    MPI_Allreduce(v, sm, 4, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
+    msgs = mx[0];
+    bytes = mx[1];
+    exchanges = mx[2];
+    reductions = mx[3];
+    msgs_mean = sm[0] / size;
+    bytes_mean = sm[1] / size;
+  }
+  if (rank == 0) {
+    std::printf("grid %dx%dx%d, %d rank(s) x %d thread(s), decomposition %s\n", ni, nj, nk, size, omp_get_max_threads(),
+                dec.describe().c_str());
+    std::printf("wall per subiteration %.4f s (%d subiterations, slowest rank)\n", t / subits, subits);
+    if (mpi)
+      std::printf("per subiteration and rank: %.1f exchanges, %.1f reductions, messages max %.1f mean %.1f, bytes max %.0f mean %.0f\n",
+                  exchanges, reductions, msgs, msgs_mean, bytes, bytes_mean);
+  }
+  return 0;
+}
+
+int model(int ni, int nj, int nk, int ranks, double latency, double bandwidth, double t1) {
+  const StructuredGrid g = make_delta_wing_grid(spec(ni, nj, nk));
+  const BlockDecomposition dec = decompose(g, ranks);
+  double worst = 0.0;
+  long msg_max = 0;
+  double bytes_max = 0.0, bytes_sum = 0.0;
+  for (int b = 0; b < dec.blocks(); ++b) {
+    long m = 0;
+    double by = 0.0;
+    exchange_cost(dec, b, m, by);
+    worst = std::max(worst, static_cast<double>(m) * latency + by / bandwidth);
+    msg_max = std::max(msg_max, m);
+    bytes_max = std::max(bytes_max, by);
+    bytes_sum += by;
+  }
+  const double compute = t1 * dec.imbalance() / ranks;
+  const double reductions = kReductionsPerSubiteration * latency * std::ceil(std::log2(std::max(2, ranks)));
+  const double tp = compute + worst + reductions;
+  std::printf("%dx%dx%d on %d ranks: %s\n", ni, nj, nk, ranks, dec.describe().c_str());
+  std::printf("  per subiteration: compute %.3e s, exchange %.3e s (max %ld messages, %.0f bytes a rank; mean %.0f bytes), "
+              "reductions %.3e s; speed-up %.1f, efficiency %.1f %%\n",
+              compute, worst, msg_max, bytes_max, bytes_sum / ranks, reductions, t1 / tp, 100.0 * t1 / (ranks * tp));
+  return 0;
+}
+
+}  // namespace
+}  // namespace aero::fluid
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 1 ? argv[1] : "";
+  if (mode == "run" && argc == 6) {
+    const bool mpi = std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr;
+    if (mpi) MPI_Init(&argc, &argv);
+    const int rc = aero::fluid::run(std::atoi(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]), mpi);
+    if (mpi) MPI_Finalize();
+    return rc;
+  }
+  if (mode == "model" && argc == 9)
+    return aero::fluid::model(std::atoi(argv[2]), std::atoi(argv[3]), std::atoi(argv[4]), std::atoi(argv[5]), std::atof(argv[6]),
+                              std::atof(argv[7]), std::atof(argv[8]));
+  std::fprintf(stderr,
+               "usage: fluid_mpi_bench run NI NJ NK SUBITERATIONS | model NI NJ NK RANKS LATENCY_S BANDWIDTH_B_S T1_S\n");
+  return 2;
+}
