@@ -32,3 +32,9 @@ set_tests_properties(fluid_mpi_coupled_ranks PROPERTIES LABELS integration TIMEO
 # Benchmark (not a test): scripts/bench_fluid_mpi.sh.
 add_executable(fluid_mpi_bench bench_fluid_mpi.cpp)
 target_link_libraries(fluid_mpi_bench PRIVATE fluid_core fluid_mpi)
+
+# A failing flow on 2 ranks: FAILED from rank 0 naming the node and the rank, then MPI_Abort.
+add_test(NAME fluid_mpi_failing_ranks
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/failing_ranks.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_CURRENT_BINARY_DIR}/failing_ranks)
+set_tests_properties(fluid_mpi_failing_ranks PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)

@@ -14,7 +14,9 @@
 # to within those tolerances,
 # so the TE tip histories must agree to 1e-6 of the largest |u_z| and the lift histories to 1e-6
 # of the largest |C_L| (the issue's bound for converged subiterations); the measured differences
-# are printed.
+# are printed. Then the 2-rank run restarted from its checkpoint of step 6, on 2 ranks (must
+# repeat the uninterrupted run to 1e-10, the restart tolerance of the coupled tests) and on 1 rank
+# (within 1e-6).
 set -uo pipefail
 src=$1 bin=$2 work=$3
 rm -rf "$work"
@@ -25,7 +27,8 @@ common=(--no-postprocess --set 'coupler.mode="coupled"' --set case.surface_point
   --set fluid.subiterations_per_exchange=40 --set fluid.subiteration_tolerance=1.0e-7
   --set coupler.max_subiterations=40 --set coupler.relative_tolerance=1.0e-8
   --set 'coupler.on_max_subiterations="continue"'
-  --set 'structure.initial_condition="first_bending_mode"' --set structure.initial_velocity_m_s=0.05)
+  --set 'structure.initial_condition="first_bending_mode"' --set structure.initial_velocity_m_s=0.05
+  --set coupler.checkpoint_interval=6)
 export AEROELASTIC_BIN=$bin OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 for r in 1 2; do
   if ! "$src/scripts/run.sh" "$src/configs/delta_wing_coarse.toml" --out "$work/ranks$r" --fluid-ranks "$r" "${common[@]}" \
@@ -36,22 +39,37 @@ for r in 1 2; do
   fi
 done
 grep -q "MPI ranks, decomposition" "$work/ranks2/fluid_node.log" || { echo "FAIL: the 2-rank fluid node did not run decomposed"; exit 1; }
+# Restarts from the 2-rank run's checkpoint of step 6 (one file, gathered on rank 0): on 2 ranks
+# it must repeat the uninterrupted run (the same blocks get the same arrays back), on 1 rank it
+# must work and agree within the tolerance above.
+for r in 2 1; do
+  cp -r "$work/ranks2" "$work/restart$r"
+  if ! "$src/scripts/run.sh" --restart "$work/restart$r" --from-step 6 --fluid-ranks "$r" --no-postprocess \
+      >"$work/restart$r.out" 2>&1; then
+    echo "FAIL: the restart from step 6 with the fluid on $r rank(s) failed:"
+    tail -n 30 "$work/restart$r.out" "$work/restart$r/fluid_node.restart-6.log"
+    exit 1
+  fi
+done
 grep "MPI ranks, decomposition" "$work/ranks2/fluid_node.log" | sed 's/^.*fluid: /fluid: /'
-python3 - "$work/ranks1" "$work/ranks2" <<'PY'
+python3 - "$work" <<'PY'
 import csv, sys
 def rows(path, col):
     with open(path) as f:
         return [float(r[col]) for r in csv.DictReader(f)]
-a, b = sys.argv[1], sys.argv[2]
+w = sys.argv[1]
 ok = True
-for name, file, col in (("TE tip u_z", "history.csv", "tip_uz_m"), ("C_L", "fluid_history.csv", "cl")):
-    x, y = rows(f"{a}/{file}", col), rows(f"{b}/{file}", col)
-    if len(x) != len(y) or len(x) != 12:
-        print(f"FAIL: {file}: {len(x)} rows on 1 rank, {len(y)} on 2"); ok = False; continue
-    scale = max(abs(v) for v in x)
-    d = max(abs(p - q) for p, q in zip(x, y)) / scale
-    good = d <= 1e-6
-    ok = ok and good
-    print(f"{'ok  ' if good else 'FAIL'}: {name}: largest difference 2 ranks - 1 rank {d:.2e} of the largest |value| {scale:.4e} (<= 1e-6)")
+for a, b, what, tol in (("ranks1", "ranks2", "2 ranks - 1 rank", 1e-6),
+                        ("ranks2", "restart2", "restarted at step 6 on 2 ranks - uninterrupted on 2", 1e-10),
+                        ("ranks2", "restart1", "restarted at step 6 on 1 rank - uninterrupted on 2", 1e-6)):
+    for name, file, col in (("TE tip u_z", "history.csv", "tip_uz_m"), ("C_L", "fluid_history.csv", "cl")):
+        x, y = rows(f"{w}/{a}/{file}", col), rows(f"{w}/{b}/{file}", col)
+        if len(x) != len(y) or len(x) != 12:
+            print(f"FAIL: {file}: {len(x)} rows in {a}, {len(y)} in {b}"); ok = False; continue
+        scale = max(abs(v) for v in x)
+        d = max(abs(p - q) for p, q in zip(x, y)) / scale
+        good = d <= tol
+        ok = ok and good
+        print(f"{'ok  ' if good else 'FAIL'}: {name}: {what}: largest difference {d:.2e} of the largest |value| {scale:.4e} (<= {tol:g})")
 sys.exit(0 if ok else 1)
 PY
