@@ -700,6 +700,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     const auto* f = dynamic_cast<const Failure*>(&e);
     ranks->abort(f ? code(f->kind()) : code(ExitCode::internal));
   }
+  return code(ExitCode::internal);  // not reached: FlowRanks::abort does not return
 }
 
 }  // namespace aero::fluid

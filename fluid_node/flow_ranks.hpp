@@ -39,7 +39,7 @@ class FlowRanks {
 [[nodiscard]] bool started_on_several_ranks();
 
 /// MPI_Init and the decomposition of `grid` over the ranks (`choice`: [fluid] decomposition,
-/// "auto" or "PxQxR"), when started on several ranks; nullptr otherwise. Throws std::runtime_error
+/// "auto" or "PxQxR"), when started on several ranks; nullptr otherwise. Throws Failure (usage)
 /// when started on several ranks by a fluid_node built without MPI, std::invalid_argument for a
 /// decomposition that does not fit.
 [[nodiscard]] std::unique_ptr<FlowRanks> start_flow_ranks(const StructuredGrid& grid, const std::string& choice);
