@@ -108,6 +108,7 @@ class CoupledStructure final : public bus::CoupledNode<transport::StructuralLoad
         model_(base_, model_kind_from_name(model_kind_)),
         M_(base_.make_matrix()),
         damping_(rayleigh(sc_)),
+        scheme_(time_integration(sc_)),
         newton_(newton_options(sc_)),
         n_(base_.mesh().n_nodes()),
         tag_{cfg.restart_hash_hex(), model_kind_, 0},
@@ -130,11 +131,12 @@ class CoupledStructure final : public bus::CoupledNode<transport::StructuralLoad
     (void)write_mode_shapes(base_, kModeShapes, run_dir_);
     const InitialCondition ic = initial_condition(sc_, base_, M_);
     stepper_ = std::make_unique<StructuralStepper>(model_, M_, damping_.alpha_per_s, damping_.beta_s, newton_,
-                                                   ic.velocity());
+                                                   ic.velocity(), scheme_);
   }
 
   void restart(std::int32_t step) override {
-    auto st = std::make_unique<StructuralStepper>(model_, M_, damping_.alpha_per_s, damping_.beta_s, newton_);
+    auto st = std::make_unique<StructuralStepper>(model_, M_, damping_.alpha_per_s, damping_.beta_s, newton_, nullptr,
+                                                  scheme_);
     CheckpointTag want = tag_;
     want.step = step;
     const std::string path = checkpoint_path(run_dir_, step);
@@ -236,6 +238,7 @@ class CoupledStructure final : public bus::CoupledNode<transport::StructuralLoad
   NonlinearShellModel model_;
   SparseMatrix M_;
   RayleighDamping damping_;
+  TimeIntegration scheme_;
   NewtonOptions newton_;
   int n_;
   CheckpointTag tag_;

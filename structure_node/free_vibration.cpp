@@ -41,7 +41,7 @@ int run_free_vibration(const cli::NodeArgs& args, const config::CaseConfig& cfg)
   base.assemble_mass(M);
   const RayleighDamping damping = rayleigh(s);
   const InitialCondition ic = initial_condition(s, base, M);
-  NewmarkIntegrator newmark(model, M, damping.alpha_per_s, damping.beta_s, newton_options(s));
+  NewmarkIntegrator newmark(model, M, damping.alpha_per_s, damping.beta_s, newton_options(s), time_integration(s));
   const int tip = tip_trailing_edge_node(base.mesh(), cfg.case_.planform);
   const double modal_period = 1.0 / ic.mode_frequency_hz;
   log::info("free vibration, ", model_kind, " model: ", steps, " steps of ", dt, " s (", modal_period / dt,

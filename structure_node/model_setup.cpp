@@ -160,6 +160,17 @@ NewtonOptions newton_options(const config::StructureSection& s) {
   return o;
 }
 
+TimeIntegration time_integration(const config::StructureSection& s) {
+  if (s.time_integration == "generalized-alpha") {
+    const TimeIntegration t = TimeIntegration::generalized_alpha(s.spectral_radius_infinity);
+    log::info("time integration: generalized-alpha, rho_inf = ", s.spectral_radius_infinity, " (alpha_m = ", t.alpha_m,
+              ", alpha_f = ", t.alpha_f, ", beta = ", t.beta, ", gamma = ", t.gamma, ")");
+    return t;
+  }
+  log::info("time integration: average-acceleration Newmark");
+  return TimeIntegration::average_acceleration();
+}
+
 RayleighDamping rayleigh(const config::StructureSection& s) {
   RayleighDamping d;
   if (s.damping_ratios.size() == 2 && s.damping_frequencies_hz.size() == 2) {

@@ -12,6 +12,7 @@
 #include "common/cli/node_main.hpp"
 #include "structure_node/core/linear_shell_model.hpp"
 #include "structure_node/core/modal_analysis.hpp"
+#include "structure_node/core/newmark.hpp"
 #include "structure_node/core/newton_statics.hpp"
 
 namespace aero::structure {
@@ -34,6 +35,9 @@ NewtonOptions newton_options(const config::StructureSection& s);
 /// RUN_DIR/structure_modes.vtu as point fields mode_<k>_displacement [m] and mode_<k>_rotation
 /// [rad] (ParaView: Warp By Vector with one of them). Returns the modes.
 Modes write_mode_shapes(const LinearShellModel& model, int n, const std::string& run_dir);
+
+/// [structure] time_integration (and spectral_radius_infinity). Logs what it chose.
+TimeIntegration time_integration(const config::StructureSection& s);
 
 /// Rayleigh damping C = alpha M + beta K0.
 struct RayleighDamping {

@@ -39,6 +39,7 @@ void write_node_checkpoint(const std::string& path, const StructuralStepper& ste
   w.put_array("R", r);
   w.put_array("v", d.v.data(), static_cast<std::size_t>(d.v.size()));
   w.put_array("a", d.a.data(), static_cast<std::size_t>(d.a.size()));
+  if (d.g.size() > 0) w.put_array("g", d.g.data(), static_cast<std::size_t>(d.g.size()));  // generalized-alpha
   w.commit();
 }
 
@@ -69,6 +70,10 @@ void restore_node_checkpoint(const std::string& path, StructuralStepper& stepper
   d.a.resize(n_free);
   f.reals_into("v", d.v.data(), static_cast<std::size_t>(n_free));
   f.reals_into("a", d.a.data(), static_cast<std::size_t>(n_free));
+  if (now.g.size() > 0) {  // generalized-alpha: the committed g = C v + f_int - f_ext
+    d.g.resize(n_free);
+    f.reals_into("g", d.g.data(), static_cast<std::size_t>(n_free));
+  }
   stepper.restore(d);
 }
 

@@ -68,6 +68,13 @@ const KeyTable<StructureSection>& structure_keys() {
            "statics: largest load-factor increment of a load step, as a fraction of the largest load (halved on "
            "failure)");
     // --- dynamics
+    k.choice("time_integration", &S::time_integration, {"newmark", "generalized-alpha"},
+             "`newmark`: average-acceleration Newmark (the paper's; no numerical dissipation), `generalized-alpha`: "
+             "Chung & Hulbert's second-order scheme that damps what dt omega resolves poorly "
+             "(`spectral_radius_infinity`); docs/structure.md \"Time integration\"");
+    k.real("spectral_radius_infinity", &S::spectral_radius_infinity, Range::closed(0.0, 1.0), "-",
+           "`generalized-alpha`: spectral radius rho_inf of the amplification at dt omega -> infinity (1: none "
+           "damped, 0: the most); only with time_integration = \"generalized-alpha\"");
     k.real("rayleigh_alpha_per_s", &S::rayleigh_alpha_per_s, Range::closed(0.0, 1e9), "1/s",
            "Rayleigh damping C = alpha M + beta K_0: alpha (used when `damping_ratios` is not given)");
     k.real("rayleigh_beta_s", &S::rayleigh_beta_s, Range::closed(0.0, 1e9), "s",
@@ -98,6 +105,10 @@ StructureSection read_structure_section(SectionReader& r) {
   StructureSection s;
   structure_keys().read(r, s);
   // Rules between keys.
+  if (s.time_integration == "newmark" && r.has("spectral_radius_infinity"))
+    throw ConfigError(r.where("spectral_radius_infinity") +
+                      ": spectral_radius_infinity belongs to time_integration = \"generalized-alpha\"; set that too, "
+                      "or remove the key (average-acceleration Newmark has no numerical dissipation)");
   if (s.mesh == "file" && s.mesh_file.empty())
     throw ConfigError(r.where("mesh_file") + ": mesh = \"file\" needs mesh_file = \"PATH.msh\" (a Gmsh MSH 4.1 ASCII file)");
   return s;

@@ -35,6 +35,8 @@ struct StructureSection {
   bool subiteration_warm_start = true;
   double static_load_increment = 0.1;
   // --- dynamics (Newmark average acceleration)
+  std::string time_integration = "newmark";
+  double spectral_radius_infinity = 0.9;
   double rayleigh_alpha_per_s = 0.0;
   double rayleigh_beta_s = 0.0;
   std::vector<double> damping_ratios;          ///< empty: not given (then rayleigh_*)

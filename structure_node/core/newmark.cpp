@@ -11,9 +11,27 @@ void rayleigh_from_ratios(double zeta1, double omega1, double zeta2, double omeg
   beta = (zeta2 / (2.0 * omega1) - zeta1 / (2.0 * omega2)) / det;
 }
 
+TimeIntegration TimeIntegration::generalized_alpha(double rho_inf) {
+  if (!(rho_inf >= 0.0 && rho_inf <= 1.0))
+    throw std::invalid_argument("generalized-alpha: the spectral radius rho_inf must lie in [0, 1]");
+  // Chung & Hulbert 1993, Eqs. 25 (alpha_m, alpha_f) and 17, 20 (gamma, beta).
+  TimeIntegration t;
+  t.alpha_m = (2.0 * rho_inf - 1.0) / (rho_inf + 1.0);
+  t.alpha_f = rho_inf / (rho_inf + 1.0);
+  t.gamma = 0.5 - t.alpha_m + t.alpha_f;
+  t.beta = 0.25 * (1.0 - t.alpha_m + t.alpha_f) * (1.0 - t.alpha_m + t.alpha_f);
+  return t;
+}
+
 NewmarkIntegrator::NewmarkIntegrator(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
-                                     double rayleigh_beta, NewtonOptions newton)
-    : model_(model), M_(M), K0_(model.base().make_matrix()), alpha_(rayleigh_alpha), beta_(rayleigh_beta), newton_(model, newton) {
+                                     double rayleigh_beta, NewtonOptions newton, TimeIntegration scheme)
+    : model_(model),
+      M_(M),
+      K0_(model.base().make_matrix()),
+      alpha_(rayleigh_alpha),
+      beta_(rayleigh_beta),
+      scheme_(scheme),
+      newton_(model, newton) {
   model.base().assemble_stiffness(K0_);
 }
 
@@ -29,6 +47,10 @@ DynamicState NewmarkIntegrator::initial(const Eigen::VectorXd* v0) const {
     const Eigen::VectorXd cv = alpha_ * (M_ * d.v) + beta_ * (K0_ * d.v);
     d.a = -m.solve(cv);
   }
+  if (scheme_.averaged()) {  // g = C v + f_int - f_ext: undeformed and unloaded, as a above
+    d.g = Eigen::VectorXd::Zero(model_.n_free());
+    if (v0) d.g = alpha_ * (M_ * d.v) + beta_ * (K0_ * d.v);
+  }
   return d;
 }
 
@@ -41,18 +63,30 @@ NewtonReport NewmarkIntegrator::step(const DynamicState& c, double dt, const Ext
 
 NewtonReport NewmarkIntegrator::step_from(const DynamicState& c, double dt, const ExternalForce& external,
                                           DynamicState& next, Eigen::VectorXd& D) {
-  const double c1 = 4.0 / (dt * dt), c2 = 2.0 / dt;
+  // Newmark's relations a_{n+1} = c1 (D - dt v_n) - c3 a_n, v_{n+1} = v_n + dt ((1 - gamma) a_n +
+  // gamma a_{n+1}); c1 = 4/dt^2, c3 = 1, c2 = gamma c1 dt = 2/dt for the average-acceleration rule.
+  const TimeIntegration& t = scheme_;
+  const double c1 = 1.0 / (t.beta * dt * dt), c2 = t.gamma / (t.beta * dt), c3 = (0.5 - t.beta) / t.beta;
+  const bool averaged = t.averaged();
+  if (averaged && c.g.size() != model_.n_free())
+    throw std::invalid_argument("generalized-alpha step: the committed state has no force term g");
+  // Residual divided by (1 - alpha_f): M (wm a_{n+1} + wn a_n) + g_{n+1} + wg g_n.
+  const double wm = (1.0 - t.alpha_m) / (1.0 - t.alpha_f), wn = t.alpha_m / (1.0 - t.alpha_f),
+               wg = t.alpha_f / (1.0 - t.alpha_f);
   if (D.size() != model_.n_free()) throw std::invalid_argument("Newmark step: the increment has the wrong size");
-  Eigen::VectorXd fi(model_.n_free()), fe, acc, vel, ma;
+  Eigen::VectorXd fi(model_.n_free()), fe, acc, vel, ma, g;
   const int nnz = static_cast<int>(M_.nonZeros());
   const NewtonOptions& opt = newton_.options();
   auto residual = [&](const ShellState& s, Eigen::VectorXd& r, SparseMatrix* K) {
     double magnitude = 0.0;
     model_.internal_force(s, fi, K, opt.tangent, &magnitude);
-    acc = c1 * (D - dt * c.v) - c.a;
-    vel = c.v + 0.5 * dt * (c.a + acc);
+    acc = c1 * (D - dt * c.v) - c3 * c.a;
+    vel = c.v + dt * ((1.0 - t.gamma) * c.a + t.gamma * acc);
     ma.noalias() = M_ * acc;
-    r = fi + ma;
+    if (averaged)
+      r = fi;
+    else
+      r = fi + ma;  // (the order of the sums as it always was: the same bits)
     if (alpha_ != 0.0) r.noalias() += alpha_ * (M_ * vel);
     if (beta_ != 0.0) r.noalias() += beta_ * (K0_ * vel);
     double ext = 0.0;
@@ -61,11 +95,17 @@ NewtonReport NewmarkIntegrator::step_from(const DynamicState& c, double dt, cons
       r -= fe;
       ext = fe.norm();
     }
-    if (K) {  // K_t + c1 M + c2 (alpha M + beta K0): the same pattern, add the value arrays
+    if (averaged) {
+      g = r;  // C v + f_int - f_ext of this iterate: the committed g of the step if it is the answer
+      r = g + wm * ma;
+      r.noalias() += wn * (M_ * c.a);
+      r.noalias() += wg * c.g;
+    }
+    if (K) {  // K_t + wm c1 M + c2 (alpha M + beta K0): the same pattern, add the value arrays
       double* k = K->valuePtr();
       const double* m = M_.valuePtr();
       const double* k0 = K0_.valuePtr();
-      const double cm = c1 + c2 * alpha_, ck = c2 * beta_;
+      const double cm = (averaged ? wm * c1 : c1) + c2 * alpha_, ck = c2 * beta_;
       for (int i = 0; i < nnz; ++i) k[i] += cm * m[i] + ck * k0[i];
     }
     // Scale of the force test: the external and inertial forces.
@@ -74,8 +114,9 @@ NewtonReport NewmarkIntegrator::step_from(const DynamicState& c, double dt, cons
   ShellState s = next.s;
   const NewtonReport rep = newton_.solve(s, residual, &D);  // D accumulates Newton's increments
   next.s = std::move(s);
-  next.a = c1 * (D - dt * c.v) - c.a;
-  next.v = c.v + 0.5 * dt * (c.a + next.a);
+  next.a = c1 * (D - dt * c.v) - c3 * c.a;
+  next.v = c.v + dt * ((1.0 - t.gamma) * c.a + t.gamma * next.a);
+  if (averaged) next.g = g;  // Newton's last evaluation is of the state it returns
   next.step = c.step + 1;
   next.time_s = c.time_s + dt;
   return rep;

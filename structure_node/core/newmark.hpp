@@ -13,6 +13,22 @@
 // of the undeformed structure). With modified Newton the tangent is only formed when Newton
 // refreshes it; the other iterations evaluate the residual alone.
 //
+// Generalized-alpha (TimeIntegration::generalized_alpha; Chung & Hulbert, J. Appl. Mech. 60,
+// 1993, Eqs. 4-6 and 25): second order with a chosen spectral radius rho_inf < 1 at dt omega ->
+// infinity, the average-acceleration rule being rho_inf = 1 without the force averaging. For a
+// nonlinear system the trapezoidal rule conserves no energy and can blow up (Simo & Tarnow, ZAMP
+// 43, 1992; Kuhl & Crisfield, IJNME 45, 1999): the von Karman coarse wing in free vibration at
+// 31 mm, undamped, grows to 33 mm and fails after 1500 steps of 0.4 ms, its membrane modes (dt
+// omega >> 1) gaining what the bending loses. The equilibrium is enforced at the generalized
+// midpoints, with the internal and external forces averaged (Kuhl & Crisfield's "GA-TR"):
+//   r = M [(1 - a_m) a_{n+1} + a_m a_n] + (1 - a_f) g_{n+1} + a_f g_n,
+//   g = C v + f_int(s) - f_ext(s),
+//   a_{n+1} = (D - dt v_n - dt^2 (1/2 - beta) a_n) / (beta dt^2),
+//   v_{n+1} = v_n + dt [(1 - gamma) a_n + gamma a_{n+1}],
+// a_m = (2 rho - 1)/(rho + 1), a_f = rho/(rho + 1), gamma = 1/2 - a_m + a_f,
+// beta = (1 - a_m + a_f)^2 / 4; g_n is kept in the committed state (DynamicState::g). The residual
+// is solved divided by (1 - a_f), so that its force test compares forces of the step's size.
+//
 // Subiterations: step() never changes the committed state; solving the same step again from it
 // with the same loads gives bit-identical results (the coupler relies on it).
 #include <functional>
@@ -26,8 +42,20 @@ struct DynamicState {
   ShellState s;
   Eigen::VectorXd v;  ///< velocities, free DOFs [m/s, rad/s]
   Eigen::VectorXd a;  ///< accelerations, free DOFs [m/s^2, rad/s^2]
+  /// Generalized-alpha only (else empty): g = C v + f_int - f_ext of this state, free DOFs [N].
+  Eigen::VectorXd g;
   long step = 0;
   double time_s = 0.0;
+};
+
+/// The parameters of the one-step family (Chung & Hulbert 1993): alpha_m, alpha_f, beta, gamma [-].
+struct TimeIntegration {
+  double alpha_m = 0.0, alpha_f = 0.0, beta = 0.25, gamma = 0.5;
+  /// Average-acceleration Newmark (the default): unconditionally stable, no numerical dissipation.
+  static TimeIntegration average_acceleration() { return {}; }
+  /// Generalized-alpha with spectral radius rho_inf in [0, 1] at infinite dt omega.
+  static TimeIntegration generalized_alpha(double rho_inf);
+  [[nodiscard]] bool averaged() const { return alpha_m != 0.0 || alpha_f != 0.0; }
 };
 
 /// Rayleigh coefficients from two damping ratios zeta_i at two circular frequencies omega_i
@@ -41,7 +69,8 @@ class NewmarkIntegrator {
   using ExternalForce = std::function<void(const ShellState&, Eigen::VectorXd& f, SparseMatrix* dK)>;
 
   NewmarkIntegrator(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
-                    double rayleigh_beta, NewtonOptions newton);
+                    double rayleigh_beta, NewtonOptions newton,
+                    TimeIntegration scheme = TimeIntegration::average_acceleration());
 
   /// A state at rest in the undeformed configuration, or with velocity v0 (free DOFs).
   [[nodiscard]] DynamicState initial(const Eigen::VectorXd* v0 = nullptr) const;
@@ -59,6 +88,8 @@ class NewmarkIntegrator {
   /// the first of a new integrator would from the same state (restarts, checkpoints).
   void forget_newton_history() { newton_.forget_history(); }
 
+  [[nodiscard]] const TimeIntegration& scheme() const { return scheme_; }
+
   /// Kinetic energy 1/2 v^T M v [J] and strain energy [J] of a state.
   [[nodiscard]] double kinetic_energy(const DynamicState& d) const;
   [[nodiscard]] double strain_energy(const DynamicState& d) const;
@@ -68,6 +99,7 @@ class NewmarkIntegrator {
   const SparseMatrix& M_;
   SparseMatrix K0_;
   double alpha_, beta_;
+  TimeIntegration scheme_;
   NewtonSolver newton_;
 };
 

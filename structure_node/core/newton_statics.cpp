@@ -123,7 +123,16 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     // step's predictor) the first increment's residual reflects the step's nonlinearity more than
     // the tangent's age (on the wing the next iteration converges either way:
     // BM_CoupledStructureStep).
-    if (!refresh && it >= 2 && !force_ok && rn > opt_.refresh_ratio * rn_prev) refresh = true;
+    // A contraction under the ratio can still be too slow for the iterations left: at 0.47, a
+    // tangent kept from far away needs 25 iterations for eight orders (free vibration of the
+    // coarse wing, von Karman, 31 mm: the solve ran out of iterations where full Newton needs 4).
+    // So the tangent is also refreshed when, at the last increment's contraction rho, the force
+    // test would take more iterations, ln(scale / |r|) / ln(rho), than max_iterations leaves.
+    if (!refresh && it >= 2 && !force_ok) {
+      const double rho = rn / rn_prev;
+      const double needed = rho < 1.0 ? std::log(scale / rn) / std::log(rho) : std::numeric_limits<double>::infinity();
+      if (rho > opt_.refresh_ratio || needed > opt_.max_iterations - it) refresh = true;
+    }
     if (refresh && !tangent_at_s) {
       rn = evaluate(s, true, false, invalid);  // the same residual, now with its tangent
       tangent_at_s = true;

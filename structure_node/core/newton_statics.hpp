@@ -16,9 +16,10 @@
 // factored tangent is kept across iterations and solves, and only the residual is assembled;
 // the tangent is formed afresh (refreshed, at the current iterate, with the tangent of
 // NewtonOptions::tangent) when there is none, or when, from the second increment of a solve on,
-// an increment leaves |r| above refresh_ratio times the |r| before it while the force test is not
-// met. A solve that fails drops it. Modified Newton converges linearly, so it is held to both
-// tests (force and energy norm) without full Newton's shortcuts (a starting point within the
+// an increment leaves |r| above refresh_ratio times the |r| before it, or contracts it so slowly
+// that the force test would take more iterations than are left, while the force test is not met. A solve that fails drops it. Modified Newton
+// converges linearly, so it is held to both tests (force and energy norm) without full Newton's
+// shortcuts (a starting point within the
 // force tolerance, the round-off floor), except where the external and inertial forces are
 // themselves below the round-off floor (a wing at rest in a uniform flow: the residual at the
 // floor is accepted); the converged state then differs from full Newton's by no more than the
@@ -52,7 +53,8 @@ struct NewtonOptions {
   TangentKind tangent = TangentKind::symmetric;
   /// Modified Newton (above): keep the factored tangent; false: factor it at every iteration.
   bool reuse_factorization = false;
-  /// Refresh the kept tangent when |r_k| > refresh_ratio |r_k-1| (k >= 2, force test not met) [-], in (0, 1).
+  /// Refresh the kept tangent when |r_k| > refresh_ratio |r_k-1| (k >= 2, force test not met) [-], in (0, 1);
+  /// also when, at the contraction |r_k| / |r_k-1|, the force test would take more iterations than are left.
   double refresh_ratio = 0.5;
   /// StructuralStepper: start each subiteration after the first of a time step from the answer
   /// of the one before (else every subiteration starts from the committed state).

@@ -11,9 +11,10 @@
 namespace aero::structure {
 
 StructuralStepper::StructuralStepper(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
-                                     double rayleigh_beta, NewtonOptions newton, const Eigen::VectorXd* v0)
+                                     double rayleigh_beta, NewtonOptions newton, const Eigen::VectorXd* v0,
+                                     TimeIntegration scheme)
     : model_(model),
-      newmark_(model, M, rayleigh_alpha, rayleigh_beta, newton),
+      newmark_(model, M, rayleigh_alpha, rayleigh_beta, newton, scheme),
       follower_stiffness_(newton.tangent == TangentKind::consistent),
       warm_start_(newton.warm_start) {
   committed_ = newmark_.initial(v0);
@@ -59,8 +60,8 @@ void StructuralStepper::commit() {
 void StructuralStepper::restore(const DynamicState& d) {
   const int n = model_.base().mesh().n_nodes();
   if (d.s.q.size() != 6 * n || static_cast<int>(d.s.R.size()) != n || d.v.size() != model_.n_free() ||
-      d.a.size() != model_.n_free())
-    throw std::invalid_argument("StructuralStepper::restore: a state of another model size");
+      d.a.size() != model_.n_free() || d.g.size() != committed_.g.size())
+    throw std::invalid_argument("StructuralStepper::restore: a state of another model size or time integration");
   committed_ = d;
   trial_ = committed_;
   trial_of_this_step_ = false;

@@ -35,8 +35,10 @@ class StructuralStepper {
  public:
   /// `M`: the assembled mass matrix (pattern of the model). v0: initial velocity (free DOFs) or
   /// nullptr for rest.
+  /// `scheme`: the time integration (newmark.hpp; average-acceleration Newmark by default).
   StructuralStepper(const NonlinearShellModel& model, const SparseMatrix& M, double rayleigh_alpha,
-                    double rayleigh_beta, NewtonOptions newton, const Eigen::VectorXd* v0 = nullptr);
+                    double rayleigh_beta, NewtonOptions newton, const Eigen::VectorXd* v0 = nullptr,
+                    TimeIntegration scheme = TimeIntegration::average_acceleration());
 
   StepStatus subiterate(double dt_s, const Eigen::VectorXd& pressure_jump_pa);
   void commit();

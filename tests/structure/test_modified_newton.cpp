@@ -11,23 +11,16 @@
 
 #include <Eigen/Eigenvalues>
 
-#include "common/geometry/wing_planform.hpp"
 #include "structure_node/core/modal_analysis.hpp"
 #include "structure_node/core/newmark.hpp"
 #include "structure_node/core/structural_stepper.hpp"
+#include "tests/structure/coarse_wing.hpp"
 
 using namespace aero::structure;
 
 namespace {
 
-// The coarse delta wing of configs/delta_wing_coarse.toml: matched 21 x 17 mesh, 320 elements,
-// the steel plate of the case (E 30e6 psi, nu 0.25, t 0.035 in, rho 0.283 lbm/in^3), clamped root.
-LinearShellModel coarse_wing() {
-  const aero::geometry::CroppedDeltaPlanform planform;
-  const aero::geometry::SurfaceDistribution dist{21, 17, 0.5, 0.5};
-  return LinearShellModel::clamped(matched_wing_mesh(planform, dist), ShellMaterial{2.0684271e11, 0.25, 8.89e-4, 7833.49},
-                                   {});
-}
+using test::coarse_wing;
 
 /// The coarse wing with the co-rotational model and its assembled mass matrix (what a
 /// StructuralStepper needs).
@@ -277,6 +270,44 @@ TEST(ModifiedNewton, RefreshReformsAStaleTangentAndFindsFullNewtonsAnswer) {
     std::printf("|r| = %.3e N (tau %.3e), |q - q_full| = %.3e m (bound %.3e)\n", r.norm(), tau, (x->q - rf.q).norm(),
                 bound);
   }
+}
+
+TEST(ModifiedNewton, ASlowButSteadyContractionIsRefreshedBeforeTheIterationsRunOut) {
+  // The hardening springs solved at lambda = 1, then at lambda = 1.7 from there: the tangent kept
+  // from lambda = 1 contracts |r| steadily under the refresh ratio 0.5, so the ratio rule never
+  // refreshes it and the eight orders of the force test take about 20 iterations. With a budget
+  // of 15 iterations that solve would fail (the von Karman coarse wing in free vibration at 31 mm
+  // ran out of its 25 iterations this way, at a contraction of 0.47, where full Newton needs 4);
+  // the projection of the iterations still needed at the observed contraction refreshes the
+  // tangent in time, and the answer is full Newton's to within the tolerance.
+  HardeningSprings p(1.0);
+  NewtonOptions o;
+  NewtonSolver full(p.model, o);
+  o.reuse_factorization = true;
+  o.max_iterations = 200;
+  NewtonSolver generous(p.model, o);
+  o.max_iterations = 15;
+  NewtonSolver tight(p.model, o);
+  Eigen::VectorXd qf = Eigen::VectorXd::Zero(p.n), qg = qf, qt = qf;
+  p.solve_at(full, qf, 1.0);
+  p.solve_at(generous, qg, 1.0);
+  p.solve_at(tight, qt, 1.0);
+  const auto rf = p.solve_at(full, qf, 1.7), rg = p.solve_at(generous, qg, 1.7), rt = p.solve_at(tight, qt, 1.7);
+  ASSERT_TRUE(rf.rep.converged && rg.rep.converged && rt.rep.converged) << rg.rep.failure << rt.rep.failure;
+  std::printf("lambda 1.7 from lambda 1: full Newton %d iterations, %d factorizations; modified with 200 iterations "
+              "%d, %d; with 15: %d, %d\n",
+              rf.rep.iterations, rf.rep.factorizations, rg.rep.iterations, rg.rep.factorizations, rt.rep.iterations,
+              rt.rep.factorizations);
+  // The case is what it claims: with iterations to spare the ratio rule never refreshes, and the
+  // solve takes more than the tight budget.
+  ASSERT_EQ(rg.rep.factorizations, 0);
+  ASSERT_GT(rg.rep.iterations, 15);
+  EXPECT_GE(rt.rep.factorizations, 1);
+  const auto [tau, bound] = p.tolerance_at(rf.q);
+  Eigen::VectorXd r;
+  p.residual(rt.q, r, nullptr);
+  EXPECT_LE(r.norm(), tau);
+  EXPECT_LE((rt.q - rf.q).norm(), bound);
 }
 
 TEST(ModifiedNewton, SafeguardHalvesAnIncrementThatLeavesTheElementsRange) {
