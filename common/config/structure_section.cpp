@@ -74,7 +74,8 @@ const KeyTable<StructureSection>& structure_keys() {
              "(`spectral_radius_infinity`); docs/structure.md \"Time integration\"");
     k.real("spectral_radius_infinity", &S::spectral_radius_infinity, Range::closed(0.0, 1.0), "-",
            "`generalized-alpha`: spectral radius rho_inf of the amplification at dt omega -> infinity (1: none "
-           "damped, 0: the most); only with time_integration = \"generalized-alpha\"");
+           "damped, 0: the most); only with time_integration = \"generalized-alpha\" (with `newmark` another value "
+           "than the default is refused)");
     k.real("rayleigh_alpha_per_s", &S::rayleigh_alpha_per_s, Range::closed(0.0, 1e9), "1/s",
            "Rayleigh damping C = alpha M + beta K_0: alpha (used when `damping_ratios` is not given)");
     k.real("rayleigh_beta_s", &S::rayleigh_beta_s, Range::closed(0.0, 1e9), "s",
@@ -105,7 +106,8 @@ StructureSection read_structure_section(SectionReader& r) {
   StructureSection s;
   structure_keys().read(r, s);
   // Rules between keys.
-  if (s.time_integration == "newmark" && r.has("spectral_radius_infinity"))
+  // (A resolved case file, e.g. a restart's, holds every key with its value: the default is let pass.)
+  if (s.time_integration == "newmark" && s.spectral_radius_infinity != StructureSection{}.spectral_radius_infinity)
     throw ConfigError(r.where("spectral_radius_infinity") +
                       ": spectral_radius_infinity belongs to time_integration = \"generalized-alpha\"; set that too, "
                       "or remove the key (average-acceleration Newmark has no numerical dissipation)");

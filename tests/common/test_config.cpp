@@ -253,3 +253,17 @@ TEST_F(CaseFile, SubiterationMethodAndKrylovDimensionAreReadAndChecked) {
   const auto range = error_of(replace(kValid, "grid_points = [41, 31, 45]", "grid_points = [41, 31, 45]\nkrylov_dimension = 0"));
   EXPECT_NE(range.find("[fluid] krylov_dimension: value 0 is out of range"), std::string::npos) << range;
 }
+
+TEST_F(CaseFile, SpectralRadiusBelongsToGeneralizedAlpha) {
+  // [structure] spectral_radius_infinity is the generalized-alpha scheme's: another value than the
+  // default with average-acceleration Newmark is refused (it would be ignored); with
+  // generalized-alpha it is read, and a resolved file (every key, the default included) passes.
+  EXPECT_NE(error_of(kValid, {"structure.spectral_radius_infinity=0.7"})
+                .find("spectral_radius_infinity belongs to time_integration = \"generalized-alpha\""),
+            std::string::npos);
+  EXPECT_EQ(error_of(kValid, {"structure.spectral_radius_infinity=0.7", "structure.time_integration=\"generalized-alpha\""}), "");
+  EXPECT_NE(error_of(kValid, {"structure.time_integration=\"hht\""}).find("[structure] time_integration"), std::string::npos);
+  EXPECT_NE(error_of(kValid, {"structure.spectral_radius_infinity=1.5", "structure.time_integration=\"generalized-alpha\""})
+                .find("[structure] spectral_radius_infinity"),
+            std::string::npos);
+}
