@@ -193,37 +193,45 @@ TEST(GeneralizedAlpha, SecondOrderAndDissipatesWhatTheStepResolvesPoorly) {
   s.base.assemble_stiffness(K);
   const Modes modes = lowest_modes(K, s.M, 12, -0.1);
   const double omega1 = std::sqrt(modes.omega2(0)), T = 2.0 * M_PI / omega1;
-  const TimeIntegration ga = TimeIntegration::generalized_alpha(0.8);
-  // Mode 1 from a velocity v0 phi: w(t) = v0 phi_tip sin(omega t) / omega exactly; the error at
-  // t = 2 T at dt = T/20, T/40, T/80 falls by 4 a halving (Chung & Hulbert: second order for any
-  // rho_inf).
-  const double exact = 0.01 * modes.phi(s.base.dofs().equation(s.tip, 2), 0) * std::sin(omega1 * 2.0 * T) / omega1;
-  double err[3];
-  for (int m = 0; m < 3; ++m) {
-    const int per = 20 << m;
-    err[m] = std::abs(linear_free_vibration(s, modes, 0, ga, T / per, 2 * per).w_end - exact);
+  for (const double rho : {0.8, 0.5}) {
+    SCOPED_TRACE(rho);
+    const TimeIntegration ga = TimeIntegration::generalized_alpha(rho);
+    // Mode 1 from a velocity v0 phi: w(t) = v0 phi_tip sin(omega t) / omega exactly; the error at
+    // t = 2 T at dt = T/20, T/40, T/80 falls by 4 a halving (Chung & Hulbert: second order for
+    // any rho_inf).
+    const double exact = 0.01 * modes.phi(s.base.dofs().equation(s.tip, 2), 0) * std::sin(omega1 * 2.0 * T) / omega1;
+    double err[3];
+    for (int m = 0; m < 3; ++m) {
+      const int per = 20 << m;
+      err[m] = std::abs(linear_free_vibration(s, modes, 0, ga, T / per, 2 * per).w_end - exact);
+    }
+    const double p1 = std::log2(err[0] / err[1]), p2 = std::log2(err[1] / err[2]);
+    std::printf("generalized-alpha rho_inf %.1f, mode 1 at t = 2T: errors %.3e, %.3e, %.3e at T/20, T/40, T/80: "
+                "observed orders %.3f, %.3f\n",
+                rho, err[0], err[1], err[2], p1, p2);
+    EXPECT_GT(p1, 1.9);
+    EXPECT_GT(p2, 1.9);
+    // The highest of the modes computed, at the step of T1/40 where dt omega is large: 40 steps
+    // leave almost nothing of it (the spectral radius there is near rho_inf a step), while
+    // average acceleration keeps its energy exactly (a linear system). Mode 1 at the same step
+    // loses little in 10 periods (the algorithmic damping ratio is of third order in dt omega).
+    const int k = 11;
+    const double dt = T / 40.0, omega_dt = std::sqrt(modes.omega2(k)) * dt;
+    const LinearRun high_ga = linear_free_vibration(s, modes, k, ga, dt, 40);
+    const LinearRun high_nm = linear_free_vibration(s, modes, k, TimeIntegration::average_acceleration(), dt, 40);
+    const LinearRun low_ga = linear_free_vibration(s, modes, 0, ga, dt, 400);
+    std::printf("mode %d (dt omega = %.1f) after 40 steps: energy ratio %.3e (generalized-alpha), %.12f (average "
+                "acceleration); mode 1 (dt omega = %.3f) after 10 periods: %.6f\n",
+                k + 1, omega_dt, high_ga.energy_end / high_ga.energy_0, high_nm.energy_end / high_nm.energy_0,
+                omega1 * dt, low_ga.energy_end / low_ga.energy_0);
+    ASSERT_GT(omega_dt, 10.0);
+    EXPECT_LT(high_ga.energy_end / high_ga.energy_0, 1e-3);
+    EXPECT_NEAR(high_nm.energy_end / high_nm.energy_0, 1.0, 1e-8);
+    // Mode 1: energy E_0 exp(-4 pi xi) a period, so xi = -ln(E_end / E_0) / (40 pi) over 10
+    // periods; required below 1e-4, a thousandth of the aerodynamic damping ratios near flutter
+    // onset (docs/results.md; measured: 5.0e-6 at rho_inf 0.8, 9.2e-5 at 0.5).
+    const double xi = -std::log(low_ga.energy_end / low_ga.energy_0) / (40.0 * M_PI);
+    std::printf("algorithmic damping ratio of mode 1: %.2e\n", xi);
+    EXPECT_LT(xi, 1e-4);
   }
-  const double p1 = std::log2(err[0] / err[1]), p2 = std::log2(err[1] / err[2]);
-  std::printf("generalized-alpha rho_inf 0.8, mode 1 at t = 2T: errors %.3e, %.3e, %.3e at T/20, T/40, T/80: "
-              "observed orders %.3f, %.3f\n",
-              err[0], err[1], err[2], p1, p2);
-  EXPECT_GT(p1, 1.9);
-  EXPECT_GT(p2, 1.9);
-  // The highest of the modes computed, at the step of T1/40 where dt omega is large: 40 steps
-  // leave almost nothing of it (the spectral radius there is near rho_inf = 0.8 a step), while
-  // average acceleration keeps its energy exactly (a linear system). Mode 1 at the same step
-  // loses little in 10 periods.
-  const int k = 11;
-  const double dt = T / 40.0, omega_dt = std::sqrt(modes.omega2(k)) * dt;
-  const LinearRun high_ga = linear_free_vibration(s, modes, k, ga, dt, 40);
-  const LinearRun high_nm = linear_free_vibration(s, modes, k, TimeIntegration::average_acceleration(), dt, 40);
-  const LinearRun low_ga = linear_free_vibration(s, modes, 0, ga, dt, 400);
-  std::printf("mode %d (dt omega = %.1f) after 40 steps: energy ratio %.3e (generalized-alpha), %.12f (average "
-              "acceleration); mode 1 (dt omega = %.3f) after 10 periods: %.6f\n",
-              k + 1, omega_dt, high_ga.energy_end / high_ga.energy_0, high_nm.energy_end / high_nm.energy_0,
-              omega1 * dt, low_ga.energy_end / low_ga.energy_0);
-  ASSERT_GT(omega_dt, 10.0);
-  EXPECT_LT(high_ga.energy_end / high_ga.energy_0, 1e-3);
-  EXPECT_NEAR(high_nm.energy_end / high_nm.energy_0, 1.0, 1e-8);
-  EXPECT_GT(low_ga.energy_end / low_ga.energy_0, 0.99);
 }
