@@ -9,6 +9,12 @@ namespace aero::fluid {
 namespace {
 
 constexpr int kMinBlock = kBlockOverlap + 1;  // owned nodes per direction at least
+/// Cost factor per zeta cut: the zeta lines carry the stiffest implicit factor (directional
+/// Courant numbers ~350 at the coupled step, normal to the clustered wall), and lagging it across a
+/// cut stalls the subiterations there (measured, docs/fluid.md "Parallel (MPI)": 1x2x2 on the
+/// coarse wing left an update RMS of 2.8e-4 after 80 subiterations of the coupled step, one block
+/// 9.2e-7; 2x2x1 converges like one block).
+constexpr double kZetaCutPenalty = 0.5;
 
 /// Whether a cut before index c in direction d is allowed (see the header).
 bool cut_allowed(const StructuredGrid& g, int d, int c) {
@@ -198,7 +204,7 @@ BlockDecomposition decompose(const StructuredGrid& g, int ranks, std::array<int,
         planform_cuts += c.planform_cuts;
       }
       if (!ok) continue;
-      const double cost = work * (1.0 + 0.03 * planform_cuts);
+      const double cost = work * (1.0 + 0.03 * planform_cuts) * (1.0 + kZetaCutPenalty * (p[2] - 1));
       if (cost < best_cost) {
         best_cost = cost;
         best = dec;

@@ -70,7 +70,8 @@ struct BlockDecomposition {
 
 /// The decomposition of `g` into `ranks` blocks. counts = {0, 0, 0}: automatic (over every
 /// factorisation of `ranks` and allowed cut positions: the smallest largest extended block, with
-/// a 3 % penalty per cut through the wing planform, where the slot's own lines are cut).
+/// a 3 % penalty per cut through the wing planform, where the slot's own lines are cut, and 50 %
+/// per zeta cut, which lags the stiffest implicit factor and slows the subiterations most).
 /// Otherwise the given block counts per direction (their product must be `ranks`). Throws
 /// std::invalid_argument naming the reason when no valid decomposition exists (too many ranks
 /// for the grid, a periodic direction cut, blocks too thin).

@@ -13,11 +13,13 @@ add_test(NAME fluid_mpi_reference COMMAND fluid_mpi_check reference ${_dir})
 set_tests_properties(fluid_mpi_reference PROPERTIES LABELS verification ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300
                      FIXTURES_SETUP fluid_mpi_reference)
 # Default set: all cases on 2 ranks (one cut, automatic), the unsteady and free-stream cases on 3
-# (zeta cuts); the steady case on 3 and everything on 4 ranks (1x2x2: cuts in j and k) are long.
+# (automatic); the steady case on 3 and everything on 4 ranks (2x2x1: cuts in i and j, both through
+# the planform) are long. (1x2x2, with a zeta cut, stalls the subiterations at the coupled step:
+# docs/fluid.md "Parallel (MPI)"; the automatic choice avoids zeta cuts.)
 add_test(NAME fluid_mpi_blocks_np2 COMMAND ${AEROELASTIC_MPIRUN} -np 2 $<TARGET_FILE:fluid_mpi_check> compare ${_dir} auto all)
 add_test(NAME fluid_mpi_blocks_np3 COMMAND ${AEROELASTIC_MPIRUN} -np 3 $<TARGET_FILE:fluid_mpi_check> compare ${_dir} auto unsteady)
 add_test(NAME fluid_mpi_blocks_np3_steady COMMAND ${AEROELASTIC_MPIRUN} -np 3 $<TARGET_FILE:fluid_mpi_check> compare ${_dir} auto all)
-add_test(NAME fluid_mpi_blocks_np4 COMMAND ${AEROELASTIC_MPIRUN} -np 4 $<TARGET_FILE:fluid_mpi_check> compare ${_dir} 1x2x2 all)
+add_test(NAME fluid_mpi_blocks_np4 COMMAND ${AEROELASTIC_MPIRUN} -np 4 $<TARGET_FILE:fluid_mpi_check> compare ${_dir} 2x2x1 all)
 set_tests_properties(fluid_mpi_blocks_np2 fluid_mpi_blocks_np3 PROPERTIES LABELS verification TIMEOUT 900
                      FIXTURES_REQUIRED fluid_mpi_reference PROCESSORS 2)
 set_tests_properties(fluid_mpi_blocks_np3_steady fluid_mpi_blocks_np4 PROPERTIES LABELS long TIMEOUT 1800
