@@ -42,7 +42,12 @@ TEST(SurfaceStrain, UniformStretchGivesTheGreenLagrangeStrain) {
 
 TEST(SurfaceStrain, RigidMotionIsStrainFree) {
   // A rotation of 30 degrees about (1, 2, 3) and a translation: the Green-Lagrange strain is zero
-  // to round-off; a uniform rotation field has no gradient, so no curvature.
+  // to round-off; a uniform rotation field has no gradient, so no curvature. Round-off bound: each
+  // p = R^T (x + u - centre) carries about 3 eps |x + u| (|x + u| <= 0.45 + 0.23 m), and F sums
+  // four of them times |grad N| <= 1 / (2 h) (h = 0.067 m), so |dF| <= 4 * 3 eps * 0.68 / 0.13,
+  // about 63 eps = 1.4e-14, and E = (F^T F - I) / 2 is zero within about that: 2e-14. Measured:
+  // under 1e-15 in the -O3 build, 1.05e-15 at -O1 (the sanitizer build); the old bound of 1e-15
+  // (4.5 eps) was tighter than the round-off and hung on how the compiler orders the sums.
   const ShellMesh m = rectangle_mesh(0.4, 0.2, 5, 3);
   const Eigen::Matrix3d Q = Eigen::AngleAxisd(std::acos(-1.0) / 6, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   const Eigen::Vector3d c(0.1, -0.2, 0.05), rv = Eigen::AngleAxisd(Q).angle() * Eigen::AngleAxisd(Q).axis();
@@ -51,7 +56,7 @@ TEST(SurfaceStrain, RigidMotionIsStrainFree) {
              m, [&](const Eigen::Vector3d& x) { return (Q * x + c - x).eval(); }, [&](const Eigen::Vector3d&) { return rv; }),
       1e-3);
   for (const auto& e : s) {
-    EXPECT_LT(e.membrane.norm(), 1e-15);
+    EXPECT_LT(e.membrane.norm(), 2e-14);
     EXPECT_LT(e.curvature.norm(), 1e-13);
   }
 }
