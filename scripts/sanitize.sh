@@ -44,4 +44,6 @@ export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1${UBSAN_OPTIONS:+:$UBSAN
 export LSAN_OPTIONS="suppressions=$here/tests/sanitizers/lsan.supp:print_suppressions=0${LSAN_OPTIONS:+:$LSAN_OPTIONS}"
 ((${#ctest_args[@]})) || ctest_args=(-LE long)
 cd "$build"
-ctest --output-on-failure -j "$jobs" "${ctest_args[@]}"
+# The numerics run 10-30 times slower here: the tests with a TIMEOUT get ten times it from CMake
+# (tests/CMakeLists.txt, AERO_TIMEOUT_*), those without one ten times CTest's default of 1500 s.
+ctest --output-on-failure --timeout 15000 -j "$jobs" "${ctest_args[@]}"

@@ -5,6 +5,19 @@
 # Test executables are named <what>_tests (fluid_unit_tests, common_tests, ...).
 set(_data_folders sanitizers)  # tests/sanitizers: the LeakSanitizer suppressions
 include(GoogleTest)
+# Test timeouts [s]: every TIMEOUT below is written ${AERO_TIMEOUT_<s>}, s seconds in the default
+# build and ten times s in the sanitizer build (AEROELASTIC_SANITIZE: -O1 with ASan + UBSan checks
+# runs the numerics 10-30 times slower; measured on the shared 2 cores: the fluid unit tests 273 s
+# against 15 s, a structure-node bus test past 60 s against 10 s). scripts/sanitize.sh scales the
+# default timeout of the tests without one the same way.
+if(AEROELASTIC_SANITIZE)
+  set(_timeout_factor 10)
+else()
+  set(_timeout_factor 1)
+endif()
+foreach(_s IN ITEMS 30 60 120 180 300 400 600 900 1800 3600)
+  math(EXPR AERO_TIMEOUT_${_s} "${_s} * ${_timeout_factor}")
+endforeach()
 file(GLOB _test_groups LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _test_groups)
 foreach(_g IN LISTS _test_groups)

@@ -6,8 +6,8 @@ gtest_discover_tests(common_tests PROPERTIES LABELS unit)
 
 # docs/configuration.md's generated key tables are the ones the keys declare (a stale table fails).
 add_test(NAME ConfigurationDocIsGenerated COMMAND config_doc --check ${PROJECT_SOURCE_DIR}/docs/configuration.md)
-set_tests_properties(ConfigurationDocIsGenerated PROPERTIES LABELS unit TIMEOUT 30)
+set_tests_properties(ConfigurationDocIsGenerated PROPERTIES LABELS unit TIMEOUT ${AERO_TIMEOUT_30})
 
 # The project's headers are included by their path from the repository root (CMakeLists.txt).
 add_test(NAME IncludesAreFromTheRepositoryRoot COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/include_root.py --check)
-set_tests_properties(IncludesAreFromTheRepositoryRoot PROPERTIES LABELS unit TIMEOUT 60)
+set_tests_properties(IncludesAreFromTheRepositoryRoot PROPERTIES LABELS unit TIMEOUT ${AERO_TIMEOUT_60})

@@ -37,7 +37,7 @@ target_link_libraries(fluid_explore_naca PRIVATE fluid_core)
 add_test(NAME fluid_cli_forced_motion
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/forced_motion.sh $<TARGET_FILE:fluid_node>
                  ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_forced_motion)
-set_tests_properties(fluid_cli_forced_motion PROPERTIES LABELS "unit" TIMEOUT 120)
+set_tests_properties(fluid_cli_forced_motion PROPERTIES LABELS "unit" TIMEOUT ${AERO_TIMEOUT_120})
 
 # Quasi-2D plunging flat plate against Theodorsen (test_theodorsen.cpp) and its exploration driver
 # (docs/fluid.md tables).
@@ -51,14 +51,14 @@ target_link_libraries(fluid_bus_tests PRIVATE fluid_case aero_transport GTest::g
 target_compile_definitions(fluid_bus_tests PRIVATE AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
                                                   AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(fluid_bus_tests fluid_node)
-gtest_discover_tests(fluid_bus_tests PROPERTIES LABELS integration ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 60
+gtest_discover_tests(fluid_bus_tests PROPERTIES LABELS integration ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT ${AERO_TIMEOUT_60}
                      DISCOVERY_TIMEOUT 60)
 
 # fluid_node --forced-motion --restart: continuing from a checkpoint equals the uninterrupted run.
 add_test(NAME fluid_cli_forced_restart
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/forced_restart.sh $<TARGET_FILE:fluid_node>
                  ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_forced_restart)
-set_tests_properties(fluid_cli_forced_restart PROPERTIES LABELS "unit" TIMEOUT 120)
+set_tests_properties(fluid_cli_forced_restart PROPERTIES LABELS "unit" TIMEOUT ${AERO_TIMEOUT_120})
 add_executable(fluid_theodorsen_tests test_theodorsen.cpp)
 target_link_libraries(fluid_theodorsen_tests PRIVATE fluid_core GTest::gtest_main)
 # The plunge cases take ~20-40 s each on one core: label verification (not unit).
@@ -68,7 +68,7 @@ gtest_discover_tests(fluid_theodorsen_tests PROPERTIES LABELS "verification" ENV
 add_test(NAME fluid_cli_steady_floor
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/steady_floor.sh $<TARGET_FILE:fluid_node>
                  ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${CMAKE_CURRENT_BINARY_DIR}/cli_steady_floor)
-set_tests_properties(fluid_cli_steady_floor PROPERTIES LABELS "unit" TIMEOUT 120)
+set_tests_properties(fluid_cli_steady_floor PROPERTIES LABELS "unit" TIMEOUT ${AERO_TIMEOUT_120})
 
 # Von Neumann analysis of the subiterations (von_neumann.hpp): tables of docs/fluid.md.
 add_executable(fluid_von_neumann von_neumann_table.cpp)
@@ -79,4 +79,4 @@ target_link_libraries(fluid_von_neumann PRIVATE fluid_core Eigen3::Eigen)
 add_test(NAME fluid_cli_large_amplitude
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/large_amplitude.sh $<TARGET_FILE:fluid_node> $<TARGET_FILE:structure_node>
                  ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_large_amplitude)
-set_tests_properties(fluid_cli_large_amplitude PROPERTIES LABELS "long" TIMEOUT 1800)
+set_tests_properties(fluid_cli_large_amplitude PROPERTIES LABELS "long" TIMEOUT ${AERO_TIMEOUT_1800})

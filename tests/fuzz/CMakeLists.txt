@@ -11,14 +11,14 @@ target_link_libraries(make_fuzz_seeds PRIVATE fluid_io)
 
 add_test(NAME bad_input_corpus
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/run_corpus.sh ${CMAKE_BINARY_DIR}/bin ${CMAKE_CURRENT_BINARY_DIR}/corpus)
-set_tests_properties(bad_input_corpus PROPERTIES LABELS "integration" TIMEOUT 900 RUN_SERIAL TRUE)
+set_tests_properties(bad_input_corpus PROPERTIES LABELS "integration" TIMEOUT ${AERO_TIMEOUT_900} RUN_SERIAL TRUE)
 
 # The test builds its clang tree first (the readers' libraries, fluid_core and structure_core with
 # ASan, UBSan and coverage): 30 min on the 2 shared cores of the development machine at load 12,
 # then 4 x 60 s of fuzzing. The timeout covers both.
 add_test(NAME libfuzzer_targets
          COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/fuzz.sh --seconds 60 --build-dir ${CMAKE_BINARY_DIR}/fuzz)
-set_tests_properties(libfuzzer_targets PROPERTIES LABELS "long" TIMEOUT 3600 SKIP_RETURN_CODE 77)
+set_tests_properties(libfuzzer_targets PROPERTIES LABELS "long" TIMEOUT ${AERO_TIMEOUT_3600} SKIP_RETURN_CODE 77)
 
 # libFuzzer targets (clang only: cmake -DCMAKE_CXX_COMPILER=clang++ -DAEROELASTIC_FUZZ=ON, as
 # scripts/fuzz.sh does); each links the library of the reader it drives, built instrumented.

@@ -3,4 +3,4 @@
 # case and the post-processing of a synthetic history (label integration).
 add_test(NAME install.InstalledScriptsRunTheInstalledExecutables
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_install.sh ${CMAKE_BINARY_DIR})
-set_tests_properties(install.InstalledScriptsRunTheInstalledExecutables PROPERTIES LABELS integration TIMEOUT 600)
+set_tests_properties(install.InstalledScriptsRunTheInstalledExecutables PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_600})

@@ -4,4 +4,4 @@
 # ParaView is not installed: scripts/setup.sh --paraview).
 add_test(NAME ParaView.SnapshotOfAShortRun
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_paraview.sh $<TARGET_FILE_DIR:coupler_node> ${PROJECT_SOURCE_DIR})
-set_tests_properties(ParaView.SnapshotOfAShortRun PROPERTIES LABELS long TIMEOUT 900 SKIP_RETURN_CODE 77)
+set_tests_properties(ParaView.SnapshotOfAShortRun PROPERTIES LABELS long TIMEOUT ${AERO_TIMEOUT_900} SKIP_RETURN_CODE 77)

@@ -2,4 +2,4 @@
 # scripts/bench_coupled.sh --table reads summary.json with a JSON parser and averages timing.csv.
 add_test(NAME scripts.BenchCoupledTableFromASyntheticRun
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_bench_table.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(scripts.BenchCoupledTableFromASyntheticRun PROPERTIES LABELS integration TIMEOUT 60)
+set_tests_properties(scripts.BenchCoupledTableFromASyntheticRun PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_60})

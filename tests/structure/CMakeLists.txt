@@ -42,4 +42,4 @@ target_compile_definitions(structure_bus_tests PRIVATE STRUCTURE_NODE_EXE="$<TAR
                            AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
 target_link_libraries(structure_bus_tests PRIVATE structure_setup aero_transport GTest::gtest_main)
 add_dependencies(structure_bus_tests structure_node)
-gtest_discover_tests(structure_bus_tests PROPERTIES LABELS integration TIMEOUT 60)
+gtest_discover_tests(structure_bus_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_60})

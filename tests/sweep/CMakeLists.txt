@@ -3,11 +3,11 @@
 # plots.
 add_test(NAME sweep.TableOnsetAndPlotsFromSyntheticRuns
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_sweep_table.sh $<TARGET_FILE_DIR:postprocess> ${PROJECT_SOURCE_DIR})
-set_tests_properties(sweep.TableOnsetAndPlotsFromSyntheticRuns PROPERTIES LABELS integration TIMEOUT 120)
+set_tests_properties(sweep.TableOnsetAndPlotsFromSyntheticRuns PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_120})
 
 # scripts/lco_study.sh resumes a study from its folder (label integration, about a minute): a
 # driver stopped by SIGTERM, a run continued from its checkpoint, a run of a lost machine
 # continued exactly, another plan and a second driver refused.
 add_test(NAME sweep.StudyResumesFromItsFolder
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_lco_study.sh $<TARGET_FILE_DIR:coupler_node> ${PROJECT_SOURCE_DIR})
-set_tests_properties(sweep.StudyResumesFromItsFolder PROPERTIES LABELS integration TIMEOUT 600)
+set_tests_properties(sweep.StudyResumesFromItsFolder PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_600})

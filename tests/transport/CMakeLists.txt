@@ -5,9 +5,9 @@ target_link_libraries(transport_unit_tests PRIVATE aero_transport GTest::gmock G
 # TransportHandshake.NamesTheNodeThatDidNotAppearAndWhere asserts a wall time (a 0.5 s wait
 # given up within 3 s): RUN_SERIAL, like every test that asserts a timing.
 gtest_discover_tests(transport_unit_tests TEST_FILTER "-TransportHandshake.NamesTheNodeThatDidNotAppearAndWhere"
-  PROPERTIES LABELS unit TIMEOUT 60)
+  PROPERTIES LABELS unit TIMEOUT ${AERO_TIMEOUT_60})
 gtest_discover_tests(transport_unit_tests TEST_FILTER "TransportHandshake.NamesTheNodeThatDidNotAppearAndWhere"
-  PROPERTIES LABELS unit TIMEOUT 60 RUN_SERIAL TRUE)
+  PROPERTIES LABELS unit TIMEOUT ${AERO_TIMEOUT_60} RUN_SERIAL TRUE)
 
 add_executable(bench_transport bench_transport.cpp)
 target_link_libraries(bench_transport PRIVATE aero_transport)
@@ -18,5 +18,5 @@ add_test(NAME IdlNoIdentifiersDifferOnlyInCase
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_idl.sh case ${PROJECT_SOURCE_DIR}/idl/aero_bus.idl)
 add_test(NAME IdlAcceptedByFastddsgen
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_idl.sh fastddsgen ${PROJECT_SOURCE_DIR}/idl/aero_bus.idl)
-set_tests_properties(IdlNoIdentifiersDifferOnlyInCase IdlAcceptedByFastddsgen PROPERTIES LABELS unit TIMEOUT 120)
+set_tests_properties(IdlNoIdentifiersDifferOnlyInCase IdlAcceptedByFastddsgen PROPERTIES LABELS unit TIMEOUT ${AERO_TIMEOUT_120})
 set_tests_properties(IdlAcceptedByFastddsgen PROPERTIES SKIP_RETURN_CODE 77)
