@@ -10,7 +10,7 @@ target_link_libraries(fluid_mpi_check PRIVATE fluid_core fluid_mpi)
 set(_dir ${CMAKE_CURRENT_BINARY_DIR}/blocks)
 file(MAKE_DIRECTORY ${_dir})
 add_test(NAME fluid_mpi_reference COMMAND fluid_mpi_check reference ${_dir})
-set_tests_properties(fluid_mpi_reference PROPERTIES LABELS verification ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT 300
+set_tests_properties(fluid_mpi_reference PROPERTIES LABELS verification ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT ${AERO_TIMEOUT_300}
                      FIXTURES_SETUP fluid_mpi_reference)
 # Default set: all cases on 2 ranks (one cut, automatic), the unsteady and free-stream cases on 3
 # (automatic); the steady case on 3 and everything on 4 ranks (2x2x1: cuts in i and j, both through
@@ -20,16 +20,16 @@ add_test(NAME fluid_mpi_blocks_np2 COMMAND ${AEROELASTIC_MPIRUN} -np 2 $<TARGET_
 add_test(NAME fluid_mpi_blocks_np3 COMMAND ${AEROELASTIC_MPIRUN} -np 3 $<TARGET_FILE:fluid_mpi_check> compare ${_dir} auto unsteady)
 add_test(NAME fluid_mpi_blocks_np3_steady COMMAND ${AEROELASTIC_MPIRUN} -np 3 $<TARGET_FILE:fluid_mpi_check> compare ${_dir} auto all)
 add_test(NAME fluid_mpi_blocks_np4 COMMAND ${AEROELASTIC_MPIRUN} -np 4 $<TARGET_FILE:fluid_mpi_check> compare ${_dir} 2x2x1 all)
-set_tests_properties(fluid_mpi_blocks_np2 fluid_mpi_blocks_np3 PROPERTIES LABELS verification TIMEOUT 900
+set_tests_properties(fluid_mpi_blocks_np2 fluid_mpi_blocks_np3 PROPERTIES LABELS verification TIMEOUT ${AERO_TIMEOUT_900}
                      FIXTURES_REQUIRED fluid_mpi_reference PROCESSORS 2)
-set_tests_properties(fluid_mpi_blocks_np3_steady fluid_mpi_blocks_np4 PROPERTIES LABELS long TIMEOUT 1800
+set_tests_properties(fluid_mpi_blocks_np3_steady fluid_mpi_blocks_np4 PROPERTIES LABELS long TIMEOUT ${AERO_TIMEOUT_1800}
                      FIXTURES_REQUIRED fluid_mpi_reference PROCESSORS 2)
 
 # The coupled run with the fluid on 2 ranks against 1 (scripts/run.sh --fluid-ranks 2).
 add_test(NAME fluid_mpi_coupled_ranks
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/coupled_ranks.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_CURRENT_BINARY_DIR}/coupled_ranks)
-set_tests_properties(fluid_mpi_coupled_ranks PROPERTIES LABELS integration TIMEOUT 900 PROCESSORS 2)
+set_tests_properties(fluid_mpi_coupled_ranks PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_900} PROCESSORS 2)
 
 # Benchmark (not a test): scripts/bench_fluid_mpi.sh.
 add_executable(fluid_mpi_bench bench_fluid_mpi.cpp)
@@ -39,4 +39,4 @@ target_link_libraries(fluid_mpi_bench PRIVATE fluid_core fluid_mpi)
 add_test(NAME fluid_mpi_failing_ranks
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/failing_ranks.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_CURRENT_BINARY_DIR}/failing_ranks)
-set_tests_properties(fluid_mpi_failing_ranks PROPERTIES LABELS integration TIMEOUT 300 PROCESSORS 2)
+set_tests_properties(fluid_mpi_failing_ranks PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_300} PROCESSORS 2)
