@@ -32,7 +32,7 @@ gtest_discover_tests(structure_dynamics_tests PROPERTIES LABELS verification)
 # The long-run stability of the time integration on the coarse wing (label long: ctest -L long).
 add_executable(structure_long_tests test_long_dynamics.cpp)
 target_link_libraries(structure_long_tests PRIVATE structure_core GTest::gtest_main)
-gtest_discover_tests(structure_long_tests PROPERTIES LABELS long TIMEOUT 1200)
+gtest_discover_tests(structure_long_tests PROPERTIES LABELS long TIMEOUT ${AERO_TIMEOUT_1200})
 
 # structure_node's "coupled" bus mode as a process over loopback DDS, driven by a scripted coupler
 # in the test and compared with the in-process StructuralStepper; the --free-vibration command
