@@ -24,7 +24,13 @@ if ! command -v clang-format > /dev/null; then
 fi
 
 if (($#)); then
-  files=("$@")
+  files=()
+  for f in "$@"; do
+    case "$f" in
+      *.cpp | *.hpp | *.h | *.c | *.cc) files+=("$f") ;;
+      *) echo "format.sh: $f: not a C++ source (.cpp .hpp .h .c .cc): skipped" >&2 ;;
+    esac
+  done
 else
   mapfile -t files < <(git ls-files '*.cpp' '*.hpp' '*.h' '*.c' '*.cc')
 fi
