@@ -74,7 +74,9 @@ NewtonReport NewmarkIntegrator::step_from(const DynamicState& c, double dt, cons
   const double wm = (1.0 - t.alpha_m) / (1.0 - t.alpha_f), wn = t.alpha_m / (1.0 - t.alpha_f),
                wg = t.alpha_f / (1.0 - t.alpha_f);
   if (D.size() != model_.n_free()) throw std::invalid_argument("Newmark step: the increment has the wrong size");
-  Eigen::VectorXd fi(model_.n_free()), fe, acc, vel, ma, g;
+  Eigen::VectorXd fi(model_.n_free()), fe, acc, vel, ma, g, committed_part;
+  // The committed step's part of the averaged residual, the same for every evaluation of the step.
+  if (averaged) committed_part = wn * (M_ * c.a) + wg * c.g;
   const int nnz = static_cast<int>(M_.nonZeros());
   const NewtonOptions& opt = newton_.options();
   auto residual = [&](const ShellState& s, Eigen::VectorXd& r, SparseMatrix* K) {
@@ -97,9 +99,7 @@ NewtonReport NewmarkIntegrator::step_from(const DynamicState& c, double dt, cons
     }
     if (averaged) {
       g = r;  // C v + f_int - f_ext of this iterate: the committed g of the step if it is the answer
-      r = g + wm * ma;
-      r.noalias() += wn * (M_ * c.a);
-      r.noalias() += wg * c.g;
+      r = g + wm * ma + committed_part;
     }
     if (K) {  // K_t + wm c1 M + c2 (alpha M + beta K0): the same pattern, add the value arrays
       double* k = K->valuePtr();

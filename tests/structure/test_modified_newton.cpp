@@ -209,6 +209,24 @@ struct HardeningSprings {
         s, [&](const ShellState&, Eigen::VectorXd& r, SparseMatrix* K) { return residual(q, r, K); }, &q);
     return Result{q, rep};
   }
+  /// Solves at load factor `from` from rest, then at `to` from there: a solver whose kept tangent
+  /// (modified Newton) is then the one of `from`.
+  Result continuation(NewtonSolver& solver, double from, double to) {
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(n);
+    solve_at(solver, q, from);
+    return solve_at(solver, q, to);
+  }
+  /// Expects x's residual, evaluated afresh, within the tolerance, and x within the bound of the
+  /// full-Newton answer `full` (tolerance_at).
+  void expect_within_tolerance_of(const Result& full, const Result& x) const {
+    const auto [tau, bound] = tolerance_at(full.q);
+    Eigen::VectorXd r;
+    residual(x.q, r, nullptr);
+    EXPECT_LE(r.norm(), tau);
+    EXPECT_LE((x.q - full.q).norm(), bound);
+    std::printf("|r| = %.3e N (tau %.3e), |q - q_full| = %.3e m (bound %.3e)\n", r.norm(), tau, (x.q - full.q).norm(),
+                bound);
+  }
   /// The force tolerance at q: tau = 1e-8 |lambda f| + 1e3 eps sum|terms|, and the bound
   /// 2 tau / lambda_min(K_t) on the distance of two answers that meet it.
   std::pair<double, double> tolerance_at(const Eigen::VectorXd& q) const {
@@ -244,11 +262,8 @@ TEST(ModifiedNewton, RefreshReformsAStaleTangentAndFindsFullNewtonsAnswer) {
   o.refresh_ratio = 0.999999;  // the ratio rule refreshes only when |r| grows (the safeguard once)
   o.max_iterations = 200;
   NewtonSolver never(p.model, o);
-  Eigen::VectorXd qf = Eigen::VectorXd::Zero(p.n), qm = qf, qn = qf;
-  p.solve_at(full, qf, 1.0);
-  p.solve_at(modified, qm, 1.0);
-  p.solve_at(never, qn, 1.0);
-  const auto rf = p.solve_at(full, qf, 4.0), rm = p.solve_at(modified, qm, 4.0), rn = p.solve_at(never, qn, 4.0);
+  const auto rf = p.continuation(full, 1.0, 4.0), rm = p.continuation(modified, 1.0, 4.0),
+             rn = p.continuation(never, 1.0, 4.0);
   ASSERT_TRUE(rf.rep.converged && rm.rep.converged && rn.rep.converged) << rm.rep.failure << rn.rep.failure;
   std::printf("lambda 4 from lambda 1: full Newton %d iterations, %d factorizations; modified %d, %d; "
               "never refreshed %d, %d\n",
@@ -261,15 +276,8 @@ TEST(ModifiedNewton, RefreshReformsAStaleTangentAndFindsFullNewtonsAnswer) {
   EXPECT_GT(rn.rep.iterations, rm.rep.iterations);
   // Converged to the same tolerance: each answer's residual, evaluated afresh, meets it, and two
   // answers with |r| <= tau differ by at most 2 tau / lambda_min(K_t).
-  const auto [tau, bound] = p.tolerance_at(rf.q);
-  Eigen::VectorXd r;
-  for (const HardeningSprings::Result* x : {&rm, &rn}) {
-    p.residual(x->q, r, nullptr);
-    EXPECT_LE(r.norm(), tau);
-    EXPECT_LE((x->q - rf.q).norm(), bound);
-    std::printf("|r| = %.3e N (tau %.3e), |q - q_full| = %.3e m (bound %.3e)\n", r.norm(), tau, (x->q - rf.q).norm(),
-                bound);
-  }
+  p.expect_within_tolerance_of(rf, rm);
+  p.expect_within_tolerance_of(rf, rn);
 }
 
 TEST(ModifiedNewton, ASlowButSteadyContractionIsRefreshedBeforeTheIterationsRunOut) {
@@ -288,11 +296,8 @@ TEST(ModifiedNewton, ASlowButSteadyContractionIsRefreshedBeforeTheIterationsRunO
   NewtonSolver generous(p.model, o);
   o.max_iterations = 15;
   NewtonSolver tight(p.model, o);
-  Eigen::VectorXd qf = Eigen::VectorXd::Zero(p.n), qg = qf, qt = qf;
-  p.solve_at(full, qf, 1.0);
-  p.solve_at(generous, qg, 1.0);
-  p.solve_at(tight, qt, 1.0);
-  const auto rf = p.solve_at(full, qf, 1.7), rg = p.solve_at(generous, qg, 1.7), rt = p.solve_at(tight, qt, 1.7);
+  const auto rf = p.continuation(full, 1.0, 1.7), rg = p.continuation(generous, 1.0, 1.7),
+             rt = p.continuation(tight, 1.0, 1.7);
   ASSERT_TRUE(rf.rep.converged && rg.rep.converged && rt.rep.converged) << rg.rep.failure << rt.rep.failure;
   std::printf("lambda 1.7 from lambda 1: full Newton %d iterations, %d factorizations; modified with 200 iterations "
               "%d, %d; with 15: %d, %d\n",
@@ -303,11 +308,7 @@ TEST(ModifiedNewton, ASlowButSteadyContractionIsRefreshedBeforeTheIterationsRunO
   ASSERT_EQ(rg.rep.factorizations, 0);
   ASSERT_GT(rg.rep.iterations, 15);
   EXPECT_GE(rt.rep.factorizations, 1);
-  const auto [tau, bound] = p.tolerance_at(rf.q);
-  Eigen::VectorXd r;
-  p.residual(rt.q, r, nullptr);
-  EXPECT_LE(r.norm(), tau);
-  EXPECT_LE((rt.q - rf.q).norm(), bound);
+  p.expect_within_tolerance_of(rf, rt);
 }
 
 TEST(ModifiedNewton, SafeguardHalvesAnIncrementThatLeavesTheElementsRange) {
