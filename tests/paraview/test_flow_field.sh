@@ -1,0 +1,66 @@
+#!/usr/bin/env bash
+# tests/paraview/test_flow_field.sh BIN_DIR SOURCE_DIR: scripts/flow_field.py and
+# scripts/wing_strains.py on a tiny run folder: the integration tests' small case (11 x 9 wing
+# points, 25 x 19 x 21 grid) at rest in the steady flow of alpha = 0, which for the flat wing is
+# the uniform free stream, 3 coupled steps with the flow and the wing written every step.
+# Checks:
+#  1. flow_field.py writes its 8 pictures and the summary, and the C_p it computes from the
+#     pressure and the free stream of the resolved configuration (q = 2 psi, M = 0.87, T = 270 K)
+#     is zero everywhere: |C_p| < 1e-6 (the node writes 9 significant digits; a wrong p_inf,
+#     e.g. gamma or the psi conversion, gives 1e-3 or more), and equals the node's own cp field;
+#  2. wing_strains.py finds no strain (no load, no motion: below 1e-12) and exits 0.
+# Exit 77 (skipped) when pvpython or xvfb-run is not installed (scripts/setup.sh --paraview).
+set -uo pipefail
+bin=$1
+src=$2
+command -v pvpython > /dev/null 2>&1 || { echo "pvpython not installed (scripts/setup.sh --paraview): skipped"; exit 77; }
+command -v xvfb-run > /dev/null 2>&1 || { echo "xvfb-run not installed (scripts/setup.sh --paraview): skipped"; exit 77; }
+out=$(mktemp -d /tmp/aero_flow_field_XXXXXX)
+fail() { echo "FAILED: $*" >&2; echo "(kept: $out)" >&2; exit 1; }
+
+AEROELASTIC_BIN=$bin OMP_NUM_THREADS=1 "$src/scripts/run.sh" --out "$out/run" --no-postprocess \
+  --set case.surface_points_chord=11 --set case.surface_points_span=9 --set "fluid.grid_points=[25,19,21]" \
+  --set fluid.threads=1 --set coupler.steps=3 --set case.dynamic_pressure_psi=2.0 \
+  --set structure.initial_condition=rest --set fluid.vtk_interval=1 --set structure.vtk_interval=1 \
+  > "$out/run.log" 2>&1 || { cat "$out/run.log"; fail "run.sh"; }
+
+timeout 600 "$src/scripts/pvpython_offscreen.sh" "$src/scripts/flow_field.py" "$out/run" "$out/pics" --prefix tiny \
+  > "$out/pv.log" 2>&1 || { cat "$out/pv.log"; fail "flow_field.py"; }
+for which in up down; do
+  for kind in cp vortex q mach; do
+    png=$out/pics/tiny_${kind}_$which.png
+    size=$(stat -c %s "$png" 2> /dev/null || echo 0)
+    ((size > 10000)) || { cat "$out/pv.log"; fail "$png is $size bytes"; }
+    [ "$(head -c 4 "$png" | tail -c 3)" = PNG ] || fail "$png is not a PNG"
+  done
+done
+json=$out/pics/tiny_flow_field.json
+python3 - "$json" << 'PY' || fail "flow_field.py's summary: $(cat "$json")"
+import json, sys
+s = json.load(open(sys.argv[1]))
+c = s["checks"]
+assert c["cp_abs_max_field"] < 1e-6, "C_p of the uniform stream: %g" % c["cp_abs_max_field"]
+assert c["cp_minus_node_cp_abs_max"] < 1e-6, c
+fs = s["free_stream"]
+# q = 2 psi = 13789.514 Pa; p = q / (0.7 M^2), M = 0.87; U = M sqrt(1.4 287.05 270).
+assert abs(fs["q_pa"] - 13789.514) < 1e-3 and abs(fs["p_pa"] - 13789.514 / (0.7 * 0.87**2)) < 1e-3, fs
+assert abs(fs["u_m_s"] - 0.87 * (1.4 * 287.05 * 270.0) ** 0.5) < 1e-9, fs
+assert set(s["instants"]) == {"up", "down"}, s["instants"]
+for name in ("upper", "lower"):
+    for i in s["instants"].values():
+        assert abs(i["surfaces"][name]["cp_min"]["value"]) < 1e-6, i["surfaces"]
+print("flow_field.py summary checked: largest |C_p| %.2g" % c["cp_abs_max_field"])
+PY
+grep "flow_field.py: up" "$out/pv.log"
+
+python3 "$src/scripts/wing_strains.py" "$out/run" --json "$out/strains.json" > "$out/strains.log" 2>&1 ||
+  { cat "$out/strains.log"; fail "wing_strains.py"; }
+python3 -c "
+import json, sys
+s = json.load(open('$out/strains.json'))
+assert s['files'] == 3, s
+for k, v in s['largest'].items():
+    assert v['value'] < 1e-12, (k, v)  # round-off of a load of 1e-10 Pa
+" || fail "wing_strains.py at rest: $(cat "$out/strains.json")"
+cat "$out/strains.log"
+rm -rf "$out"
