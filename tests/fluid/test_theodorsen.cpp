@@ -46,7 +46,7 @@ PlungeCase theodorsen_case(double k) {
 
 class TheodorsenPlunge : public ::testing::TestWithParam<double> {};
 
-TEST_P(TheodorsenPlunge, LiftAmplitudeAndPhaseWithinIssueTolerance) {
+TEST_P(TheodorsenPlunge, LiftWithin8PercentAndPhaseWithin8Degrees) {
   const double k = GetParam();
   const auto r = run_plunge(theodorsen_case(k));
   const auto th = plunge_lift_per_amplitude(k);
