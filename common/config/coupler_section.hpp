@@ -22,7 +22,7 @@ struct CouplerSection {
   double absolute_tolerance_m = 1.0e-9;
   std::string on_max_subiterations = "continue";
   // --- acceleration and predictor (docs/coupling.md section 3)
-  std::string acceleration = "iqn-ils";
+  std::string acceleration = "aitken";  // docs/results.md "Coupling acceleration on the real case"
   double relaxation = 0.5;
   double aitken_max_relaxation = 10.0;
   int iqn_reuse_steps = 2;

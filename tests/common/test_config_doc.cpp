@@ -157,7 +157,7 @@ TEST(RestartHash, OnlyTheKeysDeclaredMayChangeLeaveIt) {
   const Overrides handshake_same = {"coupler.restart_step=3"};
   EXPECT_EQ(leaving_hash_unchanged([](const CaseConfig& c) { return c.hash_hex(); }, may_change), handshake_same);
   // ... and nothing the checkpointed state depends on may change.
-  EXPECT_EQ(leaving_hash_unchanged(restart_hash, {"coupler.dt_s=2.0e-4", "coupler.acceleration=\"aitken\"",
+  EXPECT_EQ(leaving_hash_unchanged(restart_hash, {"coupler.dt_s=2.0e-4", "coupler.acceleration=\"constant\"",
                                                   "coupler.iterations_log=false", "case.dynamic_pressure_psi=4.0",
                                                   "fluid.phi=0.0", "fluid.threads=2", "structure.thickness_m=1.0e-3"}),
             Overrides{});

@@ -73,7 +73,9 @@ TEST(CouplerConfig, DefaultModeIsCoupledAndTheTransportCheckMustBeNamed) {
   const std::string f = write_case("[case]\nname = \"t\"\ndynamic_pressure_psi = 2.0\n");
   const config::CaseConfig cfg = config::load_case_config(f, {});
   EXPECT_EQ(cfg.coupler.mode, "coupled");
-  EXPECT_EQ(cfg.coupler.acceleration, "iqn-ils");
+  // Aitken is the default acceleration: on the delta-wing cases IQN-ILS with reused steps costs more
+  // or diverges (docs/results.md, "Coupling acceleration on the real case").
+  EXPECT_EQ(cfg.coupler.acceleration, "aitken");
   EXPECT_EQ(config::load_case_config(f, {"coupler.mode=\"transport-check\""}).coupler.mode, "transport-check");
 }
 
