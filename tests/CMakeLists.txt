@@ -18,6 +18,13 @@ endif()
 foreach(_s IN ITEMS 30 60 120 180 300 400 600 900 1200 1800 3600)
   math(EXPR AERO_TIMEOUT_${_s} "${_s} * ${_timeout_factor}")
 endforeach()
+# The same factor inside the tests that start node processes (tests/integration/process.hpp,
+# kSlowdown): how long they wait for a process and the node timeout they give it. Linked by every
+# target that includes process.hpp.
+add_library(aero_test_slowdown INTERFACE)
+if(AEROELASTIC_SANITIZE)
+  target_compile_definitions(aero_test_slowdown INTERFACE AERO_TEST_SLOWDOWN=${_timeout_factor})
+endif()
 file(GLOB _test_groups LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _test_groups)
 foreach(_g IN LISTS _test_groups)

@@ -26,7 +26,7 @@ gtest_discover_tests(postprocess_cli_tests PROPERTIES LABELS integration TIMEOUT
 add_executable(coupler_bus_standin standin_node.cpp)
 target_link_libraries(coupler_bus_standin PRIVATE aero_common aero_transport)
 add_executable(coupled_mode_tests test_coupled_mode.cpp)
-target_link_libraries(coupled_mode_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+target_link_libraries(coupled_mode_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads aero_test_slowdown)
 target_compile_definitions(coupled_mode_tests PRIVATE
   AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
   AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
@@ -36,7 +36,7 @@ gtest_discover_tests(coupled_mode_tests PROPERTIES LABELS integration TIMEOUT ${
 
 # Restart of a coupled run ([coupler] restart_step) with the stand-ins (label integration).
 add_executable(coupled_restart_tests test_coupled_restart.cpp)
-target_link_libraries(coupled_restart_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+target_link_libraries(coupled_restart_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads aero_test_slowdown)
 target_compile_definitions(coupled_restart_tests PRIVATE
   AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
   AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
@@ -47,7 +47,7 @@ gtest_discover_tests(coupled_restart_tests PROPERTIES LABELS integration TIMEOUT
 # scripts/run.sh with the stand-ins behind the node names: progress, postprocess, --restart,
 # and the faults (killed structure node, FAILED with NaN) (label integration).
 add_executable(run_script_tests test_run_script.cpp)
-target_link_libraries(run_script_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+target_link_libraries(run_script_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads aero_test_slowdown)
 target_compile_definitions(run_script_tests PRIVATE
   AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
   AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
@@ -63,7 +63,7 @@ gtest_discover_tests(run_script_tests TEST_FILTER "RunScript.Killed*"
 # The real physics nodes in the coupled mode through scripts/run.sh: restart and faults
 # (label integration; never skipped).
 add_executable(real_nodes_coupled_tests test_real_nodes_coupled.cpp)
-target_link_libraries(real_nodes_coupled_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads)
+target_link_libraries(real_nodes_coupled_tests PRIVATE coupler_loop GTest::gtest_main Threads::Threads aero_test_slowdown)
 target_compile_definitions(real_nodes_coupled_tests PRIVATE
   AERO_BIN_DIR="$<TARGET_FILE_DIR:coupler_node>"
   AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

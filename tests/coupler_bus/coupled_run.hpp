@@ -27,6 +27,9 @@ class CoupledRun {
     std::filesystem::remove_all(dir_);
     std::filesystem::create_directories(dir_);
     sets.insert(sets.begin(), "coupler.mode=coupled");
+    // The case file's node timeout (30 s), unless the test sets one: a slower build gets it
+    // kSlowdown times (under the sanitizers the coupler's dense mapping of this case alone took 31 s).
+    if (kSlowdown != 1.0) sets.insert(sets.begin() + 1, "coupler.node_timeout_s=30");
     for (const auto& s : sets) add_set(s);
   }
   ~CoupledRun() {
@@ -36,9 +39,14 @@ class CoupledRun {
   CoupledRun(const CoupledRun&) = delete;
   CoupledRun& operator=(const CoupledRun&) = delete;
 
+  /// A --set override for all three processes; a node timeout is multiplied by kSlowdown.
   void add_set(const std::string& s) {
     common_.push_back("--set");
-    common_.push_back(s);
+    const std::string timeout = "coupler.node_timeout_s=";
+    if (kSlowdown != 1.0 && s.starts_with(timeout))
+      common_.push_back(timeout + std::to_string(std::stod(s.substr(timeout.size())) * kSlowdown));
+    else
+      common_.push_back(s);
   }
   /// Another DDS domain (and run id) for a later start in the same folder, e.g. a restart.
   void next_launch(int domain, const std::string& log_suffix) {

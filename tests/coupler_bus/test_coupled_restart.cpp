@@ -122,7 +122,7 @@ TEST(CoupledRestart, AitkenRunKilledAfterItsCheckpointAndRestartedMatchesTheUnin
   CoupledRun run(163, sets, "-killed");
   run.start_all(false, kMemory);
   const fs::path marker = run.dir() / "checkpoints" / "coupler_node_step_000010.bin";
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(90);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(90.0 * aero::test::kSlowdown);
   while (!fs::exists(marker) && std::chrono::steady_clock::now() < deadline && run["coupler_node"].running())
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   for (const char* n : {"coupler_node", "fluid", "structure"}) run[n].kill(SIGKILL);

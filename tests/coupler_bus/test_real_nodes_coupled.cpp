@@ -156,7 +156,7 @@ TEST(RealNodeFaults, KilledStructureNodeStopsTheOthersWithinTheLease) {
   const double lease_s = 2.0;
   auto run = start_run_sh(out, with(kShort, {"coupler.steps=100000"}));
   // Kill it once the first step is committed (the run is under way).
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(400);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(400.0 * aero::test::kSlowdown);
   while (std::chrono::steady_clock::now() < deadline && run->running() &&
          slurp(out / "coupler_node.log").find("] INFO  step 1 ") == std::string::npos)
     std::this_thread::sleep_for(std::chrono::milliseconds(50));

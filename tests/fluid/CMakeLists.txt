@@ -47,7 +47,7 @@ target_link_libraries(fluid_explore_plate PRIVATE fluid_core)
 # fluid_node in the "coupled" bus mode as a process over loopback DDS, driven by a scripted
 # coupler (CouplerLink) in the test; pressures compared with the in-process flow (label integration).
 add_executable(fluid_bus_tests test_fluid_bus.cpp)
-target_link_libraries(fluid_bus_tests PRIVATE fluid_case aero_transport GTest::gtest_main Threads::Threads)
+target_link_libraries(fluid_bus_tests PRIVATE fluid_case aero_transport aero_test_slowdown GTest::gtest_main Threads::Threads)
 target_compile_definitions(fluid_bus_tests PRIVATE AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
                                                   AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(fluid_bus_tests fluid_node)

@@ -6,7 +6,7 @@
 function(node_test_executable name)
   cmake_parse_arguments(arg "STANDIN" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
-  target_link_libraries(${name} PRIVATE ${arg_LIBS} GTest::gmock GTest::gtest_main Threads::Threads)
+  target_link_libraries(${name} PRIVATE ${arg_LIBS} aero_test_slowdown GTest::gmock GTest::gtest_main Threads::Threads)
   target_compile_definitions(${name} PRIVATE
     AERO_FLUID_NODE="$<TARGET_FILE:fluid_node>"
     AERO_STRUCTURE_NODE="$<TARGET_FILE:structure_node>"

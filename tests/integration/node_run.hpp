@@ -59,9 +59,9 @@ class NodeRun {
   [[nodiscard]] const std::string& run_id() const { return run_id_; }
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
 
-  /// Waits until `node`'s log contains `text`; false after `timeout_s`.
+  /// Waits until `node`'s log contains `text`; false after `timeout_s` (times kSlowdown).
   bool wait_for_log(const std::string& node, const std::string& text, double timeout_s) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s * kSlowdown);
     while (std::chrono::steady_clock::now() < deadline) {
       if ((*this)[node].log().find(text) != std::string::npos) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -16,7 +16,17 @@
 
 extern char** environ;
 
+// How many times slower the build under test runs than the default build: 10 in the sanitizer
+// build (AEROELASTIC_SANITIZE, tests/CMakeLists.txt), 1 otherwise.
+#ifndef AERO_TEST_SLOWDOWN
+#define AERO_TEST_SLOWDOWN 1
+#endif
+
 namespace aero::test {
+
+/// Deadlines (how long a test waits for a process, a node's timeout for its peers) are multiplied
+/// by this; a duration that a test asserts (a detection within the lease) never is.
+inline constexpr double kSlowdown = AERO_TEST_SLOWDOWN;
 
 class Process {
  public:
@@ -47,9 +57,10 @@ class Process {
   [[nodiscard]] pid_t pid() const { return pid_; }
   [[nodiscard]] bool running() const { return !exited_; }
 
-  /// Waits at most `timeout_s`; the exit code (128 + signal when killed), or -1 on timeout.
+  /// Waits at most `timeout_s` (times kSlowdown); the exit code (128 + signal when killed), or -1
+  /// on timeout.
   int wait(double timeout_s) {
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s * kSlowdown);
     while (!exited_) {
       int status = 0;
       const pid_t r = waitpid(pid_, &status, WNOHANG);

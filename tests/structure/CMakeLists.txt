@@ -40,6 +40,6 @@ gtest_discover_tests(structure_long_tests PROPERTIES LABELS long TIMEOUT ${AERO_
 add_executable(structure_bus_tests test_coupled_bus.cpp test_free_vibration_cli.cpp)
 target_compile_definitions(structure_bus_tests PRIVATE STRUCTURE_NODE_EXE="$<TARGET_FILE:structure_node>"
                            AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
-target_link_libraries(structure_bus_tests PRIVATE structure_setup aero_transport GTest::gtest_main)
+target_link_libraries(structure_bus_tests PRIVATE structure_setup aero_transport aero_test_slowdown GTest::gtest_main)
 add_dependencies(structure_bus_tests structure_node)
 gtest_discover_tests(structure_bus_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_60})

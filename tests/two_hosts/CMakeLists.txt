@@ -1,7 +1,7 @@
 # scripts/run_two_hosts.sh: the three nodes on two network namespaces joined by a veth pair, with
 # unicast DDS (label integration). Needs root and `ip netns`; skipped with the reason otherwise.
 add_executable(two_hosts_tests test_two_hosts.cpp)
-target_link_libraries(two_hosts_tests PRIVATE aero_transport GTest::gtest_main Threads::Threads)
+target_link_libraries(two_hosts_tests PRIVATE aero_transport aero_test_slowdown GTest::gtest_main Threads::Threads)
 target_compile_definitions(two_hosts_tests PRIVATE
   AERO_BIN_DIR="$<TARGET_FILE_DIR:coupler_node>"
   AERO_COUPLER_NODE="$<TARGET_FILE:coupler_node>"
