@@ -11,6 +11,7 @@
 #   --build-dir DIR   the sanitizer build (default build-asan)
 #   --jobs N          build and test jobs (default: the number of cores)
 #   --build-only      configure and build, run nothing
+#   --no-build        run the tests of the build as it is (e.g. after building only some targets)
 #   --group G         one named part of the default set (repeatable, run in the order given; the
 #                     README's "Build options" says how long each takes):
 #                       unit          -L unit
@@ -32,15 +33,17 @@ here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$here/build-asan"
 jobs=$(nproc)
 build_only=0
+no_build=0
 list_only=0
 groups=()
 ctest_args=()
-usage() { sed -n '2,30p' "$0"; }
+usage() { awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; }
 while (($#)); do
   case $1 in
     --build-dir) build=$(realpath -m "$2"); shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --build-only) build_only=1; shift ;;
+    --no-build) no_build=1; shift ;;
     --group)
       case ${2-} in
         unit | integration | verification | heavy) groups+=("$2") ;;
@@ -79,7 +82,7 @@ if [ ! -f "$build/CMakeCache.txt" ]; then
 fi
 grep -q '^AEROELASTIC_SANITIZE:BOOL=ON' "$build/CMakeCache.txt" ||
   { echo "sanitize.sh: $build is not a -DAEROELASTIC_SANITIZE=ON build" >&2; exit 2; }
-((list_only)) || cmake --build "$build" -j "$jobs"
+((list_only || no_build)) || cmake --build "$build" -j "$jobs"
 ((build_only)) && exit 0
 
 reports="$build/sanitizer-reports"

@@ -18,6 +18,11 @@ endif()
 foreach(_s IN ITEMS 30 60 120 180 300 400 600 900 1200 1800 3600)
   math(EXPR AERO_TIMEOUT_${_s} "${_s} * ${_timeout_factor}")
 endforeach()
+# gtest_discover_tests lists an executable's tests by running it once after the link, at most
+# GoogleTest's 5 s; under the sanitizers at load 13 two_hosts_tests took longer and the build
+# failed. Every call passes DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT} (5 s, ten times that in the
+# sanitizer build) or ${AERO_TIMEOUT_60}.
+math(EXPR AERO_DISCOVERY_TIMEOUT "5 * ${_timeout_factor}")
 # The same factor inside the tests that start node processes (tests/integration/process.hpp,
 # kSlowdown): how long they wait for a process and the node timeout they give it. Linked by every
 # target that includes process.hpp.

@@ -2,7 +2,8 @@
 add_executable(common_tests test_config.cpp test_config_doc.cpp test_wing_planform.cpp test_node_args.cpp test_io.cpp test_assert.cpp)
 target_link_libraries(common_tests PRIVATE aero_common GTest::gtest_main)
 target_compile_definitions(common_tests PRIVATE AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
-gtest_discover_tests(common_tests PROPERTIES LABELS unit)
+gtest_discover_tests(common_tests PROPERTIES LABELS unit
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
 
 # docs/configuration.md's generated key tables are the ones the keys declare (a stale table fails).
 add_test(NAME ConfigurationDocIsGenerated COMMAND config_doc --check ${PROJECT_SOURCE_DIR}/docs/configuration.md)

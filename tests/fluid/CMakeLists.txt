@@ -3,21 +3,21 @@
 add_executable(fluid_unit_tests test_grid.cpp test_block_decomposition.cpp test_grid_check.cpp test_line_bundles.cpp test_diagonal_sweep.cpp test_io.cpp test_grid_motion.cpp
   test_theodorsen_unit.cpp test_generalized_force.cpp test_flow_diagnostics.cpp test_von_neumann.cpp)
 target_link_libraries(fluid_unit_tests PRIVATE fluid_core fluid_io Eigen3::Eigen GTest::gtest_main)
-gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
 add_executable(fluid_verification_tests test_free_stream.cpp test_vortex.cpp test_delta_wing.cpp)
 target_link_libraries(fluid_verification_tests PRIVATE fluid_core GTest::gtest_main)
-gtest_discover_tests(fluid_verification_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(fluid_verification_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
 # Deforming grid: geometric conservation, moving wall, repeatable subiterations, checkpoints.
 add_executable(fluid_motion_tests test_deforming_flow.cpp test_temporal_order.cpp test_newton_krylov.cpp
                                   test_subiteration_convergence.cpp)
 target_link_libraries(fluid_motion_tests PRIVATE fluid_core fluid_io GTest::gtest_main)
-gtest_discover_tests(fluid_motion_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(fluid_motion_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
 add_executable(fluid_long_tests test_long.cpp)
 target_link_libraries(fluid_long_tests PRIVATE fluid_core GTest::gtest_main)
-gtest_discover_tests(fluid_long_tests PROPERTIES LABELS "long" ENVIRONMENT "OMP_NUM_THREADS=2" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(fluid_long_tests PROPERTIES LABELS "long" ENVIRONMENT "OMP_NUM_THREADS=2" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
 # Development driver: steady delta wing iterations with residual/force printout.
 add_executable(fluid_explore_delta explore_delta.cpp)
@@ -52,7 +52,7 @@ target_compile_definitions(fluid_bus_tests PRIVATE AERO_FLUID_NODE="$<TARGET_FIL
                                                   AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(fluid_bus_tests fluid_node)
 gtest_discover_tests(fluid_bus_tests PROPERTIES LABELS integration ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT ${AERO_TIMEOUT_60}
-                     DISCOVERY_TIMEOUT 60)
+                     DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
 # fluid_node --forced-motion --restart: continuing from a checkpoint equals the uninterrupted run.
 add_test(NAME fluid_cli_forced_restart
@@ -62,7 +62,7 @@ set_tests_properties(fluid_cli_forced_restart PROPERTIES LABELS "unit" TIMEOUT $
 add_executable(fluid_theodorsen_tests test_theodorsen.cpp)
 target_link_libraries(fluid_theodorsen_tests PRIVATE fluid_core GTest::gtest_main)
 # The plunge cases take ~20-40 s each on one core: label verification (not unit).
-gtest_discover_tests(fluid_theodorsen_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT 60)
+gtest_discover_tests(fluid_theodorsen_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
 # fluid_node --steady: the round-off floor ends a flow that is steady from the start (alpha = 0).
 add_test(NAME fluid_cli_steady_floor

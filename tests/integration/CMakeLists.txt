@@ -24,31 +24,38 @@ node_test_executable(integration_tests SOURCES test_three_nodes.cpp LIBS aero_er
 # runs them beside other tests (they also hold with a CPU-bound process on every core:
 # docs/protocol.md, "Failures").
 gtest_discover_tests(integration_tests TEST_FILTER "-IntegrationFaults.Killed*:IntegrationFaults.Stopped*"
-  PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_120})
+  PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_120}
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
 gtest_discover_tests(integration_tests TEST_FILTER "IntegrationFaults.Killed*:IntegrationFaults.Stopped*"
-  PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_120} RUN_SERIAL TRUE)
+  PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_120} RUN_SERIAL TRUE
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
 
 # The coupled mode of the three real executables on a small delta-wing case (regression,
 # structural-model swap, restart).
 node_test_executable(coupled_run_tests SOURCES test_coupled_run.cpp)
 gtest_discover_tests(coupled_run_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_600}
-  ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1")
+  ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
 
 # Runs on one machine never cross: a second run with a running run's domain and run id is
 # refused; two coupled runs side by side (stand-ins) equal each run alone.
 node_test_executable(run_isolation_tests STANDIN SOURCES test_run_isolation.cpp)
-gtest_discover_tests(run_isolation_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_300})
+gtest_discover_tests(run_isolation_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_300}
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
 
 # A node that computes when its coupler goes still stops within the lease + 1 s (its watchdog):
 # a detection time, RUN_SERIAL.
 node_test_executable(busy_node_tests STANDIN SOURCES test_busy_node.cpp)
-gtest_discover_tests(busy_node_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_120} RUN_SERIAL TRUE)
+gtest_discover_tests(busy_node_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_120} RUN_SERIAL TRUE
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
 
 # Soak (label long: about 3 minutes on a loaded 2-core machine): 100,000 baseline-size exchanges
 # in the transport-check mode.
 node_test_executable(integration_soak_tests SOURCES test_soak.cpp)
-gtest_discover_tests(integration_soak_tests PROPERTIES LABELS long TIMEOUT ${AERO_TIMEOUT_3600} RUN_SERIAL TRUE)
+gtest_discover_tests(integration_soak_tests PROPERTIES LABELS long TIMEOUT ${AERO_TIMEOUT_3600} RUN_SERIAL TRUE
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
 
 # DDS Security: the material of scripts/make_security.sh, refusals, permissions.
 node_test_executable(security_tests SOURCES test_security.cpp LIBS aero_transport)
-gtest_discover_tests(security_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_180})
+gtest_discover_tests(security_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_180}
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})

@@ -5,9 +5,11 @@ target_link_libraries(transport_unit_tests PRIVATE aero_transport GTest::gmock G
 # TransportHandshake.NamesTheNodeThatDidNotAppearAndWhere asserts a wall time (a 0.5 s wait
 # given up within 3 s): RUN_SERIAL, like every test that asserts a timing.
 gtest_discover_tests(transport_unit_tests TEST_FILTER "-TransportHandshake.NamesTheNodeThatDidNotAppearAndWhere"
-  PROPERTIES LABELS unit TIMEOUT ${AERO_TIMEOUT_60})
+  PROPERTIES LABELS unit TIMEOUT ${AERO_TIMEOUT_60}
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
 gtest_discover_tests(transport_unit_tests TEST_FILTER "TransportHandshake.NamesTheNodeThatDidNotAppearAndWhere"
-  PROPERTIES LABELS unit TIMEOUT ${AERO_TIMEOUT_60} RUN_SERIAL TRUE)
+  PROPERTIES LABELS unit TIMEOUT ${AERO_TIMEOUT_60} RUN_SERIAL TRUE
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
 
 add_executable(bench_transport bench_transport.cpp)
 target_link_libraries(bench_transport PRIVATE aero_transport)

@@ -8,4 +8,5 @@ target_compile_definitions(two_hosts_tests PRIVATE
   AERO_STANDIN="$<TARGET_FILE:coupler_bus_standin>"
   AERO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(two_hosts_tests fluid_node structure_node coupler_node coupler_bus_standin run_summary)
-gtest_discover_tests(two_hosts_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_600})
+gtest_discover_tests(two_hosts_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_600}
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
