@@ -87,12 +87,15 @@ if(AEROELASTIC_MPI)
     find_program(AEROELASTIC_MPIEXEC NAMES mpirun mpiexec PATHS /usr/bin NO_DEFAULT_PATH)
     find_program(AEROELASTIC_MPIEXEC NAMES mpirun mpiexec)
     # Every mpirun of the tests: shared memory and loopback only (no other interface is probed or
-    # used), no remote launch agent, root allowed, more ranks than cores allowed, one thread a rank.
-    # scripts/mpi_lib.sh holds the same options for the scripts.
+    # used), no remote launch agent, root allowed, more ranks than cores allowed, one thread a rank,
+    # and a rank that waits in MPI yields its core (mpi_yield_when_idle: the tests' ranks share
+    # the cores with each other and with the rest of the suite; Open MPI turns it on by itself only
+    # when the rank count exceeds the slots it counts). scripts/mpi_lib.sh holds the same options
+    # for the scripts.
     set(AEROELASTIC_MPIRUN ${AEROELASTIC_MPIEXEC} --allow-run-as-root --oversubscribe --bind-to none
         --mca pml ob1 --mca btl self,vader --mca mtl ^ofi,psm,psm2 --mca osc ^ucx
         --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo --mca plm_rsh_agent false
-        -x OMP_NUM_THREADS=1)
+        --mca mpi_yield_when_idle 1 -x OMP_NUM_THREADS=1)
   else()
     message(STATUS "MPI not found: the fluid node is built without MPI (scripts/setup.sh installs libopenmpi-dev)")
   endif()

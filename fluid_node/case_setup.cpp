@@ -165,17 +165,34 @@ void surface_pressure_jump_pa(const EulerSolver& solver, const FlowScales& s, st
   for (std::size_t p = 0; p < out.size(); ++p) out[p] = (sp.cp_lower[p] - sp.cp_upper[p]) * q;
 }
 
-void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg,
-                    const std::vector<double>* grid_velocity) {
+namespace {
+
+/// The point fields of the flow output (write_flow_vts), sized for `np` nodes.
+std::vector<io::VtsField> flow_fields(std::size_t np) {
+  return {
+      {"density_kg_m3", 1, std::vector<double>(np)},
+      {"velocity_m_s", 3, std::vector<double>(3 * np)},
+      {"pressure_pa", 1, std::vector<double>(np)},
+      {"cp", 1, std::vector<double>(np)},
+      {"mach", 1, std::vector<double>(np)},
+      {"vorticity_magnitude_per_s", 1, {}},
+      {"grid_velocity_m_s", 3, std::vector<double>(3 * np, 0.0)},
+  };
+}
+
+/// The flow in SI at every node of the solver's grid: coordinates [m] into `xyz`, the fields of
+/// flow_fields().
+void flow_point_data(const EulerSolver& solver, const config::CaseConfig& cfg, const std::vector<double>* grid_velocity,
+                     std::vector<double>& xyz, std::vector<io::VtsField>& fields) {
   const auto& g = solver.grid();
   const double gamma = cfg.case_.gamma;
   const FlowScales s = flow_scales(cfg);
   const std::size_t np = g.points();
-  std::vector<double> xyz(g.xyz.size());
+  xyz.resize(g.xyz.size());
   for (std::size_t q = 0; q < xyz.size(); ++q) xyz[q] = g.xyz[q] * s.length_m;
-  io::VtsField rho{"density_kg_m3", 1, std::vector<double>(np)}, vel{"velocity_m_s", 3, std::vector<double>(3 * np)},
-      pr{"pressure_pa", 1, std::vector<double>(np)}, cp{"cp", 1, std::vector<double>(np)}, ma{"mach", 1, std::vector<double>(np)},
-      vort{"vorticity_magnitude_per_s", 1, {}}, gv{"grid_velocity_m_s", 3, std::vector<double>(3 * np, 0.0)};
+  fields = flow_fields(np);
+  auto &rho = fields[0], &vel = fields[1], &pr = fields[2], &cp = fields[3], &ma = fields[4], &vort = fields[5],
+       &gv = fields[6];
   const double pinf = solver.free_stream_state().state(gamma).p;
   std::vector<double> u(3 * np);  // non-dimensional velocity, for the vorticity
   for (std::size_t q = 0; q < np; ++q) {
@@ -193,11 +210,57 @@ void write_flow_vts(const std::string& path, const EulerSolver& solver, const co
   for (double& v : vort.data) v *= s.velocity_m_s / s.length_m;
   if (grid_velocity && grid_velocity->size() == 3 * np)
     for (std::size_t q = 0; q < 3 * np; ++q) gv.data[q] = (*grid_velocity)[q] * s.velocity_m_s;
-  io::write_vts(path, g.n, xyz, {rho, vel, pr, cp, ma, vort, gv});
 }
 
-void write_flow_collection(const std::string& run_dir, long step, const config::CaseConfig& cfg) {
-  const std::string text = vtk::collection_text(vtk::scan_series(run_dir, "flow_step_", ".vts", step, cfg.coupler.dt_s));
+/// The values of the nodes of `sub` (indices of a grid of `n` nodes), ncomp per node.
+std::vector<double> sub_box(const std::vector<double>& a, int ncomp, const std::array<int, 3>& n, const IndexBox& sub) {
+  std::vector<double> out(static_cast<std::size_t>(ncomp) * sub.points());
+  copy_box_to_block(n, a.data(), sub, ncomp, out.data());
+  return out;
+}
+
+}  // namespace
+
+void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg,
+                    const std::vector<double>* grid_velocity) {
+  std::vector<double> xyz;
+  std::vector<io::VtsField> fields;
+  flow_point_data(solver, cfg, grid_velocity, xyz, fields);
+  io::write_vts(path, solver.grid().n, xyz, fields);
+}
+
+std::string flow_piece_file(const std::string& stem, int block) { return stem + "_" + std::to_string(block) + ".vts"; }
+
+void write_flow_vts_piece(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg,
+                          const std::vector<double>* grid_velocity, const BlockDecomposition& dec, int block) {
+  const IndexBox ext = dec.extended(block), o = dec.output_piece(block);
+  const auto& n = solver.grid().n;
+  if (n != std::array<int, 3>{ext.size(0), ext.size(1), ext.size(2)})
+    throw std::invalid_argument("write_flow_vts_piece: the solver's grid is not block " + std::to_string(block) + "'s");
+  IndexBox piece = o;  // in block indices
+  for (std::size_t d = 0; d < 3; ++d) {
+    piece.lo[d] -= ext.lo[d];
+    piece.hi[d] -= ext.lo[d];
+  }
+  std::vector<double> xyz;
+  std::vector<io::VtsField> fields;
+  flow_point_data(solver, cfg, grid_velocity, xyz, fields);
+  for (auto& f : fields) f.data = sub_box(f.data, f.ncomp, n, piece);
+  io::write_vts(path, io::whole_extent(dec.n), {o.lo[0], o.hi[0], o.lo[1], o.hi[1], o.lo[2], o.hi[2]}, sub_box(xyz, 3, n, piece),
+                fields);
+}
+
+void write_flow_pvts(const std::string& path, const BlockDecomposition& dec, const std::string& stem) {
+  std::vector<io::PvtsPiece> pieces;
+  for (int b = 0; b < dec.blocks(); ++b) {
+    const IndexBox o = dec.output_piece(b);
+    pieces.push_back({{o.lo[0], o.hi[0], o.lo[1], o.hi[1], o.lo[2], o.hi[2]}, flow_piece_file(stem, b)});
+  }
+  io::write_pvts(path, io::whole_extent(dec.n), flow_fields(0), pieces);
+}
+
+void write_flow_collection(const std::string& run_dir, long step, const config::CaseConfig& cfg, const std::string& extension) {
+  const std::string text = vtk::collection_text(vtk::scan_series(run_dir, "flow_step_", extension, step, cfg.coupler.dt_s));
   ::aero::io::write_file_atomic(run_dir + "/flow.pvd", text);
 }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "common/config/case_config.hpp"
+#include "fluid_node/core/block_decomposition.hpp"
 #include "fluid_node/core/euler_solver.hpp"
 #include "fluid_node/core/forces.hpp"
 #include "fluid_node/core/grid_motion.hpp"
@@ -76,9 +77,23 @@ void surface_pressure_jump_pa(const EulerSolver& solver, const FlowScales& s, st
 void write_flow_vts(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg,
                     const std::vector<double>* grid_velocity = nullptr);
 
-/// RUN_DIR/flow.pvd: the collection of RUN_DIR/flow_step_<n>.vts up to `step` with the time
-/// n [coupler] dt_s of each (ParaView opens the series as one animation).
-void write_flow_collection(const std::string& run_dir, long step, const config::CaseConfig& cfg);
+/// Several ranks (docs/fluid.md "Parallel (MPI)", VTK output): the flow output of block `block`
+/// of `dec`, whose extended box is the grid of `solver`: the nodes of dec.output_piece(block)
+/// (owned, and the face shared with the next block) as a .vts piece in the whole grid's extent,
+/// with the values write_flow_vts gives those nodes of the whole grid. Atomic.
+void write_flow_vts_piece(const std::string& path, const EulerSolver& solver, const config::CaseConfig& cfg,
+                          const std::vector<double>* grid_velocity, const BlockDecomposition& dec, int block);
+/// The file of block `block`'s piece of the output "<stem>.pvts": "<stem>_<block>.vts".
+[[nodiscard]] std::string flow_piece_file(const std::string& stem, int block);
+/// The .pvts (atomic) joining the pieces flow_piece_file(stem, b) of every block of `dec`, in its
+/// folder.
+void write_flow_pvts(const std::string& path, const BlockDecomposition& dec, const std::string& stem);
+
+/// RUN_DIR/flow.pvd: the collection of RUN_DIR/flow_step_<n><extension> (".vts", or ".pvts" on
+/// several ranks) up to `step` with the time n [coupler] dt_s of each (ParaView opens the series
+/// as one animation).
+void write_flow_collection(const std::string& run_dir, long step, const config::CaseConfig& cfg,
+                           const std::string& extension = ".vts");
 
 /// 16 hex digits identifying the settings that define the non-dimensional steady flow
 /// (CaseConfig::steady_flow_hash: the [case] and [fluid] keys declared SteadyFlow::defines, the

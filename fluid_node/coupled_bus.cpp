@@ -300,19 +300,13 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
     sync_whole(flow_->solver(), flow_->whole_coordinates());
     const int vi = cfg_.fluid.vtk_interval;
     const bool vtk = vi > 0 && flow_->step() % vi == 0;
-    std::vector<double> gv;
-    if (vtk && ranks_) {
-      if (root()) gv.resize(3 * g0_.points());
-      ranks_->gather(flow_->grid_velocity().data(), 3, whole_box(), gv.data());
-    }
+    if (vtk && ranks_) write_flow_pieces();
     if (!root()) return;
     const ForceCoefficients fc = integrate_forces(io_solver(), ref_);
     if (!history_) history_.emplace(run_dir_ + "/fluid_history.csv", history_from_);
     history_->row(flow_->step(), flow_->time() * sc_.time_s, fc, residual_, min_ratio_);
-    if (vtk) {
-      char name[64];
-      std::snprintf(name, sizeof name, "/flow_step_%06lld.vts", static_cast<long long>(flow_->step()));
-      write_flow_vts(run_dir_ + name, io_solver(), cfg_, ranks_ ? &gv : &flow_->grid_velocity());
+    if (vtk && !ranks_) {
+      write_flow_vts(run_dir_ + "/" + flow_file_stem() + ".vts", io_solver(), cfg_, &flow_->grid_velocity());
       write_flow_collection(run_dir_, flow_->step(), cfg_);
     }
     if (flow_->step() % 10 == 0)
@@ -337,7 +331,7 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
   int serve() {
     for (;;) {
       std::int64_t op[4] = {0, 0, 0, 0};
-      ranks_->broadcast(op, 4);
+      ranks_->broadcast_command(op, 4);
       try {
         switch (static_cast<Op>(op[0])) {
           case Op::init: init(); break;
@@ -355,7 +349,7 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
       } catch (const StepFailure& e) {
         if (e.kind() != ExitCode::numerical) throw;
         log::debug("fluid: rank ", ranks_->rank(), ": ", e.what(), " (rank 0 reports it)");
-        for (;;) ranks_->broadcast(op, 4);  // until rank 0's MPI_Abort
+        for (;;) ranks_->broadcast_command(op, 4);  // until rank 0's MPI_Abort
       }
     }
   }
@@ -375,7 +369,29 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
   void command(Op op, std::int64_t a = 0, std::int64_t b = 0, std::int64_t c = 0) {
     if (!ranks_ || !ranks_->root()) return;
     std::int64_t m[4] = {static_cast<std::int64_t>(op), a, b, c};
-    ranks_->broadcast(m, 4);
+    ranks_->broadcast_command(m, 4);
+  }
+  /// "flow_step_<step, 6 digits>": the flow output of the committed step (write_flow_collection).
+  [[nodiscard]] std::string flow_file_stem() const {
+    char name[64];
+    std::snprintf(name, sizeof name, "flow_step_%06lld", static_cast<long long>(flow_->step()));
+    return name;
+  }
+  /// Several ranks: every rank writes its piece of the flow output, <stem>_<rank>.vts (its owned
+  /// nodes and the face it shares with the next block: BlockDecomposition::output_piece), then
+  /// rank 0 the .pvts that joins the pieces and flow.pvd, which names the .pvts files. No gather:
+  /// the pieces are the blocks' own values (the overlap holds the owners' values at a commit).
+  /// Collective.
+  void write_flow_pieces() {
+    const BlockDecomposition& dec = ranks_->decomposition();
+    const std::string stem = flow_file_stem();
+    write_flow_vts_piece(run_dir_ + "/" + flow_piece_file(stem, ranks_->rank()), flow_->solver(), cfg_, &flow_->grid_velocity(),
+                         dec, ranks_->rank());
+    double written = 1.0;
+    ranks_->exchange().sum(&written, 1);  // every piece is complete before the .pvts names it
+    if (!root()) return;
+    write_flow_pvts(run_dir_ + "/" + stem + ".pvts", dec, stem);
+    write_flow_collection(run_dir_, flow_->step(), cfg_, ".pvts");
   }
   [[nodiscard]] IndexBox whole_box() const { return {{0, 0, 0}, {g0_.n[0] - 1, g0_.n[1] - 1, g0_.n[2] - 1}}; }
   /// The solver the outputs read: the flow's (one process) or rank 0's mirror.
@@ -662,7 +678,9 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     // Not a DDS participant: runs what rank 0 says; a failure of its own ends every rank.
     log::set_level(log::Level::warn);
     try {
-      CoupledFluid node(cfg, "", ranks.get());
+      std::string run_dir;  // rank 0's (bus_setup), where this rank writes its VTK pieces
+      ranks->broadcast(run_dir);
+      CoupledFluid node(cfg, run_dir, ranks.get());
       return node.serve();
     } catch (const std::exception& e) {
       log::error("fluid_node rank ", ranks->rank(), ": ", e.what(), "; ending every rank of the fluid node");
@@ -671,6 +689,10 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     }
   }
   const bus::BusSetup setup = bus::bus_setup(args, cfg, kFluidNode, kCoupledMode);
+  if (ranks) {
+    std::string run_dir = setup.run_dir;
+    ranks->broadcast(run_dir);
+  }
   if (ranks)
     log::info("fluid: ", ranks->size(), " MPI ranks, decomposition ", ranks->decomposition().describe(), " (", omp_get_max_threads(),
               " threads a rank)");
@@ -688,7 +710,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
         kFluidNode, cfg.coupler.dt_s, cfg.file);
     if (ranks && rc == 0) {
       std::int64_t stop[4] = {static_cast<std::int64_t>(Op::stop), 0, 0, 0};  // CoupledFluid::serve()
-      ranks->broadcast(stop, 4);
+      ranks->broadcast_command(stop, 4);
     }
     if (ranks && rc != 0) ranks->abort(rc);
     return rc;

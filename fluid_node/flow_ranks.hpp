@@ -22,6 +22,12 @@ class FlowRanks {
   /// From rank 0 to all.
   virtual void broadcast(std::int64_t* values, int count) = 0;
   virtual void broadcast(std::vector<double>& values) = 0;  ///< the size too
+  virtual void broadcast(std::string& text) = 0;            ///< the size too
+  /// From rank 0 to all, for the next command (CoupledFluid::serve): the other ranks may wait
+  /// for it as long as the coupler and the structure node take, so they sleep between polls
+  /// instead of spinning on a core (which, with more ranks than free cores, takes it from the
+  /// processes they wait for). Does not match broadcast(): every rank calls this one for it.
+  virtual void broadcast_command(std::int64_t* values, int count) = 0;
   [[nodiscard]] virtual const BlockDecomposition& decomposition() const = 0;
   /// The exchange of this rank's block (EulerSolver::set_block).
   [[nodiscard]] virtual BlockExchange& exchange() = 0;

@@ -15,6 +15,14 @@
 #                        its own security fragment (--dds-profile HOST.xml,security/NODE/security.xml)
 #   --capture            record the veth traffic of host A (tcpdump, UDP) into
 #                        RUN_DIR/veth-host-a.pcap
+#   --fluid-ranks N      the fluid node on N MPI ranks spanning both hosts: ceil(N/2) on host A
+#                        (rank 0, the DDS participant, among them), the rest on host B; mpirun
+#                        runs on host A with a hostfile of the two veth addresses
+#                        (RUN_DIR/mpi-hosts), starts Open MPI's daemon on host B through a launch
+#                        agent that enters B's namespace (RUN_DIR/mpi-agent.sh, plm_rsh_agent;
+#                        on real machines that is ssh), and keeps its runtime and the ranks' TCP
+#                        traffic on the veth pair's subnet (oob/btl_tcp_if_include; shared memory
+#                        between the ranks of one host): scripts/mpi_lib.sh mpi_hosts_command
 #   AERO_TWO_HOSTS_NET   environment: the /24 prefix of the pair (default 10.201.0)
 #
 # The run folder also gets the two profiles made from the template (dds-host-a.xml,
@@ -29,6 +37,8 @@ script=run_two_hosts.sh
 bin=$aero_bin
 # shellcheck source=launch_lib.sh
 . "$here/scripts/launch_lib.sh"
+# shellcheck source=mpi_lib.sh
+. "$here/scripts/mpi_lib.sh"
 
 launch_help() {
   awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "${BASH_SOURCE[0]}"
@@ -46,12 +56,6 @@ for a in "$@"; do
   esac
 done
 launch_parse "${launch_args[@]}"
-if ((fluid_ranks > 1)); then
-  # Not yet: the fluid ranks across the two namespaces (Open MPI over the veth pair, a hostfile
-  # and a launch agent for ip netns exec) is open work (issue 15).
-  echo "$script: --fluid-ranks is not available here yet; use scripts/run.sh --fluid-ranks N on one host" >&2
-  exit 2
-fi
 if ((capture)) && ! command -v tcpdump >/dev/null 2>&1; then
   echo "$script: --capture needs tcpdump (scripts/setup.sh installs it)" >&2
   exit 77
@@ -63,6 +67,10 @@ if [ "$(id -u)" != 0 ]; then
 fi
 if ! command -v ip >/dev/null 2>&1; then
   echo "$script: the 'ip' command (iproute2) is missing: apt-get install iproute2" >&2
+  exit 77
+fi
+if ((fluid_ranks > 1)) && ! command -v unshare >/dev/null 2>&1; then
+  echo "$script: --fluid-ranks needs unshare (util-linux) to give each namespace its own host name" >&2
   exit 77
 fi
 
@@ -130,6 +138,32 @@ sed -e "s/@LOCAL_ADDRESS@/$addr_a/g" -e "s/@PEER_ADDRESS@/$addr_b/g" "$template"
   sed -e "s/@LOCAL_ADDRESS@/$addr_b/g" -e "s/@PEER_ADDRESS@/$addr_a/g" "$template" >"$profile_b" ||
   { echo "$script: cannot write the DDS profiles into $out" >&2; exit 1; }
 echo "$script: host A = namespace $ns_a ($addr_a): fluid_node; host B = namespace $ns_b ($addr_b): structure_node, coupler_node"
+if ((fluid_ranks > 1)); then
+  # The hostfile (rank 0 on host A, filled first: --map-by slot) and the launch agent: Open MPI
+  # runs "AGENT HOST COMMAND..." for a host that is not the one mpirun runs on, as it would run ssh.
+  ranks_a=$(((fluid_ranks + 1) / 2))
+  printf '%s slots=%d\n%s slots=%d\n' "$addr_a" "$ranks_a" "$addr_b" $((fluid_ranks - ranks_a)) >"$out/mpi-hosts"
+  cat >"$out/mpi-agent.sh" <<AGENT
+#!/bin/sh
+# Open MPI's launch agent of this run (plm_rsh_agent): runs its daemon's command in the namespace
+# of the host it names, as ssh would run it on that host. Written by scripts/run_two_hosts.sh.
+host=\$1
+shift
+case "\$host" in
+  $addr_a) ns=$ns_a ;;
+  $addr_b) ns=$ns_b ;;
+  *) echo "mpi-agent.sh: unknown host '\$host' (this run's hosts: $addr_a, $addr_b)" >&2; exit 1 ;;
+esac
+echo "mpi-agent.sh: Open MPI daemon for host \$host in namespace \$ns" >>"$out/mpi-agent.log"
+# Each host its own host name (a UTS namespace), as two machines have: Open MPI takes ranks with
+# the same host name for ranks of one machine and would join them by shared memory.
+exec ip netns exec "\$ns" unshare --uts /bin/sh -c "hostname \$ns && \$*"
+AGENT
+  chmod +x "$out/mpi-agent.sh"
+  mpi_hosts_command "$fluid_ranks" "$out/mpi-hosts" "$net.0/24" "$out/mpi-agent.sh" || exit 2
+  echo "$script: fluid_node on $fluid_ranks MPI ranks: $ranks_a on host A, $((fluid_ranks - ranks_a)) on host B" \
+       "(Open MPI over $net.0/24: hostfile $out/mpi-hosts, launch agent $out/mpi-agent.sh)"
+fi
 
 if ((secure)); then
   "$here/scripts/make_security.sh" "$out" --domain "$domain" --run-id "$run_id" --days 1 >"$out/make_security.log" 2>&1
@@ -147,13 +181,20 @@ if ((capture)); then
   echo "$script: capturing host A's veth traffic into $out/veth-host-a.pcap"
 fi
 
-# fluid_node on host A, the others on host B, each with its host's profile.
+# fluid_node on host A (its ranks on both with --fluid-ranks), the others on host B, each with
+# its host's profile.
 start_node() {
   local n=$1 log=$2 ns=$ns_b profile=$profile_b
   shift 2
   if [ "$n" = fluid_node ]; then ns=$ns_a; profile=$profile_a; fi
   if ((secure)); then profile="$profile,$out/security/$n/security.xml"; fi
-  setsid ip netns exec "$ns" "$bin/$n" "$@" --dds-profile "$profile" >"$log" 2>&1 &
+  if [ "$n" = fluid_node ] && ((fluid_ranks > 1)); then
+    # mpirun on host A under A's own host name (mpi-agent.sh does the same for B).
+    setsid ip netns exec "$ns" unshare --uts /bin/sh -c 'hostname "$0" && exec "$@"' "$ns" \
+      "${mpi_cmd[@]}" "$bin/$n" "$@" --dds-profile "$profile" >"$log" 2>&1 &
+  else
+    setsid ip netns exec "$ns" "$bin/$n" "$@" --dds-profile "$profile" >"$log" 2>&1 &
+  fi
 }
 
 launch_start

@@ -131,6 +131,13 @@ IndexBox BlockDecomposition::extended(int b) const {
   return r;
 }
 
+IndexBox BlockDecomposition::output_piece(int b) const {
+  IndexBox r = owned(b);
+  for (std::size_t d = 0; d < 3; ++d)
+    if (r.hi[d] < n[d] - 1) ++r.hi[d];
+  return r;
+}
+
 int BlockDecomposition::owner(int i, int j, int k) const {
   const std::array<int, 3> q{i, j, k};
   std::array<int, 3> pos{};

@@ -57,6 +57,10 @@ struct BlockDecomposition {
   [[nodiscard]] IndexBox owned(int b) const;
   /// owned(b) grown by kBlockOverlap layers on every side that is a cut (clipped to the grid).
   [[nodiscard]] IndexBox extended(int b) const;
+  /// The nodes block b writes in the flow output (a .vts piece of the .pvts): its owned nodes
+  /// and, on its high side of every cut, the first layer of the next block's nodes (the face that
+  /// adjacent structured pieces share), so the pieces' cells cover the grid once.
+  [[nodiscard]] IndexBox output_piece(int b) const;
   /// The rank that owns global node (i, j, k).
   [[nodiscard]] int owner(int i, int j, int k) const;
   /// Largest extended block over the mean owned block (the work of the slowest rank, overlap

@@ -40,3 +40,24 @@ add_test(NAME fluid_mpi_failing_ranks
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/failing_ranks.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/bin
                  ${CMAKE_CURRENT_BINARY_DIR}/failing_ranks)
 set_tests_properties(fluid_mpi_failing_ranks PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_300} PROCESSORS 2)
+
+# The flow output on several ranks: a .vts piece a rank and one .pvts (docs/fluid.md "Parallel
+# (MPI)"), against the one-process .vts of the same flow, on 2 (2x1x1), 3 (3x1x1) and 4 ranks (2x2x1:
+# cuts in two directions, pieces meeting at an edge); then ParaView (pvpython) opens the 4-rank
+# .pvts as one data set equal to the .vts (skipped, exit 77, where pvpython is not installed).
+add_executable(fluid_mpi_vtk_check mpi_vtk_check.cpp)
+target_link_libraries(fluid_mpi_vtk_check PRIVATE fluid_case MPI::MPI_CXX)
+foreach(_np_choice 2:auto 3:auto 4:2x2x1)
+  string(REPLACE ":" ";" _nc ${_np_choice})
+  list(GET _nc 0 _np)
+  list(GET _nc 1 _choice)
+  add_test(NAME fluid_mpi_pvts_np${_np}
+           COMMAND ${AEROELASTIC_MPIRUN} -np ${_np} $<TARGET_FILE:fluid_mpi_vtk_check> ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml
+                   ${CMAKE_CURRENT_BINARY_DIR}/pvts_np${_np} ${_choice})
+  set_tests_properties(fluid_mpi_pvts_np${_np} PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_300} PROCESSORS 2)
+endforeach()
+set_tests_properties(fluid_mpi_pvts_np4 PROPERTIES FIXTURES_SETUP fluid_mpi_pvts)
+add_test(NAME fluid_mpi_pvts_paraview
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pvts_paraview.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pvts_np4)
+set_tests_properties(fluid_mpi_pvts_paraview PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_300} SKIP_RETURN_CODE 77
+                     FIXTURES_REQUIRED fluid_mpi_pvts)

@@ -28,7 +28,7 @@ common=(--no-postprocess --set 'coupler.mode="coupled"' --set case.surface_point
   --set coupler.max_subiterations=40 --set coupler.relative_tolerance=1.0e-8
   --set 'coupler.on_max_subiterations="continue"'
   --set 'structure.initial_condition="first_bending_mode"' --set structure.initial_velocity_m_s=0.05
-  --set coupler.checkpoint_interval=6)
+  --set coupler.checkpoint_interval=6 --set fluid.vtk_interval=6)
 export AEROELASTIC_BIN=$bin OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1
 for r in 1 2; do
   if ! "$src/scripts/run.sh" "$src/configs/delta_wing_coarse.toml" --out "$work/ranks$r" --fluid-ranks "$r" "${common[@]}" \
@@ -39,6 +39,14 @@ for r in 1 2; do
   fi
 done
 grep -q "MPI ranks, decomposition" "$work/ranks2/fluid_node.log" || { echo "FAIL: the 2-rank fluid node did not run decomposed"; exit 1; }
+# The flow output: on one rank flow_step_<n>.vts; on two a piece a rank and the .pvts that joins
+# them, which flow.pvd names (the pieces' values: fluid_mpi_pvts_np*).
+for f in ranks1/flow_step_000012.vts ranks2/flow_step_000012.pvts ranks2/flow_step_000012_0.vts ranks2/flow_step_000012_1.vts; do
+  [ -s "$work/$f" ] || { echo "FAIL: no $f"; exit 1; }
+done
+[ ! -e "$work/ranks2/flow_step_000012.vts" ] || { echo "FAIL: the 2-rank run wrote a whole-grid .vts too"; exit 1; }
+grep -q 'file="flow_step_000012.pvts"' "$work/ranks2/flow.pvd" || { echo "FAIL: ranks2/flow.pvd does not name the .pvts:"; cat "$work/ranks2/flow.pvd"; exit 1; }
+echo "ok: VTK output: 1 rank flow_step_000012.vts, 2 ranks flow_step_000012.pvts of 2 pieces, named by flow.pvd"
 # Restarts from the 2-rank run's checkpoint of step 6 (one file, gathered on rank 0): on 2 ranks
 # it must repeat the uninterrupted run (the same blocks get the same arrays back), on 1 rank it
 # must work and agree within the tolerance above.

@@ -7,6 +7,10 @@
 //    the one-host run; the numerics do not depend on the transport): with the analytic stand-ins
 //    of tests/coupler_bus (NOT solvers) behind the node names, and with the real nodes on a
 //    short coarse case.
+//  - with the fluid node on 2 MPI ranks, one on each host (run_two_hosts.sh --fluid-ranks 2: Open
+//    MPI over the veth pair, its daemon on host B started through a launch agent), the same
+//    history.csv, fluid_history.csv and flow .pvts pieces as with 2 ranks on one host, byte for
+//    byte (the same decomposition and arithmetic; only the transport differs);
 //  - with the "secure" profile (run_two_hosts.sh --secure: DDS Security, scripts/make_security.sh)
 //    the coupled stand-in run gives the same history.csv as the plain run, and a capture of host
 //    A's veth (tcpdump) holds the bytes of known pressure values (the transport check's, exact
@@ -212,6 +216,62 @@ TEST(TwoHosts, CoupledRunGivesTheSameHistoryOnTwoHostsAsOnOne) {
                     << h2;
   EXPECT_EQ(slurp(one / "iterations.log"), slurp(two / "iterations.log"));
   std::printf("one host and two hosts: history.csv of %zu bytes, identical: %s\n", h1.size(), h1 == h2 ? "yes" : "no");
+  if (!::testing::Test::HasFailure()) {
+    fs::remove_all(one);
+    fs::remove_all(two);
+  }
+}
+
+TEST(TwoHosts, FluidRanksAcrossBothHostsGiveTheOneHostHistory) {
+  skip_unless_namespaces();
+  if (std::system("command -v mpirun > /dev/null 2>&1 && command -v unshare > /dev/null 2>&1") != 0)
+    GTEST_SKIP() << "mpirun (openmpi-bin) or unshare (util-linux) is not installed";
+  // The coupled run of CoupledRunGivesTheSameHistoryOnTwoHostsAsOnOne with the fluid node on 2
+  // MPI ranks: on one host (scripts/run.sh --fluid-ranks 2: shared memory) and with one rank on
+  // each host (run_two_hosts.sh --fluid-ranks 2: Open MPI's TCP transport over the veth pair,
+  // its daemon on host B started through the launch agent). The same decomposition and the same
+  // arithmetic (a reduction over 2 ranks is one addition, the same in either order), only the
+  // transport differs: the histories must be the same byte for byte; the fluid's forces too.
+  const std::vector<std::string> sets = {"--fluid-ranks", "2", "--set", "coupler.mode=\"coupled\"", "--set",
+                                         "coupler.steps=4", "--set", "coupler.max_subiterations=4", "--set",
+                                         "fluid.steady_max_iterations=30", "--set",
+                                         "structure.initial_condition=\"first_bending_mode\"", "--set",
+                                         "structure.initial_velocity_m_s=0.5", "--set", "fluid.vtk_interval=4"};
+  const fs::path one = fresh_dir("ranks_one"), two = fresh_dir("ranks_two");
+  const ScriptRun a = run_script("run.sh", one, sets, 400.0);
+  ASSERT_EQ(a.code, 0) << a.output << "\n"
+                       << slurp(one / "fluid_node.log");
+  const ScriptRun b = run_script("run_two_hosts.sh", two, sets, 400.0);
+  if (machine_lacks_capability(b, two)) GTEST_SKIP() << b.output;
+  ASSERT_EQ(b.code, 0) << b.output << "\n"
+                       << slurp(two / "fluid_node.log");
+  EXPECT_NE(b.output.find("fluid_node on 2 MPI ranks: 1 on host A, 1 on host B"), std::string::npos) << b.output;
+  // Open MPI started its daemon on host B through the agent, and mapped rank 1 there.
+  const std::string agent = slurp(two / "mpi-agent.log");
+  EXPECT_NE(agent.find("Open MPI daemon for host 10.201.0.2 in namespace aero-b-" + std::to_string(b.pid)), std::string::npos)
+      << agent;
+  const std::string fluid = slurp(two / "fluid_node.log");
+  EXPECT_NE(fluid.find("2 MPI ranks, decomposition"), std::string::npos) << fluid;
+  const auto map_b = fluid.find("Data for node: 10.201.0.2");
+  ASSERT_NE(map_b, std::string::npos) << fluid;
+  EXPECT_NE(fluid.find("Process rank: 1", map_b), std::string::npos) << fluid;
+  // The halo exchanges crossed the veth pair: rank 1 sends rank 0 its 3 layers of 31 x 45 nodes
+  // x 5 doubles (the 2x1x1 cut of the coarse grid) at every update, at least in each of the 30
+  // steady iterations: 30 x 167,400 bytes = 5.0 MB received on host A at the least.
+  const auto at = b.output.find("veth pair (host A end): ");
+  ASSERT_NE(at, std::string::npos) << b.output;
+  const long long received = std::stoll(b.output.substr(at + 24));
+  EXPECT_GT(received, 30LL * 3 * 31 * 45 * 5 * 8) << b.output;
+  for (const char* f : {"history.csv", "iterations.log", "fluid_history.csv"})
+    EXPECT_EQ(slurp(one / f), slurp(two / f)) << f << " differs between one host and two";
+  // The flow output: the .pvts and both pieces (rank 1's written on host B into the shared folder).
+  for (const char* f : {"flow_step_000004.pvts", "flow_step_000004_0.vts", "flow_step_000004_1.vts"})
+    EXPECT_EQ(slurp(one / f), slurp(two / f)) << f;
+  std::printf("fluid on 2 ranks, one host and one rank on each of two hosts: history.csv of %zu bytes identical: %s; %lld bytes received on host A's veth\n",
+              slurp(one / "history.csv").size(), slurp(one / "history.csv") == slurp(two / "history.csv") ? "yes" : "no",
+              received);
+  const std::string ns = command_output("ip netns list");
+  EXPECT_EQ(ns.find("aero-b-" + std::to_string(b.pid)), std::string::npos) << ns;
   if (!::testing::Test::HasFailure()) {
     fs::remove_all(one);
     fs::remove_all(two);
