@@ -4,7 +4,7 @@
 usage: scripts/pvpython_offscreen.sh scripts/flow_field.py RUN_DIR OUT_DIR [--prefix P]
            [--up-step N] [--down-step N] [--stations X,X,...] [--cuts Y,Y] [--q-level Q]
            [--width W] [--pictures cp,vortex,q,mach] [--cp-range LO,HI] [--omega-max W]
-           [--mach-max M]
+           [--mach-max M] [--sequence K]
        (pvpython on a virtual X server; scripts/setup.sh --paraview installs pvpython and xvfb-run)
 
 RUN_DIR is a coupled run with the flow written at the steps to draw ([fluid] vtk_interval, e.g.
@@ -37,15 +37,18 @@ Writes to OUT_DIR, for I = up and down:
                   omega_x c_r / U_inf, with the deformed wing;
   P_mach_I.png    the Mach number on spanwise cuts y / b = --cuts (default 0.35, 0.7) with the
                   sonic line, seen from the root side;
-and P_flow_field.json: the two instants, per surface the lowest C_p and the largest Mach number
-and where, per cut the supersonic extent, and the checks (largest |C_p| of the whole field,
-largest difference to the node's own cp field and to its vorticity magnitude, relative to the
-largest of that or U_inf / c_r). The colour scales are common to the two instants: C_p from
-the lowest to the highest surface value, omega_x c_r / U_inf within +- the 99.5th percentile of
-|omega_x| near the wing, Mach from 0 to the largest value near the wing; --cp-range, --omega-max
-and --mach-max fix them (e.g. the same scales for two runs). P defaults to
-the run folder's name. Exit status 0 done, 1 a file or field missing or a check failed,
-2 bad arguments.
+with --sequence K (K >= 2), P_vortex_sequence.png: the planes of P_vortex (3/4 of --width
+wide) at K written steps evenly spread over the half cycle between the two instants (the
+paper's Fig. 8: the vortex fading on one side and forming on the other); and
+P_flow_field.json: the two instants, per surface the lowest C_p and the largest Mach number and
+where, per cut the supersonic extent, and the checks (largest |C_p| of the whole field, largest
+difference to the node's own cp field and to its vorticity magnitude, relative to the largest
+of that or U_inf / c_r). The colour scales are common to the two instants: C_p from the lowest
+to the highest surface value, omega_x c_r / U_inf within +- the 99.5th percentile of |omega_x|
+near the wing, Mach from 0 to the largest value near the wing; --cp-range, --omega-max and
+--mach-max fix them (e.g. the same scales for two runs). --width: the pictures' width in pixels
+(default 1400; the C_p picture 4/5 of it, the sequence 3/4). P defaults to the run folder's
+name. Exit status 0 done, 1 a file or field missing or a check failed, 2 bad arguments.
 """
 import glob
 import json
@@ -417,51 +420,70 @@ def field_source(r, case, flow):
     return r.source(structured(flow.x, [ni, nj, nk], {"omega_x": flow.omega_x, "Q": flow.q, "mach": flow.mach}))
 
 
-def render_vortex(r, case, flow, grid, stations, w_max, text, path):
-    """omega_x on cross-flow planes x = s c_r, seen from behind (y to the right, z up), side by side."""
+def render_vortex(r, case, rows, stations, w_max, text, path):
+    """omega_x on cross-flow planes x = s c_r, seen from behind (y to the right, z up), the
+    stations side by side; rows: (flow, grid source, row label or None), one row of panels each
+    (row n moved down by n panel heights)."""
     pv = r.pv
     b, c = case.semispan_m, case.root_chord_m
     half = 0.55 * c  # z extent above and below the wing's root plane
     width_panel = 1.45 * b
-    height = int(r.width * 0.42)
+    row_height = 2.0 * half + 0.12 * c
+    labelled = any(label for _, _, label in rows)
+    left = 1.45 * b if labelled else 0.0  # room for the row labels
+    bottom = -(len(rows) - 1) * row_height - half
+    scale = 0.5 * (half + 0.1 * c - bottom + 0.15 * c) * (1.4 if len(rows) == 1 else 1.1)  # half the view height
+    if len(rows) == 1:
+        width, height = r.width, int(0.47 * r.width)
+    else:  # a tall picture, 3/4 as wide, its height from the panels' extent
+        content = (len(stations) - 1) * width_panel + 1.35 * b + left
+        width = int(0.75 * r.width)
+        height = int(width * 2.0 * scale / (1.06 * content))
     v = r.view(height)
-    wing = wing_polydata(r, case, flow)
+    v.ViewSize = [width, height]
     r.label_rotation = [90.0, 0.0, 90.0]  # text in the y-z plane, read from +x
-    for n, s in enumerate(stations):
-        cut = pv.Slice(Input=grid)
-        cut.SliceType = "Plane"
-        cut.SliceType.Origin = [s * c, 0.0, 0.0]
-        cut.SliceType.Normal = [1.0, 0.0, 0.0]
-        box = pv.Clip(Input=cut)
-        box.ClipType = "Box"
-        box.ClipType.Position = [s * c - 0.01, 0.0, -half]
-        box.ClipType.Length = [0.02, 1.35 * b, 2.0 * half]
-        if hasattr(box, "Invert"):
-            box.Invert = 1
-        section = pv.Slice(Input=wing)
-        section.SliceType = "Plane"
-        section.SliceType.Origin = [s * c, 0.0, 0.0]
-        section.SliceType.Normal = [1.0, 0.0, 0.0]
-        # Panel n moved along y (and to x = 0 so that all panels lie in one plane).
-        shift = [-s * c, n * width_panel, 0.0]
-        for src, is_line in ((box, False), (section, True)):
-            moved = pv.Transform(Input=src)
-            moved.Transform.Translate = shift
-            if is_line:
-                r.line(moved, v, 4.0)
-            else:
-                d = pv.Show(moved, v)
-                r.colour(d, v, "omega_x", -w_max, w_max, "axial vorticity omega_x c_r / U_inf  [-]",
-                         "Blue Orange (divergent)", label_format="%.0f")
-        r.label(v, "x / c_r = %.2f" % s, [0.0, n * width_panel + 0.05 * b, half + 0.03 * c], 0.07 * b)
+    for row, (flow, grid, label) in enumerate(rows):
+        wing = wing_polydata(r, case, flow)
+        dz = -row * row_height
+        for n, s in enumerate(stations):
+            cut = pv.Slice(Input=grid)
+            cut.SliceType = "Plane"
+            cut.SliceType.Origin = [s * c, 0.0, 0.0]
+            cut.SliceType.Normal = [1.0, 0.0, 0.0]
+            box = pv.Clip(Input=cut)
+            box.ClipType = "Box"
+            box.ClipType.Position = [s * c - 0.01, 0.0, -half]
+            box.ClipType.Length = [0.02, 1.35 * b, 2.0 * half]
+            if hasattr(box, "Invert"):
+                box.Invert = 1
+            section = pv.Slice(Input=wing)
+            section.SliceType = "Plane"
+            section.SliceType.Origin = [s * c, 0.0, 0.0]
+            section.SliceType.Normal = [1.0, 0.0, 0.0]
+            # Panel n moved along y (and to x = 0 so that all panels lie in one plane).
+            shift = [-s * c, n * width_panel, dz]
+            for src, is_line in ((box, False), (section, True)):
+                moved = pv.Transform(Input=src)
+                moved.Transform.Translate = shift
+                if is_line:
+                    r.line(moved, v, 4.0 if len(rows) == 1 else 3.0)
+                else:
+                    d = pv.Show(moved, v)
+                    r.colour(d, v, "omega_x", -w_max, w_max, "axial vorticity omega_x c_r / U_inf  [-]",
+                             "Blue Orange (divergent)", label_format="%.0f")
+            if row == 0:
+                r.label(v, "x / c_r = %.2f" % s, [0.0, n * width_panel + 0.05 * b, half + 0.03 * c], 0.07 * b)
+        if label:
+            r.label(v, label, [0.0, -left, dz - 0.03 * c], 0.055 * b)
     r.label(v, "seen from behind: root at the left of each panel, y from 0 to 1.35 b, z within +-%.2f c_r; "
-            "black: the wing's section" % (half / c), [0.0, 0.0, -half - 0.12 * c], 0.05 * b)
+            "black: the wing's section" % (half / c), [0.0, -left, bottom - 0.12 * c], 0.05 * b)
     r.title(v, text + "\nleading-edge vortex: axial vorticity on cross-flow planes")
-    mid_y = 0.5 * (len(stations) - 1) * width_panel + 0.65 * b
-    v.CameraFocalPoint = [0.0, mid_y, 0.0]
-    v.CameraPosition = [10.0, mid_y, 0.0]
+    mid_y = 0.5 * ((len(stations) - 1) * width_panel + 1.35 * b - left)
+    mid_z = 0.5 * (half + 0.1 * c + bottom - 0.15 * c)
+    v.CameraFocalPoint = [0.0, mid_y, mid_z]
+    v.CameraPosition = [10.0, mid_y, mid_z]
     v.CameraViewUp = [0.0, 0.0, 1.0]
-    v.CameraParallelScale = 0.5 * (2.0 * half + 0.45 * c) * 1.25
+    v.CameraParallelScale = scale
     r.save(v, path, height)
     r.label_rotation = [0.0, 0.0, 0.0]
 
@@ -564,7 +586,8 @@ def render_mach(r, case, flow, grid, cuts, m_max, text, path):
 def parse(argv):
     opts = {"prefix": None, "up-step": None, "down-step": None, "stations": "0.25,0.5,0.75,0.9",
             "cuts": "0.35,0.7", "q-level": "50", "width": "1400",
-            "pictures": "cp,vortex,q,mach", "cp-range": None, "omega-max": None, "mach-max": None}
+            "pictures": "cp,vortex,q,mach", "cp-range": None, "omega-max": None, "mach-max": None,
+            "sequence": "0"}
     pos = []
     i = 1
     while i < len(argv):
@@ -590,6 +613,9 @@ def parse(argv):
         ranges = {"cp": None if opts["cp-range"] is None else [float(v) for v in opts["cp-range"].split(",")],
                   "omega": None if opts["omega-max"] is None else float(opts["omega-max"]),
                   "mach": None if opts["mach-max"] is None else float(opts["mach-max"])}
+        ranges["sequence"] = int(opts["sequence"])
+        if ranges["sequence"] < 0 or ranges["sequence"] == 1:
+            raise ValueError("--sequence takes 0 (none) or a count of at least 2")
         if ranges["cp"] is not None and (len(ranges["cp"]) != 2 or ranges["cp"][0] >= ranges["cp"][1]):
             raise ValueError("--cp-range takes LO,HI with LO < HI")
     except ValueError as e:
@@ -670,7 +696,7 @@ def main(argv):
         if "cp" in out:
             render_cp(r, case, f, xy, xy_text, text, (cp_lo, cp_hi), out["cp"])
         if "vortex" in out:
-            render_vortex(r, case, f, grid, stations, w_max, text, out["vortex"])
+            render_vortex(r, case, [(f, grid, None)], stations, w_max, text, out["vortex"])
         if "q" in out:
             q_cells = render_q(r, case, f, grid, q_level, w_max, text, out["q"])
         if "mach" in out:
@@ -683,6 +709,24 @@ def main(argv):
             if not os.path.isfile(p) or os.path.getsize(p) == 0:
                 fail("no picture " + p)
             print("flow_field.py: %s (%d bytes)" % (p, os.path.getsize(p)))
+    if ranges["sequence"] >= 2:
+        t0, t1 = min(up, down), max(up, down)
+        chosen = []
+        for target in np.linspace(t0, t1, ranges["sequence"]):
+            s = min((st for st in steps if t0 <= st <= t1), key=lambda st: abs(st - target))
+            if s not in chosen:
+                chosen.append(s)
+        rows = []
+        for s in chosen:
+            f = flows["up"] if s == up else flows["down"] if s == down else Flow(files[s], case)
+            rows.append((f, field_source(r, case, f), "step %d: tip %+.0f mm" % (s, 1000.0 * history[s])))
+        first = "top of the upstroke" if t0 == up else "top of the downstroke"
+        text = "%s, q = %.2f psi, %s, grid %s: half a cycle from step %d (%s) to step %d" % (
+            case.name, case.q_psi, case.model, case.grid_text(), t0, first, t1)
+        path = os.path.join(out_dir, prefix + "_vortex_sequence.png")
+        render_vortex(r, case, rows, stations, w_max, text, path)
+        summary["sequence"] = {"steps": chosen, "picture": path}
+        print("flow_field.py: %s (%d bytes)" % (path, os.path.getsize(path)))
     summary["checks"] = {"cp_abs_max_field": cp_abs, "cp_minus_node_cp_abs_max": cp_diff,
                          "vorticity_minus_node_rel_max": vort_rel}
     path = os.path.join(out_dir, prefix + "_flow_field.json")

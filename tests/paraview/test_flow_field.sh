@@ -4,10 +4,11 @@
 # points, 25 x 19 x 21 grid) at rest in the steady flow of alpha = 0, which for the flat wing is
 # the uniform free stream, 3 coupled steps with the flow and the wing written every step.
 # Checks:
-#  1. flow_field.py writes its 8 pictures and the summary, and the C_p it computes from the
-#     pressure and the free stream of the resolved configuration (q = 2 psi, M = 0.87, T = 270 K)
-#     is zero everywhere: |C_p| < 1e-6 (the node writes 9 significant digits; a wrong p_inf,
-#     e.g. gamma or the psi conversion, gives 1e-3 or more), and equals the node's own cp field;
+#  1. flow_field.py writes its 8 pictures, the sequence of steps 1, 2, 3 and the summary, and
+#     the C_p it computes from the pressure and the free stream of the resolved configuration
+#     (q = 2 psi, M = 0.87, T = 270 K) is zero everywhere: |C_p| < 1e-6 (the node writes 9
+#     significant digits; a wrong p_inf, e.g. gamma or the psi conversion, gives 1e-3 or more),
+#     and equals the node's own cp field;
 #  2. wing_strains.py finds no strain (no load, no motion: below 1e-12) and exits 0.
 # Exit 77 (skipped) when pvpython or xvfb-run is not installed (scripts/setup.sh --paraview).
 set -uo pipefail
@@ -24,15 +25,20 @@ AEROELASTIC_BIN=$bin OMP_NUM_THREADS=1 "$src/scripts/run.sh" --out "$out/run" --
   --set structure.initial_condition=rest --set fluid.vtk_interval=1 --set structure.vtk_interval=1 \
   > "$out/run.log" 2>&1 || { cat "$out/run.log"; fail "run.sh"; }
 
-timeout 600 "$src/scripts/pvpython_offscreen.sh" "$src/scripts/flow_field.py" "$out/run" "$out/pics" --prefix tiny \
+# Small pictures (500 pixels wide): software rendering is what takes the time on a loaded machine.
+timeout 1000 "$src/scripts/pvpython_offscreen.sh" "$src/scripts/flow_field.py" "$out/run" "$out/pics" --prefix tiny \
+  --sequence 3 --width 500 \
   > "$out/pv.log" 2>&1 || { cat "$out/pv.log"; fail "flow_field.py"; }
-for which in up down; do
-  for kind in cp vortex q mach; do
-    png=$out/pics/tiny_${kind}_$which.png
-    size=$(stat -c %s "$png" 2> /dev/null || echo 0)
-    ((size > 10000)) || { cat "$out/pv.log"; fail "$png is $size bytes"; }
-    [ "$(head -c 4 "$png" | tail -c 3)" = PNG ] || fail "$png is not a PNG"
-  done
+# A PNG (signature) of the width asked for (IHDR: bytes 17-20, big-endian) and with content.
+png_width() { od -An -tu1 -j16 -N4 "$1" | awk '{ print $1 * 16777216 + $2 * 65536 + $3 * 256 + $4 }'; }
+for name in cp_up vortex_up q_up mach_up cp_down vortex_down q_down mach_down vortex_sequence; do
+  png=$out/pics/tiny_$name.png
+  size=$(stat -c %s "$png" 2> /dev/null || echo 0)
+  ((size > 3000)) || { cat "$out/pv.log"; fail "$png is $size bytes"; }
+  [ "$(head -c 4 "$png" | tail -c 3)" = PNG ] || fail "$png is not a PNG"
+  want=500                                   # --width; the C_p picture 4/5 of it, the sequence 3/4
+  case $name in cp_*) want=400 ;; vortex_sequence) want=375 ;; esac
+  [ "$(png_width "$png")" -eq "$want" ] || fail "$png is $(png_width "$png") pixels wide, not $want"
 done
 json=$out/pics/tiny_flow_field.json
 python3 - "$json" << 'PY' || fail "flow_field.py's summary: $(cat "$json")"
@@ -46,6 +52,7 @@ fs = s["free_stream"]
 assert abs(fs["q_pa"] - 13789.514) < 1e-3 and abs(fs["p_pa"] - 13789.514 / (0.7 * 0.87**2)) < 1e-3, fs
 assert abs(fs["u_m_s"] - 0.87 * (1.4 * 287.05 * 270.0) ** 0.5) < 1e-9, fs
 assert set(s["instants"]) == {"up", "down"}, s["instants"]
+assert s["sequence"]["steps"] == [1, 2, 3], s["sequence"]
 for name in ("upper", "lower"):
     for i in s["instants"].values():
         assert abs(i["surfaces"][name]["cp_min"]["value"]) < 1e-6, i["surfaces"]
