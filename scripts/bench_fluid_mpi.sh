@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Benchmark of the fluid solver on MPI ranks against OpenMP threads (docs/fluid.md, "Parallel
-# (MPI)"): wall time per subiteration of the coupled step on one grid, 1 and 2 ranks of one
-# thread against 1 and 2 threads of one process, and 2 ranks x 2 threads; then the model of a
-# subiteration on 64 and 512 ranks from the decomposition's halo sizes (this grid, the baseline
-# 141x109x161 and a grid of 4x its nodes, 224x173x256).
+# (MPI)"): wall and process CPU time per subiteration of the coupled step on one grid, 1 and 2
+# ranks of one thread against 1 and 2 threads of one process, and 2 ranks x 2 threads; then the
+# model of a subiteration on 64 and 512 ranks from the decomposition's halo sizes (this grid, the
+# baseline 141x109x161 and a grid of 4x its nodes, 224x173x256).
 #
 #   scripts/bench_fluid_mpi.sh [--grid NIxNJxNK] [--subiterations N] [--latency S] [--bandwidth B_PER_S]
 #
@@ -32,8 +32,9 @@ IFS=x read -r ni nj nk <<<"$grid"
 bench=$aero_bin/fluid_mpi_bench
 [ -x "$bench" ] || { echo "bench_fluid_mpi.sh: $bench missing (build with MPI: scripts/setup.sh)" >&2; exit 2; }
 wall() { awk '/wall per subiteration/ { print $4 }'; }
+cpu() { awk '/CPU per subiteration/ { print $4 }'; }
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
-declare -A t
+declare -A t c
 for cfg in "1 1" "1 2" "2 1" "2 2"; do
   read -r ranks threads <<<"$cfg"
   if ((ranks == 1)); then
@@ -44,15 +45,18 @@ for cfg in "1 1" "1 2" "2 1" "2 2"; do
   fi
   echo "$out"
   t["$ranks x $threads"]=$(wall <<<"$out")
+  c["$ranks x $threads"]=$(cpu <<<"$out")
 done
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"
 t1=${t["1 x 1"]}
 echo
-echo "| ranks x threads | wall per subiteration [s] | speed-up | efficiency |"
-echo "|---|---|---|---|"
+# CPU: process time of all ranks and threads a subiteration; CPU / wall: the cores the run had
+# (below ranks x threads: the machine's other processes held the rest).
+echo "| ranks x threads | wall per subiteration [s] | CPU per subiteration [s] | cores had (CPU / wall) | speed-up | efficiency |"
+echo "|---|---|---|---|---|---|"
 for k in "1 x 1" "1 x 2" "2 x 1" "2 x 2"; do
-  awk -v k="$k" -v t="${t[$k]}" -v t1="$t1" 'BEGIN { split(k, a, " x "); p = a[1] * a[2];
-    printf "| %s | %.4f | %.2f | %.0f %% |\n", k, t, t1 / t, 100 * t1 / t / p }'
+  awk -v k="$k" -v t="${t[$k]}" -v c="${c[$k]}" -v t1="$t1" 'BEGIN { split(k, a, " x "); p = a[1] * a[2];
+    printf "| %s | %.4f | %.4f | %.2f | %.2f | %.0f %% |\n", k, t, c, c / t, t1 / t, 100 * t1 / t / p }'
 done
 echo
 echo "Model (latency $latency s, bandwidth $bandwidth B/s per rank; T1 = $t1 s per subiteration measured on this grid, scaled by size):"

@@ -6,7 +6,8 @@
 //       the steady flow start (free stream at M 0.87, alpha 1 deg, 30 steady iterations), then
 //       SUBITERATIONS subiterations of the coupled step (dt = 0.30, dual-time bound CFL_tau 20)
 //       on the bending-deformed delta wing grid NI x NJ x NK; prints the wall time per
-//       subiteration (the slowest rank), the halo messages and bytes a rank sends per
+//       subiteration (the slowest rank) and the process CPU time per subiteration (all ranks
+//       and threads), the halo messages and bytes a rank sends per
 //       subiteration (largest and mean over the ranks) and the reductions per subiteration.
 //   fluid_mpi_bench model NI NJ NK RANKS LATENCY_S BANDWIDTH_B_S T1_S_PER_SUBITERATION
 //       the decomposition of that grid into RANKS blocks (decompose(), no MPI) and the model of
@@ -18,6 +19,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -102,8 +104,11 @@ int run(int ni, int nj, int nk, int subits, bool mpi) {
     MPI_Barrier(MPI_COMM_WORLD);
   }
   const double t0 = mpi ? MPI_Wtime() : omp_get_wtime();
+  const std::clock_t c0 = std::clock();  // process time, all threads
   for (int p = 0; p < subits; ++p) flow->subiteration(0.30);
   double t = (mpi ? MPI_Wtime() : omp_get_wtime()) - t0;
+  double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+  if (mpi) MPI_Allreduce(MPI_IN_PLACE, &cpu, 1, MPI_DOUBLE, MPI_SUM, MPI_COMM_WORLD);
   double msgs = 0, bytes = 0, msgs_mean = 0, bytes_mean = 0, exchanges = 0, reductions = 0;
   if (mpi) {
     MPI_Allreduce(MPI_IN_PLACE, &t, 1, MPI_DOUBLE, MPI_MAX, MPI_COMM_WORLD);
@@ -124,6 +129,9 @@ int run(int ni, int nj, int nk, int subits, bool mpi) {
     std::printf("grid %dx%dx%d, %d rank(s) x %d thread(s), decomposition %s\n", ni, nj, nk, size, omp_get_max_threads(),
                 dec.describe().c_str());
     std::printf("wall per subiteration %.4f s (%d subiterations, slowest rank)\n", t / subits, subits);
+    // Process time: what the ranks and threads ran on a core, waiting in MPI included (a rank
+    // polls, or yields and polls again); over the wall time, the cores the run had.
+    std::printf("CPU per subiteration %.4f s (process time of all ranks and threads)\n", cpu / subits);
     if (mpi)
       std::printf("per subiteration and rank: %.1f exchanges, %.1f reductions, messages max %.1f mean %.1f, bytes max %.0f mean %.0f\n",
                   exchanges, reductions, msgs, msgs_mean, bytes, bytes_mean);
