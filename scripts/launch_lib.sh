@@ -20,7 +20,8 @@ launch_usage_options() {
                       launch's logs are <node>.restart-K.log
   --no-postprocess    do not run scripts/postprocess.sh at the end
   --fluid-ranks N     run the fluid node on N MPI ranks of this host (mpirun -np N, shared memory;
-                      [fluid] decomposition chooses the blocks; docs/fluid.md "Parallel (MPI)")
+                      [fluid] decomposition chooses the blocks; docs/fluid.md "Parallel (MPI)");
+                      with scripts/run_two_hosts.sh the ranks span both hosts
   AEROELASTIC_BIN     environment: folder of the executables (default build/bin; PREFIX/bin
                       when run from an installation, cmake --install build --prefix PREFIX)
   Exit status: 0 completed (and post-processed); else the code of the node that failed, 128 + N
