@@ -61,3 +61,10 @@ add_test(NAME fluid_mpi_pvts_paraview
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pvts_paraview.sh ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pvts_np4)
 set_tests_properties(fluid_mpi_pvts_paraview PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_300} SKIP_RETURN_CODE 77
                      FIXTURES_REQUIRED fluid_mpi_pvts)
+
+# Sanitizer build: Open MPI has no frame pointers, so its leaks (tests/sanitizers/lsan.supp) are
+# matched only with the slow unwinder; every test here runs MPI ranks.
+if(AEROELASTIC_SANITIZE)
+  get_property(_mpi_tests DIRECTORY PROPERTY TESTS)
+  set_property(TEST ${_mpi_tests} APPEND PROPERTY ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::fast_unwind_on_malloc=0")
+endif()
