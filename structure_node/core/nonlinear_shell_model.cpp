@@ -77,8 +77,19 @@ double NonlinearShellModel::internal_force(const ShellState& s, Eigen::VectorXd&
         cn.x.row(a) = position(s, nodes[a]).transpose();
         cn.R[a] = s.R[nodes[a]];
       }
-      energy += corotational_element(base_.frames()[e], K_local_[e], cn, fe, K ? &Ke : nullptr, nullptr,
-                                     tangent == TangentKind::consistent);
+      try {
+        energy += corotational_element(base_.frames()[e], K_local_[e], cn, fe, K ? &Ke : nullptr, nullptr,
+                                       tangent == TangentKind::consistent);
+      } catch (const std::runtime_error& err) {
+        // The message reaches the user through a Newton failure: name the element and where it is.
+        const Eigen::Vector3d c = 0.25 * (mesh.nodes_m[nodes[0]] + mesh.nodes_m[nodes[1]] + mesh.nodes_m[nodes[2]] +
+                                          mesh.nodes_m[nodes[3]]);
+        throw std::runtime_error(std::string(err.what()) + " at element " + std::to_string(e) + " (nodes " +
+                                 std::to_string(nodes[0]) + ", " + std::to_string(nodes[1]) + ", " +
+                                 std::to_string(nodes[2]) + ", " + std::to_string(nodes[3]) +
+                                 "; undeformed centre x = " + std::to_string(c.x()) + " m, y = " + std::to_string(c.y()) +
+                                 " m)");
+      }
       fsum += roundoff_scale_[e];
     } else {
       Vec24 qg;

@@ -4,6 +4,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Geometry>
 
@@ -227,5 +230,32 @@ TEST(NonlinearShellModel, AssembledTangentsWithFollowerPressureMatchCentralDiffe
     std::printf("%s: assembled |K - K_fd| / |K_fd| = %.3e, |K - K^T| / |K| = %.3e\n", model_kind_name(k), rel,
                 (Kd - Kd.transpose()).norm() / Kd.norm());
     EXPECT_LT(rel, 1e-6) << model_kind_name(k);
+  }
+}
+
+TEST(NonlinearShellModel, AnElementBeyondNinetyDegreesIsNamedWithItsNodesAndPlace) {
+  // A 2 x 1 strip clamped at x = 0 whose two tip nodes are rotated by 120 degrees about y: the
+  // co-rotational element's deformational rotation exceeds 90 degrees (its frame follows the
+  // nodes' mean position, not their rotations), and the message names element 1, its nodes and
+  // its undeformed centre (x = 1.5 m, y = 0.5 m).
+  ShellMesh mesh = rectangle_mesh(2.0, 1.0, 2, 1);
+  mesh.clamped_nodes = {0, 3};
+  const LinearShellModel lm = LinearShellModel::clamped(mesh, ShellMaterial{2e11, 0.25, 1e-3, 7800}, {});
+  const NonlinearShellModel m(lm, ModelKind::corotational);
+  ShellState s = m.initial_state();
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(2.0 * std::numbers::pi / 3.0, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  for (int v = 0; v < mesh.n_nodes(); ++v)
+    if (mesh.nodes_m[v].x() > 1.5) s.R[v] = R;
+  Eigen::VectorXd f;
+  try {
+    m.internal_force(s, f, nullptr);
+    FAIL() << "no error for a 120-degree nodal rotation";
+  } catch (const std::runtime_error& e) {
+    const std::string msg = e.what();
+    std::printf("%s\n", msg.c_str());
+    EXPECT_NE(msg.find("exceeds 90 degrees"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("at element 1 (nodes "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("x = 1.5"), std::string::npos) << msg;
+    EXPECT_NE(msg.find("y = 0.5"), std::string::npos) << msg;
   }
 }
