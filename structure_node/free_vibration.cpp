@@ -31,7 +31,7 @@ int run_free_vibration(const cli::NodeArgs& args, const config::CaseConfig& cfg)
   const auto& s = cfg.structure;
   if (s.initial_condition == "rest" || s.initial_velocity_m_s == 0.0)
     throw cli::UsageError("--free-vibration from rest: nothing moves; set [structure] initial_condition = "
-                          "\"first_bending_mode\" and initial_velocity_m_s > 0 (e.g. --set "
+                          "\"first_bending_mode\" and initial_velocity_m_s != 0 (e.g. --set "
                           "structure.initial_condition='\"first_bending_mode\"' --set structure.initial_velocity_m_s=0.1)");
   const std::string run_dir = args.ensure_run_dir(cfg);
   config::write_resolved_config(cfg, run_dir + "/structure_resolved.toml");

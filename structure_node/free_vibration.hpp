@@ -1,7 +1,7 @@
 #pragma once
 // structure_node --free-vibration: the Newmark integrator (core/newmark.hpp) from the command
 // line, with no loads. The structure starts from [structure] initial_condition (it must move:
-// first_bending_mode with initial_velocity_m_s > 0), with [structure] Rayleigh damping, and runs
+// first_bending_mode with initial_velocity_m_s != 0), with [structure] Rayleigh damping, and runs
 // --steps N (default [coupler] steps) steps of --dt S seconds (default [coupler] dt_s), with the
 // model of --model / [structure] model. Writes RUN_DIR/free_vibration.csv (atomically, at the end):
 //   step, time_s, tip_ux_m, tip_uy_m, tip_uz_m, kinetic_j, strain_j, total_j, newton_iterations

@@ -4,8 +4,8 @@
 //   first_bending_mode  undeformed, with a velocity in the shape of the lowest vibration mode of
 //                       the linear model (the paper's start of the LCO runs: Attar & Gordnier
 //                       2005, "an initial velocity in the first bending mode"), scaled so that the
-//                       largest nodal transverse velocity |v_z| is initial_velocity_m_s, positive
-//                       (+z) at that node.
+//                       largest nodal transverse velocity |v_z| is |initial_velocity_m_s|, +z at
+//                       that node when it is positive, -z when negative (the mirrored release).
 #include <string>
 
 #include <Eigen/Core>

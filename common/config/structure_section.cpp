@@ -90,8 +90,10 @@ const KeyTable<StructureSection>& structure_keys() {
     k.choice("initial_condition", &S::initial_condition, {"rest", "first_bending_mode"},
              "`rest`, or `first_bending_mode`: a velocity in the shape of the lowest mode of the linear model, scaled "
              "so that the largest nodal transverse velocity is `initial_velocity_m_s`");
-    k.real("initial_velocity_m_s", &S::initial_velocity_m_s, Range::closed(0.0, 1e6), "m/s",
-           "`first_bending_mode`: the largest nodal transverse velocity of the initial field");
+    k.real("initial_velocity_m_s", &S::initial_velocity_m_s, Range::closed(-1e6, 1e6), "m/s",
+           "`first_bending_mode`: the largest nodal transverse velocity of the initial field, +z at that node when "
+           "positive, -z when negative (the mirrored release: the wing and the stream are symmetric about the "
+           "wing plane, so it gives the mirrored motion, or the mirror image of a cycle that breaks the symmetry)");
     // --- output
     k.integer("vtk_interval", &S::vtk_interval, Range::closed(0, 1000000), "steps",
               "coupled mode: write the deformed wing `RUN_DIR/structure_step_<n, 6 digits>.vtu` every this many "

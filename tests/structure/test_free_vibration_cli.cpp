@@ -117,3 +117,52 @@ TEST(StructureNodeFreeVibration, LinearWingPeriodMatchesTheModalFrequency) {
   EXPECT_NEAR(json_number(dir / "fv.json", "period_s"), period, 1e-9 * T);
   if (!::testing::Test::HasFailure()) fs::remove_all(dir);
 }
+
+TEST(StructureNodeFreeVibration, AMirroredReleaseGivesTheMirroredMotionOfTheVonKarmanWing) {
+  // The flat wing is symmetric about its plane and the von Karman equations are invariant under
+  // w -> -w with the in-plane displacements unchanged (the membrane strain carries w only through
+  // w_,a w_,b: Timoshenko & Woinowsky-Krieger, "Theory of Plates and Shells", 1959, Sec. 96), so
+  // the release with initial_velocity_m_s = -v must give u_z(t) = -u_z(+v, t) and the same u_x,
+  // u_y. 2.5 m/s in the first mode gives about 20 mm of tip motion (2.5 / (2 pi 19.1 Hz)), where
+  // the nonlinearity is visible: u_x, u_y of the tip are second order in w and nonzero.
+  // Measured (Release): tip |u_z| <= 19.4 mm, |u_x|, |u_y| <= 0.95 mm; the mirrored runs differ by
+  // 3.9e-13 m in u_z and 1.6e-14 m in plane (round-off: the two runs' sums are not in the same
+  // order of signs). Asserted: 1e-9 of the amplitude (a real asymmetry would show at 1e-3).
+  const fs::path dir = fs::temp_directory_path() / ("aero_sfv_mirror_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const double dt = 1.0 / (19.099 * 40.0);
+  char dt_text[40];
+  std::snprintf(dt_text, sizeof dt_text, "%.17g", dt);
+  std::vector<Csv> runs;
+  for (const char* v : {"2.5", "-2.5"}) {
+    const fs::path d = dir / (v[0] == '-' ? "down" : "up");
+    fs::create_directories(d);
+    Process fv(STRUCTURE_NODE_EXE,
+               {"--config", kCase, "--run-dir", d.string(), "--model", "von-karman", "--free-vibration", "--steps", "60",
+                "--dt", dt_text, "--set", "structure.initial_condition=\"first_bending_mode\"", "--set",
+                std::string("structure.initial_velocity_m_s=") + v},
+               (d / "fv.log").string());
+    ASSERT_EQ(fv.wait(60.0), 0) << fv.log();
+    runs.push_back(read_csv(d / "free_vibration.csv"));
+  }
+  ASSERT_EQ(runs[0].rows.size(), 61u);
+  ASSERT_EQ(runs[1].rows.size(), 61u);
+  const std::vector<double> wu = runs[0].column("tip_uz_m"), wd = runs[1].column("tip_uz_m");
+  const std::vector<double> xu = runs[0].column("tip_ux_m"), xd = runs[1].column("tip_ux_m");
+  const std::vector<double> yu = runs[0].column("tip_uy_m"), yd = runs[1].column("tip_uy_m");
+  double w_max = 0.0, inplane_max = 0.0, err_w = 0.0, err_inplane = 0.0;
+  for (std::size_t k = 0; k < wu.size(); ++k) {
+    w_max = std::max(w_max, std::abs(wu[k]));
+    inplane_max = std::max({inplane_max, std::abs(xu[k]), std::abs(yu[k])});
+    err_w = std::max(err_w, std::abs(wu[k] + wd[k]));
+    err_inplane = std::max({err_inplane, std::abs(xu[k] - xd[k]), std::abs(yu[k] - yd[k])});
+  }
+  std::printf("von Karman wing released up and down: tip |u_z| <= %.3e m, |u_x|, |u_y| <= %.3e m; "
+              "|u_z,up + u_z,down| <= %.2e m, in-plane difference <= %.2e m\n",
+              w_max, inplane_max, err_w, err_inplane);
+  EXPECT_GT(w_max, 0.015) << "the release should reach about 20 mm";
+  EXPECT_GT(inplane_max, 1e-5) << "no in-plane motion: the nonlinear coupling is not exercised";
+  EXPECT_LE(err_w, 1e-9 * w_max) << "the downward release is not the mirror image of the upward one";
+  EXPECT_LE(err_inplane, 1e-9 * w_max) << "the in-plane motion differs between the mirrored releases";
+  if (!::testing::Test::HasFailure()) fs::remove_all(dir);
+}
