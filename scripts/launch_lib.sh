@@ -24,8 +24,9 @@ launch_usage_options() {
                       with scripts/run_two_hosts.sh the ranks span both hosts
   AEROELASTIC_BIN     environment: folder of the executables (default build/bin; PREFIX/bin
                       when run from an installation, cmake --install build --prefix PREFIX)
-  Exit status: 0 completed (and post-processed); else the code of the node that failed, 128 + N
-  when stopped by signal N (Ctrl-C 130), or post-processing's code (docs/exit_codes.md)
+  Exit status: 0 completed (and post-processed); else the code of the node that failed (also
+  when it failed after the coupler completed the run), 128 + N when stopped by signal N
+  (Ctrl-C 130), or post-processing's code (docs/exit_codes.md)
 USAGE
 }
 
@@ -260,8 +261,11 @@ launch_wait() {
     ((alive)) || break
     sleep 0.1
   done
+  local late=()
   for n in "${nodes[@]}"; do
     if [ -z "${code[$n]:-}" ] && ! kill -0 "${pid[$n]}" 2>/dev/null; then wait "${pid[$n]}"; code[$n]=$?; fi
+    # Still running: stopped below; its exit code is then this script's signal, not its own.
+    [ -z "${code[$n]:-}" ] && late+=(--late "$n")
   done
   launch_stop_all
   for n in "${nodes[@]}"; do
@@ -273,13 +277,22 @@ launch_wait() {
   [ -n "$first" ] && args+=(--first "$first")
   [ -n "$interrupted" ] && args+=(--interrupted "$interrupted")
   for n in "${nodes[@]}"; do args+=("$n=${code[$n]}"); done
-  run_status=$("$bin/run_summary" "${args[@]}")
+  args+=("${late[@]}")
+  # The outcome line (stderr) is kept for the end: after a completed run whose physics node
+  # then failed, the run is post-processed first and the failure is still the last word.
+  local said
+  said=$(mktemp "${TMPDIR:-/tmp}/aero_outcome_XXXXXX") || said=/dev/null
+  run_status=$("$bin/run_summary" "${args[@]}" 2>"$said")
   run_code=$?
-  if ((run_code != 0)); then
+  run_outcome=""
+  [ "$said" = /dev/null ] || { run_outcome=$(cat "$said"); rm -f "$said"; }
+  if ((run_code != 0)) && [ "$run_status" != completed ]; then
+    [ -z "$run_outcome" ] || echo "$run_outcome" >&2
     if declare -F cleanup_extra >/dev/null; then cleanup_extra; fi
     echo "$script: logs in $out" >&2
     exit "$run_code"
   fi
+  if ((run_code == 0)) && [ -n "$run_outcome" ]; then echo "$run_outcome" >&2; fi  # its warnings
 }
 
 launch_finish() {
@@ -290,17 +303,26 @@ launch_finish() {
     echo "$script: transport check: no physics computed (synthetic fields exchanged and checked; [coupler] mode = \"coupled\" runs the case): nothing to post-process"
     exit 0
   fi
-  echo "$script: all three nodes finished cleanly; logs and results in $out"
+  if ((run_code == 0)); then
+    echo "$script: all three nodes finished cleanly; logs and results in $out"
+  else
+    echo "$script: the coupled run completed, but a node failed after it (below); logs and results in $out"
+  fi
+  local rc=0
   if [ "$run_status" != completed ]; then
     echo "$script: no summary.json from this run: nothing to post-process"
   elif ((postprocess)); then
     echo "$script: post-processing (scripts/postprocess.sh $out)"
-    local rc=0
     AEROELASTIC_BIN="$bin" "$here/scripts/postprocess.sh" "$out" || rc=$?
     if ((rc != 0)); then
       echo "$script: scripts/postprocess.sh failed (exit $rc); the run itself completed (history.csv, summary.json)" >&2
-      exit "$rc"
     fi
   fi
-  exit 0
+  # A node's failure after the completed run is the last line and the exit code (its code comes
+  # before post-processing's: the node's failure is the one a restart or a fix must address).
+  if ((run_code != 0)); then
+    echo "$run_outcome" >&2
+    exit "$run_code"
+  fi
+  exit "$rc"
 }

@@ -17,13 +17,28 @@
 #                  how much of an interrupted run is computed again
 #   --set S.K=V    any other case-file override, passed to every run
 #   --table-only   run nothing: tabulate and plot what the folder holds
+#   --retries N    restarts of a point whose run failed in a way a restart can cure (default 2;
+#                  not part of the plan, each call may give its own): see below
+#   --lease S      [coupler] liveliness_lease_s of the runs this call starts [s] (default 10; a
+#                  --set of the plan wins): a node that stalls on a loaded machine for up to
+#                  S - 0.5 s is not taken for lost, a dead one is noticed within S (docs/protocol.md,
+#                  "Failures"); not part of the plan (the lease may change on a restart)
 # On a later call the options may be left out; given, they must equal the recorded plan.
 #
 # Each point (model, q) is DIR/<model>/<model>-q<Q> (the layout of scripts/flutter_sweep.sh), in
-# this order of the models and q. A point whose summary.json says "completed" is done; one that
-# says "failed" is not run again (its folder says why; delete it to run the point again); any
-# other (stopped, still "running" after a lost machine, or no summary) continues from its last
+# this order of the models and q. A point whose summary.json says "completed" is done; any other
+# (stopped, still "running" after a lost machine, or no summary) continues from its last
 # complete checkpoint set (`scripts/run.sh --restart`), or starts afresh when it has none.
+# Retries: a run that fails in a way a restart can cure -- a node lost or killed (run.sh's exit
+# 5, "another node failed or vanished", e.g. a DDS liveliness lost on a loaded machine; 7, a node
+# that stopped answering; 128 + N, a node or the run killed by signal N), or a run left "stopped"
+# or "running" -- is continued at once from its newest complete checkpoint set (afresh when it
+# has none), at most --retries times a point over all calls (counted in
+# DIR/<model>/<model>-q<Q>.retries, with the exit code of its last failure). A failure a restart
+# would repeat (1 a defect, 2 bad input, 3 a bad input file, 4 the solution failed, e.g. a
+# non-positive pressure, 6 an output could not be written; docs/exit_codes.md) is not retried:
+# the point stays "failed" (its folder says why; delete it to run the point again), as does one
+# whose retries are used up (a later call with a larger --retries continues it).
 # run.sh post-processes every finished point (scripts/postprocess.sh). At the end, per model,
 # scripts/flutter_sweep.sh --table-only writes DIR/<model>/sweep.csv, onset.txt and its plots;
 # then DIR/lco_study.csv (the models' tables in one, with the model in the first column) and,
@@ -40,7 +55,7 @@ die() { echo "$me: $*" >&2; exit 2; }
 case "$1" in -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;; esac
 dir=$1
 shift
-case_file="" models="" q_list="" interval="" table_only=0
+case_file="" models="" q_list="" interval="" table_only=0 retries=2 lease=10
 sets=()
 while (($#)); do
   case "$1" in
@@ -50,6 +65,10 @@ while (($#)); do
     --checkpoint-interval) interval=$2; shift ;;
     --set) sets+=("$2"); shift ;;
     --table-only) table_only=1 ;;
+    --retries) retries=$2; shift
+      [[ $retries =~ ^[0-9]+$ ]] || die "--retries: '$retries' is not a count >= 0" ;;
+    --lease) lease=$2; shift
+      [[ $lease =~ ^[0-9]+([.][0-9]+)?$ ]] || die "--lease: '$lease' is not a time [s] (e.g. 10)" ;;
     -h|--help) awk 'NR > 1 && /^#/ { sub(/^# ?/, ""); print; next } NR > 1 { exit }' "$0"; exit 0 ;;
     *) die "unknown argument '$1' (see --help)" ;;
   esac
@@ -107,7 +126,8 @@ else
     for s in "${sets[@]}"; do echo "set=$s"; done
   } > "$conf.tmp" && mv "$conf.tmp" "$conf" || die "cannot write $conf"
 fi
-overrides=(--set "coupler.checkpoint_interval=$interval")
+# The lease first, so that a --set of the plan overrides it.
+overrides=(--set "coupler.checkpoint_interval=$interval" --set "coupler.liveliness_lease_s=$lease")
 for s in "${sets[@]}"; do overrides+=(--set "$s"); done
 
 log() { echo "$me: $*"; echo "$(date -u +%Y-%m-%dT%H:%M:%SZ) $*" >> "$dir/study.log"; }
@@ -143,6 +163,21 @@ last_checkpoint() {
   echo "$best"
 }
 
+# Whether a failed run's exit code (run.sh's: the failed node's, docs/exit_codes.md) is one that
+# a restart from the last checkpoint can cure: a node that vanished or was killed, or stopped
+# answering, not a defect, bad input, a failed solution or a full disk, which a restart repeats.
+curable() {
+  case "$1" in
+    5|7) return 0 ;;
+    *) (($1 > 128)) ;;
+  esac
+}
+# The point's retry record DIR/<model>/<model>-q<Q>.retries: "used=K" and "last_exit=RC".
+retry_field() { [ -f "$1.retries" ] && sed -n "s/^$2=//p" "$1.retries" | tail -1; }
+record_retry() {  # run folder, retries used, last exit code
+  printf 'used=%s\nlast_exit=%s\n' "$2" "$3" > "$1.retries.tmp" && mv "$1.retries.tmp" "$1.retries"
+}
+
 failed=0
 n_models=$(wc -w <<< "$models")
 n_q=$(wc -w <<< "$q_list")
@@ -153,32 +188,69 @@ if ((!table_only)); then
     for q in $q_list; do
       k=$((k + 1))
       run=$dir/$m/$m-q$q
+      point="[$k/$total] $m q = $q psi"
       status=""
       [ -f "$run/summary.json" ] && status=$(jq -r '.status // ""' "$run/summary.json" 2>/dev/null)
+      used=$(retry_field "$run" used)
+      used=${used:-0}
+      last_exit=$(retry_field "$run" last_exit)
       case "$status" in
-        completed) echo "$me: [$k/$total] $m q = $q psi: completed earlier"; continue ;;
+        completed) echo "$me: $point: completed earlier"; continue ;;
         failed)
-          echo "$me: [$k/$total] $m q = $q psi: failed earlier ($(jq -r '.message // "see its logs"' "$run/summary.json" 2>/dev/null)); delete $run to run it again"
-          failed=1
-          continue ;;
+          why=$(jq -r '.message // "see its logs"' "$run/summary.json" 2>/dev/null)
+          if [ -n "$last_exit" ] && curable "$last_exit" && ((used < retries)); then
+            used=$((used + 1))
+            record_retry "$run" "$used" "$last_exit"
+            log "$point: failed earlier (exit $last_exit), retry $used of $retries"
+          else
+            if [ -z "$last_exit" ]; then
+              reason="no retry record (it failed before this driver kept one)"
+            elif curable "$last_exit"; then
+              reason="exit $last_exit, its $used retries used up: a larger --retries continues it"
+            else
+              reason="exit $last_exit, which a restart would repeat"
+            fi
+            echo "$me: $point: failed earlier ($why; $reason); delete $run to run it again"
+            failed=1
+            continue
+          fi ;;
       esac
       mkdir -p "$dir/$m"
-      from=""
-      [ -d "$run" ] && from=$(last_checkpoint "$run")
-      t0=$SECONDS
-      if [ -n "$from" ]; then
-        log "[$k/$total] $m q = $q psi: continues from its checkpoint of step $from (was '${status:-no summary}')"
-        in_background "$here/scripts/run.sh" --restart "$run" --from-step "$from" > "$run.run.log" 2>&1
-      else
-        [ -d "$run" ] && rm -rf "$run"
-        log "[$k/$total] $m q = $q psi: starts"
-        in_background "$here/scripts/run.sh" "$dir/case.toml" --structure "$m" --q-psi "$q" --out "$run" \
-          "${overrides[@]}" > "$run.run.log" 2>&1
-      fi
-      rc=$?  # run.sh post-processes the run itself (scripts/postprocess.sh)
-      status=$(jq -r '.status // "missing"' "$run/summary.json" 2>/dev/null || echo missing)
-      log "[$k/$total] $m q = $q psi: $status (exit $rc, $((SECONDS - t0)) s); log $run.run.log"
-      [ "$status" = completed ] || failed=1
+      while :; do
+        from=""
+        [ -d "$run" ] && from=$(last_checkpoint "$run")
+        t0=$SECONDS
+        if [ -n "$from" ]; then
+          log "$point: continues from its checkpoint of step $from (was '${status:-no summary}')"
+          in_background "$here/scripts/run.sh" --restart "$run" --from-step "$from" >> "$run.run.log" 2>&1
+        else
+          [ -d "$run" ] && rm -rf "$run"
+          log "$point: starts"
+          in_background "$here/scripts/run.sh" "$dir/case.toml" --structure "$m" --q-psi "$q" --out "$run" \
+            "${overrides[@]}" >> "$run.run.log" 2>&1
+        fi
+        rc=$?  # run.sh post-processes the run itself (scripts/postprocess.sh)
+        status=$(jq -r '.status // "missing"' "$run/summary.json" 2>/dev/null || echo missing)
+        log "$point: $status (exit $rc, $((SECONDS - t0)) s); log $run.run.log"
+        [ "$status" = completed ] && break
+        # A run stopped from outside (summary "stopped") continues like one a restart can cure;
+        # run.sh killed leaves "running" and exit 128 + N.
+        if ! curable "$rc" && [ "$status" != stopped ]; then
+          record_retry "$run" "$used" "$rc"
+          log "$point: not retried: exit $rc is a failure a restart would repeat (docs/exit_codes.md); see $run.run.log"
+          failed=1
+          break
+        fi
+        if ((used >= retries)); then
+          record_retry "$run" "$used" "$rc"
+          log "$point: not retried: its $used of $retries retries are used up (a larger --retries continues it)"
+          failed=1
+          break
+        fi
+        used=$((used + 1))
+        record_retry "$run" "$used" "$rc"
+        log "$point: retry $used of $retries (exit $rc: a node lost, killed or stopped; a restart can cure it)"
+      done
     done
   done
 fi

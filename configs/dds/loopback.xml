@@ -19,6 +19,12 @@
     acknowledgements explicitly).
   - LeaseDuration: the default participant lease; the nodes set theirs to the run's liveliness
     lease ([coupler] liveliness_lease_s), as the lease of every writer (docs/protocol.md, "Failures").
+  - SPDPInterval: how often a participant re-announces itself, which renews its lease at its
+    peers (automatic liveliness: Cyclone's own event thread sends it, not the node's computing
+    thread). Without it Cyclone renews at 80 % of a lease under 10 s, so a 3 s lease was lost
+    after a stall of 0.6 s of either process on a loaded machine; every 500 ms, a stall of up to
+    the lease - 0.5 s is survived, and a dead node is still noticed within the lease.
+    (Measured: docs/protocol.md, "Failures".)
   - Tracing: off. Cyclone's errors and warnings reach stderr (the node's log) through the nodes'
     own log sink (idl/transport/dds_log.hpp), which also quotes them in the node's error line. To
     trace, raise Verbosity (e.g. config, fine); errors and warnings then appear twice.
@@ -40,6 +46,7 @@
         <Peer address="127.0.0.1"/>
       </Peers>
       <LeaseDuration>5s</LeaseDuration>
+      <SPDPInterval>500ms</SPDPInterval>
     </Discovery>
     <Internal>
       <SocketReceiveBufferSize min="default" max="4MiB"/>

@@ -11,7 +11,13 @@
 //    transport check: summary.json's mode; no physics computed, nothing to post-process), or none
 //    (a coupler that ended with exit 0 without writing summary.json);
 //  - exits with the run's exit code: that of the node that failed (docs/exit_codes.md), 128 +
-//    signal when stopped, 0 when completed.
+//    signal when stopped, 0 when completed;
+//  - a completed run after which a physics node failed by itself (e.g. its own last outputs, or
+//    mpirun's "a process returned a non-zero exit code" at the end) is not a clean finish: the
+//    coupled results stand (status "completed": every step was committed by all three nodes), the
+//    node's failure is recorded in summary.json "failed_after_completion" {node, exit, message},
+//    the outcome line names it and the exit code is the node's. A node that the launcher had to
+//    stop after the run ended (--late: it did not exit within the launcher's wait) is not counted.
 // Options:
 //   --script NAME      prefix of the outcome line (run.sh)
 //   --first NODE       the first node that exited non-zero by itself (before the launcher sent
@@ -20,6 +26,9 @@
 //   --log-suffix S     the nodes' logs are RUN_DIR/<node>S.log (their last line is their final line)
 //   --run-id ID        this launch's run id: a summary.json of another run id (an earlier launch in
 //                      the same folder, e.g. before a restart) is not this launch's final state
+//   --late NODE        NODE had not exited when the launcher stopped it after the coupler ended
+//                      (repeatable): its exit code is the launcher's signal, not its own
+#include <algorithm>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -68,12 +77,45 @@ std::string meaning(int code) {
   }
 }
 
+/// A completed run: 0, or the code of a physics node that failed by itself after the coupler
+/// completed (recorded in summary.json "failed_after_completion", named on stderr).
+int completed_outcome(Json& j, const std::string& path, const std::string& script, const std::string& suffix,
+                      const std::string& dir, const std::map<std::string, int>& codes,
+                      const std::vector<std::string>& late) {
+  for (const char* node : {"fluid_node", "structure_node"}) {
+    const auto it = codes.find(node);
+    if (it == codes.end() || it->second == 0) continue;
+    if (std::find(late.begin(), late.end(), node) != late.end()) continue;  // the launcher's signal
+    const std::string log = dir + "/" + node + suffix + ".log";
+    const std::string line = last_line(log);
+    const std::string message = std::string(node) + " exited with code " + std::to_string(it->second) + " (" +
+                                meaning(it->second) + ") after the coupler had completed the run" +
+                                (line.empty() ? "" : ": " + line);
+    Json failure = Json::object();
+    failure["node"] = node;
+    failure["exit"] = it->second;
+    failure["message"] = message;
+    j["failed_after_completion"] = failure;
+    try {
+      aero::io::write_json_atomic(path, j);
+    } catch (const aero::io::FileError&) {
+      aero::io::overwrite_in_place(path, aero::io::json_text(j));
+    }
+    std::fprintf(stderr,
+                 "%s: %s failed (exit %d) after the coupler completed the run: %s. The coupled results "
+                 "(history.csv, summary.json) are complete; %s's own outputs may not be (see %s)\n",
+                 script.c_str(), node, it->second, message.c_str(), node, log.c_str());
+    return it->second;
+  }
+  return 0;
+}
+
 /// The command line as CLI11 collects it (text, converted strictly by cli/command_line.hpp).
 struct Arguments {
   CLI::App app{"", "run_summary"};
   bool help = false;
   std::string dir, script = "run", first, interrupted, suffix, run_id;
-  std::vector<std::string> node_codes;
+  std::vector<std::string> node_codes, late;
 
   Arguments() {
     app.set_help_flag();
@@ -87,12 +129,13 @@ struct Arguments {
         ->type_name("SIG");
     app.add_option("--log-suffix", suffix, "the nodes' logs are RUN_DIR/<node>S.log")->type_name("S");
     app.add_option("--run-id", run_id, "this launch's run id")->type_name("ID");
+    app.add_option("--late", late, "NODE had not exited when the launcher stopped it (repeatable)")->type_name("NODE");
     app.add_flag("--help,-h", help, "print this help");
   }
 
   [[nodiscard]] std::string usage() const {
     return aero::cli::help_text(app, "run_summary RUN_DIR [--script NAME] [--first NODE] [--interrupted SIG] "
-                                     "[--log-suffix S] [--run-id ID] NODE=CODE...");
+                                     "[--log-suffix S] [--run-id ID] [--late NODE]... NODE=CODE...");
   }
 
   /// --interrupted as a signal number (0: not given).
@@ -171,7 +214,10 @@ int main(int argc, char** argv) {
       std::puts("none");
       return 0;
     }
-    if (!first.empty() && first != "coupler_node" && status != "failed") {
+    // A node that failed after the coupler completed the run (after its STOPPED) may exit before
+    // the coupler does: that is a failure after completion (below), not a run the coupler missed.
+    const bool completed = coupler_final && status == "completed";
+    if (!first.empty() && first != "coupler_node" && status != "failed" && !completed) {
       // A node died by itself and the coupler did not record it (it had not noticed yet).
       const std::string line = last_line(dir + "/" + first + suffix + ".log");
       j["status"] = "failed";
@@ -209,10 +255,10 @@ int main(int argc, char** argv) {
     const std::string message = json_string(j, "message");
     if (status == "completed" && json_string(j, "mode") == "transport-check") {
       std::puts("transport-check");
-      return 0;
+      return completed_outcome(j, path, script, suffix, dir, codes, args.late);
     }
     std::puts(status.c_str());
-    if (status == "completed") return 0;
+    if (status == "completed") return completed_outcome(j, path, script, suffix, dir, codes, args.late);
     if (status == "stopped") {
       std::fprintf(stderr, "%s: the run was stopped: %s\n", script.c_str(), message.c_str());
       return interrupted ? 128 + interrupted : coupler_code > 0 ? coupler_code

@@ -23,7 +23,9 @@
 // point (as the real fluid node must); --die-at-step N kills the stand-in (SIGKILL, no goodbye)
 // at its first SUBITERATE of step N. --delay-ms N sleeps N ms at each SUBITERATE (a run that
 // lasts long enough to watch its progress); --busy-s S computes (spins on the CPU, off the
-// bus) for S seconds in every SUBITERATE, like a node with a long step.
+// bus) for S seconds in every SUBITERATE, like a node with a long step. --exit-after-stop N
+// ends the process with exit code N after a clean STOP (a node that fails after the coupler
+// completed the run, e.g. in its own last outputs).
 // The structure node publishes the shared wing-surface points (transport check's structure mesh);
 // the fluid node publishes the transport check's placeholder plane (not coincident: TPS mapping)
 // or, with --coincident, the structure's points in reverse order (identity mapping).
@@ -205,11 +207,18 @@ int run(const aero::cli::NodeArgs& args, const aero::config::CaseConfig& cfg) {
   using namespace aero::transport;
   const std::string role = args.value("role");
   if (role != "fluid" && role != "structure") throw aero::cli::UsageError("--role must be fluid or structure");
-  if (role == "fluid")
-    return run_role<Displacement, SurfacePressure>(args, cfg, true, topics::kFluidMesh, topics::kFluidDisplacement,
-                                                   topics::kFluidPressure, "displacement");
-  return run_role<StructuralLoads, Displacement>(args, cfg, false, topics::kStructureMesh, topics::kStructureLoads,
-                                                 topics::kStructureDisplacement, "loads");
+  const int rc = role == "fluid" ? run_role<Displacement, SurfacePressure>(args, cfg, true, topics::kFluidMesh,
+                                                                           topics::kFluidDisplacement,
+                                                                           topics::kFluidPressure, "displacement")
+                                 : run_role<StructuralLoads, Displacement>(args, cfg, false, topics::kStructureMesh,
+                                                                           topics::kStructureLoads,
+                                                                           topics::kStructureDisplacement, "loads");
+  if (rc == 0 && args.has("exit-after-stop")) {
+    const int code = args.integer("exit-after-stop");
+    aero::log::error("stand-in failing with exit code ", code, " after the run as --exit-after-stop asks");
+    return code;
+  }
+  return rc;
 }
 
 }  // namespace
@@ -222,6 +231,7 @@ int main(int argc, char** argv) {
                                {"nan-at-step", true, "fluid: a NaN pressure at step N (reported as FAILED)"},
                                {"die-at-step", true, "SIGKILL itself at step N"},
                                {"delay-ms", true, "sleep N ms at each SUBITERATE"},
-                               {"busy-s", true, "compute (off the bus) S seconds in every SUBITERATE"}},
+                               {"busy-s", true, "compute (off the bus) S seconds in every SUBITERATE"},
+                               {"exit-after-stop", true, "exit with code N after a clean STOP"}},
                               run);
 }

@@ -281,6 +281,36 @@ TEST(RunScript, NodeReportingNaNStopsTheRunWithItsMessage) {
   if (!::testing::Test::HasFailure()) fs::remove_all(out);
 }
 
+// A physics node that fails by itself after the coupler completed the run (after its STOPPED:
+// e.g. its own last outputs, or mpirun's non-zero exit at the end) is not a clean finish: run.sh
+// post-processes the complete coupled results, then its last line names the node and its exit
+// code is the node's; summary.json stays "completed" (every step was committed by all three
+// nodes) and records the failure in "failed_after_completion".
+TEST(RunScript, ANodeFailingAfterTheCompletedRunIsTheLastLineAndTheExitCode) {
+  StandInBin bin;
+  const fs::path out = fresh_out("after");
+  const ScriptRun r = run_sh(bin, case_args(out, {"coupler.steps=12"}), 120.0, "", "--exit-after-stop 6");
+  EXPECT_EQ(r.code, 6) << r.output;
+  EXPECT_EQ(r.output.find("all three nodes finished cleanly"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("run.sh: post-processing"), std::string::npos) << r.output;
+  std::string last = r.output.substr(0, r.output.find_last_not_of('\n') + 1);
+  last = last.substr(last.rfind('\n') + 1);
+  EXPECT_EQ(last.rfind("run.sh: structure_node failed (exit 6) after the coupler completed the run: structure_node "
+                       "exited with code 6 (an output could not be written) after the coupler had completed the run: ",
+                       0),
+            0u)
+      << r.output;
+  EXPECT_NE(last.find("stand-in failing with exit code 6 after the run"), std::string::npos) << last;
+  const Json s = read_json_object((out / "summary.json").string());
+  EXPECT_EQ(json_string(s, "status"), "completed");
+  ASSERT_TRUE(s.contains("failed_after_completion")) << s.dump();
+  EXPECT_EQ(json_string(s.at("failed_after_completion"), "node"), "structure_node");
+  EXPECT_EQ(s.at("failed_after_completion").at("exit"), 6);
+  EXPECT_TRUE(fs::exists(out / "history.png"));
+  EXPECT_TRUE(processes_naming(out.string()).empty()) << processes_naming(out.string()).front();
+  if (!::testing::Test::HasFailure()) fs::remove_all(out);
+}
+
 // Ctrl-C / SIGTERM to run.sh: the coupler ends the run after the current step, the nodes stop,
 // summary.json says "stopped" with how to continue, exit 128 + 15, nothing left running.
 TEST(RunScript, SigtermStopsTheRunCleanlyAndSummarySaysStopped) {
@@ -407,9 +437,11 @@ TEST(RunSummary, AnEarlierLaunchsSummaryIsNotThisLaunchsOutcome) {
   std::ofstream(dir / "coupler_node.restart-4.log") << "2026-01-01T00:00:00.000Z [coupler_node] INFO  start\n"
                                                     << final_line << "\n";
   const auto summary = [&](const std::string& run_id, int coupler_code, const std::string& tag) {
+    // The physics nodes had not exited and the launcher stopped them (SIGTERM): --late.
     Process p(AERO_RUN_SUMMARY,
               {dir.string(), "--script", "run.sh", "--log-suffix", ".restart-4", "--run-id", run_id,
-               "coupler_node=" + std::to_string(coupler_code), "fluid_node=143", "structure_node=143"},
+               "coupler_node=" + std::to_string(coupler_code), "fluid_node=143", "structure_node=143", "--late",
+               "fluid_node", "--late", "structure_node"},
               (dir.string() + "." + tag + ".log"));
     const int code = p.wait(30.0);
     return std::make_pair(code, p.log());

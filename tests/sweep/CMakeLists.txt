@@ -11,3 +11,11 @@ set_tests_properties(sweep.TableOnsetAndPlotsFromSyntheticRuns PROPERTIES LABELS
 add_test(NAME sweep.StudyResumesFromItsFolder
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_lco_study.sh $<TARGET_FILE_DIR:coupler_node> ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep.StudyResumesFromItsFolder PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_600})
+
+# scripts/lco_study.sh retries a point whose run a restart can cure (a killed node), from its
+# newest checkpoint, at most --retries times over all calls, and not a failed solution (label
+# integration; the analytic stand-ins behind the node names, about a minute).
+add_test(NAME sweep.StudyRetriesAPointARestartCanCure
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_lco_study_retry.sh $<TARGET_FILE_DIR:coupler_node>
+          $<TARGET_FILE:coupler_bus_standin> ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep.StudyRetriesAPointARestartCanCure PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_600})

@@ -12,6 +12,7 @@
 #     tests/coupler_bus/test_coupled_restart.cpp);
 #  4. a call with another plan exits 2 naming the recorded value; a second driver on the folder
 #     exits 3.
+# The runs have the driver's 10 s lease (--lease; the plan sets none).
 set -uo pipefail
 bin=$1
 src=$2
@@ -48,6 +49,8 @@ for p in "$p1" "$p2"; do
   [ "$(status "$p")" = completed ] || fail "$p: '$(status "$p")' after the second call"
   [ "$(wc -l < "$p/history.csv")" -eq 201 ] || fail "$p/history.csv has not 200 steps"
 done
+# The driver's lease for long runs (--lease, default 10 s) where the plan does not set one.
+grep -qx "liveliness_lease_s = 10.0" "$p1/coupler_node.resolved.toml" || fail "q = 2.0: not the study's 10 s lease"
 cp "$p2/history.csv" "$dir/uninterrupted.csv"
 "$src/scripts/lco_study.sh" "$study" > "$dir/call3.log" 2>&1 || { cat "$dir/call3.log"; fail "third call"; }
 [ "$(grep -c "completed earlier" "$dir/call3.log")" -eq 2 ] || { cat "$dir/call3.log"; fail "a completed point ran again"; }
