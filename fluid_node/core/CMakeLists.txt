@@ -16,7 +16,9 @@ add_library(fluid_core
   grid_motion.cpp
   deforming_flow.cpp
   forced_motion.cpp
-  flow_diagnostics.cpp)
+  flow_diagnostics.cpp
+  multigrid_levels.cpp
+  multigrid.cpp)
 # sqrt without errno: lets the line passes' lane loops vectorise (the solver never reads errno).
 target_compile_options(fluid_core PRIVATE -fno-math-errno)
 target_link_libraries(fluid_core PUBLIC aero_geometry OpenMP::OpenMP_CXX)

@@ -1,11 +1,11 @@
 # Fluid core tests. Labels: unit (fast), verification (physics, default run), long (excluded from
 # the default run: ctest -L long).
 add_executable(fluid_unit_tests test_grid.cpp test_block_decomposition.cpp test_grid_check.cpp test_line_bundles.cpp test_diagonal_sweep.cpp test_io.cpp test_grid_motion.cpp
-  test_theodorsen_unit.cpp test_generalized_force.cpp test_flow_diagnostics.cpp test_von_neumann.cpp)
+  test_theodorsen_unit.cpp test_generalized_force.cpp test_flow_diagnostics.cpp test_von_neumann.cpp test_multigrid_levels.cpp)
 target_link_libraries(fluid_unit_tests PRIVATE fluid_core fluid_io Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(fluid_unit_tests PROPERTIES LABELS "unit" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
-add_executable(fluid_verification_tests test_free_stream.cpp test_vortex.cpp test_delta_wing.cpp)
+add_executable(fluid_verification_tests test_free_stream.cpp test_vortex.cpp test_delta_wing.cpp test_multigrid.cpp)
 target_link_libraries(fluid_verification_tests PRIVATE fluid_core GTest::gtest_main)
 gtest_discover_tests(fluid_verification_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
@@ -15,7 +15,7 @@ add_executable(fluid_motion_tests test_deforming_flow.cpp test_temporal_order.cp
 target_link_libraries(fluid_motion_tests PRIVATE fluid_core fluid_io GTest::gtest_main)
 gtest_discover_tests(fluid_motion_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
-add_executable(fluid_long_tests test_long.cpp)
+add_executable(fluid_long_tests test_long.cpp test_multigrid_long.cpp)
 target_link_libraries(fluid_long_tests PRIVATE fluid_core GTest::gtest_main)
 gtest_discover_tests(fluid_long_tests PROPERTIES LABELS "long" ENVIRONMENT "OMP_NUM_THREADS=2" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
@@ -80,3 +80,7 @@ add_test(NAME fluid_cli_large_amplitude
          COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/cli/large_amplitude.sh $<TARGET_FILE:fluid_node> $<TARGET_FILE:structure_node>
                  ${PROJECT_SOURCE_DIR}/configs/delta_wing_coarse.toml ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/cli_large_amplitude)
 set_tests_properties(fluid_cli_large_amplitude PROPERTIES LABELS "long" TIMEOUT ${AERO_TIMEOUT_1800})
+
+# Development driver: steady coarse delta wing, single grid against FAS multigrid (docs/fluid.md, Multigrid).
+add_executable(fluid_explore_multigrid explore_multigrid.cpp)
+target_link_libraries(fluid_explore_multigrid PRIVATE fluid_core)
