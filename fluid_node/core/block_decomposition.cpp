@@ -8,7 +8,9 @@
 namespace aero::fluid {
 namespace {
 
-constexpr int kMinBlock = kBlockOverlap + 1;  // owned nodes per direction at least
+/// Owned nodes per direction at least: one more than the overlap, so that the overlap a block
+/// lends its neighbour is its own nodes.
+int min_block(int overlap) { return overlap + 1; }
 /// Cost factor per zeta cut: the zeta lines carry the stiffest implicit factor (directional
 /// Courant numbers ~350 at the coupled step, normal to the clustered wall), and lagging it across a
 /// cut stalls the subiterations there (measured, docs/fluid.md "Parallel (MPI)": 1x2x2 on the
@@ -17,12 +19,12 @@ constexpr int kMinBlock = kBlockOverlap + 1;  // owned nodes per direction at le
 constexpr double kZetaCutPenalty = 0.5;
 
 /// Whether a cut before index c in direction d is allowed (see the header).
-bool cut_allowed(const StructuredGrid& g, int d, int c) {
+bool cut_allowed(const StructuredGrid& g, int d, int c, int overlap) {
   const int nd = g.n[static_cast<std::size_t>(d)];
   if (c < 3 || c > nd - 3) return false;
   if (d == 2 && g.slot) {
     const int kl = g.slot->k_lower;
-    return c <= kl - kBlockOverlap || c >= kl + 2 + kBlockOverlap;
+    return c <= kl - overlap || c >= kl + 2 + overlap;
   }
   return true;
 }
@@ -34,7 +36,13 @@ bool cuts_planform(const StructuredGrid& g, int d, int c) {
   return d == 0 ? (c > s.i0 && c <= s.i1) : (c > s.j0 && c <= s.j1);
 }
 
-int extended_length(int a, int b, int nd) { return (b - a + 1) + (a > 0 ? kBlockOverlap : 0) + (b < nd - 1 ? kBlockOverlap : 0); }
+/// Three times the work length of nodes a..b of a direction with nd nodes: a block's line passes
+/// run along the lines through its owned nodes, each over its extended length, so a block of
+/// owned lengths o_d with s_d cut sides (L layers each) does (o_d + L s_d) prod_{e != d} o_e
+/// line-node work in the pass along d; the mean over the three passes is prod_d o_d (1 + sum_d
+/// L s_d / (3 o_d)) ~ prod_d (o_d + L s_d / 3) to first order in L / o. The automatic choice
+/// balances that product, per direction in thirds of a node.
+int work_length3(int a, int b, int nd, int overlap) { return 3 * (b - a + 1) + overlap * ((a > 0 ? 1 : 0) + (b < nd - 1 ? 1 : 0)); }
 
 struct Cost1D {
   int max_len = std::numeric_limits<int>::max();
@@ -44,13 +52,13 @@ struct Cost1D {
   }
 };
 
-/// Cuts of direction d into p blocks with the smallest largest extended block (then the fewest
+/// Cuts of direction d into p blocks with the smallest largest work length (then the fewest
 /// planform cuts): dynamic programming over the block ends. Returns false when impossible.
-bool best_cuts(const StructuredGrid& g, int d, int p, std::vector<int>& cuts, Cost1D& cost) {
+bool best_cuts(const StructuredGrid& g, int d, int p, int overlap, std::vector<int>& cuts, Cost1D& cost) {
   const int nd = g.n[static_cast<std::size_t>(d)];
   cuts.clear();
   if (p == 1) {
-    cost = {nd, 0};
+    cost = {3 * nd, 0};
     return true;
   }
   if (g.periodic[static_cast<std::size_t>(d)]) return false;
@@ -60,13 +68,13 @@ bool best_cuts(const StructuredGrid& g, int d, int p, std::vector<int>& cuts, Co
   std::vector<std::vector<int>> from(static_cast<std::size_t>(p) + 1, std::vector<int>(static_cast<std::size_t>(nd) + 1, -1));
   best[0][0] = {0, 0};
   for (int m = 1; m <= p; ++m)
-    for (int s = kMinBlock; s <= nd; ++s) {
-      if (m < p && (s == nd || !cut_allowed(g, d, s))) continue;
+    for (int s = min_block(overlap); s <= nd; ++s) {
+      if (m < p && (s == nd || !cut_allowed(g, d, s, overlap))) continue;
       if (m == p && s != nd) continue;
-      for (int t = 0; t + kMinBlock <= s; ++t) {
+      for (int t = 0; t + min_block(overlap) <= s; ++t) {
         const Cost1D& prev = best[static_cast<std::size_t>(m) - 1][static_cast<std::size_t>(t)];
         if (prev.max_len == none.max_len) continue;
-        const Cost1D c{std::max(prev.max_len, extended_length(t, s - 1, nd)),
+        const Cost1D c{std::max(prev.max_len, work_length3(t, s - 1, nd, overlap)),
                        prev.planform_cuts + (t > 0 && cuts_planform(g, d, t) ? 1 : 0)};
         if (c.better(best[static_cast<std::size_t>(m)][static_cast<std::size_t>(s)])) {
           best[static_cast<std::size_t>(m)][static_cast<std::size_t>(s)] = c;
@@ -125,8 +133,8 @@ IndexBox BlockDecomposition::owned(int b) const {
 IndexBox BlockDecomposition::extended(int b) const {
   IndexBox r = owned(b);
   for (std::size_t d = 0; d < 3; ++d) {
-    if (r.lo[d] > 0) r.lo[d] -= kBlockOverlap;
-    if (r.hi[d] < n[d] - 1) r.hi[d] += kBlockOverlap;
+    if (r.lo[d] > 0) r.lo[d] -= overlap;
+    if (r.hi[d] < n[d] - 1) r.hi[d] += overlap;
   }
   return r;
 }
@@ -154,6 +162,19 @@ double BlockDecomposition::imbalance() const {
   return static_cast<double>(largest) / mean;
 }
 
+double BlockDecomposition::line_work(int b) const {
+  const IndexBox o = owned(b), e = extended(b);
+  double w = 0.0;
+  for (int d = 0; d < 3; ++d) w += static_cast<double>(o.points()) / o.size(d) * e.size(d);
+  return w / 3.0;
+}
+
+double BlockDecomposition::work_imbalance() const {
+  double largest = 0.0;
+  for (int b = 0; b < blocks(); ++b) largest = std::max(largest, line_work(b));
+  return largest / (static_cast<double>(n[0]) * n[1] * n[2] / blocks());
+}
+
 std::size_t BlockDecomposition::halo_points() const {
   std::size_t s = 0;
   for (int b = 0; b < blocks(); ++b) s += extended(b).points() - owned(b).points();
@@ -177,12 +198,17 @@ std::string BlockDecomposition::describe() const {
   }
   m.setf(std::ios::fixed);
   m.precision(2);
-  m << "; largest block (overlap included) " << imbalance() << " x the mean";
+  m << "; overlap " << overlap << " layers; largest block (overlap included) " << imbalance() << " x the mean, its line-pass work "
+    << work_imbalance() << " x";
   return m.str();
 }
 
-BlockDecomposition decompose(const StructuredGrid& g, int ranks, std::array<int, 3> counts) {
+BlockDecomposition decompose(const StructuredGrid& g, int ranks, std::array<int, 3> counts, int overlap) {
   if (ranks < 1) throw std::invalid_argument("decomposition: the rank count must be at least 1");
+  if (overlap < kMinBlockOverlap || overlap > kMaxBlockOverlap)
+    throw std::invalid_argument("decomposition: an overlap of " + std::to_string(overlap) + " layers; it must be " +
+                                std::to_string(kMinBlockOverlap) + " to " + std::to_string(kMaxBlockOverlap) +
+                                " (2: what the owned nodes' right-hand side reads)");
   const bool automatic = counts == std::array<int, 3>{0, 0, 0};
   if (!automatic && counts[0] * counts[1] * counts[2] != ranks) {
     std::ostringstream m;
@@ -201,12 +227,13 @@ BlockDecomposition decompose(const StructuredGrid& g, int ranks, std::array<int,
       BlockDecomposition dec;
       dec.n = g.n;
       dec.automatic = automatic;
+      dec.overlap = overlap;
       double work = 1.0;
       int planform_cuts = 0;
       bool ok = true;
       for (int d = 0; d < 3 && ok; ++d) {
         Cost1D c;
-        ok = best_cuts(g, d, p[static_cast<std::size_t>(d)], dec.cuts[static_cast<std::size_t>(d)], c);
+        ok = best_cuts(g, d, p[static_cast<std::size_t>(d)], overlap, dec.cuts[static_cast<std::size_t>(d)], c);
         work *= c.max_len;
         planform_cuts += c.planform_cuts;
       }
@@ -222,8 +249,8 @@ BlockDecomposition decompose(const StructuredGrid& g, int ranks, std::array<int,
     std::ostringstream m;
     m << "decomposition: the " << g.n[0] << "x" << g.n[1] << "x" << g.n[2] << " grid cannot be split into " << ranks << " blocks";
     if (!automatic) m << " as " << counts[0] << "x" << counts[1] << "x" << counts[2];
-    m << " (each block owns at least " << kMinBlock << " nodes per direction, cuts stay 3 nodes off the faces and "
-      << kBlockOverlap << " off the wing slot's planes, periodic directions are not cut): use fewer ranks"
+    m << " (each block owns at least " << min_block(overlap) << " nodes per direction, cuts stay 3 nodes off the faces and "
+      << overlap << " off the wing slot's planes, periodic directions are not cut): use fewer ranks"
       << (automatic ? "" : " or another decomposition");
     throw std::invalid_argument(m.str());
   }

@@ -3,15 +3,19 @@
 // "Parallel (MPI)"). Pure index arithmetic: no MPI here.
 //
 // The grid is cut by planes of constant index into counts[0] x counts[1] x counts[2] blocks. A
-// block OWNS the nodes between its cuts; its EXTENDED box adds kBlockOverlap layers of the
+// block OWNS the nodes between its cuts; its EXTENDED box adds `overlap` ghost layers of the
 // neighbours' nodes on every cut side. Each rank runs the unchanged single-block solver on its
-// extended box, whose cut faces are interface faces (StructuredGrid::interface): their nodes hold
-// Delta U = 0 in the implicit line solves and take their values from the owning block after every
-// update, i.e. the interface values are lagged by one subiteration as in the overlapping-block
-// FDL3DI codes (Gordnier & Visbal; Morton, Rizzetta & Melville). With kBlockOverlap = 3 every
-// owned node's right-hand side reads only nodes whose values and metrics are those of the whole
-// grid (the flux difference and JST dissipation reach 2 nodes, the metrics and the GCL term 2 more
-// through the coordinates), so converged subiterations solve exactly the single-block equations.
+// extended box, whose cut faces are interface faces (StructuredGrid::interface); every node it
+// does not own is a boundary node of its implicit operator (Delta U = 0, EulerSolver::set_block)
+// and takes its value from the owning block after every update, i.e. the owned lines' implicit
+// solves end at the block boundary with the neighbours' values lagged by one subiteration as
+// boundary data, the lagged-interface approach of the FDL3DI codes (Gordnier & Visbal; Morton,
+// Rizzetta & Melville). With 2 layers (the least, kMinBlockOverlap) every owned node's
+// right-hand side reads only nodes whose values and metrics are those of the whole grid: the
+// flux difference and the JST dissipation (Jameson, Schmidt & Turkel 1981: fourth difference and
+// pressure sensor) reach 2 nodes, the metrics and the GCL term of a neighbour 1 node, and those
+// metrics (Thomas & Lombard products of central differences) read the coordinates 1 node further,
+// so converged subiterations solve exactly the single-block equations.
 //
 // Cut positions are restricted so that the boundary conditions stay block-local: a cut keeps the
 // first three nodes off a face inside one block (a boundary node reads two nodes inward), and a
@@ -27,8 +31,11 @@
 
 namespace aero::fluid {
 
-/// Overlap layers of an extended block beyond each cut [nodes].
-constexpr int kBlockOverlap = 3;
+/// Overlap layers of an extended block beyond each cut [nodes]: the default, and the range
+/// decompose() accepts (fewer than 2 layers would change the owned nodes' right-hand side).
+constexpr int kBlockOverlap = 2;
+constexpr int kMinBlockOverlap = 2;
+constexpr int kMaxBlockOverlap = 3;
 
 /// A box of node indices, lo..hi inclusive in each direction.
 struct IndexBox {
@@ -47,6 +54,7 @@ struct BlockDecomposition {
   std::array<int, 3> n{0, 0, 0};         ///< global grid size
   std::array<std::vector<int>, 3> cuts;  ///< per direction: first index of blocks 1..counts-1 (sorted)
   bool automatic = true;                 ///< chosen by decompose(), not given by the user
+  int overlap = kBlockOverlap;           ///< layers of the extended box beyond each cut [nodes]
 
   [[nodiscard]] std::array<int, 3> counts() const {
     return {static_cast<int>(cuts[0].size()) + 1, static_cast<int>(cuts[1].size()) + 1, static_cast<int>(cuts[2].size()) + 1};
@@ -55,17 +63,24 @@ struct BlockDecomposition {
   /// Block b = b0 + c0 (b1 + c1 b2) (i fastest, as the nodes).
   [[nodiscard]] std::array<int, 3> block_position(int b) const;
   [[nodiscard]] IndexBox owned(int b) const;
-  /// owned(b) grown by kBlockOverlap layers on every side that is a cut (clipped to the grid).
+  /// owned(b) grown by `overlap` layers on every side that is a cut (clipped to the grid).
   [[nodiscard]] IndexBox extended(int b) const;
+  /// The line-pass work of block b [nodes]: the solver's line passes (flux differences and
+  /// implicit factors) run only along the lines through its owned nodes (EulerSolver::set_block),
+  /// each over its extended length, so a direction-d pass covers ext_d x owned_e x owned_f nodes;
+  /// the mean over the three directions.
+  [[nodiscard]] double line_work(int b) const;
   /// The nodes block b writes in the flow output (a .vts piece of the .pvts): its owned nodes
   /// and, on its high side of every cut, the first layer of the next block's nodes (the face that
   /// adjacent structured pieces share), so the pieces' cells cover the grid once.
   [[nodiscard]] IndexBox output_piece(int b) const;
   /// The rank that owns global node (i, j, k).
   [[nodiscard]] int owner(int i, int j, int k) const;
-  /// Largest extended block over the mean owned block (the work of the slowest rank, overlap
-  /// included, over the ideal) [-].
+  /// Largest extended block over the mean owned block [-] (what the automatic choice balances).
   [[nodiscard]] double imbalance() const;
+  /// Largest line_work() over the mean owned block [-]: the slowest rank's work, redundant overlap
+  /// work included, over the ideal.
+  [[nodiscard]] double work_imbalance() const;
   /// Nodes every rank receives in one exchange, summed over the ranks (sum of extended minus owned).
   [[nodiscard]] std::size_t halo_points() const;
   /// "1x2x1 (automatic): 2 blocks; i 0-40 | j 0-15, 16-30 | k 0-44; largest block 1.02 x mean".
@@ -73,13 +88,16 @@ struct BlockDecomposition {
 };
 
 /// The decomposition of `g` into `ranks` blocks. counts = {0, 0, 0}: automatic (over every
-/// factorisation of `ranks` and allowed cut positions: the smallest largest extended block, with
+/// factorisation of `ranks` and allowed cut positions: the smallest line-pass work of the largest
+/// block, owned lengths plus a third of the overlap on each cut side per direction, with
 /// a 3 % penalty per cut through the wing planform, where the slot's own lines are cut, and 50 %
 /// per zeta cut, which lags the stiffest implicit factor and slows the subiterations most).
-/// Otherwise the given block counts per direction (their product must be `ranks`). Throws
-/// std::invalid_argument naming the reason when no valid decomposition exists (too many ranks
-/// for the grid, a periodic direction cut, blocks too thin).
-[[nodiscard]] BlockDecomposition decompose(const StructuredGrid& g, int ranks, std::array<int, 3> counts = {0, 0, 0});
+/// Otherwise the given block counts per direction (their product must be `ranks`). `overlap`:
+/// layers beyond each cut, kMinBlockOverlap..kMaxBlockOverlap. Throws std::invalid_argument
+/// naming the reason when no valid decomposition exists (too many ranks for the grid, a periodic
+/// direction cut, blocks too thin, an overlap out of range).
+[[nodiscard]] BlockDecomposition decompose(const StructuredGrid& g, int ranks, std::array<int, 3> counts = {0, 0, 0},
+                                           int overlap = kBlockOverlap);
 
 /// Parses a decomposition choice: "auto" -> {0, 0, 0}, "PxQxR" -> {P, Q, R}; throws
 /// std::invalid_argument otherwise.

@@ -129,7 +129,7 @@ void EulerSolver::apply_boundary_conditions() {
         }
       }
   }
-  // The interfaces of a block: the owners' values (lagged by one subiteration in the implicit
+  // The ghost layers of a block: the owners' values (lagged by one subiteration in the implicit
   // operators, where these nodes hold Delta U = 0 like every boundary node).
   if (exchange_) exchange_->exchange(U_.data(), kNumCons);
 }

@@ -60,7 +60,7 @@ void EulerSolver::update_metrics(const std::vector<double>& grid_velocity) {
   compute_metrics(grid_, grid_velocity, metrics_, metric_ws_);
 }
 
-void EulerSolver::set_block(const BlockPlacement& placement, BlockExchange* exchange) {
+void EulerSolver::set_block(const BlockPlacement& placement, BlockExchange* exchange, BlockLines lines) {
   const IndexBox& o = placement.owned;
   for (std::size_t d = 0; d < 3; ++d)
     if (o.lo[d] < 0 || o.hi[d] >= grid_.n[d] || o.lo[d] > o.hi[d] || placement.offset[d] < 0 ||
@@ -68,9 +68,18 @@ void EulerSolver::set_block(const BlockPlacement& placement, BlockExchange* exch
       throw std::invalid_argument("fluid: the block placement does not fit the block's grid");
   placement_ = placement;
   exchange_ = exchange;
+  // Every node the block does not own is a boundary node of the implicit operator (Delta U = 0:
+  // its value, the owner's, is boundary data lagged by one subiteration), so each owned line's
+  // implicit solve ends at the block boundary, and a line through no owned node carries nothing:
+  // only the lines through owned nodes are kept.
   for (int k = 0; k < grid_.n[2]; ++k)
     for (int j = 0; j < grid_.n[1]; ++j)
-      for (int i = 0; i < grid_.n[0]; ++i) owned_[grid_.index(i, j, k)] = o.contains(i, j, k) ? 1 : 0;
+      for (int i = 0; i < grid_.n[0]; ++i) {
+        const std::size_t p = grid_.index(i, j, k);
+        owned_[p] = o.contains(i, j, k) ? 1 : 0;
+        if (!owned_[p]) bc_[p] = 1;
+      }
+  for (int d = 0; d < 3; ++d) lines_[static_cast<std::size_t>(d)] = make_line_bundles(grid_, d, lines == BlockLines::all ? nullptr : &o);
 }
 
 void EulerSolver::set_uniform(const Primitive& q) {
@@ -244,13 +253,7 @@ void EulerSolver::scale_nodes(std::size_t p0, std::size_t p1, double cfl, double
       hj = phii * dtau * J;
     }
     hJ_[p] = hj;
-    // An overlap node of a block: its right-hand side is computed with the block's own closure
-    // (the extrapolated ghosts at the extended box's faces), not the whole grid's, so it is set to
-    // zero: the line solves then carry the owned nodes' corrections into the overlap, and the
-    // whole grid's solution is a fixed point of the blocks' subiterations. (Every node is owned
-    // on a whole grid.)
-    const double scale = owned_[p] ? -hj : 0.0;
-    for (int c = 0; c < NC; ++c) r[c] *= scale;
+    for (int c = 0; c < NC; ++c) r[c] *= -hj;
   }
 }
 
@@ -328,7 +331,7 @@ void EulerSolver::update(bool limited_update) {
                                                     : sum, change, count, limited) reduction(max \
                                                                                              : mx)
   for (std::size_t p = 0; p < np; ++p) {
-    if (bc_[p]) continue;
+    if (bc_[p]) continue;  // a boundary node, or a node of another block (the exchange fills it)
     double* u = U_.data() + NC * p;
     double* du = R_.data() + NC * p;
     const double* un = Un_.data() + NC * p;
@@ -355,7 +358,6 @@ void EulerSolver::update(bool limited_update) {
       s2 += du[c] * du[c];
       c2 += (u[c] - un[c]) * (u[c] - un[c]);
     }
-    if (!owned_[p]) continue;  // an overlap node: its owner counts it
     sum += s2;
     change += c2;
     mx = std::max(mx, s2);

@@ -139,12 +139,20 @@ class EulerSolver {
 
   /// Makes this solver one block of a decomposed grid (block_decomposition.hpp): its grid is the
   /// extended block, `placement` says which nodes it owns and where they lie in the whole grid,
-  /// and `exchange` (kept, not owned; it must outlive the solver) fills the overlap after every
+  /// and `exchange` (kept, not owned; it must outlive the solver) fills the ghost layers after every
   /// boundary-condition pass and sums the norms over the blocks. Residual and update norms then
   /// count the owned nodes, over all blocks; the positivity check names the global node and the
-  /// rank. Without this call the solver is the whole grid (the single-block code, unchanged).
+  /// rank. The nodes it does not own (the ghost layers) are boundary nodes of the implicit
+  /// operator (Delta U = 0, their values the owners', lagged by one subiteration); the line passes
+  /// run only along the lines through owned nodes and the update only at owned nodes: the owned
+  /// nodes' results are bitwise those of the passes over every line of the extended block.
+  /// Without this call the solver is the whole grid (the single-block code, unchanged).
+  /// `lines` = BlockLines::all keeps every line of the extended block (the passes before this
+  /// saving: the reference of the test that it changes no owned node, and of the benchmark).
   /// Throws std::invalid_argument when the placement does not fit the grid.
-  void set_block(const BlockPlacement& placement, BlockExchange* exchange);
+  enum class BlockLines { owned,
+                          all };
+  void set_block(const BlockPlacement& placement, BlockExchange* exchange, BlockLines lines = BlockLines::owned);
   [[nodiscard]] const BlockPlacement& placement() const { return placement_; }
   /// The exchange of set_block(), or nullptr for a whole grid.
   [[nodiscard]] BlockExchange* block_exchange() const { return exchange_; }

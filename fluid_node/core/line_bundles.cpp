@@ -4,12 +4,14 @@
 
 namespace aero::fluid {
 
-LineBundles make_line_bundles(const StructuredGrid& g, int dir) {
+LineBundles make_line_bundles(const StructuredGrid& g, int dir, const IndexBox* within) {
   LineBundles out;
   out.dir = dir;
   out.stride = dir == 0 ? 1 : (dir == 1 ? static_cast<std::size_t>(g.n[0]) : static_cast<std::size_t>(g.n[0]) * static_cast<std::size_t>(g.n[1]));
   const int ta = dir == 0 ? 1 : 0, tb = dir == 2 ? 1 : 2;
   const int na = g.n[static_cast<std::size_t>(ta)], nb = g.n[static_cast<std::size_t>(tb)];
+  const int a_lo = within ? within->lo[static_cast<std::size_t>(ta)] : 0, a_hi = within ? within->hi[static_cast<std::size_t>(ta)] : na - 1;
+  const int b_lo = within ? within->lo[static_cast<std::size_t>(tb)] : 0, b_hi = within ? within->hi[static_cast<std::size_t>(tb)] : nb - 1;
   // One open bundle per segment kind (at most three: whole line, below and above the slot). A
   // bundle holds consecutive lines of one row (transverse index b) only: it is closed at the end
   // of the row and when the next line of its kind is not the neighbour of its last one.
@@ -30,7 +32,8 @@ LineBundles make_line_bundles(const StructuredGrid& g, int dir) {
   out.row_begin.assign(static_cast<std::size_t>(nb) + 1, 0);
   for (int b = 0; b < nb; ++b) {
     out.row_begin[static_cast<std::size_t>(b)] = static_cast<int>(out.bundles.size());
-    for (int a = 0; a < na; ++a) {
+    if (b < b_lo || b > b_hi) continue;
+    for (int a = a_lo; a <= a_hi; ++a) {
       std::array<Segment, 2> seg;
       const int ns = g.segments(dir, a, b, seg);
       const auto q0 = line_node(dir, 0, a, b);

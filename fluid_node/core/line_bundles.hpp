@@ -14,11 +14,14 @@
 //
 // Each node lies in exactly one segment of each direction, so the bundles of a direction write
 // disjoint nodes and can run in any order and on any thread. A domain decomposition builds the
-// bundles of its block's lines and calls the same passes.
+// bundles of its block's lines and calls the same passes; a block keeps only the lines through
+// its owned nodes (`within`: the lines whose transverse indices lie in the box), since the other
+// lines of its extended box carry no owned node's right-hand side or correction.
 #include <array>
 #include <cstddef>
 #include <vector>
 
+#include "fluid_node/core/block_decomposition.hpp"
 #include "fluid_node/core/grid.hpp"
 
 namespace aero::fluid {
@@ -74,6 +77,9 @@ struct LineBundles {
   std::vector<std::size_t> work_before;
 };
 
-[[nodiscard]] LineBundles make_line_bundles(const StructuredGrid& grid, int dir);
+/// The bundles of the lines along `dir`; with `within`, only the lines whose two transverse indices
+/// lie in that box (its range along `dir` is not used): row_begin still has a row for every
+/// transverse index, empty outside the box.
+[[nodiscard]] LineBundles make_line_bundles(const StructuredGrid& grid, int dir, const IndexBox* within = nullptr);
 
 }  // namespace aero::fluid

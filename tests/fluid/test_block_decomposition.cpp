@@ -27,7 +27,7 @@ void expect_partition(const BlockDecomposition& dec) {
   for (int b = 0; b < dec.blocks(); ++b) {
     const IndexBox o = dec.owned(b), e = dec.extended(b);
     for (int d = 0; d < 3; ++d) {
-      EXPECT_GE(o.size(d), kBlockOverlap + 1);
+      EXPECT_GE(o.size(d), dec.overlap + 1);
       EXPECT_LE(e.lo[static_cast<std::size_t>(d)], o.lo[static_cast<std::size_t>(d)]);
       EXPECT_GE(e.hi[static_cast<std::size_t>(d)], o.hi[static_cast<std::size_t>(d)]);
     }
@@ -48,7 +48,7 @@ TEST(BlockDecomposition, OwnedBoxesPartitionTheGridAndCutsKeepOffTheSlotPlanes) 
     const BlockDecomposition dec = decompose(g, ranks);
     EXPECT_EQ(dec.blocks(), ranks);
     expect_partition(dec);
-    for (int c : dec.cuts[2]) EXPECT_TRUE(c <= kl - kBlockOverlap || c >= kl + 2 + kBlockOverlap) << "zeta cut " << c;
+    for (int c : dec.cuts[2]) EXPECT_TRUE(c <= kl - dec.overlap || c >= kl + 2 + dec.overlap) << "zeta cut " << c;
     for (int d = 0; d < 3; ++d)
       for (int c : dec.cuts[static_cast<std::size_t>(d)]) {
         EXPECT_GE(c, 3);
@@ -88,6 +88,16 @@ TEST(BlockDecomposition, GivenCountsAndBadChoicesAreReported) {
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("cannot be split into 64 blocks as 1x1x64"), std::string::npos) << e.what();
   }
+  for (const int overlap : {kMinBlockOverlap - 1, kMaxBlockOverlap + 1}) {
+    try {
+      (void)decompose(g, 2, {0, 0, 0}, overlap);
+      FAIL() << overlap;
+    } catch (const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find("an overlap of " + std::to_string(overlap) + " layers; it must be 2 to 3"), std::string::npos)
+          << e.what();
+    }
+  }
+  EXPECT_EQ(decompose(g, 2, {2, 1, 1}, 3).extended(0).hi[0] - decompose(g, 2, {2, 1, 1}, 3).owned(0).hi[0], 3);
 }
 
 TEST(BlockDecomposition, BlockGridKeepsFacePatchesOnlyOnTheWholeGridsFaces) {
@@ -159,6 +169,12 @@ std::vector<double> slice(const std::vector<double>& whole, const std::array<int
   return out;
 }
 
+/// A solver on the grid `bg` of extended box `e` with the moving case's fields on that box.
+EulerSolver block_solver_on(const MovingCase& c, const IndexBox& e, const StructuredGrid& bg) {
+  return solver_on(bg, slice(c.gv, c.grid.n, e, 3), slice(c.u, c.grid.n, e, kNumCons), slice(c.un, c.grid.n, e, kNumCons),
+                   slice(c.unm1, c.grid.n, e, kNumCons));
+}
+
 TEST(BlockDecomposition, OwnedNodesGetTheWholeGridsMetricsResidualAndBoundaryValuesBitwise) {
   const MovingCase c = moving_case();
   EulerSolver whole = solver_on(c.grid, c.gv, c.u, c.un, c.unm1);
@@ -166,31 +182,71 @@ TEST(BlockDecomposition, OwnedNodesGetTheWholeGridsMetricsResidualAndBoundaryVal
   whole.compute_residual(dt, 0.5);
   EulerSolver whole_bc = solver_on(c.grid, c.gv, c.u, c.un, c.unm1);
   whole_bc.apply_boundary_conditions();
-  // Cuts in all three directions, through the planform in i and j.
-  for (const std::array<int, 3> counts : {std::array<int, 3>{2, 2, 2}, std::array<int, 3>{3, 1, 1}, std::array<int, 3>{1, 3, 1},
-                                          std::array<int, 3>{1, 1, 3}}) {
-    const BlockDecomposition dec = decompose(c.grid, counts[0] * counts[1] * counts[2], counts);
-    for (int b = 0; b < dec.blocks(); ++b) {
-      const IndexBox e = dec.extended(b), o = dec.owned(b);
-      const StructuredGrid bg = block_grid(c.grid, e);
-      EulerSolver blk = solver_on(bg, slice(c.gv, c.grid.n, e, 3), slice(c.u, c.grid.n, e, kNumCons), slice(c.un, c.grid.n, e, kNumCons),
-                                  slice(c.unm1, c.grid.n, e, kNumCons));
-      EulerSolver blk_bc = blk;
-      blk.compute_residual(dt, 0.5);
-      blk_bc.apply_boundary_conditions();
-      std::size_t mismatches = 0, checked = 0;
-      for (int k = o.lo[2]; k <= o.hi[2]; ++k)
-        for (int j = o.lo[1]; j <= o.hi[1]; ++j)
-          for (int i = o.lo[0]; i <= o.hi[0]; ++i) {
-            const std::size_t pg = c.grid.index(i, j, k), pb = bg.index(i - e.lo[0], j - e.lo[1], k - e.lo[2]);
-            for (int m = 0; m < kNumMetric; ++m) mismatches += whole.metrics().at(pg)[m] != blk.metrics().at(pb)[m];
-            mismatches += std::memcmp(whole.residual().data() + kNumCons * pg, blk.residual().data() + kNumCons * pb, kNumCons * sizeof(double)) != 0;
-            mismatches +=
-                std::memcmp(whole_bc.state().data() + kNumCons * pg, blk_bc.state().data() + kNumCons * pb, kNumCons * sizeof(double)) != 0;
-            ++checked;
-          }
-      EXPECT_EQ(mismatches, 0u) << dec.describe() << ", block " << b << ": " << checked << " owned nodes compared";
+  // Cuts in all three directions, through the planform in i and j; the least overlap the
+  // right-hand side needs (2 layers: JST reaches 2 nodes, the metrics of a neighbour read the
+  // coordinates 1 node further) and 3.
+  for (const int overlap : {kMinBlockOverlap, kMaxBlockOverlap})
+    for (const std::array<int, 3> counts : {std::array<int, 3>{2, 2, 2}, std::array<int, 3>{3, 1, 1}, std::array<int, 3>{1, 3, 1},
+                                            std::array<int, 3>{1, 1, 3}}) {
+      const BlockDecomposition dec = decompose(c.grid, counts[0] * counts[1] * counts[2], counts, overlap);
+      for (int b = 0; b < dec.blocks(); ++b) {
+        const IndexBox e = dec.extended(b), o = dec.owned(b);
+        const StructuredGrid bg = block_grid(c.grid, e);
+        EulerSolver blk = block_solver_on(c, e, bg);
+        EulerSolver blk_bc = blk;
+        // The residual with the block's own line passes (only the lines through owned nodes).
+        blk.set_block(block_placement(dec, b), nullptr);
+        blk.compute_residual(dt, 0.5);
+        blk_bc.apply_boundary_conditions();
+        std::size_t mismatches = 0, checked = 0;
+        for (int k = o.lo[2]; k <= o.hi[2]; ++k)
+          for (int j = o.lo[1]; j <= o.hi[1]; ++j)
+            for (int i = o.lo[0]; i <= o.hi[0]; ++i) {
+              const std::size_t pg = c.grid.index(i, j, k), pb = bg.index(i - e.lo[0], j - e.lo[1], k - e.lo[2]);
+              for (int m = 0; m < kNumMetric; ++m) mismatches += whole.metrics().at(pg)[m] != blk.metrics().at(pb)[m];
+              mismatches +=
+                  std::memcmp(whole.residual().data() + kNumCons * pg, blk.residual().data() + kNumCons * pb, kNumCons * sizeof(double)) != 0;
+              mismatches +=
+                  std::memcmp(whole_bc.state().data() + kNumCons * pg, blk_bc.state().data() + kNumCons * pb, kNumCons * sizeof(double)) != 0;
+              ++checked;
+            }
+        EXPECT_EQ(mismatches, 0u) << dec.describe() << ", block " << b << ": " << checked << " owned nodes compared";
+      }
     }
+}
+
+TEST(BlockDecomposition, BlockLinePassesSkipOnlyRedundantWork) {
+  // One subiteration on each block of a 2x2x2 decomposition, with the line passes only along the
+  // lines through owned nodes (set_block's default) and along every line of the extended box
+  // (BlockLines::all): the owned nodes end bitwise equal (a line through no owned node holds only
+  // boundary rows of the implicit operator), the first run's line passes cover line_work() nodes
+  // a direction on average, and that is less than the extended box.
+  const MovingCase c = moving_case();
+  const BlockDecomposition dec = decompose(c.grid, 8, {2, 2, 2});
+  for (int b = 0; b < dec.blocks(); ++b) {
+    const IndexBox e = dec.extended(b), o = dec.owned(b);
+    const StructuredGrid bg = block_grid(c.grid, e);
+    EulerSolver few = block_solver_on(c, e, bg);
+    EulerSolver all = few;
+    few.set_block(block_placement(dec, b), nullptr);
+    all.set_block(block_placement(dec, b), nullptr, EulerSolver::BlockLines::all);
+    few.subiteration(0.31, 0.05);
+    all.subiteration(0.31, 0.05);
+    std::size_t mismatches = 0;
+    for (int k = o.lo[2]; k <= o.hi[2]; ++k)
+      for (int j = o.lo[1]; j <= o.hi[1]; ++j)
+        for (int i = o.lo[0]; i <= o.hi[0]; ++i) {
+          const std::size_t p = bg.index(i - e.lo[0], j - e.lo[1], k - e.lo[2]);
+          mismatches += std::memcmp(few.state().data() + kNumCons * p, all.state().data() + kNumCons * p, kNumCons * sizeof(double)) != 0;
+        }
+    EXPECT_EQ(mismatches, 0u) << "block " << b;
+    EXPECT_GT(all.last_update_norm().rms, 0.0);
+    std::size_t nodes = 0;
+    for (int d = 0; d < 3; ++d)
+      for (const LineBundle& lb : few.line_bundles(d).bundles) nodes += static_cast<std::size_t>(lb.lanes * (lb.seg.hi - lb.seg.lo + 1));
+    EXPECT_DOUBLE_EQ(static_cast<double>(nodes) / 3.0, dec.line_work(b)) << "block " << b;
+    EXPECT_LT(static_cast<double>(nodes) / 3.0, 0.9 * static_cast<double>(e.points())) << "block " << b;
+    EXPECT_GT(static_cast<double>(nodes) / 3.0, static_cast<double>(o.points())) << "block " << b;
   }
 }
 

@@ -18,7 +18,7 @@
 //     Both runs converge to the same fixed point of Eq. 3 (the owned nodes' equations are the
 //     single block's): the difference falls with the subiterations (by more than 100 from 10 to
 //     40 and from 40 to 100 at dt = 0.03, by more than 2 from 20 to 80 at dt = 0.30), and at dt =
-//     0.03 with 100 subiterations the states agree to 1e-7 of their scale (measured 1.7e-8 on 2
+//     0.03 with 100 subiterations the states agree to 1e-7 of their scale (measured 1.9e-8 on 2
 //     ranks). The table printed is what the lag leaves, with each run's distance to the fixed
 //     point estimated from its last two update norms (u_N rho / (1 - rho)): the difference is
 //     within 3 x that estimate up to 40 subiterations, but 20 x it at 100 (3.2e-9 against
@@ -73,6 +73,8 @@ std::vector<UnsteadyRun> runs_from_environment() {
   return r;
 }
 const std::vector<UnsteadyRun> kRuns = runs_from_environment();
+/// Overlap layers of the blocks: the default, or AERO_MPI_CHECK_OVERLAP (measurements).
+const int kOverlap = std::getenv("AERO_MPI_CHECK_OVERLAP") ? std::atoi(std::getenv("AERO_MPI_CHECK_OVERLAP")) : kBlockOverlap;
 const bool kDefaultList = std::getenv("AERO_MPI_CHECK_RUNS") == nullptr;
 
 SchemeParameters unsteady_scheme() {
@@ -255,7 +257,7 @@ int run_compare(const std::string& dir, const std::string& counts, bool with_ste
   Reference ref;
   if (rank == 0) ref = read_reference(dir);
   // The reference's steady flow is the unsteady runs' start: every rank needs its size.
-  const BlockDecomposition dec = decompose(c.grid, size, parse_decomposition(counts));
+  const BlockDecomposition dec = decompose(c.grid, size, parse_decomposition(counts), kOverlap);
   if (rank == 0) std::printf("%d ranks, decomposition %s\n", size, dec.describe().c_str());
   Block b(c, dec, rank);
   char line[512];
@@ -320,8 +322,8 @@ int run_compare(const std::string& dir, const std::string& counts, bool with_ste
     }
     if (rank == 0 && kDefaultList) {
       // The subiterations remove the lag: more subiterations, a smaller difference (measured on
-      // 2 ranks: 7.3e-4 -> 3.7e-6 -> 3.2e-9 at dt 0.03, 3.1e-4 -> 1.3e-5 at dt 0.30; on 3 ranks,
-      // 3x1x1, whose thin i blocks converge more slowly at the coupled step: 4.4e-4 -> 6.6e-5).
+      // 2 ranks: 7.1e-4 -> 4.1e-6 -> 2.8e-9 at dt 0.03, 2.6e-4 -> 1.2e-5 at dt 0.30; on 3 ranks,
+      // 3x1x1, whose thin i blocks converge more slowly at the coupled step: 3.3e-4 -> 2.7e-5).
       std::snprintf(line, sizeof line, "unsteady: the difference falls with the subiterations (dt 0.03: %.1e -> %.1e -> %.1e, 0.30: %.1e -> %.1e)",
                     rms_diff[0], rms_diff[1], rms_diff[2], rms_diff[3], rms_diff[4]);
       expect(rms_diff[1] < 0.01 * rms_diff[0] && rms_diff[2] < 1e-2 * rms_diff[1] && rms_diff[4] < 0.5 * rms_diff[3], rank, line);
@@ -338,7 +340,7 @@ int run_free_stream(const std::string& counts) {
   Case c;
   c.spec.with_wing = false;
   c.grid = make_delta_wing_grid(c.spec);
-  const BlockDecomposition dec = decompose(c.grid, size, parse_decomposition(counts));
+  const BlockDecomposition dec = decompose(c.grid, size, parse_decomposition(counts), kOverlap);
   Block b(c, dec, rank);
   EulerSolver s = b.solver(unsteady_scheme());
   const Primitive q = free_stream(0.87, kAlpha, 1.4);
