@@ -297,7 +297,7 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
                                                "nodes: the subiterations were running away (",
                 limited_steps_, " such steps so far)");
     }
-    sync_whole(flow_->solver(), flow_->whole_coordinates());
+    sync_surfaces(flow_->solver(), flow_->whole_coordinates());
     const int vi = cfg_.fluid.vtk_interval;
     const bool vtk = vi > 0 && flow_->step() % vi == 0;
     if (vtk && ranks_) write_flow_pieces();
@@ -403,6 +403,15 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
     if (!ranks_) return;
     ranks_->gather(s.state().data(), kNumCons, whole_box(), mirror_ ? mirror_->state().data() : nullptr);
     if (mirror_) mirror_->mutable_grid().xyz = xyz;
+  }
+  /// Several ranks: rank 0's mirror gets the state and the coordinates of the nodes the forces
+  /// read (force_surface_boxes: the wing slot planes), not the whole grid. Collective.
+  void sync_surfaces(const EulerSolver& s, const std::vector<double>& xyz) {
+    if (!ranks_) return;
+    for (const IndexBox& b : force_boxes_) {
+      ranks_->gather(s.state().data(), kNumCons, b, mirror_ ? mirror_->state().data() : nullptr);
+      if (mirror_) copy_block_to_box(whole_box(), xyz.data(), b, g0_.n, 3, mirror_->mutable_grid().xyz.data());
+    }
   }
   /// The pressure jump [Pa] at the wing-surface points (rank 0; several ranks: the two slot
   /// planes are gathered into the mirror first). Collective.
@@ -649,6 +658,7 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
   /// Several ranks, rank 0: the whole grid's solver that the outputs read (state and coordinates
   /// gathered from the blocks when needed; its metrics are the undeformed grid's).
   std::optional<EulerSolver> mirror_;
+  std::vector<IndexBox> force_boxes_ = force_surface_boxes(g0_);  ///< what the forces read
   std::vector<geometry::SurfacePoint> points_;
   ForceReference ref_;
   std::optional<DeformingGridFlow> flow_;

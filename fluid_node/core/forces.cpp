@@ -47,6 +47,27 @@ void add_surface(const EulerSolver& s, int na, int nb, NodeFn node, int dir, dou
 
 }  // namespace
 
+std::vector<IndexBox> force_surface_boxes(const StructuredGrid& g) {
+  std::vector<IndexBox> out;
+  for (const auto& patch : g.patches) {
+    if (patch.type != BcType::slip_wall) continue;
+    const auto d = static_cast<std::size_t>(patch.dir);
+    const std::size_t ta = d == 0 ? 1 : 0, tb = d == 2 ? 1 : 2;
+    IndexBox b;
+    b.lo[d] = b.hi[d] = patch.side == 0 ? 0 : g.n[d] - 1;
+    b.lo[ta] = patch.lo[0];
+    b.hi[ta] = patch.hi[0] < 0 ? g.n[ta] - 1 : patch.hi[0];
+    b.lo[tb] = patch.lo[1];
+    b.hi[tb] = patch.hi[1] < 0 ? g.n[tb] - 1 : patch.hi[1];
+    out.push_back(b);
+  }
+  if (g.slot) {
+    const Slot& sl = *g.slot;
+    out.push_back({{sl.i0, sl.j0, sl.k_lower}, {sl.i1, sl.j1, sl.k_lower + 1}});
+  }
+  return out;
+}
+
 ForceCoefficients integrate_forces(const EulerSolver& s, const ForceReference& ref) {
   const auto& g = s.grid();
   const double gamma = s.parameters().gamma;

@@ -2,6 +2,8 @@
 // Surface pressure and integrated aerodynamic coefficients on the wall boundaries.
 #include <vector>
 
+#include "fluid_node/core/block_decomposition.hpp"
+
 #include "fluid_node/core/euler_solver.hpp"
 
 namespace aero::fluid {
@@ -23,6 +25,11 @@ struct ForceCoefficients {
 /// Integrates p - p_inf over every slip-wall face patch and both faces of the wing slot
 /// (quadrilateral vector areas, corner-averaged pressure).
 ForceCoefficients integrate_forces(const EulerSolver& s, const ForceReference& ref);
+
+/// The nodes integrate_forces reads (state and coordinates): the slip-wall face patches and the two
+/// wing slot planes over the planform, as index boxes of g. A decomposed grid gathers only these
+/// for the forces.
+std::vector<IndexBox> force_surface_boxes(const StructuredGrid& g);
 
 /// Pressure coefficient Cp = (p - p_inf) / q_inf on the wing slot planes, j-major over the
 /// planform nodes (index (j - j0) * (i1 - i0 + 1) + (i - i0)), same order as wing_surface_points.

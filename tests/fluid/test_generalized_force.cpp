@@ -8,10 +8,53 @@
 
 #include <cmath>
 
+#include "fluid_node/core/grid_generation.hpp"
+#include "tests/fluid/delta_case.hpp"
 #include "tests/fluid/plate_case.hpp"
 
 namespace aero::fluid {
 namespace {
+
+/// integrate_forces reads only the nodes of force_surface_boxes: with the state and the coordinates
+/// of every other node NaN, the coefficients are bitwise the same (what lets a decomposed grid
+/// gather only those boxes to rank 0 for the forces). On the delta wing (slot planes) and the
+/// NACA 0012 O-grid (a slip-wall face patch, periodic around), with a non-uniform state.
+TEST(IntegrateForces, ReadsOnlyTheForceSurfaceBoxes) {
+  AirfoilOGridSpec os;
+  os.n_around = 33;
+  os.n_normal = 12;
+  for (const StructuredGrid& g : {make_delta_wing_grid(testing::coarse_delta_spec()), make_naca0012_ogrid(os)}) {
+    EulerSolver s(g, SchemeParameters{}, FreeStream{0.8, 0.03});
+    const Primitive f = free_stream(0.8, 0.03, 1.4);
+    for (std::size_t p = 0; p < g.points(); ++p) {
+      const double* x = g.xyz.data() + 3 * p;
+      const double w = std::sin(2.1 * x[0] - 1.1 * x[1] + 0.9 * x[2]);
+      to_conserved(Primitive{f.rho * (1 + 0.05 * w), f.u, f.v, f.w, f.p * (1 + 0.07 * w)}, 1.4, s.state().data() + kNumCons * p);
+    }
+    const std::vector<IndexBox> boxes = force_surface_boxes(g);
+    ASSERT_FALSE(boxes.empty());
+    EulerSolver t = s;
+    const double nan = std::nan("");
+    std::size_t poisoned = 0;
+    for (int k = 0; k < g.n[2]; ++k)
+      for (int j = 0; j < g.n[1]; ++j)
+        for (int i = 0; i < g.n[0]; ++i) {
+          bool read = false;
+          for (const IndexBox& b : boxes) read = read || b.contains(i, j, k);
+          if (read) continue;
+          const std::size_t p = g.index(i, j, k);
+          for (int c = 0; c < kNumCons; ++c) t.state()[kNumCons * p + static_cast<std::size_t>(c)] = nan;
+          for (int c = 0; c < 3; ++c) t.mutable_grid().xyz[3 * p + static_cast<std::size_t>(c)] = nan;
+          ++poisoned;
+        }
+    EXPECT_GT(poisoned, g.points() / 2);
+    ForceReference ref;
+    const ForceCoefficients a = integrate_forces(s, ref), b = integrate_forces(t, ref);
+    EXPECT_NE(a.cl, 0.0);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(a.cf[static_cast<std::size_t>(c)], b.cf[static_cast<std::size_t>(c)]) << c;
+    EXPECT_EQ(a.cm, b.cm);
+  }
+}
 
 TEST(GeneralizedForce, RigidShapesGiveTheForceAndMomentOfIntegrateForces) {
   PlateSlotGridSpec sp;
