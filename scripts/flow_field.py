@@ -8,8 +8,10 @@ usage: scripts/pvpython_offscreen.sh scripts/flow_field.py RUN_DIR OUT_DIR [--pr
        (pvpython on a virtual X server; scripts/setup.sh --paraview installs pvpython and xvfb-run)
 
 RUN_DIR is a coupled run with the flow written at the steps to draw ([fluid] vtk_interval, e.g.
-1 over one LCO cycle after a restart: docs/results.md, "The flow field at 5.46 psi"). The two
-instants are the steps with a flow_step_<n>.vts file where the trailing-edge tip z of
+1 over one LCO cycle after a restart: docs/results.md, "The flow field at 5.46 psi"). A step's
+flow is flow_step_<n>.vts (the fluid on one process) or flow_step_<n>.pvts (on several MPI ranks:
+one .vts piece a rank, joined by ParaView's parallel reader; the newer file where a restart left
+both). The two instants are the steps with a flow file where the trailing-edge tip z of
 RUN_DIR/history.csv is largest ("up": the top of the upstroke) and smallest ("down": the top of
 the downstroke), unless --up-step / --down-step name them. The free stream comes from
 RUN_DIR/fluid_node.resolved.toml ([case] mach, static_temperature_k, gamma, gas_constant,
@@ -62,7 +64,7 @@ import numpy as np
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkPoints
 from vtkmodules.vtkCommonDataModel import vtkStructuredGrid
-from vtkmodules.vtkIOXML import vtkXMLStructuredGridReader, vtkXMLUnstructuredGridReader
+from vtkmodules.vtkIOXML import vtkXMLPStructuredGridReader, vtkXMLStructuredGridReader, vtkXMLUnstructuredGridReader
 
 PA_PER_PSI = 6894.757  # common/units.hpp
 
@@ -124,11 +126,16 @@ def tip_history(run_dir):
 
 
 def flow_files(run_dir):
+    """Step -> its flow file: flow_step_<n>.vts (one process) or flow_step_<n>.pvts (several
+    ranks; not the pieces flow_step_<n>_<rank>.vts), the newer where both exist."""
     out = {}
-    for p in glob.glob(os.path.join(run_dir, "flow_step_*.vts")):
-        m = re.search(r"flow_step_(\d+)\.vts$", p)
-        if m:
-            out[int(m.group(1))] = p
+    for p in glob.glob(os.path.join(run_dir, "flow_step_*.vts")) + glob.glob(os.path.join(run_dir, "flow_step_*.pvts")):
+        m = re.search(r"flow_step_(\d+)\.p?vts$", p)
+        if not m:
+            continue
+        step = int(m.group(1))
+        if step not in out or os.path.getmtime(p) > os.path.getmtime(out[step]):
+            out[step] = p
     return out
 
 
@@ -140,7 +147,7 @@ class Flow:
     """One flow file with C_p, the velocity gradient, omega_x and Q (non-dimensional)."""
 
     def __init__(self, path, case):
-        reader = vtkXMLStructuredGridReader()
+        reader = vtkXMLPStructuredGridReader() if path.endswith(".pvts") else vtkXMLStructuredGridReader()
         reader.SetFileName(path)
         reader.Update()
         g = reader.GetOutput()
@@ -634,7 +641,7 @@ def main(argv):
     files = flow_files(run_dir)
     steps = sorted(s for s in files if s in history)
     if not steps:
-        fail("%s: no flow_step_<n>.vts of a step in history.csv (run with [fluid] vtk_interval > 0)" % run_dir)
+        fail("%s: no flow_step_<n>.vts or .pvts of a step in history.csv (run with [fluid] vtk_interval > 0)" % run_dir)
     for name, s in (("--up-step", up), ("--down-step", down)):
         if s is not None and s not in steps:
             fail("%s %d: no flow_step file of that step in %s" % (name, s, run_dir))

@@ -9,8 +9,9 @@ set_tests_properties(ParaView.SnapshotOfAShortRun PROPERTIES LABELS long TIMEOUT
 # scripts/flow_field.py (pictures of the flow at the top of the upstroke and of the downstroke)
 # and scripts/wing_strains.py on a tiny run folder, the small case at rest in the uniform stream:
 # the pictures are written and the C_p computed from the resolved configuration's free stream is
-# zero (label integration, 2-4 minutes on a loaded machine; skipped where ParaView is not
-# installed).
+# zero; with MPI also from the .pvts of the fluid on 2 ranks (label integration, 10 minutes with
+# the 2-rank part at a load of 12; skipped where ParaView is not installed).
 add_test(NAME ParaView.FlowFieldPicturesOfATinyRun
-  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_flow_field.sh $<TARGET_FILE_DIR:coupler_node> ${PROJECT_SOURCE_DIR})
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_flow_field.sh $<TARGET_FILE_DIR:coupler_node> ${PROJECT_SOURCE_DIR}
+          $<IF:$<BOOL:${AEROELASTIC_HAVE_MPI}>,ON,OFF>)
 set_tests_properties(ParaView.FlowFieldPicturesOfATinyRun PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_1200} SKIP_RETURN_CODE 77)

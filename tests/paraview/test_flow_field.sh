@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# tests/paraview/test_flow_field.sh BIN_DIR SOURCE_DIR: scripts/flow_field.py and
+# tests/paraview/test_flow_field.sh BIN_DIR SOURCE_DIR [MPI]: scripts/flow_field.py and
 # scripts/wing_strains.py on a tiny run folder: the integration tests' small case (11 x 9 wing
 # points, 25 x 19 x 21 grid) at rest in the steady flow of alpha = 0, which for the flat wing is
 # the uniform free stream, 3 coupled steps with the flow and the wing written every step.
@@ -9,11 +9,17 @@
 #     (q = 2 psi, M = 0.87, T = 270 K) is zero everywhere: |C_p| < 1e-6 (the node writes 9
 #     significant digits; a wrong p_inf, e.g. gamma or the psi conversion, gives 1e-3 or more),
 #     and equals the node's own cp field;
-#  2. wing_strains.py finds no strain (no load, no motion: below 1e-12) and exits 0.
+#  2. wing_strains.py finds no strain (no load, no motion: below 1e-12) and exits 0;
+#  3. with MPI = ON (the build has MPI), the same run with the fluid on 2 ranks, whose flow is
+#     flow_step_<n>.pvts (a piece a rank, no whole .vts): flow_field.py reads the .pvts (the
+#     C_p pictures only) and its summary holds as on one process: C_p zero and equal to the
+#     node's, the free stream that of the one-process run (before, flow_field.py found no flow
+#     file there).
 # Exit 77 (skipped) when pvpython or xvfb-run is not installed (scripts/setup.sh --paraview).
 set -uo pipefail
 bin=$1
 src=$2
+mpi=${3:-OFF}
 command -v pvpython > /dev/null 2>&1 || { echo "pvpython not installed (scripts/setup.sh --paraview): skipped"; exit 77; }
 command -v xvfb-run > /dev/null 2>&1 || { echo "xvfb-run not installed (scripts/setup.sh --paraview): skipped"; exit 77; }
 out=$(mktemp -d /tmp/aero_flow_field_XXXXXX)
@@ -70,4 +76,34 @@ for k, v in s['largest'].items():
     assert v['value'] < 1e-12, (k, v)  # round-off of a load of 1e-10 Pa
 " || fail "wing_strains.py at rest: $(cat "$out/strains.json")"
 cat "$out/strains.log"
+
+if [ "$mpi" = ON ]; then
+  AEROELASTIC_BIN=$bin OMP_NUM_THREADS=1 "$src/scripts/run.sh" --out "$out/run2" --no-postprocess --fluid-ranks 2 \
+    --set case.surface_points_chord=11 --set case.surface_points_span=9 --set "fluid.grid_points=[25,19,21]" \
+    --set fluid.threads=1 --set coupler.steps=3 --set case.dynamic_pressure_psi=2.0 \
+    --set structure.initial_condition=rest --set fluid.vtk_interval=1 \
+    > "$out/run2.log" 2>&1 || { cat "$out/run2.log"; fail "run.sh --fluid-ranks 2"; }
+  for n in 1 2 3; do
+    f=$(printf 'flow_step_%06d' "$n")
+    [ -s "$out/run2/$f.pvts" ] && [ -s "$out/run2/${f}_1.vts" ] || fail "run2: no $f.pvts with its pieces"
+    [ ! -e "$out/run2/$f.vts" ] || fail "run2: a whole $f.vts on 2 ranks"
+  done
+  timeout 1000 "$src/scripts/pvpython_offscreen.sh" "$src/scripts/flow_field.py" "$out/run2" "$out/pics2" --prefix tiny2 \
+    --pictures cp --width 500 > "$out/pv2.log" 2>&1 || { cat "$out/pv2.log"; fail "flow_field.py on the .pvts of 2 ranks"; }
+  for name in cp_up cp_down; do
+    png=$out/pics2/tiny2_$name.png
+    size=$(stat -c %s "$png" 2> /dev/null || echo 0)
+    ((size > 3000)) || { cat "$out/pv2.log"; fail "$png is $size bytes"; }
+  done
+  python3 - "$out/pics2/tiny2_flow_field.json" "$json" << 'PY' || fail "flow_field.py's summary on 2 ranks: $(cat "$out/pics2/tiny2_flow_field.json")"
+import json, sys
+s, one = (json.load(open(p)) for p in sys.argv[1:3])
+c = s["checks"]
+assert c["cp_abs_max_field"] < 1e-6, "C_p of the uniform stream on 2 ranks: %g" % c["cp_abs_max_field"]
+assert c["cp_minus_node_cp_abs_max"] < 1e-6, c
+assert s["free_stream"] == one["free_stream"], (s["free_stream"], one["free_stream"])
+assert set(s["instants"]) == {"up", "down"}, s["instants"]
+print("flow_field.py on the 2-rank .pvts checked: largest |C_p| %.2g" % c["cp_abs_max_field"])
+PY
+fi
 rm -rf "$out"
