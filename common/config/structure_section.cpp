@@ -58,8 +58,10 @@ const KeyTable<StructureSection>& structure_keys() {
               "the residual falls too slowly (docs/structure.md \"Modified Newton\"); false: full Newton, a "
               "factorization every iteration");
     k.real("newton_refresh_ratio", &S::newton_refresh_ratio, Range::open(0.0, 1.0), "-",
-           "modified Newton: refresh the tangent when, from the second increment of a solve on, an increment leaves "
-           "\\|r\\| above this fraction of the \\|r\\| before it (force test not yet met)");
+           "modified Newton: from the second increment of a solve on, an increment of the kept tangent that would "
+           "leave \\|r\\| above this fraction of the \\|r\\| before it (force test not yet met) is taken back and "
+           "the tangent refreshed at the iterate before it; a fresh tangent's such increment refreshes it at the new "
+           "iterate");
     k.boolean("subiteration_warm_start", &S::subiteration_warm_start,
               "coupled mode: start Newton in each global subiteration after the first of a step from the previous "
               "subiteration's answer; false: from the committed state (with full Newton, identical loads then give "

@@ -118,11 +118,14 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
       rep.failure = o.str();
       return rep;
     }
-    // Modified Newton's refresh rule: the kept tangent contracts too slowly (or not at all) here.
-    // The first two iterations of a solve are not judged: from a new starting point (a time
-    // step's predictor) the first increment's residual reflects the step's nonlinearity more than
-    // the tangent's age (on the wing the next iteration converges either way:
-    // BM_CoupledStructureStep).
+    // Modified Newton's refresh rule, for what the safeguard below has let through: a fresh
+    // tangent's increment that contracted |r| by less than the ratio (the next one is then full
+    // Newton's from the new iterate), or a steady but slow contraction. (A kept tangent's
+    // increment that contracts |r| by less than the ratio is taken back by the safeguard, which
+    // re-forms the tangent at the iterate before it.) The first increment of a solve is not
+    // judged: from a new starting point (a time step's predictor) its residual reflects the
+    // step's nonlinearity more than the tangent's age (on the wing the next iteration converges
+    // either way: BM_CoupledStructureStep).
     // A contraction under the ratio can still be too slow for the iterations left: at 0.47, a
     // tangent kept from far away needs 25 iterations for eight orders (free vibration of the
     // coarse wing, von Karman, 31 mm: the solve ran out of iterations where full Newton needs 4).
@@ -149,6 +152,17 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
     // Far from the answer the linearised increment of a large rotation step can carry an element
     // beyond its co-rotational frame's range, and a stale tangent's increment diverge outright
     // (the 5.46 psi wing, docs/structure.md).
+    // A kept tangent's increment after the first of a solve that contracts |r| by less than
+    // refresh_ratio (and does not meet the force test) is taken back too, and the tangent
+    // re-formed at the iterate before it, where full Newton would form it: the refresh rule's
+    // verdict on that increment, applied before the increment is taken rather than after. A
+    // kept tangent can be far softer than the current one in a few directions (the coarse
+    // wing's tip rotations: 0.07 to 0.1 N m/rad in K_0, against the membrane-stretched
+    // tangent of a step's first iterate); its increment then barely lowers |r| (0.9 times)
+    // and carries the state along those directions to where even the fresh tangent's
+    // increment diverges (the coarse wing at 0.2 ms: an element beyond 90 degrees;
+    // docs/structure.md, "The 0.2 ms steps"), while the tangent formed at the iterate before
+    // converges.
     bool from_kept = !refresh;
     double fraction = 1.0;
     bool trial_tangent = false;
@@ -162,7 +176,9 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
       trial_tangent = !reuse || full_newton;  // full Newton assembles the tangent with every residual
       const double rn_trial = evaluate(trial_, trial_tangent, true, invalid);
       const bool diverging = invalid.empty() && from_kept && rn_trial > opt_.backtrack_ratio * rn;
-      if (invalid.empty() && !diverging) {
+      const bool too_little = invalid.empty() && from_kept && it >= 1 && rn_trial > opt_.refresh_ratio * rn &&
+                              rn_trial > scale;
+      if (invalid.empty() && !diverging && !too_little) {
         // A fresh tangent's first increment of a solve that raises |r| this much is accepted
         // (full Newton's does, in a strongly nonlinear step: the linearised step from the
         // predictor stretches the membrane), but a kept tangent would not get far from there
@@ -175,6 +191,15 @@ NewtonReport NewtonSolver::iterate(ShellState& s, const Residual& residual, Eige
         break;
       }
       if (accumulated) *accumulated = accumulated_before_;
+      if (too_little && !diverging) {  // re-form the tangent at the iterate before; modified Newton goes on with it
+        ++rep.refreshes_before;
+        rn = evaluate(s, true, false, invalid);
+        if (!factorize()) return rep;
+        newton_increment();
+        dq_r = std::abs(dq.dot(r));
+        from_kept = false;
+        continue;
+      }
       if (rep.backtracks == opt_.max_backtracks) {
         std::ostringstream o;
         o << (invalid.empty() ? "the residual grows" : invalid) << " (after " << rep.backtracks

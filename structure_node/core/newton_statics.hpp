@@ -14,10 +14,12 @@
 // Modified Newton (NewtonOptions::reuse_factorization; Bathe 1996, Sec. 8.4.1; Crisfield,
 // "Non-linear Finite Element Analysis of Solids and Structures" vol. 1, 1991, Sec. 9.3): the
 // factored tangent is kept across iterations and solves, and only the residual is assembled;
-// the tangent is formed afresh (refreshed, at the current iterate, with the tangent of
-// NewtonOptions::tangent) when there is none, or when, from the second increment of a solve on,
-// an increment leaves |r| above refresh_ratio times the |r| before it, or contracts it so slowly
-// that the force test would take more iterations than are left, while the force test is not met. A solve that fails drops it. Modified Newton
+// the tangent is formed afresh (refreshed, with the tangent of NewtonOptions::tangent) when there
+// is none; at the iterate before a kept tangent's increment that, from the second increment of a
+// solve on, would leave |r| above refresh_ratio times the |r| before it (the increment is taken
+// back: the safeguard below); and at the current iterate when a fresh tangent's increment did
+// that, or when the contraction is so slow that the force test would take more iterations than
+// are left, while the force test is not met. A solve that fails drops it. Modified Newton
 // converges linearly, so it is held to both tests (force and energy norm) without full Newton's
 // shortcuts (a starting point within the
 // force tolerance, the round-off floor), except where the external and inertial forces are
@@ -31,7 +33,9 @@
 // degrees) or whose residual is not finite is taken back and the increment halved (at most
 // max_backtracks times); a kept tangent whose increment raises |r| above backtrack_ratio times
 // the |r| before it is re-formed at the iterate before the increment. After that, or after a
-// solve's first increment raised |r| that much, the rest of the solve is full Newton.
+// solve's first increment raised |r| that much, the rest of the solve is full Newton. A kept
+// tangent's increment that lowers |r| by less than refresh_ratio is taken back the same way (the
+// refresh rule above), but modified Newton then goes on with the re-formed tangent.
 #include <functional>
 #include <memory>
 #include <stdexcept>
@@ -53,8 +57,10 @@ struct NewtonOptions {
   TangentKind tangent = TangentKind::symmetric;
   /// Modified Newton (above): keep the factored tangent; false: factor it at every iteration.
   bool reuse_factorization = false;
-  /// Refresh the kept tangent when |r_k| > refresh_ratio |r_k-1| (k >= 2, force test not met) [-], in (0, 1);
-  /// also when, at the contraction |r_k| / |r_k-1|, the force test would take more iterations than are left.
+  /// A kept tangent's increment k -> k+1 (k >= 1) with |r_k+1| > refresh_ratio |r_k| (force test
+  /// not met) is taken back and the tangent re-formed at iterate k; a fresh tangent's such increment
+  /// refreshes the tangent at k+1 [-], in (0, 1). Also refreshed when, at the contraction
+  /// |r_k| / |r_k-1|, the force test would take more iterations than are left.
   double refresh_ratio = 0.5;
   /// StructuralStepper: start each subiteration after the first of a time step from the answer
   /// of the one before (else every subiteration starts from the committed state).
@@ -80,6 +86,9 @@ struct NewtonReport {
   /// Trial iterates taken back by the safeguard (invalid element state, or |r| raised by a kept
   /// tangent's increment) [-].
   int backtracks = 0;
+  /// Kept tangents' increments that contracted |r| by less than refresh_ratio, taken back and
+  /// the tangent re-formed at the iterate before them (modified Newton) [-].
+  int refreshes_before = 0;
   std::string failure;  ///< why it did not converge
   // Where the solve's wall time went (steady clock) and how often the tangent was factored.
   int factorizations = 0;        ///< numeric factorizations of the tangent [-]

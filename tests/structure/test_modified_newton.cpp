@@ -271,9 +271,13 @@ TEST(ModifiedNewton, RefreshReformsAStaleTangentAndFindsFullNewtonsAnswer) {
               rn.rep.factorizations);
   EXPECT_GE(rm.rep.factorizations, 1) << "the stale tangent is refreshed";
   EXPECT_LT(rm.rep.factorizations, rf.rep.factorizations);
-  // The ratio trades factorizations for iterations: near 1 only a growing residual refreshes.
-  EXPECT_LT(rn.rep.factorizations, rm.rep.factorizations);
-  EXPECT_GT(rn.rep.iterations, rm.rep.iterations);
+  // Near 1 only a growing residual refreshes: never more often than at 0.5. (The iterations are
+  // not ordered here: since an increment that fails the ratio is taken back and the tangent
+  // re-formed at its start, 0.5 refreshes once, at the first iterate after the start, far from the answer, and
+  // contracts at about 0.43 from there, 20 iterations, while near 1 the refresh comes later and
+  // closer, 14; when the refresh came after the increment, at its end, they took 23 iterations
+  // with 5 factorizations and 33 with 1.)
+  EXPECT_LE(rn.rep.factorizations, rm.rep.factorizations);
   // Converged to the same tolerance: each answer's residual, evaluated afresh, meets it, and two
   // answers with |r| <= tau differ by at most 2 tau / lambda_min(K_t).
   p.expect_within_tolerance_of(rf, rm);
@@ -350,7 +354,9 @@ TEST(ModifiedNewton, SafeguardReformsAKeptTangentWhoseIncrementDiverges) {
   // starting value: the safeguard takes it back and re-forms the tangent at the starting point.
   // Without it (backtrack_ratio infinite) modified Newton takes the overshoot; both end at full
   // Newton's answer, the safeguarded solve (full Newton after the backtrack) with fewer
-  // iterations (measured: 9 iterations with 1 backtrack and 9 factorizations, against 35 and 11).
+  // iterations (measured: 8 iterations with 1 backtrack and 7 factorizations, against 11 and 4;
+  // before a kept tangent's increment that fails the refresh ratio was taken back, 9 and 9
+  // against 35 and 11).
   HardeningSprings p(10.0);
   NewtonOptions o;
   NewtonSolver full(p.model, o);
@@ -409,6 +415,64 @@ TEST(ModifiedNewton, AWingAtRestUnderRoundOffLoadsStaysAtRest) {
   }
 }
 
+namespace {
+
+/// A velocity in the shape of the wing's lowest mode (linear model), scaled so that its largest
+/// DOF velocity is v_max [m/s or rad/s: the largest is a rotation rate].
+Eigen::VectorXd first_mode_velocity(const CorotationalWing& wing, double v_max) {
+  SparseMatrix K = wing.base.make_matrix();
+  wing.base.assemble_stiffness(K);
+  const Modes modes = lowest_modes(K, wing.M, 1, -1.0);
+  const Eigen::VectorXd v0 = modes.phi.col(0);
+  return v0 * (v_max / v0.cwiseAbs().maxCoeff());
+}
+
+/// The wing released with velocity v0, no loads, `steps` steps of dt [s] with full Newton (reuse =
+/// false) or modified Newton with warm starts (the node's defaults): the trailing-edge tip's z of
+/// every committed step [m], its largest |z|, the range of the total energy (kinetic + strain)
+/// [J] and the Newton counts. A step that throws is a test failure and ends the run.
+struct FreeVibration {
+  std::vector<double> z;
+  double z_max = 0.0, e_min = 1e300, e_max = 0.0;
+  long iterations = 0, factorizations = 0;
+};
+FreeVibration free_vibration(const CorotationalWing& wing, const Eigen::VectorXd& v0, bool reuse, int steps, double dt,
+                             TimeIntegration scheme) {
+  NewtonOptions o;
+  o.reuse_factorization = reuse;
+  o.warm_start = reuse;
+  StructuralStepper stepper(wing.model, wing.M, 0.0, 0.0, o, &v0, scheme);
+  NewmarkIntegrator energy(wing.model, wing.M, 0.0, 0.0, o);
+  const int tip = wing.base.mesh().n_nodes() - 1;
+  const Eigen::VectorXd p = Eigen::VectorXd::Zero(wing.base.mesh().n_nodes());
+  FreeVibration out;
+  Eigen::VectorXd t, r;
+  for (int step = 1; step <= steps; ++step) {
+    StepStatus s;
+    EXPECT_NO_THROW(s = stepper.subiterate(dt, p)) << (reuse ? "modified" : "full") << " Newton, step " << step;
+    if (::testing::Test::HasFailure()) return out;
+    out.iterations += s.newton_iterations;
+    out.factorizations += s.factorizations;
+    stepper.commit();
+    stepper.nodal_motion(t, r);
+    out.z.push_back(t(3 * tip + 2));
+    out.z_max = std::max(out.z_max, std::abs(t(3 * tip + 2)));
+    const double e = energy.kinetic_energy(stepper.committed()) + energy.strain_energy(stepper.committed());
+    out.e_min = std::min(out.e_min, e);
+    out.e_max = std::max(out.e_max, e);
+  }
+  return out;
+}
+
+/// Largest |z_a - z_b| of two tip histories [m].
+double largest_difference(const FreeVibration& a, const FreeVibration& b) {
+  double diff = 0.0;
+  for (std::size_t i = 0; i < a.z.size(); ++i) diff = std::max(diff, std::abs(a.z[i] - b.z[i]));
+  return diff;
+}
+
+}  // namespace
+
 TEST(ModifiedNewton, LargeAmplitudeFreeVibrationOfTheWing) {
   // The coarse wing released in its first mode with a tip velocity that carries it to about
   // 100 mm (43 % of the semispan) without loads, 0.4 ms steps (the coupled step) for 0.04 s, past
@@ -421,49 +485,13 @@ TEST(ModifiedNewton, LargeAmplitudeFreeVibrationOfTheWing) {
   // energy of a linear system exactly; for a nonlinear one it does not in general, Simo &
   // Tarnow, ZAMP 43 (1992): measured 0.17 % here over 0.04 s).
   const CorotationalWing wing;
-  const LinearShellModel& base = wing.base;
-  const NonlinearShellModel& model = wing.model;
-  const SparseMatrix& M = wing.M;
-  SparseMatrix K = base.make_matrix();
-  base.assemble_stiffness(K);
-  const Modes modes = lowest_modes(K, M, 1, -1.0);
-  Eigen::VectorXd v0 = modes.phi.col(0);
-  v0 *= 80.0 / v0.cwiseAbs().maxCoeff();  // largest DOF velocity 80 (a rotation rate, rad/s)
-  const int tip = base.mesh().n_nodes() - 1;
-  const Eigen::VectorXd p = Eigen::VectorXd::Zero(base.mesh().n_nodes());
-  struct Run {
-    double z_max = 0.0, e_min = 1e300, e_max = 0.0;
-    std::vector<double> z;
-    long iterations = 0, factorizations = 0;
-  };
-  const auto run = [&](bool reuse) {
-    NewtonOptions o;
-    o.reuse_factorization = reuse;
-    o.warm_start = reuse;
-    StructuralStepper stepper(model, M, 0.0, 0.0, o, &v0);
-    NewmarkIntegrator energy(model, M, 0.0, 0.0, o);
-    Run out;
-    Eigen::VectorXd t, r;
-    for (int step = 1; step <= 100; ++step) {
-      StepStatus s;
-      EXPECT_NO_THROW(s = stepper.subiterate(4.0e-4, p)) << (reuse ? "modified" : "full") << " Newton, step " << step;
-      if (::testing::Test::HasFailure()) return out;
-      out.iterations += s.newton_iterations;
-      out.factorizations += s.factorizations;
-      stepper.commit();
-      stepper.nodal_motion(t, r);
-      out.z.push_back(t(3 * tip + 2));
-      out.z_max = std::max(out.z_max, std::abs(t(3 * tip + 2)));
-      const double e = energy.kinetic_energy(stepper.committed()) + energy.strain_energy(stepper.committed());
-      out.e_min = std::min(out.e_min, e);
-      out.e_max = std::max(out.e_max, e);
-    }
-    return out;
-  };
-  const Run full = run(false), modified = run(true);
+  // Largest DOF velocity 80 (a rotation rate, rad/s).
+  const Eigen::VectorXd v0 = first_mode_velocity(wing, 80.0);
+  const auto scheme = TimeIntegration::average_acceleration();
+  const FreeVibration full = free_vibration(wing, v0, false, 100, 4.0e-4, scheme),
+                      modified = free_vibration(wing, v0, true, 100, 4.0e-4, scheme);
   ASSERT_FALSE(::testing::Test::HasFailure());
-  double diff = 0.0;
-  for (std::size_t i = 0; i < full.z.size(); ++i) diff = std::max(diff, std::abs(full.z[i] - modified.z[i]));
+  const double diff = largest_difference(full, modified);
   std::printf("largest tip z %.4f m; modified - full Newton: %.2e of it; energy %.5f .. %.5f J (full), "
               "iterations / factorizations a step: full %.2f / %.2f, modified %.2f / %.2f\n",
               full.z_max, diff / full.z_max, full.e_min, full.e_max, full.iterations / 100.0,
@@ -472,4 +500,52 @@ TEST(ModifiedNewton, LargeAmplitudeFreeVibrationOfTheWing) {
   EXPECT_LT(diff, 1e-5 * full.z_max);
   EXPECT_LT(full.e_max - full.e_min, 0.01 * full.e_max);
   EXPECT_LT(modified.e_max - modified.e_min, 0.01 * modified.e_max);
+}
+
+TEST(ModifiedNewton, AKeptTangentsIncrementThatHardlyContractsIsTakenBack) {
+  // The coarse wing released in its first mode with a largest DOF velocity of 160 rad/s (a tip
+  // velocity that carries it past 150 mm, two thirds of the semispan), no loads,
+  // generalized-alpha with rho_inf = 0.5 and 0.2 ms steps (the 5.46 psi coupled case at half its
+  // step), 40 steps. In step 1 the tangent formed at rest takes |r| from 2725 to 3568 N (the
+  // linearised step stretches the membrane, 1.3 times: under backtrack_ratio, so the solve stays
+  // modified Newton); that tangent, kept, is far softer than the current one in the tip
+  // rotations (the lowest eigenvalues of K_0 are 0.07 to 0.1 N m/rad, rotations of the tip
+  // nodes), and its next increment, 270 times the one of the tangent formed there, lowers |r| only
+  // to 3249 N. When that increment was taken (and the tangent refreshed after it, at its end), the
+  // fresh increment from there was 10.6 (m and rad) and an element went beyond 90 degrees: step 1
+  // failed, where full Newton converges in 3 iterations (the coupled 0.2 ms runs at 5.46 psi
+  // stopped this way at step 202). Taken back, with the tangent re-formed at its start, the solve
+  // converges (measured: 6 iterations, 2 factorizations, 1 increment taken back); the run, to
+  // 154 mm, agrees with full Newton on the same equations (the reference) within 1e-5 of the
+  // largest tip deflection, the bound of LargeAmplitudeFreeVibrationOfTheWing (measured 2.8e-8;
+  // full Newton 3.12 iterations a step, modified 9.30 with 1.68 factorizations).
+  const CorotationalWing wing;
+  const Eigen::VectorXd v0 = first_mode_velocity(wing, 160.0);
+  constexpr int kSteps = 40;
+  constexpr double kDt = 2.0e-4;  // [s]
+  const auto scheme = TimeIntegration::generalized_alpha(0.5);
+  // Step 1 alone: the increment is taken back (what failed before).
+  {
+    NewtonOptions o;
+    o.reuse_factorization = true;
+    NewmarkIntegrator integrator(wing.model, wing.M, 0.0, 0.0, o, scheme);
+    DynamicState next;
+    const NewtonReport rep = integrator.step(integrator.initial(&v0), kDt, {}, next);
+    std::printf("step 1, modified Newton: %s, %d iterations, %d factorizations, %d increments taken back for a "
+                "refresh before them\n",
+                rep.converged ? "converged" : rep.failure.c_str(), rep.iterations, rep.factorizations,
+                rep.refreshes_before);
+    ASSERT_TRUE(rep.converged) << rep.failure;
+    EXPECT_GE(rep.refreshes_before, 1);
+  }
+  const FreeVibration full = free_vibration(wing, v0, false, kSteps, kDt, scheme),
+                      modified = free_vibration(wing, v0, true, kSteps, kDt, scheme);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const double diff = largest_difference(full, modified), z_max = full.z_max;
+  std::printf("largest tip z %.4f m; modified - full Newton: %.2e of it; iterations / factorizations a step: full "
+              "%.2f / %.2f, modified %.2f / %.2f\n",
+              z_max, diff / z_max, full.iterations / double(kSteps), full.factorizations / double(kSteps),
+              modified.iterations / double(kSteps), modified.factorizations / double(kSteps));
+  EXPECT_GT(z_max, 0.05);
+  EXPECT_LT(diff, 1e-5 * z_max);
 }
