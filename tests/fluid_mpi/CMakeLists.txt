@@ -9,8 +9,9 @@ target_link_libraries(fluid_mpi_check PRIVATE fluid_core fluid_mpi)
 
 set(_dir ${CMAKE_CURRENT_BINARY_DIR}/blocks)
 file(MAKE_DIRECTORY ${_dir})
+# One process, one thread: 146 s to 4 min alone, past 300 s at load 10-15 on the shared 2 cores.
 add_test(NAME fluid_mpi_reference COMMAND fluid_mpi_check reference ${_dir})
-set_tests_properties(fluid_mpi_reference PROPERTIES LABELS verification ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT ${AERO_TIMEOUT_300}
+set_tests_properties(fluid_mpi_reference PROPERTIES LABELS verification ENVIRONMENT "OMP_NUM_THREADS=1" TIMEOUT ${AERO_TIMEOUT_900}
                      FIXTURES_SETUP fluid_mpi_reference)
 # Default set: all cases on 2 ranks (one cut, automatic), the unsteady and free-stream cases on 3
 # (automatic); the steady case on 3 and everything on 4 ranks (2x2x1: cuts in i and j, both through
