@@ -18,6 +18,7 @@ find_package(CLI11 REQUIRED)
 add_library(aero_common
   config/config_reader.cpp
   config/case_config.cpp
+  config/restart_record.cpp
   config/case_section.cpp
   config/fluid_section.cpp
   config/structure_section.cpp

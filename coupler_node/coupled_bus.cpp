@@ -32,6 +32,7 @@
 #include "coupler_node/loop/timing_outputs.hpp"
 #include "common/error/stop_signal.hpp"
 #include "common/io/atomic_file.hpp"
+#include "common/config/restart_record.hpp"
 #include "common/io/json_file.hpp"
 #include "common/log/log.hpp"
 #include "idl/support/bus_setup.hpp"
@@ -203,7 +204,17 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     if (restart > 0) {
       // Our own state first: a missing or foreign checkpoint stops the run before the nodes load theirs.
       const std::string path = checkpoint_path(setup.run_dir, kCouplerNode, restart);
-      restored = read_coupler_checkpoint(path, cfg.restart_hash_hex(), restart, 3 * ns);
+      restored = read_coupler_checkpoint(path, cfg.restart_hash_hex(), restart, 3 * ns,
+                                         [&](const std::string& written, std::string& why) {
+                                           const config::OtherRestartHash j =
+                                               config::judge_restart_hash(cfg, setup.run_dir, written);
+                                           why = j.why;
+                                           if (j.accepted)
+                                             log::warn("restart from step ", restart, ": ", path, " has restart hash ",
+                                                       written, ", this run ", cfg.restart_hash_hex(), ": ", j.why,
+                                                       ": continued");
+                                           return j.accepted;
+                                         });
       // Then every file the restart reads or cuts back, before anything is changed: the nodes'
       // checkpoints (complete, checksums, step) and history.csv (steps 1..k).
       check_checkpoint_set(setup.run_dir, {kFluidNode, kStructureNode}, restart);
@@ -272,6 +283,10 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       timing_csv->flush();
       to_both(CommandKind::checkpoint, NodeState::checkpointed, step, t);
       // Last, so that the coupler's file of a step means that both nodes' files are complete.
+      // The keys of the restart hash, for a later restart refused for another hash (which keys
+      // differ) or a key added since (config/restart_record.hpp): before the coupler's file, which
+      // completes the set.
+      config::write_restart_record(cfg, setup.run_dir);
       write_coupler_checkpoint(checkpoint_path(setup.run_dir, kCouplerNode, step), cfg.restart_hash_hex(), loop->state());
       last_checkpoint = step;
     };

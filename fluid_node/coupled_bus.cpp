@@ -52,6 +52,7 @@
 #include "common/io/step_lines.hpp"
 #include "fluid_node/core/deforming_flow.hpp"
 #include "fluid_node/core/grid_motion.hpp"
+#include "common/config/restart_record.hpp"
 #include "common/error/failure.hpp"
 #include "common/log/log.hpp"
 #include "idl/support/bus_setup.hpp"
@@ -487,12 +488,16 @@ class CoupledFluid final : public bus::CoupledNode<Displacement, SurfacePressure
                         ExitCode::input);
     }
     const std::string h = cfg_.restart_hash_hex();
-    if (ci.config_hash != h)
-      throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written for a case with restart hash '" +
-                            ci.config_hash + "', this case has '" + h +
-                            "': restart with the case file of that run (only the keys docs/configuration.md marks "
-                            "\"may change\" on a restart may differ)",
-                        ExitCode::input);
+    if (ci.config_hash != h) {
+      const config::OtherRestartHash j = config::judge_restart_hash(cfg_, run_dir_, ci.config_hash);
+      if (!j.accepted)
+        throw StepFailure(where(k, 0) + "RESTART: '" + path + "' was written for a case with restart hash '" +
+                              ci.config_hash + "', this case has '" + h + "': " + j.why +
+                              ": restart with the case file of that run (only the keys docs/configuration.md marks "
+                              "\"may change\" on a restart may differ)",
+                          ExitCode::input);
+      log::warn("RESTART: ", path, " has restart hash ", ci.config_hash, ": ", j.why, ": continued");
+    }
     if (s.step != k)
       throw StepFailure(where(k, 0) + "RESTART: '" + path + "' holds step " + std::to_string(s.step) + ", not " +
                             std::to_string(k),

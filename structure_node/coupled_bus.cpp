@@ -28,6 +28,7 @@
 #include <memory>
 #include <sstream>
 
+#include "common/config/restart_record.hpp"
 #include "common/io/atomic_file.hpp"
 #include "common/error/failure.hpp"
 #include "structure_node/initial_condition.hpp"
@@ -141,7 +142,12 @@ class CoupledStructure final : public bus::CoupledNode<transport::StructuralLoad
     want.step = step;
     const std::string path = checkpoint_path(run_dir_, step);
     try {
-      restore_node_checkpoint(path, *st, want);
+      restore_node_checkpoint(path, *st, want, [&](const std::string& written, std::string& why) {
+        const config::OtherRestartHash j = config::judge_restart_hash(cfg_, run_dir_, written);
+        why = j.why;
+        if (j.accepted) log::warn("RESTART: ", path, " has restart hash ", written, ": ", j.why, ": continued");
+        return j.accepted;
+      });
     } catch (const std::exception& e) {
       throw failure(step, 0, std::string("RESTART: ") + e.what(), ExitCode::input);
     }

@@ -43,11 +43,14 @@ void write_node_checkpoint(const std::string& path, const StructuralStepper& ste
   w.commit();
 }
 
-void restore_node_checkpoint(const std::string& path, StructuralStepper& stepper, const CheckpointTag& expected) {
+void restore_node_checkpoint(const std::string& path, StructuralStepper& stepper, const CheckpointTag& expected,
+                             const OtherHashRule& other_hash) {
   const auto f = io::RecordFile::read(path, kKind, kRemedy);
   const std::string hash = f.text("config_hash"), model = f.text("model");
-  if (hash != expected.config_hash)
+  std::string why;
+  if (hash != expected.config_hash && !(other_hash && other_hash(hash, why)))
     f.fail("written with case configuration hash " + hash + ", this run has " + expected.config_hash +
+           (why.empty() ? "" : ": " + why) +
            ": restart with the same case file and --set overrides (only the keys docs/configuration.md marks "
            "\"may change\" on a restart may differ)");
   if (model != expected.model) f.fail("of the " + model + " model, this run uses " + expected.model);

@@ -8,6 +8,7 @@
 //   q (6 a node: translations [m], rotation vectors [rad]), R (the nodal rotation matrices, 9 a
 //   node, column-major), v a (free DOFs) (float64 arrays).
 // Reading checks the file in full, then hash, model, step and sizes, before the state is restored.
+#include <functional>
 #include <string>
 
 #include "structure_node/core/structural_stepper.hpp"
@@ -27,8 +28,14 @@ std::string checkpoint_path(const std::string& run_dir, long step);
 /// io::FileError naming the file.
 void write_node_checkpoint(const std::string& path, const StructuralStepper& stepper, const CheckpointTag& tag);
 
+/// What a checkpoint of another restart hash than `expected`'s gets: true to accept it, and in
+/// `why` the reason given either way (config::judge_restart_hash: which keys differ).
+using OtherHashRule = std::function<bool(const std::string& written_hash, std::string& why)>;
+
 /// Restores `stepper`'s committed state from `path` after checking that it was written for
-/// `expected` (hash, model, step). Throws io::FileError naming the file and what differs.
-void restore_node_checkpoint(const std::string& path, StructuralStepper& stepper, const CheckpointTag& expected);
+/// `expected` (hash, or one `other_hash` accepts; model, step). Throws io::FileError naming the
+/// file and what differs.
+void restore_node_checkpoint(const std::string& path, StructuralStepper& stepper, const CheckpointTag& expected,
+                             const OtherHashRule& other_hash = {});
 
 }  // namespace aero::structure

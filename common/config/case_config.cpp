@@ -48,13 +48,13 @@ void apply_override(toml::table& root, const std::string& file, const std::strin
   t->insert_or_assign(key, *parsed.get("v"));
 }
 
+}  // namespace
+
 std::string hex16(std::uint64_t h) {
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
   return buf;
 }
-
-}  // namespace
 
 std::string CaseConfig::hash_hex() const { return hex16(hash); }
 std::string CaseConfig::restart_hash_hex() const { return hex16(restart_hash); }
@@ -85,6 +85,13 @@ bool may_change_on_restart(const std::string& section, const std::string& key) {
   const KeyDoc* d = declared_key(section, key);
   return d && d->restart == Restart::may_change;
 }
+
+bool restart_default_as_before(const std::string& section, const std::string& key) {
+  const KeyDoc* d = declared_key(section, key);
+  return d && d->restart == Restart::fixed_default_as_before;
+}
+
+bool is_declared_key(const std::string& section, const std::string& key) { return declared_key(section, key) != nullptr; }
 
 bool enters_steady_flow_hash(const std::string& section, const std::string& key) {
   const KeyDoc* d = declared_key(section, key);
@@ -165,12 +172,16 @@ CaseConfig load_case_config(const std::string& path, const std::vector<std::stri
   // The restart and steady-flow hashes: "section.key = value" lines of the keys each rule takes,
   // in the order read.
   std::string restart_hashed, steady_hashed;
-  for (const SectionReader* r : {&rc, &rf, &rs, &rk})
+  for (const SectionReader* r : {&rc, &rf, &rs, &rk}) {
+    const toml::table* given = root[r->section()].as_table();
     for (const auto& [k, v] : r->resolved()) {
       const std::string line = r->section() + "." + k + " = " + v + "\n";
       if (!may_change_on_restart(r->section(), k)) restart_hashed += line;
       if (enters_steady_flow_hash(r->section(), k)) steady_hashed += line;
+      if (!given || !given->contains(k)) cfg.defaulted.push_back(r->section() + "." + k);
     }
+  }
+  cfg.restart_record = restart_hashed;
   cfg.restart_hash = fnv1a64(restart_hashed);
   cfg.steady_flow_hash = fnv1a64(steady_hashed);
   return cfg;

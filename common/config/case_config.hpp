@@ -33,6 +33,11 @@ struct CaseConfig {
   std::uint64_t hash = 0;              ///< FNV-1a 64 of resolved_toml (without restart_step)
   std::uint64_t restart_hash = 0;      ///< FNV-1a 64 of the keys that enter the restart hash
   std::uint64_t steady_flow_hash = 0;  ///< FNV-1a 64 of the keys that define the steady flow
+  /// The text restart_hash is the hash of: a "section.key = value" line for every key that enters
+  /// it, in the order read (config/restart_record.hpp keeps it with the checkpoints).
+  std::string restart_record;
+  /// "section.key" of every key that took its default (named neither in the file nor in an override).
+  std::vector<std::string> defaulted;
 
   /// The hash as 16 hex digits.
   [[nodiscard]] std::string hash_hex() const;
@@ -44,6 +49,11 @@ struct CaseConfig {
 
 /// Whether `section`.`key` may differ between a run and its restart (Restart::may_change).
 bool may_change_on_restart(const std::string& section, const std::string& key);
+/// Whether `section`.`key` is declared Restart::fixed_default_as_before (its default does what the
+/// code did before the key existed).
+bool restart_default_as_before(const std::string& section, const std::string& key);
+/// Whether `section`.`key` is a declared key.
+bool is_declared_key(const std::string& section, const std::string& key);
 /// Whether `section`.`key` defines the non-dimensional steady flow (SteadyFlow::defines).
 bool enters_steady_flow_hash(const std::string& section, const std::string& key);
 
@@ -65,5 +75,7 @@ void write_resolved_config(const CaseConfig& cfg, const std::string& path);
 
 /// FNV-1a, 64 bit.
 std::uint64_t fnv1a64(const std::string& text);
+/// A hash as 16 hex digits (the form the checkpoints and the handshake carry).
+std::string hex16(std::uint64_t h);
 
 }  // namespace aero::config

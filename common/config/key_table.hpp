@@ -25,8 +25,15 @@ namespace aero::config {
 /// Whether a key enters the restart hash: a restart from a checkpoint refuses a case file that
 /// differs from the run's in a `fixed` key; a `may_change` key (the run's length, output and
 /// transport settings, nothing the state at a checkpoint depends on) may differ.
+/// `fixed_default_as_before` is `fixed` with a promise made by the key's declaration: its default
+/// does what the code did before the key existed (e.g. a new scheme's switch whose default is the
+/// scheme there was). A checkpoint written before the key was added (its run folder's record of
+/// the restart keys lacks it: config/restart_record.hpp) then continues when this run leaves the
+/// key at its default; any other value, or any other difference, is refused. Declare it only
+/// where the promise holds: it is what makes that restart sound.
 enum class Restart { fixed,
-                     may_change };
+                     may_change,
+                     fixed_default_as_before };
 
 /// Whether a key enters the steady-flow hash (config::steady_flow_hash), which a steady-start file
 /// (the fluid's steady_flow.bin) carries: `defines` the keys the non-dimensional steady flow

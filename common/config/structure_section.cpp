@@ -73,11 +73,15 @@ const KeyTable<StructureSection>& structure_keys() {
     k.choice("time_integration", &S::time_integration, {"newmark", "generalized-alpha"},
              "`newmark`: average-acceleration Newmark (the paper's; no numerical dissipation), `generalized-alpha`: "
              "Chung & Hulbert's second-order scheme that damps what dt omega resolves poorly "
-             "(`spectral_radius_infinity`); docs/structure.md \"Time integration\"");
+             "(`spectral_radius_infinity`); docs/structure.md \"Time integration\"",
+             // Before the key, the structure integrated with average-acceleration Newmark: the default.
+             Restart::fixed_default_as_before);
     k.real("spectral_radius_infinity", &S::spectral_radius_infinity, Range::closed(0.0, 1.0), "-",
            "`generalized-alpha`: spectral radius rho_inf of the amplification at dt omega -> infinity (1: none "
            "damped, 0: the most); only with time_integration = \"generalized-alpha\" (with `newmark` another value "
-           "than the default is refused)");
+           "than the default is refused)",
+           // Before the key there was no generalized-alpha; Newmark takes only the default.
+           Restart::fixed_default_as_before);
     k.real("rayleigh_alpha_per_s", &S::rayleigh_alpha_per_s, Range::closed(0.0, 1e9), "1/s",
            "Rayleigh damping C = alpha M + beta K_0: alpha (used when `damping_ratios` is not given)");
     k.real("rayleigh_beta_s", &S::rayleigh_beta_s, Range::closed(0.0, 1e9), "s",

@@ -87,7 +87,7 @@ void write_coupler_checkpoint(const std::string& path, const std::string& config
 }
 
 CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::string& config_hash, int step,
-                                          Eigen::Index n) {
+                                          Eigen::Index n, const OtherHashRule& other_hash) {
   if (!fs::exists(path)) {
     const fs::path dir = fs::path(path).parent_path();
     throw Failure(ExitCode::input, "restart from step " + std::to_string(step) + ": the coupler checkpoint " + path +
@@ -99,13 +99,19 @@ CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::st
   }
   const auto f = io::RecordFile::read(path, kKind, kRemedy);
   const std::string hash = f.text("config_hash");
-  if (hash != config_hash)
+  std::string why;
+  if (hash != config_hash && !(other_hash && other_hash(hash, why)))
     throw Failure(ExitCode::input, path + " was written with case configuration hash " + hash + ", this run has " +
                                        config_hash +
                                        ": the case or an override differs from the run that wrote it in a key that enters the restart "
-                                       "hash. Restart with the run folder's resolved configuration (scripts/run.sh --restart RUN_DIR "
+                                       "hash" +
+                                       (why.empty() ? "" : ": " + why) +
+                                       ". Restart with the run folder's resolved configuration (scripts/run.sh --restart RUN_DIR "
                                        "--from-step K does); only the keys docs/configuration.md marks \"may change\" on a restart "
-                                       "(e.g. [coupler] steps, checkpoint_interval) may differ");
+                                       "(e.g. [coupler] steps, checkpoint_interval) may differ; a key added since the checkpoint was "
+                                       "written (a newer version of the tool) is accepted only where its declaration promises that its "
+                                       "default does what the code did before and the run leaves it at that default (docs/coupling.md, "
+                                       "section 6); otherwise continue with the version that wrote the checkpoints, or start again");
   CouplingLoopState s;
   s.step = static_cast<int>(f.integer("step"));
   if (s.step != step) f.fail("it holds step " + std::to_string(s.step) + ", its name says step " + std::to_string(step));

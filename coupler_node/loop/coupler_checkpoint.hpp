@@ -9,6 +9,7 @@
 //   max_subiterations_used predictor_steps iqn_size iqn_past_steps (int64), aitken_omega
 //   (float64), committed (n), predictor_<i> (n, newest first), for each IQN-ILS past step k:
 //   iqn_columns_<k> (int64), iqn_dr_<k> iqn_dxt_<k> (columns x n, column after column).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,12 +25,17 @@ std::string checkpoint_path(const std::string& run_dir, const std::string& node,
 /// naming the file when it cannot be written; nothing is left under `path` then.
 void write_coupler_checkpoint(const std::string& path, const std::string& config_hash, const CouplingLoopState& state);
 
+/// What a checkpoint written with another restart hash than this run's gets: true to accept it,
+/// and in `why` the reason given either way (config::judge_restart_hash: which keys differ).
+using OtherHashRule = std::function<bool(const std::string& written_hash, std::string& why)>;
+
 /// Reads the state of `path`, checking that it is a coupler checkpoint of `step` written with
-/// `config_hash` for interface vectors of `n` entries. Throws std::runtime_error naming the file
-/// and what is wrong (missing: which checkpoints the folder has; damaged or edited (checksum);
-/// old format; other hash; other size).
+/// `config_hash` (or a hash `other_hash` accepts) for interface vectors of `n` entries. Throws
+/// std::runtime_error naming the file and what is wrong (missing: which checkpoints the folder
+/// has; damaged or edited (checksum); old format; other hash, with `other_hash`'s reason; other
+/// size).
 CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::string& config_hash, int step,
-                                          Eigen::Index n);
+                                          Eigen::Index n, const OtherHashRule& other_hash = {});
 
 /// Before a restart from `step` changes anything: checks every node's checkpoint of that step in
 /// `run_dir` (present, complete, checksum, kind, step) without reading its state. Throws

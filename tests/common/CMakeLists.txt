@@ -1,5 +1,5 @@
 # Tests of common/: configuration, geometry, command line, files (io/).
-add_executable(common_tests test_config.cpp test_config_doc.cpp test_wing_planform.cpp test_node_args.cpp test_io.cpp test_assert.cpp)
+add_executable(common_tests test_config.cpp test_config_doc.cpp test_restart_record.cpp test_wing_planform.cpp test_node_args.cpp test_io.cpp test_assert.cpp)
 target_link_libraries(common_tests PRIVATE aero_common GTest::gtest_main)
 target_compile_definitions(common_tests PRIVATE AEROELASTIC_SOURCE_DIR="${AEROELASTIC_SOURCE_DIR}")
 gtest_discover_tests(common_tests PROPERTIES LABELS unit

@@ -41,6 +41,7 @@
 #include <thread>
 
 #include "common/cli/node_main.hpp"
+#include "common/config/restart_record.hpp"
 #include "common/io/record_file.hpp"
 #include "common/log/log.hpp"
 #include "idl/support/bus_setup.hpp"
@@ -67,12 +68,16 @@ void write_checkpoint(const std::string& path, const std::string& hash, std::int
   w.commit();
 }
 
-std::vector<double> read_checkpoint(const std::string& path, const std::string& hash, std::int64_t step,
-                                    std::size_t n) {
+std::vector<double> read_checkpoint(const std::string& path, const aero::config::CaseConfig& cfg,
+                                    const std::string& run_dir, std::int64_t step, std::size_t n) {
   const auto f = aero::io::RecordFile::read(path, "standin_checkpoint",
                                             "restart from a checkpointed step of this run folder");
-  if (f.text("config_hash") != hash)
-    f.fail("written with case configuration hash " + f.text("config_hash") + ", this run has " + hash);
+  const std::string hash = cfg.restart_hash_hex(), written = f.text("config_hash");
+  if (written != hash) {  // the rule of the real nodes (config/restart_record.hpp)
+    const aero::config::OtherRestartHash j = aero::config::judge_restart_hash(cfg, run_dir, written);
+    if (!j.accepted) f.fail("written with case configuration hash " + written + ", this run has " + hash + ": " + j.why);
+    aero::log::warn("RESTART: ", path, " has restart hash ", written, ": ", j.why, ": continued");
+  }
   if (f.integer("step") != step)
     f.fail("step " + std::to_string(f.integer("step")) + ", expected step " + std::to_string(step));
   return f.reals("state", static_cast<long long>(n));
@@ -116,7 +121,7 @@ class StandIn final : public aero::bus::CoupledNode<In, Out> {
   aero::transport::InterfaceMesh mesh() override { return mesh_; }
   void init() override {}
   void restart(std::int32_t step) override {
-    committed_ = read_checkpoint(checkpoint_file(run_dir_, me_, step), cfg_.restart_hash_hex(), step, n_);
+    committed_ = read_checkpoint(checkpoint_file(run_dir_, me_, step), cfg_, run_dir_, step, n_);
     aero::log::info("stand-in restarted from step ", step);
   }
   aero::bus::SubiterationAnswer subiterate(const aero::transport::Command& c, aero::bus::SubiterationKind, const In& in,

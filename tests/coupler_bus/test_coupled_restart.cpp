@@ -13,6 +13,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -21,7 +22,10 @@
 
 #include "tests/coupler_bus/coupled_run.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
+#include "common/config/case_config.hpp"
 #include "common/io/json_file.hpp"
+#include "common/io/record_file.hpp"
+#include "coupler_node/loop/coupler_checkpoint.hpp"
 
 using aero::test::CoupledRun;
 using namespace aero::coupler;
@@ -161,8 +165,68 @@ TEST(CoupledRestart, MissingCheckpointAndOtherCaseAreRefusedWithTheFile) {
   log = run["coupler_node"].log();
   EXPECT_NE(log.find("coupler_node_step_000010.bin was written with case configuration hash"), std::string::npos)
       << log;
+  // The key that differs is named, with both values, from the run folder's record of the keys
+  // (config/restart_record.hpp).
+  EXPECT_NE(log.find("the keys that differ from the configuration that wrote it ("), std::string::npos) << log;
+  EXPECT_NE(log.find("coupler.relaxation ("), std::string::npos) << log;
+  EXPECT_NE(log.find(" then, 0.4"), std::string::npos) << log;
   s = read_json_object((run.dir() / "summary.json").string());
   EXPECT_EQ(json_string(s, "status"), "failed");
+}
+
+// A checkpoint written before a key was added (here made so: the run's checkpoints and its
+// record of the restart keys rewritten without [structure] time_integration and
+// spectral_radius_infinity, as a version before generalized-alpha wrote them) continues when
+// the keys' declarations promise that their defaults do what the code did before
+// (Restart::fixed_default_as_before) and the run leaves them at their defaults: all three nodes
+// accept it, say so, and the history equals the uninterrupted run's.
+TEST(CoupledRestart, ACheckpointFromBeforeAKeyDeclaredDefaultAsBeforeContinues) {
+  CoupledRun run(181, with(kSets, "coupler.steps=12"));
+  run.start_all(false, kMemory);
+  expect_clean_finish(run);
+  const History reference = read_history_csv((run.dir() / "history.csv").string());
+  const fs::path ck = run.dir() / "checkpoints";
+  std::string hash;
+  for (const auto& e : fs::directory_iterator(ck))
+    if (e.path().filename().string().rfind("restart_config_", 0) == 0) hash = e.path().stem().string().substr(15);
+  ASSERT_EQ(hash.size(), 16u) << "no record of the restart keys in " << ck;
+  std::string before;
+  {
+    std::istringstream in(slurp(ck / ("restart_config_" + hash + ".txt")));
+    std::string line;
+    while (std::getline(in, line))
+      if (line.rfind("structure.time_integration = ", 0) != 0 && line.rfind("structure.spectral_radius_infinity = ", 0) != 0)
+        before += line + "\n";
+  }
+  const std::string old_hash = aero::config::hex16(aero::config::fnv1a64(before));
+  fs::remove(ck / ("restart_config_" + hash + ".txt"));
+  std::ofstream(ck / ("restart_config_" + old_hash + ".txt")) << before;
+  for (const char* node : {"fluid_node", "structure_node"}) {
+    const std::string path = (ck / (std::string(node) + "_step_000010.bin")).string();
+    const auto f = aero::io::RecordFile::read(path, "standin_checkpoint", "");
+    const std::vector<double> state = f.reals("state");
+    const std::int64_t step = f.integer("step");
+    aero::io::RecordWriter w(path, "standin_checkpoint");
+    w.put_text("config_hash", old_hash);
+    w.put("step", step);
+    w.put_array("state", state);
+    w.commit();
+  }
+  const std::string coupler = (ck / "coupler_node_step_000010.bin").string();
+  const auto n = aero::io::RecordFile::read(coupler, "", "").integer("n");
+  write_coupler_checkpoint(coupler, old_hash, read_coupler_checkpoint(coupler, hash, 10, n));
+
+  run.add_set("coupler.restart_step=10");
+  run.next_launch(182, "-continued");
+  run.start_all(false, kMemory);
+  expect_clean_finish(run);
+  const std::string added = "written before structure.time_integration; structure.spectral_radius_infinity were added";
+  for (const char* n : {"coupler_node", "fluid", "structure"})
+    EXPECT_NE(run[n].log().find(added), std::string::npos) << n << ":\n"
+                                                           << run[n].log();
+  const double d = history_difference(read_history_csv((run.dir() / "history.csv").string()), reference);
+  EXPECT_LE(d, 1e-10);
+  std::printf("checkpoint of a version before the two keys continued; history difference %.3g\n", d);
 }
 
 // One restart rule for all three nodes (CaseConfig::restart_hash): [coupler] steps may change on a
