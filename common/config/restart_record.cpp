@@ -37,11 +37,11 @@ std::string slurp(const fs::path& p) {
   return o.str();
 }
 
-/// A resolved configuration (<node>.resolved.toml) as the record this version would hash: the
-/// keys that enter the restart hash now, "section.key = value", in the file's order.
-std::string record_of_resolved(const std::string& text) {
+/// A resolved configuration (<node>.resolved.toml) as "section.key = value" lines, in the file's order.
+Lines lines_of_resolved(const std::string& text) {
+  Lines out;
   std::istringstream in(text);
-  std::string line, section, out;
+  std::string line, section;
   while (std::getline(in, line)) {
     if (line.size() > 2 && line.front() == '[' && line.back() == ']') {
       section = line.substr(1, line.size() - 2);
@@ -49,8 +49,18 @@ std::string record_of_resolved(const std::string& text) {
     }
     const auto eq = line.find(" = ");
     if (section.empty() || line.empty() || line[0] == '#' || eq == std::string::npos) continue;
-    const std::string key = line.substr(0, eq);
-    if (!may_change_on_restart(section, key)) out += section + "." + key + " = " + line.substr(eq + 3) + "\n";
+    out.emplace_back(section + "." + line.substr(0, eq), line.substr(eq + 3));
+  }
+  return out;
+}
+
+/// The record of those lines: the keys that enter the restart hash now, and `also` (a key that
+/// may change on a restart now but may have entered the hash of the version that wrote them).
+std::string record_of(const Lines& lines, const std::string& also = "") {
+  std::string out;
+  for (const auto& [k, v] : lines) {
+    const auto dot = k.find('.');
+    if (k == also || !may_change_on_restart(k.substr(0, dot), k.substr(dot + 1))) out += k + " = " + v + "\n";
   }
   return out;
 }
@@ -73,8 +83,18 @@ std::pair<std::string, std::string> find_record(const std::string& run_dir, cons
   }
   std::sort(candidates.begin(), candidates.end());
   for (const fs::path& c : candidates) {
-    std::string text = record_of_resolved(slurp(c));
-    if (!text.empty() && hex16(fnv1a64(text)) == written) return {text, c.string()};
+    const Lines lines = lines_of_resolved(slurp(c));
+    // This version's rule first; then with one key that may change now taken as fixed, as it was
+    // before it was declared so (e.g. [fluid] forced_periods): the hash decides which is right.
+    std::vector<std::string> also = {""};
+    for (const auto& [k, v] : lines) {
+      const auto dot = k.find('.');
+      if (may_change_on_restart(k.substr(0, dot), k.substr(dot + 1))) also.push_back(k);
+    }
+    for (const std::string& a : also) {
+      std::string text = record_of(lines, a);
+      if (!text.empty() && hex16(fnv1a64(text)) == written) return {text, c.string()};
+    }
   }
   return {"", ""};
 }

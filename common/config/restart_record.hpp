@@ -11,7 +11,8 @@
 //
 // A run folder of a version before the record: the nodes' <node>.resolved.toml and the restart
 // launches' restart-<k>.case.toml (every key of a launch) stand in for it when the lines they
-// give, by this version's table of the keys that enter the hash, hash to the checkpoint's restart
+// give, by this version's table of the keys that enter the hash (or with one key that may change
+// now taken as fixed, as it was before it was declared so), hash to the checkpoint's restart
 // hash (so they are the configuration that wrote it, not a later launch's).
 #include <string>
 

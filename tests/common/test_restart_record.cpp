@@ -94,6 +94,29 @@ TEST(RestartRecord, AFolderWithoutTheRecordIsReadFromTheResolvedConfigurationTha
   EXPECT_NE(j.why.find(" then, 0.0002"), std::string::npos) << j.why;
   EXPECT_NE(j.why.find("restart-50.case.toml"), std::string::npos) << j.why;
   EXPECT_EQ(j.why.find("dynamic_pressure_psi"), std::string::npos) << j.why;
+  // A key that may change on a restart now but entered the hash when the folder was written
+  // ([fluid] forced_periods did, in the folders of the morning's version): found with it taken
+  // as fixed.
+  ASSERT_TRUE(may_change_on_restart("fluid", "forced_periods"));
+  std::string with_periods, section;
+  {
+    std::istringstream in(then.resolved_toml);
+    std::string line;
+    while (std::getline(in, line)) {
+      if (!line.empty() && line.front() == '[') section = line.substr(1, line.size() - 2);
+      const auto eq = line.find(" = ");
+      if (eq == std::string::npos || line[0] == '#') continue;
+      const std::string key = line.substr(0, eq);
+      if (!may_change_on_restart(section, key) || (section == "fluid" && key == "forced_periods"))
+        with_periods += section + "." + line + "\n";
+    }
+  }
+  const std::string h_periods = hex16(fnv1a64(with_periods));
+  const OtherRestartHash older = judge_restart_hash(now, dir.string(), h_periods);
+  EXPECT_FALSE(older.accepted);
+  EXPECT_NE(older.why.find("coupler.dt_s (0.0004"), std::string::npos) << older.why;
+  EXPECT_NE(older.why.find("restart-50.case.toml"), std::string::npos) << older.why;
+  EXPECT_EQ(older.why.find("forced_periods"), std::string::npos) << older.why;  // it may change now
   // No record and no file of that hash: said so, nothing named.
   fs::remove(dir / "restart-50.case.toml");
   const OtherRestartHash none = judge_restart_hash(now, dir.string(), then.restart_hash_hex());
