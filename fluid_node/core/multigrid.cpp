@@ -14,13 +14,56 @@ FasMultigrid::FasMultigrid(EulerSolver& fine, MultigridParameters par) : fine_(f
   const std::size_t nl = h.levels.size();
   forcing_.resize(nl);
   injected_.resize(nl);
+  SchemeParameters coarse_par = fine.parameters();
+  if (par.coarse_pseudo_cfl > 0.0) coarse_par.pseudo_cfl = par.coarse_pseudo_cfl;
   for (std::size_t l = 1; l < nl; ++l) {
     transfer_.emplace_back(h.levels[l].from_finer);
-    coarse_.push_back(std::make_unique<EulerSolver>(std::move(h.levels[l].grid), fine.parameters(), fine.free_stream_state()));
+    coarse_.push_back(std::make_unique<EulerSolver>(std::move(h.levels[l].grid), coarse_par, fine.free_stream_state()));
     const std::size_t n = coarse_.back()->state().size();
     forcing_[l].assign(n, 0.0);
     injected_[l].assign(n, 0.0);
   }
+  un_.resize(nl);
+  unm1_.resize(nl);
+  gv_.resize(nl);
+  for (std::size_t l = 1; l < nl; ++l) {
+    un_[l].assign(forcing_[l].size(), 0.0);
+    unm1_[l].assign(forcing_[l].size(), 0.0);
+    gv_[l].assign(3 * coarse_[l - 1]->grid().points(), 0.0);
+  }
+}
+
+void FasMultigrid::begin_step() {
+  for (int l = 1; l < levels(); ++l) {
+    const std::size_t ul = static_cast<std::size_t>(l);
+    const EulerSolver& f = level(l - 1);
+    EulerSolver& c = solver(l);
+    transfer_[ul - 1].inject(f.level_n().data(), un_[ul].data(), kNumCons);
+    transfer_[ul - 1].inject(f.level_nm1().data(), unm1_[ul].data(), kNumCons);
+    c.restore_levels(un_[ul], unm1_[ul], fine_.has_previous_level());
+  }
+}
+
+void FasMultigrid::move_grids(const std::vector<double>& fine_grid_velocity) {
+  for (int l = 1; l < levels(); ++l) {
+    const std::size_t ul = static_cast<std::size_t>(l);
+    const EulerSolver& f = level(l - 1);
+    EulerSolver& c = solver(l);
+    const GridTransfer& t = transfer_[ul - 1];
+    t.inject(f.grid().xyz.data(), c.mutable_grid().xyz.data(), 3);
+    if (fine_grid_velocity.empty()) {
+      c.update_metrics();
+      continue;
+    }
+    t.inject((l == 1 ? fine_grid_velocity : gv_[ul - 1]).data(), gv_[ul].data(), 3);
+    c.update_metrics(gv_[ul]);
+  }
+}
+
+double FasMultigrid::subiteration_cycle(double dt, double dtau) {
+  double fine_residual = 0.0;
+  cycle(0, Pseudo{0.0, dt, dtau, fine_.step_phi()}, true, fine_residual);
+  return fine_residual;
 }
 
 double FasMultigrid::work_units_per_cycle() const {
@@ -40,13 +83,14 @@ std::size_t FasMultigrid::bytes_allocated() const {
   std::size_t b = 0;
   for (const auto& s : coarse_) b += s->bytes_allocated();
   for (const auto& v : forcing_) b += v.capacity() * sizeof(double);
-  for (const auto& v : injected_) b += v.capacity() * sizeof(double);
+  for (const auto* set : {&injected_, &un_, &unm1_, &gv_})
+    for (const auto& v : *set) b += v.capacity() * sizeof(double);
   return b;
 }
 
-double FasMultigrid::smooth(int l, double cfl) {
+double FasMultigrid::smooth(int l, const Pseudo& ps) {
   EulerSolver& s = solver(l);
-  s.compute_residual(0.0, 0.0);
+  s.compute_residual(ps.dt, ps.phi);
   if (l > 0) {
     // R + P; the boundary rows are zeroed by the row scale (boundary nodes hold Delta U = 0).
     std::vector<double>& r = s.mutable_residual();
@@ -55,18 +99,18 @@ double FasMultigrid::smooth(int l, double cfl) {
 #pragma omp parallel for schedule(static)
     for (std::size_t q = 0; q < n; ++q) r[q] += p[q];
   }
-  const double res = s.implicit_side(cfl, 0.0, 0.0);
-  s.update();
+  const double res = s.implicit_side(ps.cfl, ps.dtau, ps.phi);
+  s.update(ps.cfl == 0.0);  // subiterations: with the safety net of SchemeParameters::update_limit
   s.apply_boundary_conditions();
   s.check_positivity();
   return res;
 }
 
-void FasMultigrid::cycle(int l, double cfl, bool first, double& fine_residual) {
+void FasMultigrid::cycle(int l, const Pseudo& ps, bool first, double& fine_residual) {
   const bool coarsest = l + 1 == levels();
   const int pre = coarsest ? par_.coarsest_smoothing : par_.pre_smoothing;
   for (int s = 0; s < pre; ++s) {
-    const double r = smooth(l, cfl);
+    const double r = smooth(l, ps);
     if (first && s == 0) fine_residual = r;
   }
   if (coarsest) return;
@@ -76,7 +120,7 @@ void FasMultigrid::cycle(int l, double cfl, bool first, double& fine_residual) {
   std::vector<double>& P = forcing_[static_cast<std::size_t>(l) + 1];
   std::vector<double>& Ubar = injected_[static_cast<std::size_t>(l) + 1];
   // P_{l+1} = I_r (R_l + P_l) - R_{l+1}(I U_l)
-  f.compute_residual(0.0, 0.0);
+  f.compute_residual(ps.dt, ps.phi);
   std::vector<double>& rf = f.mutable_residual();
   if (l > 0) {
     const std::vector<double>& pf = forcing_[static_cast<std::size_t>(l)];
@@ -88,14 +132,14 @@ void FasMultigrid::cycle(int l, double cfl, bool first, double& fine_residual) {
   t.inject(f.state().data(), c.state().data(), kNumCons);
   c.apply_boundary_conditions();
   std::copy(c.state().begin(), c.state().end(), Ubar.begin());
-  c.compute_residual(0.0, 0.0);
+  c.compute_residual(ps.dt, ps.phi);
   {
     const std::vector<double>& rc = c.residual();
     const std::size_t n = P.size();
 #pragma omp parallel for schedule(static)
     for (std::size_t q = 0; q < n; ++q) P[q] -= rc[q];
   }
-  for (int g = 0; g < par_.cycle_index; ++g) cycle(l + 1, cfl, false, fine_residual);
+  for (int g = 0; g < par_.cycle_index; ++g) cycle(l + 1, ps, false, fine_residual);
   // U_l += I_p (U_{l+1} - I U_l), then the boundary conditions of level l.
   {
     const std::vector<double>& uc = c.state();
@@ -106,12 +150,12 @@ void FasMultigrid::cycle(int l, double cfl, bool first, double& fine_residual) {
   t.prolong_add(Ubar.data(), f.state().data(), kNumCons);
   f.apply_boundary_conditions();
   f.check_positivity();
-  for (int s = 0; s < par_.post_smoothing; ++s) smooth(l, cfl);
+  for (int s = 0; s < par_.post_smoothing; ++s) smooth(l, ps);
 }
 
 double FasMultigrid::steady_cycle(double cfl) {
   double fine_residual = 0.0;
-  cycle(0, cfl, true, fine_residual);
+  cycle(0, Pseudo{cfl, 0.0, 0.0, 0.0}, true, fine_residual);
   return fine_residual;
 }
 

@@ -34,6 +34,9 @@ struct MultigridParameters {
   int post_smoothing = 1;      ///< after the coarse correction (0: Jameson's saw-tooth cycle)
   int coarsest_smoothing = 2;  ///< smoothing steps on the coarsest level
   int cycle_index = 1;         ///< 1: V-cycle, 2: W-cycle (visits of the coarser level per visit)
+  /// Pseudo-time Courant number CFL_tau of the coarse levels' subiterations (SchemeParameters::
+  /// pseudo_cfl; 0: the fine solver's) [-].
+  double coarse_pseudo_cfl = 0.0;
 };
 
 class FasMultigrid {
@@ -51,6 +54,19 @@ class FasMultigrid {
   /// the RMS of the fine density residual J R_rho before the cycle's first smoothing step.
   double steady_cycle(double cfl);
 
+  /// Dual time stepping (Eq. 3; Jameson, AIAA 91-1596): the coarse levels' U^n and U^{n-1}, the
+  /// injected fine ones. Call at the start of every physical step, after the fine solver's
+  /// begin_step() (or set_time_levels_from_state / restore_levels).
+  void begin_step();
+  /// After the fine grid moved (its coordinates and metrics updated, `fine_grid_velocity` 3 per
+  /// node [root chords per unit time], empty for a fixed grid): the coarse coordinates and grid
+  /// velocities by injection and their metrics (time metrics and GCL from the coarse operators).
+  void move_grids(const std::vector<double>& fine_grid_velocity);
+  /// One FAS cycle of the subiteration of Eq. 3 (physical step dt, subiteration step dtau,
+  /// non-dimensional; the fine solver's step_phi() and pseudo-time bound on every level). Returns
+  /// the RMS of the fine J R_rho before the cycle's first smoothing step.
+  double subiteration_cycle(double dt, double dtau);
+
   /// Work of one cycle in fine-grid smoothing steps: sum over the smoothing steps of the level's
   /// node count over the fine grid's (residual evaluations and transfers not counted) [-].
   [[nodiscard]] double work_units_per_cycle() const;
@@ -60,9 +76,13 @@ class FasMultigrid {
 
  private:
   EulerSolver& solver(int l) { return l == 0 ? fine_ : *coarse_[static_cast<std::size_t>(l) - 1]; }
-  void cycle(int l, double cfl, bool first, double& fine_residual);
+  /// What a smoothing step solves: steady (cfl > 0, dt = 0) or Eq. 3 (cfl = 0, dt, dtau, phi).
+  struct Pseudo {
+    double cfl = 0.0, dt = 0.0, dtau = 0.0, phi = 0.0;
+  };
+  void cycle(int l, const Pseudo& ps, bool first, double& fine_residual);
   /// One smoothing step of level l; returns the RMS of J (R + P)_rho before the update.
-  double smooth(int l, double cfl);
+  double smooth(int l, const Pseudo& ps);
 
   EulerSolver& fine_;
   MultigridParameters par_;
@@ -70,6 +90,7 @@ class FasMultigrid {
   std::vector<GridTransfer> transfer_;                ///< [l - 1]: between levels l - 1 and l
   std::vector<std::vector<double>> forcing_;          ///< P_l (5 per node; level 0 empty)
   std::vector<std::vector<double>> injected_;         ///< I U_{l-1} at the restriction, then the correction
+  std::vector<std::vector<double>> un_, unm1_, gv_;   ///< a level's U^n, U^{n-1} and grid velocity (level 0 empty)
 };
 
 }  // namespace aero::fluid

@@ -10,7 +10,7 @@ target_link_libraries(fluid_verification_tests PRIVATE fluid_core GTest::gtest_m
 gtest_discover_tests(fluid_verification_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
 
 # Deforming grid: geometric conservation, moving wall, repeatable subiterations, checkpoints.
-add_executable(fluid_motion_tests test_deforming_flow.cpp test_temporal_order.cpp test_newton_krylov.cpp
+add_executable(fluid_motion_tests test_deforming_flow.cpp test_temporal_order.cpp test_newton_krylov.cpp test_multigrid_dual_time.cpp
                                   test_subiteration_convergence.cpp)
 target_link_libraries(fluid_motion_tests PRIVATE fluid_core fluid_io GTest::gtest_main)
 gtest_discover_tests(fluid_motion_tests PROPERTIES LABELS "verification" ENVIRONMENT "OMP_NUM_THREADS=1" DISCOVERY_TIMEOUT ${AERO_TIMEOUT_60})
@@ -84,3 +84,6 @@ set_tests_properties(fluid_cli_large_amplitude PROPERTIES LABELS "long" TIMEOUT 
 # Development driver: steady coarse delta wing, single grid against FAS multigrid (docs/fluid.md, Multigrid).
 add_executable(fluid_explore_multigrid explore_multigrid.cpp)
 target_link_libraries(fluid_explore_multigrid PRIVATE fluid_core)
+# Development driver: FAS multigrid on the dual-time subiteration of the coarse wing's coupled step.
+add_executable(fluid_explore_multigrid_step explore_multigrid_step.cpp)
+target_link_libraries(fluid_explore_multigrid_step PRIVATE fluid_core)
