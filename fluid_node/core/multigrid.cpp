@@ -88,17 +88,19 @@ std::size_t FasMultigrid::bytes_allocated() const {
   return b;
 }
 
+void FasMultigrid::add_forcing(int l, std::vector<double>& r) const {
+  if (l == 0) return;
+  const std::vector<double>& p = forcing_[static_cast<std::size_t>(l)];
+  const std::size_t n = r.size();
+#pragma omp parallel for schedule(static)
+  for (std::size_t q = 0; q < n; ++q) r[q] += p[q];
+}
+
 double FasMultigrid::smooth(int l, const Pseudo& ps) {
   EulerSolver& s = solver(l);
   s.compute_residual(ps.dt, ps.phi);
-  if (l > 0) {
-    // R + P; the boundary rows are zeroed by the row scale (boundary nodes hold Delta U = 0).
-    std::vector<double>& r = s.mutable_residual();
-    const std::vector<double>& p = forcing_[static_cast<std::size_t>(l)];
-    const std::size_t n = r.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t q = 0; q < n; ++q) r[q] += p[q];
-  }
+  // R + P; the boundary rows are zeroed by the row scale (boundary nodes hold Delta U = 0).
+  add_forcing(l, s.mutable_residual());
   const double res = s.implicit_side(ps.cfl, ps.dtau, ps.phi);
   s.update(ps.cfl == 0.0);  // subiterations: with the safety net of SchemeParameters::update_limit
   s.apply_boundary_conditions();
@@ -122,12 +124,7 @@ void FasMultigrid::cycle(int l, const Pseudo& ps, bool first, double& fine_resid
   // P_{l+1} = I_r (R_l + P_l) - R_{l+1}(I U_l)
   f.compute_residual(ps.dt, ps.phi);
   std::vector<double>& rf = f.mutable_residual();
-  if (l > 0) {
-    const std::vector<double>& pf = forcing_[static_cast<std::size_t>(l)];
-    const std::size_t n = rf.size();
-#pragma omp parallel for schedule(static)
-    for (std::size_t q = 0; q < n; ++q) rf[q] += pf[q];
-  }
+  add_forcing(l, rf);
   t.restrict_sum(rf.data(), P.data(), kNumCons);
   t.inject(f.state().data(), c.state().data(), kNumCons);
   c.apply_boundary_conditions();

@@ -83,6 +83,8 @@ class FasMultigrid {
   void cycle(int l, const Pseudo& ps, bool first, double& fine_residual);
   /// One smoothing step of level l; returns the RMS of J (R + P)_rho before the update.
   double smooth(int l, const Pseudo& ps);
+  /// r += P_l on a coarse level l > 0 (the FAS forcing); nothing on the finest.
+  void add_forcing(int l, std::vector<double>& r) const;
 
   EulerSolver& fine_;
   MultigridParameters par_;
