@@ -19,3 +19,10 @@ add_test(NAME sweep.StudyRetriesAPointARestartCanCure
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_lco_study_retry.sh $<TARGET_FILE_DIR:coupler_node>
           $<TARGET_FILE:coupler_bus_standin> ${PROJECT_SOURCE_DIR})
 set_tests_properties(sweep.StudyRetriesAPointARestartCanCure PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_600})
+
+# scripts/lco_figures.py (label integration, a few seconds): the two-grid Richardson estimate and
+# GCI of a synthetic points table against the hand-computed values, the figures of the committed
+# docs/data/lco_points.csv, bad tables refused.
+add_test(NAME sweep.LcoFiguresAndGridConvergenceTable
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_lco_figures.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(sweep.LcoFiguresAndGridConvergenceTable PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_120})

@@ -1,0 +1,55 @@
+#!/usr/bin/env bash
+# tests/sweep/test_lco_figures.sh SOURCE_DIR: scripts/lco_figures.py on a synthetic points table
+# (NOT solver output) and on the committed docs/data/lco_points.csv.
+# Synthetic: von Karman at 4 psi, 100 mm / 40 Hz on the coarse grid (41 x 31 x 45 nodes) and
+# 110 mm / 42 Hz on the medium one (71 x 55 x 81), the same settings. Expected, by hand (Roache,
+# Annu. Rev. Fluid Mech. 29, 1997, two grids, p = 2, F_s = 3): r = (316305 / 57195)^(1/3) =
+# 1.7684, r^2 - 1 = 2.1273; amplitude: Richardson 110 + 10 / 2.1273 = 114.70 mm, GCI
+# 3 x 10 / 2.1273 = 14.10 mm; frequency: 42.94 Hz, 2.82 Hz. A point without a coarse partner (other
+# settings) gets no row. Then: the three figures are PNG files; a wrong header, an unknown grid and
+# a missing file end with exit 2 and say what is wrong, leaving no table.
+set -uo pipefail
+src=$1
+dir=$(mktemp -d /tmp/aero_lco_figures_XXXXXX)
+fail() { echo "FAILED: $*" >&2; echo "(kept: $dir)" >&2; exit 1; }
+hdr=grid,model,q_psi,amplitude_mm,spread_mm,frequency_hz,settings,dt_ms
+cat > "$dir/points.csv" <<CSV
+# synthetic
+$hdr
+coarse,von-karman,1.6,0,0,,default,0.4
+coarse,von-karman,4.0,100.0,0.1,40.0,large,0.4
+medium,von-karman,4.0,110.0,0.1,42.0,large,0.4
+medium,von-karman,5.0,120.0,0.1,44.0,other,0.4
+CSV
+"$src/scripts/lco_figures.py" --csv "$dir/points.csv" --out "$dir/img" --table "$dir/gc.csv" > "$dir/log" 2>&1 ||
+  fail "synthetic table: exit $? ($(cat "$dir/log"))"
+rows=$(grep -c '^von-karman,' "$dir/gc.csv")
+[ "$rows" = 1 ] || fail "expected one grid-convergence row (the 5 psi point has no coarse partner), got $rows"
+line=$(grep '^von-karman,4,' "$dir/gc.csv") || fail "no row for 4 psi in $dir/gc.csv"
+expect="von-karman,4,large,1.7684,100.00,110.00,114.70,14.10,40.00,42.00,42.94,2.82"
+[ "$line" = "$expect" ] || fail "row '$line', expected '$expect'"
+for f in lco_amplitude lco_frequency lco_amplitude_onset; do
+  [ -s "$dir/img/$f.png" ] || fail "$f.png not written"
+  head -c 8 "$dir/img/$f.png" | od -An -c | grep -q 'P   N   G' || fail "$f.png is not a PNG"
+done
+# The committed table of docs/results.md's runs gives its figures too.
+"$src/scripts/lco_figures.py" --csv "$src/docs/data/lco_points.csv" --out "$dir/docs_img" --table "$dir/docs_gc.csv" \
+  > "$dir/docs.log" 2>&1 || fail "docs/data/lco_points.csv: exit $? ($(cat "$dir/docs.log"))"
+[ -s "$dir/docs_img/lco_amplitude.png" ] || fail "docs table: no amplitude figure"
+# Bad input.
+bad() {  # bad NAME CONTENT EXPECTED_MESSAGE
+  printf '%b' "$2" > "$dir/$1.csv"
+  rm -f "$dir/$1_gc.csv"
+  "$src/scripts/lco_figures.py" --csv "$dir/$1.csv" --out "$dir/img_$1" --table "$dir/$1_gc.csv" > "$dir/$1.log" 2>&1
+  rc=$?
+  [ $rc = 2 ] || fail "$1: exit $rc, expected 2 ($(cat "$dir/$1.log"))"
+  grep -q "$3" "$dir/$1.log" || fail "$1: message '$(cat "$dir/$1.log")' lacks '$3'"
+  [ ! -e "$dir/$1_gc.csv" ] || fail "$1: a table was written"
+}
+bad header "grid,model,q,amplitude_mm\\ncoarse,von-karman,4,1\\n" "expected grid,model,q_psi"
+bad grid "$hdr\\nfine,von-karman,4.0,1,0,40,large,0.4\\n" "grid 'fine'"
+bad number "$hdr\\ncoarse,von-karman,four,1,0,40,large,0.4\\n" "data line 2"
+"$src/scripts/lco_figures.py" --csv "$dir/nonexistent.csv" > "$dir/missing.log" 2>&1
+[ $? = 2 ] && grep -q "no such file" "$dir/missing.log" || fail "a missing table: $(cat "$dir/missing.log")"
+rm -rf "$dir"
+echo "lco_figures: grid-convergence row as by hand, figures written, bad tables refused"
