@@ -7,6 +7,7 @@ add_subdirectory(core)
 add_library(coupler_loop
   loop/coupling_loop.cpp
   loop/coupler_checkpoint.cpp
+  loop/continuation.cpp
   loop/loop_config.cpp
   loop/run_outputs.cpp
   loop/step_timing.cpp

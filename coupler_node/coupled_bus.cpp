@@ -15,14 +15,20 @@
 //   restart ([coupler] restart_step = k > 0): the coupler's checkpoint of step k is read first,
 //   RESTART(k) -> all instead of INIT, Status{READY, step k} from each; history.csv and
 //   iterations.log cut back to steps 1..k; the loop restored and run over steps k+1..steps.
+//   continuation ([coupler] continued_from_step = restart_step = k: another run's checkpoint set
+//   copied into this run folder, loop/continuation.hpp): the same restart, where the checkpoints
+//   may be of another dynamic pressure (config::judge_restart_hash); then the IQN-ILS reuse
+//   columns (of the old q's interface operator) are dropped; summary.json "continued_from".
 //   timing: every exchange's round trip is timed here and joined with the nodes' timing records
 //   (their Status messages) into one row a step of timing.csv and summary.json's "timing"
 //   (loop/step_timing.hpp, docs/performance.md).
 #include "coupler_node/coupled_bus.hpp"
 
 #include <chrono>
+#include <optional>
 #include <sstream>
 
+#include "coupler_node/loop/continuation.hpp"
 #include "coupler_node/loop/coupler_checkpoint.hpp"
 #include "coupler_node/loop/coupling_loop.hpp"
 #include "coupler_node/core/mapping/interface_overlap.hpp"
@@ -86,7 +92,8 @@ class StepOutputs final : public LoopObserver {
 /// Written atomically; when that fails (a full disk) the final state overwrites the file in place
 /// (io::overwrite_in_place), so that it never keeps saying "running".
 void write_summary(const std::string& path, const std::string& run_id, const config::CaseConfig& cfg,
-                   const std::string& status, const std::string& message, const CouplingLoop* loop,
+                   const io::Json& continued_from, const std::string& status, const std::string& message,
+                   const CouplingLoop* loop,
                    const std::string& mapping, double wall_s, Eigen::Index nf, Eigen::Index ns, Eigen::Index tip,
                    const StepTimingLog* timing = nullptr, const std::string& failed_node = "") {
   io::Json j = io::Json::object();
@@ -112,6 +119,9 @@ void write_summary(const std::string& path, const std::string& run_id, const con
   j["structure_nodes"] = static_cast<long>(ns);
   j["te_tip_node"] = static_cast<long>(tip);
   j["restart_step"] = cfg.coupler.restart_step;
+  // A continuation: where its first continued_from_step steps (and its initial state) came from,
+  // with the dynamic pressure they ran at (dynamic_pressure_pa above is this run's).
+  if (continued_from.is_object()) j["continued_from"] = continued_from;
   if (loop) {
     const int n = loop->steps_done();
     j["steps_done"] = n;
@@ -174,6 +184,16 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
   std::string mapping_text = "(not built)";
   int last_checkpoint = cfg.coupler.restart_step;
   Eigen::Index nf = 0, ns = 0, tip = -1;
+  // summary.json's "continued_from" (loop/continuation.hpp): found at the continuation's start
+  // below; a later restart of the continued run keeps what its summary.json says.
+  io::Json continued;
+  if (cfg.coupler.continued_from_step > 0 && !config::is_continuation_start(cfg)) {
+    try {
+      const io::Json before = io::read_json_object(summary_path);
+      if (const auto c = before.find("continued_from"); c != before.end() && c->is_object()) continued = *c;
+    } catch (const std::exception&) {
+    }
+  }
   const auto wall = [&] { return std::chrono::duration<double>(Clock::now() - t_start).count(); };
   try {
     link.join();
@@ -204,17 +224,33 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     if (restart > 0) {
       // Our own state first: a missing or foreign checkpoint stops the run before the nodes load theirs.
       const std::string path = checkpoint_path(setup.run_dir, kCouplerNode, restart);
+      std::optional<config::OtherRestartHash> judged;
       restored = read_coupler_checkpoint(path, cfg.restart_hash_hex(), restart, 3 * ns,
                                          [&](const std::string& written, std::string& why) {
-                                           const config::OtherRestartHash j =
-                                               config::judge_restart_hash(cfg, setup.run_dir, written);
-                                           why = j.why;
-                                           if (j.accepted)
+                                           judged = config::judge_restart_hash(cfg, setup.run_dir, written);
+                                           why = judged->why;
+                                           if (judged->accepted)
                                              log::warn("restart from step ", restart, ": ", path, " has restart hash ",
-                                                       written, ", this run ", cfg.restart_hash_hex(), ": ", j.why,
+                                                       written, ", this run ", cfg.restart_hash_hex(), ": ", judged->why,
                                                        ": continued");
-                                           return j.accepted;
+                                           return judged->accepted;
                                          });
+      if (config::is_continuation_start(cfg)) {
+        const double q_then = continued_dynamic_pressure_pa(cfg, judged ? &*judged : nullptr);
+        continued = continued_from_json(cfg, q_then);
+        log::info("continuation of ", cfg.coupler.continued_from, " from step ", restart, " at q = ",
+                  cfg.case_.dynamic_pressure_pa, " Pa (its checkpoints at q = ", q_then, " Pa)");
+        // The IQN-ILS reuse columns are secant pairs of the interface operator of the steps that
+        // wrote them, whose loads scale with the old q: after a change of a key a continuation may
+        // change they describe another operator, so IQN-ILS starts afresh, as at the first step
+        // of a run. (Aitken's factor is kept for the record only: each step starts from omega_0.
+        // The predictor's history is the motion itself, continuous at step k: kept.)
+        if (judged && !judged->continued.empty() && !restored.iqn.dr.empty()) {
+          restored.iqn = IqnReuseColumns{};
+          log::info("continuation: the IQN-ILS reuse columns of the checkpoint (", judged->why,
+                    ") are dropped: the first steps build them afresh");
+        }
+      }
       // Then every file the restart reads or cuts back, before anything is changed: the nodes'
       // checkpoints (complete, checksums, step) and history.csv (steps 1..k).
       check_checkpoint_set(setup.run_dir, {kFluidNode, kStructureNode}, restart);
@@ -305,7 +341,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
               ", subiterations ", cfg.coupler.min_subiterations, "..", cfg.coupler.max_subiterations,
               ", tolerances relative ", cfg.coupler.relative_tolerance, ", absolute ", cfg.coupler.absolute_tolerance_m,
               " m, fluid ", cfg.fluid.subiteration_tolerance, "; history in ", outputs->history_path());
-    write_summary(summary_path, args.run_id, cfg, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
+    write_summary(summary_path, args.run_id, cfg, continued, "running", "", loop.get(), mapping_text, wall(), nf, ns, tip);
     timing_log = StepTimingLog();  // the first step's time starts now
     outputs->start_progress(restart + 1, cfg.coupler.steps, wall);
     if (const int sig = stop_requested()) throw StopRequested{sig, restart};
@@ -316,11 +352,15 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     link.stop(steps, steps * dt, "coupled run complete");
     std::ostringstream msg;
     msg << steps << " steps";
-    if (restart > 0) msg << " (" << steps - restart << " after the restart from step " << restart << ")";
+    if (config::is_continuation_start(cfg))
+      msg << " (" << steps - restart << " after the continuation of " << cfg.coupler.continued_from << " from step "
+          << restart << ")";
+    else if (restart > 0)
+      msg << " (" << steps - restart << " after the restart from step " << restart << ")";
     msg << ", mean subiterations "
         << (steps > 0 ? static_cast<double>(loop->total_subiterations()) / steps : 0.0) << ", "
         << loop->unconverged_steps() << " steps not converged";
-    write_summary(summary_path, args.run_id, cfg, "completed", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip,
+    write_summary(summary_path, args.run_id, cfg, continued, "completed", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip,
                   &timing_log);
     if (timing_log.steps_in_totals() > 0) {
       log::info("wall time per step (", timing_csv->path(), "; means over the steps after the first):");
@@ -346,7 +386,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
       log::warn("while stopping: ", e.what());
       link.abort(std::string(kCouplerNode) + ": " + msg.str());
     }
-    write_summary(summary_path, args.run_id, cfg, "stopped", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip,
+    write_summary(summary_path, args.run_id, cfg, continued, "stopped", msg.str(), loop.get(), mapping_text, wall(), nf, ns, tip,
                   &timing_log);
     log::info(msg.str());
     return 128 + s.signal;
@@ -373,7 +413,7 @@ int run_coupled(const cli::NodeArgs& args, const config::CaseConfig& cfg) {
     }
     link.abort(std::string(kCouplerNode) + " stopped the run: " + what);
     try {
-      write_summary(summary_path, args.run_id, cfg, "failed", what, loop.get(), mapping_text, wall(), nf, ns, tip,
+      write_summary(summary_path, args.run_id, cfg, continued, "failed", what, loop.get(), mapping_text, wall(), nf, ns, tip,
                     &timing_log, failed_node_of(e));
     } catch (const std::exception& x) {
       log::warn("summary.json: ", x.what());

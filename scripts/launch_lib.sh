@@ -18,6 +18,14 @@ launch_usage_options() {
   --from-step K       overrides it ran with) from its checkpoints of step K ([coupler] restart_step);
                       history.csv / iterations.log are cut back to step K and continued; this
                       launch's logs are <node>.restart-K.log
+  --continue-from OLD_RUN   with --from-step K: a new run folder (--out NEW, new or empty; default
+                      runs/<case name>-<date>-<time>) that continues OLD_RUN from its complete
+                      checkpoint set of step K with the case OLD_RUN ran with and the overrides;
+                      of the keys a restart keeps fixed only the dynamic pressure may differ
+                      (--q-psi Q or --set case.dynamic_pressure_pa=...); any other is refused,
+                      named (exit 2). NEW continues at step K+1; its history.csv begins with
+                      OLD_RUN's steps 1..K; summary.json says "continued_from"; OLD_RUN is only
+                      read (docs/coupling.md section 6, "Continuation to another dynamic pressure")
   --no-postprocess    do not run scripts/postprocess.sh at the end
   --fluid-ranks N     run the fluid node on N MPI ranks of this host (mpirun -np N, shared memory;
                       [fluid] decomposition chooses the blocks; docs/fluid.md "Parallel (MPI)");
@@ -35,6 +43,7 @@ launch_parse() {
   out=""
   overrides=()
   restart_dir=""
+  continue_dir=""
   from_step=""
   postprocess=1
   case_given=0
@@ -46,6 +55,7 @@ launch_parse() {
       --q-psi) overrides+=(--set "case.dynamic_pressure_psi=$2"); shift ;;
       --set) overrides+=(--set "$2"); shift ;;
       --restart) restart_dir=$2; shift ;;
+      --continue-from) continue_dir=$2; shift ;;
       --from-step) from_step=$2; shift ;;
       --no-postprocess) postprocess=0 ;;
       --fluid-ranks) fluid_ranks=$2; shift
@@ -58,9 +68,12 @@ launch_parse() {
     esac
     shift
   done
-  if [ -n "$restart_dir$from_step" ]; then
+  log_suffix=""
+  if [ -n "$continue_dir" ]; then
+    launch_parse_continuation
+  elif [ -n "$restart_dir$from_step" ]; then
     if [ -z "$restart_dir" ] || [ -z "$from_step" ]; then
-      echo "$script: --restart RUN_DIR and --from-step K go together" >&2; exit 2
+      echo "$script: --restart RUN_DIR (or --continue-from OLD_RUN) and --from-step K go together" >&2; exit 2
     fi
     if ! [[ "$from_step" =~ ^[0-9]+$ ]] || ((from_step < 1)); then
       echo "$script: --from-step '$from_step': give a step number >= 1 with checkpoints in RUN_DIR/checkpoints" >&2; exit 2
@@ -84,14 +97,150 @@ launch_parse() {
     case_file="$out/restart-$from_step.case.toml"
     overrides+=(--set "coupler.restart_step=$from_step")
     log_suffix=".restart-$from_step"
-  else
-    log_suffix=""
   fi
   if [ ! -f "$case_file" ]; then
     echo "$script: case file '$case_file' not found (give e.g. configs/delta_wing_coarse.toml)" >&2
     exit 2
   fi
   case_file=$(cd "$(dirname "$case_file")" && pwd)/$(basename "$case_file")
+}
+
+# --continue-from OLD_RUN --from-step K (docs/coupling.md section 6, "Continuation to another
+# dynamic pressure"): the checks of the command line and of OLD_RUN that need no executable; the
+# case is OLD_RUN's resolved configuration (every key it ran with), read from there.
+launch_parse_continuation() {
+  local old=$continue_dir
+  if [ -n "$restart_dir" ]; then
+    echo "$script: --continue-from and --restart exclude each other: --restart RUN_DIR continues a run in its own" \
+         "folder, --continue-from OLD_RUN --from-step K starts a new one (--out NEW) from OLD_RUN's checkpoints" >&2
+    exit 2
+  fi
+  if [ -z "$from_step" ]; then
+    echo "$script: --continue-from $old needs --from-step K: the step of OLD_RUN's checkpoint set to start from" >&2
+    exit 2
+  fi
+  if ! [[ "$from_step" =~ ^[0-9]+$ ]] || ((10#$from_step < 1)); then
+    echo "$script: --from-step '$from_step': give a step number >= 1 with a complete checkpoint set in $old/checkpoints" >&2
+    exit 2
+  fi
+  from_step=$((10#$from_step))
+  if ((case_given)); then
+    echo "$script: --continue-from takes the case from OLD_RUN (its coupler_node.resolved.toml): leave out CASE.toml" \
+         "(the dynamic pressure: --q-psi Q or --set case.dynamic_pressure_pa=...)" >&2
+    exit 2
+  fi
+  if [ ! -d "$old" ]; then
+    echo "$script: --continue-from $old: no such folder (give the run folder of an earlier run)" >&2
+    exit 2
+  fi
+  if [ ! -f "$old/coupler_node.resolved.toml" ]; then
+    echo "$script: --continue-from $old: no coupler_node.resolved.toml there (give the run folder of an earlier run)" >&2
+    exit 2
+  fi
+  old=$(cd "$old" && pwd)
+  continue_dir=$old
+  # A set is complete when the coupler's file of the step is there (it is written last) with
+  # both nodes' files.
+  local k n complete=() missing=() f
+  k=$(printf '%06d' "$from_step")
+  for n in fluid_node structure_node coupler_node; do
+    [ -f "$old/checkpoints/${n}_step_$k.bin" ] || missing+=("${n}_step_$k.bin")
+  done
+  if ((${#missing[@]})); then
+    for f in "$old"/checkpoints/coupler_node_step_??????.bin; do
+      [ -f "$f" ] || continue
+      k=${f##*_step_}; k=${k%.bin}
+      [ -f "$old/checkpoints/fluid_node_step_$k.bin" ] && [ -f "$old/checkpoints/structure_node_step_$k.bin" ] &&
+        complete+=("$((10#$k))")
+    done
+    echo "$script: --continue-from $old --from-step $from_step: no complete checkpoint set of step $from_step in" \
+         "$old/checkpoints (missing ${missing[*]}); steps with a complete set: ${complete[*]:-none}" \
+         "(checkpoints are written every [coupler] checkpoint_interval steps)" >&2
+    exit 2
+  fi
+  if [ -n "$out" ]; then launch_check_new_folder "$out"; fi
+  case_file="$old/coupler_node.resolved.toml"
+}
+
+# The folder of a continuation: new, or empty, and not inside OLD_RUN (which is only read).
+launch_check_new_folder() {
+  local new=$1 abs
+  if [ -e "$new" ] && { [ ! -d "$new" ] || [ -n "$(ls -A "$new" 2>/dev/null)" ]; }; then
+    echo "$script: --out $new: exists and is not an empty folder: a continuation starts a new run folder" \
+         "(give a new --out, or empty it)" >&2
+    exit 2
+  fi
+  abs=$(realpath -m "$new")
+  case "$abs/" in
+    "$continue_dir/"*)
+      echo "$script: --out $new: inside $continue_dir: a continuation leaves OLD_RUN as it is (give a folder outside it)" >&2
+      exit 2 ;;
+  esac
+}
+
+# Makes the continuation's run folder $out: the case (OLD_RUN's resolved configuration; without
+# its dynamic pressure when an override gives one, so that either unit may be given), checked by
+# coupler_node --check-continuation against OLD_RUN's checkpoint set of step K (the restart-hash
+# rule, config::judge_restart_hash: a refusal names each key that differs) before anything is
+# written; then the set, the restart records and the histories a restart cuts back are copied into
+# $out, and the launch is a restart there from step K ([coupler] restart_step, with
+# continued_from and continued_from_step). On any failure nothing is left in $out.
+launch_prepare_continuation() {
+  local old=$continue_dir k q_given=0 o tmp said rc esc
+  launch_check_new_folder "$out"
+  out=$(realpath -m "$out")
+  for o in "${overrides[@]}"; do
+    case "$o" in case.dynamic_pressure_psi=* | case.dynamic_pressure_pa=*) q_given=1 ;; esac
+  done
+  tmp=$(mktemp "${TMPDIR:-/tmp}/aero_continue_XXXXXX") || { echo "$script: cannot make a temporary file" >&2; exit 6; }
+  if ((q_given)); then
+    awk '/^\[.*\]$/ { section = $0 }
+         section == "[case]" && /^dynamic_pressure_(pa|psi) = / { next }
+         { print }' "$old/coupler_node.resolved.toml" >"$tmp"
+  else
+    cp "$old/coupler_node.resolved.toml" "$tmp"
+  fi || { rm -f "$tmp"; echo "$script: cannot read $old/coupler_node.resolved.toml" >&2; exit 2; }
+  esc=${old//\\/\\\\}
+  esc=${esc//\"/\\\"}
+  overrides+=(--set "coupler.restart_step=$from_step" --set "coupler.continued_from=\"$esc\""
+              --set "coupler.continued_from_step=$from_step")
+  said=$("$bin/coupler_node" --config "$tmp" "${overrides[@]}" --log-level info --check-continuation 2>&1)
+  rc=$?
+  if ((rc != 0)); then
+    rm -f "$tmp"
+    # The tool's final line is its ERROR line (docs/exit_codes.md); a bad override prints its usage first.
+    said=$(printf '%s\n' "$said" | grep -E '\[coupler_node\] ERROR ' | tail -1 | sed 's/^.*\[coupler_node\] ERROR  *//')
+    echo "$script: --continue-from $old --from-step $from_step: ${said:-refused (exit $rc)}" >&2
+    exit "$rc"
+  fi
+  said=$(printf '%s\n' "$said" | grep -E '\[coupler_node\] INFO ' | tail -1 | sed 's/^.*\[coupler_node\] INFO  *//')
+  [ -z "$said" ] || echo "$script: $said"
+  local made=0 fail=""
+  if [ ! -d "$out" ]; then mkdir -p "$out" && made=1 || fail="cannot create $out"; fi
+  k=$(printf '%06d' "$from_step")
+  if [ -z "$fail" ]; then
+    (
+      mkdir -p "$out/checkpoints" &&
+        cp "$old/checkpoints/fluid_node_step_$k.bin" "$old/checkpoints/structure_node_step_$k.bin" \
+          "$old/checkpoints/coupler_node_step_$k.bin" "$out/checkpoints/" &&
+        for o in "$old"/checkpoints/restart_config_*.txt; do
+          [ ! -f "$o" ] || cp "$o" "$out/checkpoints/" || exit 1
+        done &&
+        for o in history.csv iterations.log timing.csv fluid_history.csv; do
+          [ ! -f "$old/$o" ] || cp "$old/$o" "$out/$o" || exit 1
+        done &&
+        cp "$tmp" "$out/continue-$from_step.case.toml"
+    ) || fail="cannot copy OLD_RUN's checkpoint set and histories into $out (disk full?)"
+  fi
+  rm -f "$tmp"
+  if [ -n "$fail" ]; then
+    if ((made)); then rm -rf "$out"; else find "$out" -mindepth 1 -delete 2>/dev/null; fi
+    echo "$script: --continue-from $old --from-step $from_step: $fail; nothing left in it" >&2
+    exit 6
+  fi
+  case_file="$out/continue-$from_step.case.toml"
+  echo "$script: continuing $old from step $from_step in $out (its checkpoint set of step $from_step," \
+       "history.csv and the restart records copied; $old is not written to)"
 }
 
 launch_prepare() {
@@ -114,6 +263,7 @@ launch_prepare() {
   case_name=${case_name/#./_}
   stamp=$(date +%Y%m%d-%H%M%S)
   [ -n "$out" ] || out="$aero_runs/${case_name:-run}-$stamp"
+  if [ -n "$continue_dir" ]; then launch_prepare_continuation; fi
   mkdir -p "$out" || { echo "$script: cannot create $out" >&2; exit 1; }
   out=$(cd "$out" && pwd)
   # A fresh domain (1..200) and run id per run (and per restart).

@@ -13,6 +13,8 @@
 #                              window of the growth-rate fit shaded, the verdict and the LCO
 #                              amplitude written on it, titled with the case, q and the model
 #   RUN_DIR/subiterations.png  subiterations per step and the interface residual
+# A continuation (summary.json "continued_from" {step K}, scripts/run.sh --continue-from) is
+# analysed over its own steps, those after K; history.png shows the whole history with a line at K.
 # Options (passed to the tool; `build/bin/postprocess --help`):
 #   --signal COLUMN  --window T0 T1 [s]  --cycles N  --settled-tolerance X  --max-samples N
 # Environment:
@@ -24,7 +26,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 if [ $# -lt 1 ] || [ "$1" = "-h" ] || [ "$1" = "--help" ]; then
-  sed -n '2,22p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+  sed -n '2,24p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
   [ $# -lt 1 ] && exit 2 || exit 0
 fi
 run_dir="$1"
@@ -83,6 +85,12 @@ if (is_limit_cycle) {
   set arrow 1 from graph 0, first lco_hi to graph 1, first lco_hi nohead dt 2 lw 1.5 lc rgb "#9467bd" front
   set arrow 2 from graph 0, first lco_lo to graph 1, first lco_lo nohead dt 2 lw 1.5 lc rgb "#9467bd" front
 }
+# A continuation (summary.json "continued_from"): the steps before it are the run it continued;
+# the analysis is of the steps after it.
+if (exists("continued_at_s")) {
+  set arrow 3 from continued_at_s, graph 0 to continued_at_s, graph 1 nohead dt 3 lw 1.5 lc rgb "#606060" front
+  set label 3 "continued from here" at continued_at_s, graph 0.9 offset 0.5, 0 left front tc rgb "#606060"
+}
 set offsets 0, 0, graph 0.12, graph 0.05
 plot "$run_dir/history.csv" using "time_s":(column("$signal") * $scale) with lines lw 1 lc rgb "#1f77b4" title "$unit", \
      "< awk -F, 'NR > 1 && \$3 == 1' '$run_dir/envelope.csv'" using 1:(\$2 * $scale) with lines lw 2 lc rgb "#d62728" title "upper envelope (maxima)", \
@@ -92,6 +100,8 @@ unset label 1
 unset label 2
 unset arrow 1
 unset arrow 2
+unset arrow 3
+unset label 3
 set offsets 0, 0, 0, 0
 set output "$tmp_subiterations"
 set title sprintf("%s\ncoupling subiterations per step and interface residual", case_title)

@@ -5,6 +5,7 @@
 #   scripts/run.sh [CASE.toml] [--out DIR] [--structure MODEL] [--q-psi Q] [--set SEC.KEY=VALUE ...]
 #                  [--fluid-ranks N]
 #   scripts/run.sh --restart RUN_DIR --from-step K [--no-postprocess]
+#   scripts/run.sh --continue-from OLD_RUN --from-step K [--out NEW] [--q-psi Q] [--set SEC.KEY=VALUE ...]
 #
 # Every run gets a fresh DDS domain id and run id (the DDS partition), so runs side by side never
 # meet. The coupler's progress lines (every [coupler] progress_interval steps) show on the

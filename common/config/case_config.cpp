@@ -91,6 +91,15 @@ bool restart_default_as_before(const std::string& section, const std::string& ke
   return d && d->restart == Restart::fixed_default_as_before;
 }
 
+bool may_change_on_continuation(const std::string& section, const std::string& key) {
+  const KeyDoc* d = declared_key(section, key);
+  return d && d->restart == Restart::may_change_on_continuation;
+}
+
+bool is_continuation_start(const CaseConfig& cfg) {
+  return cfg.coupler.continued_from_step > 0 && cfg.coupler.restart_step == cfg.coupler.continued_from_step;
+}
+
 bool is_declared_key(const std::string& section, const std::string& key) { return declared_key(section, key) != nullptr; }
 
 bool enters_steady_flow_hash(const std::string& section, const std::string& key) {

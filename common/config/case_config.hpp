@@ -52,6 +52,13 @@ bool may_change_on_restart(const std::string& section, const std::string& key);
 /// Whether `section`.`key` is declared Restart::fixed_default_as_before (its default does what the
 /// code did before the key existed).
 bool restart_default_as_before(const std::string& section, const std::string& key);
+/// Whether `section`.`key` may differ between a run and its continuation from another run's
+/// checkpoints (Restart::may_change_on_continuation; [coupler] continued_from).
+bool may_change_on_continuation(const std::string& section, const std::string& key);
+/// Whether `cfg` is the launch of a continuation: the restart from the step it was continued from
+/// ([coupler] continued_from_step > 0 and restart_step equal to it). A later restart of the
+/// continued run, from a step of its own, is a plain restart.
+bool is_continuation_start(const CaseConfig& cfg);
 /// Whether `section`.`key` is a declared key.
 bool is_declared_key(const std::string& section, const std::string& key);
 /// Whether `section`.`key` defines the non-dimensional steady flow (SteadyFlow::defines).

@@ -106,10 +106,12 @@ const KeyTable<CaseSection>& case_keys() {
     k.real("gamma", &S::gamma, Range::open(1.0, 2.0), "-", "ratio of specific heats", steady);
     k.real("gas_constant", &S::gas_constant, Range::positive(), "J/(kg K)", "specific gas constant");
     k.custom({"dynamic_pressure_pa", "number", "", "> 0", "Pa",
-              "free-stream dynamic pressure q; give this or `dynamic_pressure_psi`, not both"},
+              "free-stream dynamic pressure q; give this or `dynamic_pressure_psi`, not both",
+              Restart::may_change_on_continuation},
              read_dynamic_pressure);
     k.custom({"dynamic_pressure_psi", "number", "", "> 0", "psi",
-              "q as in the paper, converted once at input (1 psi = 6894.757 Pa); instead of `dynamic_pressure_pa`"},
+              "q as in the paper, converted once at input (1 psi = 6894.757 Pa); instead of `dynamic_pressure_pa`",
+              Restart::may_change_on_continuation},
              [](SectionReader&, S&) {});  // read with dynamic_pressure_pa
     k.integer("dds_domain", &S::dds_domain, Range::closed(0, 230), "-", "DDS domain id (`--domain` overrides)");
     return k;

@@ -25,9 +25,10 @@ std::string markdown_table(const std::vector<KeyDoc>& keys) {
     std::string meaning = k.doc;
     if (!k.unit.empty()) meaning += " [" + k.unit + "]";
     t += "| `" + k.name + "` | " + k.type + " | " + k.default_text + " | " + k.range_text + " | " +
-         (k.restart == Restart::may_change                ? "may change"
-          : k.restart == Restart::fixed_default_as_before ? "fixed (default as before)"
-                                                          : "fixed") +
+         (k.restart == Restart::may_change                   ? "may change"
+          : k.restart == Restart::fixed_default_as_before    ? "fixed (default as before)"
+          : k.restart == Restart::may_change_on_continuation ? "fixed; may change on a continuation"
+                                                             : "fixed") +
          " | ";
     if (steady_column) t += std::string(k.steady_flow == SteadyFlow::defines ? "yes" : "no") + " | ";
     t += meaning + " |\n";

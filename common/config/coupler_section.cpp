@@ -61,6 +61,18 @@ const KeyTable<CouplerSection>& coupler_keys() {
               "of the configuration hash. `scripts/run.sh --restart RUN_DIR --from-step K` sets it; only with "
               "`mode = \"coupled\"`",
               may_change, "[0, steps]");
+    k.string("continued_from", &S::continued_from,
+             "a continuation: the run folder whose checkpoint set of step `continued_from_step` this run started "
+             "from, copied into `--run-dir` (`scripts/run.sh --continue-from OLD_RUN --from-step K` copies it, sets "
+             "this to OLD_RUN and `continued_from_step` and `restart_step` to K). On the RESTART of that step the keys whose "
+             "`restart` column says \"may change on a continuation\" (the dynamic pressure) may differ from the "
+             "checkpoint's (docs/coupling.md section 6, \"Continuation to another dynamic pressure\"); "
+             "summary.json records it (`continued_from`). Empty: not a continuation",
+             may_change);
+    k.integer("continued_from_step", &S::continued_from_step, Range::closed(0, 1e8), "steps",
+              "the step K of `continued_from` this run continues from (0: not a continuation); a later restart "
+              "of this run from a step after K takes the plain rule (one from K itself is the continuation again)",
+              may_change, "[0, restart_step]");
     k.integer("progress_interval", &S::progress_interval, Range::closed(1, 1e8), "steps",
               "progress line in the log (step k of N, percent, elapsed and remaining time, tip amplitude; then "
               "time, TE tip displacement, subiterations, residuals) every this many steps; what `scripts/run.sh` "
@@ -98,6 +110,15 @@ CouplerSection read_coupler_section(SectionReader& r) {
     throw ConfigError(r.where("restart_step") + ": restart_step (" + std::to_string(c.restart_step) +
                       ") is after the last step, steps = " + std::to_string(c.steps) +
                       " (restart from a checkpointed step <= steps; 0 starts afresh)");
+  if (c.continued_from.empty() != (c.continued_from_step == 0))
+    throw ConfigError(r.where(c.continued_from.empty() ? "continued_from_step" : "continued_from") +
+                      ": continued_from and continued_from_step go together (a continuation names the run folder and "
+                      "the step it starts from: scripts/run.sh --continue-from OLD_RUN --from-step K sets both)");
+  if (c.continued_from_step > 0 && c.restart_step < c.continued_from_step)
+    throw ConfigError(r.where("continued_from_step") + ": continued_from_step = " +
+                      std::to_string(c.continued_from_step) + " with restart_step = " + std::to_string(c.restart_step) +
+                      ": a continued run starts from the checkpoints of that step (restart_step = " +
+                      std::to_string(c.continued_from_step) + ") or restarts from a later one of its own");
   if (c.restart_step > 0 && c.mode != "coupled")
     throw ConfigError(r.where("restart_step") + ": restart_step = " + std::to_string(c.restart_step) + " with mode = \"" +
                       c.mode + "\": only a coupled run has checkpoints to restart from (set mode = \"coupled\" or "

@@ -35,7 +35,9 @@ struct CouplerSection {
   double coincidence_tolerance_m = 1.0e-8;
   // --- outputs
   int checkpoint_interval = 0;
-  int restart_step = 0;  ///< not part of the configuration hash
+  int restart_step = 0;         ///< not part of the configuration hash
+  std::string continued_from;   ///< a continuation: the run folder it started from ("" none)
+  int continued_from_step = 0;  ///< ... and the step of it (0 none)
   int progress_interval = 1;
   bool iterations_log = true;
   int history_flush_interval = 1;

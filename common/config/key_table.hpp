@@ -7,7 +7,7 @@
 //   - the section's table in docs/configuration.md (KeyTable::docs; build/bin/config_doc writes
 //     it, ctest ConfigurationDocIsGenerated fails when the file is stale),
 //   - the restart hash (CaseConfig::restart_hash: every key enters it unless declared
-//     Restart::may_change),
+//     Restart::may_change) and what a continuation may change (Restart::may_change_on_continuation),
 //   - the fluid's steady-flow hash (config::steady_flow_hash: only the keys declared
 //     SteadyFlow::defines enter it).
 // Rules between keys (max >= min, ...) stay code after read(), and name the key they check.
@@ -31,9 +31,16 @@ namespace aero::config {
 /// the restart keys lacks it: config/restart_record.hpp) then continues when this run leaves the
 /// key at its default; any other value, or any other difference, is refused. Declare it only
 /// where the promise holds: it is what makes that restart sound.
+/// `may_change_on_continuation` is `fixed` on a restart, but may differ on a continuation: a new
+/// run started from another run's checkpoint set of step K (scripts/run.sh --continue-from OLD_RUN
+/// --from-step K; [coupler] continued_from, continued_from_step), which the run asks for
+/// explicitly. Declare it only for a key that enters no state a checkpoint holds, so that the
+/// old state is a valid initial condition under the new value (the dynamic pressure: the fluid's
+/// state is non-dimensional, q enters only the dimensional pressures and the loads).
 enum class Restart { fixed,
                      may_change,
-                     fixed_default_as_before };
+                     fixed_default_as_before,
+                     may_change_on_continuation };
 
 /// Whether a key enters the steady-flow hash (config::steady_flow_hash), which a steady-start file
 /// (the fluid's steady_flow.bin) carries: `defines` the keys the non-dimensional steady flow

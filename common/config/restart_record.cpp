@@ -142,27 +142,58 @@ OtherRestartHash judge_restart_hash(const CaseConfig& cfg, const std::string& ru
     const auto dot = k.find('.');
     return std::make_pair(k.substr(0, dot), dot == std::string::npos ? std::string() : k.substr(dot + 1));
   };
+  // At the start of a continuation, the keys declared may_change_on_continuation may differ
+  // (present in one record only: the dynamic pressure given in the other unit).
+  const bool continuation = is_continuation_start(cfg);
+  const auto continues = [&](const std::string& k) {
+    const auto [section, key] = split(k);
+    return may_change_on_continuation(section, key);
+  };
+  // A plain restart refused for such a key is told what would allow it.
+  std::vector<std::string> only_on_continuation;
+  const auto hint = [&](const std::string& k) {
+    if (continues(k)) only_on_continuation.push_back(k);
+    return "";
+  };
   std::vector<std::string> refused, added_as_before;
   for (const auto& [k, v] : now) {
     const auto it = find(then, k);
     if (it == then.end()) {
       const auto [section, key] = split(k);
       const bool defaulted = std::find(cfg.defaulted.begin(), cfg.defaulted.end(), k) != cfg.defaulted.end();
-      if (restart_default_as_before(section, key) && defaulted) {
+      if (continuation && continues(k)) {
+        out.continued.push_back({k, "", v});
+      } else if (restart_default_as_before(section, key) && defaulted) {
         added_as_before.push_back(k);
       } else {
         refused.push_back(k + " (not a key when the checkpoint was written: added since; " + v + " now" +
-                          (restart_default_as_before(section, key) ? ", not left at its default" : "") + ")");
+                          (restart_default_as_before(section, key) ? ", not left at its default" : "") + hint(k) + ")");
       }
     } else if (it->second != v) {
-      refused.push_back(k + " (" + it->second + " then, " + v + " now)");
+      if (continuation && continues(k))
+        out.continued.push_back({k, it->second, v});
+      else
+        refused.push_back(k + " (" + it->second + " then, " + v + " now" + hint(k) + ")");
     }
   }
   for (const auto& [k, v] : then) {
     if (find(now, k) != now.end()) continue;
     const auto [section, key] = split(k);
+    if (continuation && continues(k)) {
+      out.continued.push_back({k, v, ""});
+      continue;
+    }
     if (is_declared_key(section, key)) continue;  // it may change on a restart now
     refused.push_back(k + " (" + v + " then; not a key of this version: removed or renamed since)");
+  }
+  std::string continued;
+  if (!out.continued.empty()) {
+    std::vector<std::string> items;
+    for (const KeyChange& c : out.continued)
+      items.push_back(c.key + " (" + (c.then.empty() ? "not given" : c.then) + " then, " +
+                      (c.now.empty() ? "not given" : c.now) + " now)");
+    continued = "a continuation ([coupler] continued_from_step = " + std::to_string(cfg.coupler.continued_from_step) +
+                "), where " + joined(items) + " may differ (Restart::may_change_on_continuation)";
   }
   std::string added;
   if (!added_as_before.empty()) {
@@ -173,11 +204,16 @@ OtherRestartHash judge_restart_hash(const CaseConfig& cfg, const std::string& ru
   }
   if (refused.empty()) {
     out.accepted = true;
-    out.why = added.empty() ? "the same keys as " + source : added + "; the other keys as " + source;
+    std::string accepted = continued;
+    if (!added.empty()) accepted += (accepted.empty() ? "" : "; ") + added;
+    out.why = accepted.empty() ? "the same keys as " + source : accepted + "; the other keys as " + source;
     return out;
   }
   out.why = "the keys that differ from the configuration that wrote it (" + source + "): " + joined(refused) +
-            (added.empty() ? "" : "; also " + added);
+            (added.empty() ? "" : "; also " + added) + (continued.empty() ? "" : "; also " + continued);
+  if (!only_on_continuation.empty())
+    out.why += "; " + joined(only_on_continuation) + " may change only on a continuation into a new run folder (scripts/run.sh --continue-from RUN_DIR "
+                                                     "--from-step K --out NEW)";
   return out;
 }
 

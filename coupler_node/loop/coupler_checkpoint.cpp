@@ -156,6 +156,10 @@ CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::st
   return s;
 }
 
+std::string coupler_checkpoint_hash(const std::string& path) {
+  return io::RecordFile::read(path, kKind, kRemedy).text("config_hash");
+}
+
 void check_checkpoint_set(const std::string& run_dir, const std::vector<std::string>& nodes, int step) {
   for (const auto& node : nodes) {
     const std::string path = checkpoint_path(run_dir, node, step);

@@ -37,6 +37,10 @@ using OtherHashRule = std::function<bool(const std::string& written_hash, std::s
 CouplingLoopState read_coupler_checkpoint(const std::string& path, const std::string& config_hash, int step,
                                           Eigen::Index n, const OtherHashRule& other_hash = {});
 
+/// The restart hash `path` (a coupler checkpoint) was written with, after checking the whole file
+/// (checksum, kind). Throws std::runtime_error naming the file (missing, damaged).
+std::string coupler_checkpoint_hash(const std::string& path);
+
 /// Before a restart from `step` changes anything: checks every node's checkpoint of that step in
 /// `run_dir` (present, complete, checksum, kind, step) without reading its state. Throws
 /// std::runtime_error naming the first bad file.

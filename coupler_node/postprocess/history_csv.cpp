@@ -23,6 +23,19 @@ std::vector<std::string> split(const std::string& line) {
 }
 }  // namespace
 
+History rows_after_step(const History& h, int step) {
+  const std::vector<double>& steps = h.column("step");
+  History out;
+  out.path = h.path;
+  out.columns = h.columns;
+  out.values.resize(h.values.size());
+  for (std::size_t r = 0; r < steps.size(); ++r) {
+    if (!(steps[r] > step)) continue;
+    for (std::size_t c = 0; c < h.values.size(); ++c) out.values[c].push_back(h.values[c][r]);
+  }
+  return out;
+}
+
 const std::vector<double>& History::column(const std::string& name) const {
   for (std::size_t c = 0; c < columns.size(); ++c)
     if (columns[c] == name) return values[c];

@@ -17,6 +17,11 @@ struct History {
   [[nodiscard]] std::size_t rows() const { return values.empty() ? 0 : values.front().size(); }
 };
 
+/// The rows of `h` whose `step` column is > `step` (a continuation from step `step`: the steps
+/// this run computed; docs/coupling.md section 6). Throws std::runtime_error when h has no `step`
+/// column.
+History rows_after_step(const History& h, int step);
+
 /// Throws std::runtime_error: file missing/unreadable, empty, a line with another number of
 /// fields than the header, a field that is not a finite number (line and column named).
 History read_history_csv(const std::string& path);

@@ -109,7 +109,20 @@ int main(int argc, char** argv) {
     const std::string dir = cli.dir;
     if (!std::filesystem::is_directory(dir)) throw std::invalid_argument(dir + ": not a folder (give the run folder)");
 
-    const History h = read_history_csv(dir + "/history.csv");
+    const std::string summary = dir + "/summary.json";
+    using aero::io::Json;
+    const Json old = std::filesystem::exists(summary) ? aero::io::read_json_object(summary) : Json::object();
+    // A continuation (summary.json "continued_from", docs/coupling.md section 6): its history
+    // begins with the steps 1..K of the run it continued, at that run's dynamic pressure; the
+    // growth rate and the limit cycle are this run's, from the steps after K only.
+    int continued_step = 0;
+    std::string continued_dir;
+    if (const auto c = old.find("continued_from"); c != old.end() && c->is_object()) {
+      if (const auto k = c->find("step"); k != c->end() && k->is_number_integer()) continued_step = k->get<int>();
+      continued_dir = aero::io::json_string(*c, "run_dir");
+    }
+    const History whole = read_history_csv(dir + "/history.csv");
+    const History h = continued_step > 0 ? rows_after_step(whole, continued_step) : whole;
     const ResponseReport r = analyse_response(h, o);
 
     std::string env = "time_s,value,upper\n";
@@ -120,15 +133,13 @@ int main(int argc, char** argv) {
     }
     aero::io::write_file_atomic(dir + "/envelope.csv", env);
 
-    const std::string summary = dir + "/summary.json";
-    using aero::io::Json;
-    const Json old = std::filesystem::exists(summary) ? aero::io::read_json_object(summary) : Json::object();
     // The verdict first, then the coupler's members as they were, then the figures.
     Json j;
     j["verdict"] = r.verdict;
     for (const auto& [key, value] : old.items())
       if (key != "verdict" && key != "postprocess") j[key] = value;
     j["postprocess"] = report_json(r);
+    if (continued_step > 0) j["postprocess"]["analysed_from_step"] = continued_step + 1;
     aero::io::write_json_atomic(summary, j);
     aero::io::write_file_atomic(dir + "/response.csv", report_csv(r));
 
@@ -142,6 +153,15 @@ int main(int argc, char** argv) {
       title += buf;
     }
     if (!model.empty()) title += ", " + model + " structure";
+    if (continued_step > 0) {
+      const Json& c = old.at("continued_from");
+      title += ", continued from step " + std::to_string(continued_step);
+      if (const auto q = c.find("dynamic_pressure_pa"); q != c.end() && q->is_number()) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, " of a run at q = %.4g psi", q->get<double>() / 6894.757293168361);
+        title += buf;
+      }
+    }
     std::string gp = "case_title = " + gp_quote(title) + "\n";
     gp += "verdict = " + gp_quote(r.verdict) + "\n";
     std::snprintf(buf, sizeof buf, "window_start_s = %.9g\nwindow_end_s = %.9g\n", r.window_start_s, r.window_end_s);
@@ -152,6 +172,16 @@ int main(int argc, char** argv) {
       window_label += buf;
     }
     gp += "window_label = " + gp_quote(window_label) + "\n";
+    if (continued_step > 0) {
+      // Where the continuation began (the first time of its own steps, less one step).
+      const auto& t = whole.column("time_s");
+      const auto& steps = whole.column("step");
+      double t_k = 0.0;
+      for (std::size_t i = 0; i < steps.size(); ++i)
+        if (steps[i] == continued_step) t_k = t[i];
+      std::snprintf(buf, sizeof buf, "continued_at_s = %.9g\n", t_k);
+      gp += buf;
+    }
     gp += std::string("is_limit_cycle = ") + (r.kind == ResponseKind::kLimitCycle && r.have_lco ? "1" : "0") + "\n";
     if (r.have_lco) {
       std::snprintf(buf, sizeof buf, "lco_amplitude = %.9g\nlco_mean = %.9g\n", r.lco.amplitude, r.lco.mean);
@@ -160,7 +190,13 @@ int main(int argc, char** argv) {
     aero::io::write_file_atomic(dir + "/plot_labels.gp", gp);
 
     std::printf("%s\n", r.verdict.c_str());
-    std::printf("  %s: %zu samples of %s\n", h.path.c_str(), h.rows(), r.signal.c_str());
+    if (continued_step > 0)
+      std::printf("  %s: %zu samples of %s, the steps after %d (the %zu before are those of %s, which this run "
+                  "continues from step %d)\n",
+                  h.path.c_str(), h.rows(), r.signal.c_str(), continued_step, whole.rows() - h.rows(),
+                  continued_dir.c_str(), continued_step);
+    else
+      std::printf("  %s: %zu samples of %s\n", h.path.c_str(), h.rows(), r.signal.c_str());
     std::printf("  growth-rate fit over [%.4g, %.4g] s: %s\n", r.window_start_s, r.window_end_s, r.window_reason.c_str());
     if (r.have_oscillation)
       std::printf("  matrix pencil there (%d samples, decimation %d): growth rate %+.4g 1/s, frequency %.4g Hz, "

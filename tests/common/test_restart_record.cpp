@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <unistd.h>
+#include <vector>
 
 #include "common/config/case_config.hpp"
 #include "common/config/restart_record.hpp"
@@ -170,4 +171,93 @@ TEST(RestartRecord, AKeyAddedSinceContinuesOnlyWhenDeclaredDefaultAsBeforeAndLef
             std::string::npos)
       << removed.why;
   fs::remove_all(dir);
+}
+
+// A continuation ([coupler] continued_from, continued_from_step; scripts/run.sh --continue-from):
+// at its start (restart_step = continued_from_step) the keys declared
+// Restart::may_change_on_continuation -- the dynamic pressure -- may differ from the checkpoint's
+// record, in either unit; any other difference is refused naming the key, and a plain restart, or a
+// later restart of the continued run from a step of its own, keeps the plain rule.
+TEST(RestartRecord, AContinuationMayChangeTheDynamicPressureOnlyAndOnlyAtItsStart) {
+  const fs::path dir = fresh_dir("continuation");
+  const CaseConfig then = load_case_config(kCase);
+  write_restart_record(then, dir.string());
+  const std::string h = then.restart_hash_hex();
+  const std::vector<std::string> start = {"coupler.restart_step=40", "coupler.continued_from=\"/runs/old\"",
+                                          "coupler.continued_from_step=40"};
+  const auto with = [&](std::vector<std::string> v, std::initializer_list<std::string> more) {
+    v.insert(v.end(), more);
+    return v;
+  };
+  ASSERT_TRUE(may_change_on_continuation("case", "dynamic_pressure_psi"));
+  ASSERT_TRUE(may_change_on_continuation("case", "dynamic_pressure_pa"));
+  EXPECT_FALSE(may_change_on_continuation("coupler", "dt_s"));
+  EXPECT_FALSE(may_change_on_restart("case", "dynamic_pressure_psi")) << "it enters the restart hash";
+
+  // The continuation's start at another q: accepted, the key and both values named.
+  const CaseConfig q3 = load_case_config(kCase, with(start, {"case.dynamic_pressure_psi=3.0"}));
+  ASSERT_TRUE(is_continuation_start(q3));
+  EXPECT_NE(q3.restart_hash_hex(), h);
+  const OtherRestartHash ok = judge_restart_hash(q3, dir.string(), h);
+  EXPECT_TRUE(ok.accepted) << ok.why;
+  ASSERT_EQ(ok.continued.size(), 1u) << ok.why;
+  EXPECT_EQ(ok.continued[0].key, "case.dynamic_pressure_psi");
+  EXPECT_EQ(ok.continued[0].now, "3.0");
+  EXPECT_FALSE(ok.continued[0].then.empty());
+  EXPECT_NE(ok.why.find("a continuation ([coupler] continued_from_step = 40)"), std::string::npos) << ok.why;
+  EXPECT_NE(ok.why.find("case.dynamic_pressure_psi ("), std::string::npos) << ok.why;
+
+  // The same q in Pa (the record has it in psi): accepted, both keys reported.
+  {
+    std::string text = then.resolved_toml;
+    const auto at = text.find("dynamic_pressure_psi = ");
+    text.replace(at, text.find('\n', at) - at, "dynamic_pressure_pa = 20684.3");
+    const fs::path file = dir / "in_pa.toml";
+    std::ofstream(file) << text;
+    const CaseConfig pa = load_case_config(file.string(), start);
+    const OtherRestartHash j = judge_restart_hash(pa, dir.string(), h);
+    EXPECT_TRUE(j.accepted) << j.why;
+    EXPECT_EQ(j.continued.size(), 2u) << j.why;
+  }
+
+  // Another key as well: refused, that key named (and not the dynamic pressure).
+  const CaseConfig k4 =
+      load_case_config(kCase, with(start, {"case.dynamic_pressure_psi=3.0", "fluid.dissipation_k4=0.0625"}));
+  const OtherRestartHash no = judge_restart_hash(k4, dir.string(), h);
+  EXPECT_FALSE(no.accepted);
+  EXPECT_NE(no.why.find("fluid.dissipation_k4 ("), std::string::npos) << no.why;
+  EXPECT_EQ(no.why.substr(0, no.why.find("; also")).find("dynamic_pressure"), std::string::npos) << no.why;
+
+  // A plain restart at another q: refused as before, with the way to do it named.
+  const CaseConfig plain = load_case_config(kCase, {"coupler.restart_step=40", "case.dynamic_pressure_psi=3.0"});
+  const OtherRestartHash refused = judge_restart_hash(plain, dir.string(), h);
+  EXPECT_FALSE(refused.accepted);
+  EXPECT_TRUE(refused.continued.empty());
+  EXPECT_NE(refused.why.find("case.dynamic_pressure_psi ("), std::string::npos) << refused.why;
+  EXPECT_NE(refused.why.find("may change only on a continuation"), std::string::npos) << refused.why;
+
+  // The continued run restarted later from a step of its own: the plain rule.
+  const CaseConfig later = load_case_config(
+      kCase, {"coupler.restart_step=60", "coupler.continued_from=\"/runs/old\"", "coupler.continued_from_step=40",
+              "case.dynamic_pressure_psi=3.0"});
+  EXPECT_FALSE(is_continuation_start(later));
+  EXPECT_FALSE(judge_restart_hash(later, dir.string(), h).accepted);
+  fs::remove_all(dir);
+}
+
+TEST(RestartRecord, TheContinuationKeysGoTogether) {
+  EXPECT_THROW(load_case_config(kCase, {"coupler.restart_step=40", "coupler.continued_from=\"/runs/old\""}), ConfigError);
+  EXPECT_THROW(load_case_config(kCase, {"coupler.restart_step=40", "coupler.continued_from_step=40"}), ConfigError);
+  try {
+    load_case_config(kCase, {"coupler.restart_step=20", "coupler.continued_from=\"/runs/old\"",
+                             "coupler.continued_from_step=40"});
+    ADD_FAILURE() << "a restart before the step continued from was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("continued_from_step"), std::string::npos) << e.what();
+  }
+  // Neither key changes the restart hash: a continuation at the same q has the hash of the run it continues.
+  EXPECT_EQ(load_case_config(kCase).restart_hash_hex(),
+            load_case_config(kCase, {"coupler.restart_step=40", "coupler.continued_from=\"/runs/old\"",
+                                     "coupler.continued_from_step=40"})
+                .restart_hash_hex());
 }

@@ -170,3 +170,42 @@ TEST(PostprocessCli, ScriptWritesThePlots) {
   EXPECT_NE(out.find("limit cycle: 4.000 +- 0.000 mm at 25.00 Hz (settled)"), std::string::npos) << out;
   fs::remove_all(d);
 }
+
+// A continuation (summary.json "continued_from", scripts/run.sh --continue-from): its history
+// begins with the steps of the run it continued (here 2000 steps of another amplitude and
+// frequency); the growth-rate window and the LCO figures come from the steps after K only.
+TEST(PostprocessCli, AContinuationIsAnalysedOverTheStepsAfterItsStart) {
+  const fs::path d = fresh_dir();
+  const double dt = 5e-4;
+  {
+    std::ofstream o(d / "history.csv");
+    o << "step,time_s,tip_ux_m,tip_uy_m,tip_uz_m,subiterations,converged,residual_abs_m,residual_rel,fluid_residual,"
+         "newton_iterations\n";
+    char line[256];
+    for (int k = 1; k <= 4000; ++k) {
+      const double t = k * dt;
+      const bool after = k > 2000;
+      std::snprintf(line, sizeof line, "%d,%.17g,0,0,%.17g,3,1,1e-10,1e-6,1e-5,6\n", k, t,
+                    (after ? 4e-3 : 9e-3) * std::cos(2.0 * std::acos(-1.0) * (after ? 25.0 : 20.0) * t));
+      o << line;
+    }
+  }
+  std::ofstream(d / "summary.json") << "{\"case\": \"synthetic\", \"continued_from\": {\"run_dir\": \"/runs/old\", "
+                                       "\"step\": 2000, \"dynamic_pressure_pa\": 13789.5}}\n";
+  const auto [rc, out] = run(std::string(AERO_POSTPROCESS) + " " + d.string());
+  ASSERT_EQ(rc, 0) << out;
+  EXPECT_NE(out.find("2000 samples of tip_uz_m, the steps after 2000 (the 2000 before are those of /runs/old"),
+            std::string::npos)
+      << out;
+  const Json j = read_json_object((d / "summary.json").string());
+  const Json& p = j.at("postprocess");
+  EXPECT_EQ(p.at("analysed_from_step"), 2001);
+  EXPECT_GE(p.at("window_start_s").get<double>(), 2001 * dt - 1e-12);
+  EXPECT_NEAR(p.at("frequency_Hz").get<double>(), 25.0, 1e-6);
+  EXPECT_NEAR(p.at("lco").at("amplitude").get<double>(), 4e-3, 1e-4 * 4e-3);
+  EXPECT_EQ(j.at("continued_from").at("step"), 2000);  // the coupler's member kept
+  std::ifstream gp(d / "plot_labels.gp");
+  std::stringstream labels;
+  labels << gp.rdbuf();
+  EXPECT_NE(labels.str().find("continued_at_s = 1\n"), std::string::npos) << labels.str();
+}

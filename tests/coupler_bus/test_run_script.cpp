@@ -29,11 +29,13 @@
 #include "tests/common/file_faults.hpp"
 #include "tests/integration/process.hpp"
 #include "tests/coupler_bus/log_files.hpp"
+#include "tests/coupler_bus/standin_bin.hpp"
 #include "coupler_node/postprocess/history_csv.hpp"
 #include "common/io/json_file.hpp"
 
 using aero::test::Process;
 using aero::test::SmallDisk;
+using aero::test::StandInBin;
 using namespace aero::coupler;
 using aero::io::Json;
 using aero::io::json_string;
@@ -43,33 +45,6 @@ using aero::test::slurp;
 using aero::test::stamp_of;
 
 namespace {
-
-/// A bin folder whose fluid_node / structure_node are the stand-ins (extra arguments from the
-/// environment variables AERO_STANDIN_FLUID_ARGS / AERO_STANDIN_STRUCTURE_ARGS).
-class StandInBin {
- public:
-  StandInBin() : dir_(fs::temp_directory_path() / ("aero_standin_bin_" + std::to_string(::getpid()))) {
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    fs::create_symlink(AERO_COUPLER_NODE, dir_ / "coupler_node");
-    fs::create_symlink(AERO_POSTPROCESS, dir_ / "postprocess");
-    fs::create_symlink(AERO_RUN_SUMMARY, dir_ / "run_summary");
-    wrapper("fluid_node", "--role fluid $AERO_STANDIN_FLUID_ARGS");
-    wrapper("structure_node", "--role structure --memory 0.5 $AERO_STANDIN_STRUCTURE_ARGS");
-  }
-  ~StandInBin() { fs::remove_all(dir_); }
-  [[nodiscard]] const fs::path& dir() const { return dir_; }
-
- private:
-  void wrapper(const std::string& name, const std::string& args) {
-    const fs::path p = dir_ / name;
-    std::ofstream f(p);
-    f << "#!/bin/sh\nexec " << AERO_STANDIN << " " << args << " \"$@\"\n";
-    f.close();
-    fs::permissions(p, fs::perms::owner_all | fs::perms::group_read | fs::perms::group_exec);
-  }
-  fs::path dir_;
-};
 
 struct ScriptRun {
   int code = -1;

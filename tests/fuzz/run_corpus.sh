@@ -46,6 +46,9 @@ mkdir -p "$G/not_a_run" "$G/fake_run"
 # A coupled run's folder without checkpoints; and a transport-check run's (nothing to restart).
 sed 's/^\[coupler\]$/[coupler]\nmode = "coupled"/' "$CFG" > "$G/fake_run/coupler_node.resolved.toml"
 mkdir -p "$G/check_run" && sed 's/^\[coupler\]$/[coupler]\nmode = "transport-check"/' "$CFG" > "$G/check_run/coupler_node.resolved.toml"
+# A run folder for --continue-from whose checkpoint set of step 2 is there but empty (damaged).
+mkdir -p "$G/cont_run/checkpoints" && cp "$G/fake_run/coupler_node.resolved.toml" "$G/cont_run/"
+for n in fluid_node structure_node coupler_node; do : > "$G/cont_run/checkpoints/${n}_step_000002.bin"; done
 
 declare -A count
 total=0 bad=0

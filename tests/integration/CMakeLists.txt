@@ -59,3 +59,15 @@ gtest_discover_tests(integration_soak_tests PROPERTIES LABELS long TIMEOUT ${AER
 node_test_executable(security_tests SOURCES test_security.cpp LIBS aero_transport)
 gtest_discover_tests(security_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_180}
   DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
+
+# scripts/run.sh --continue-from OLD_RUN --from-step K: the real nodes on the short coarse case
+# (the same q equals the plain restart; another q changes the steps after K) and, with the
+# stand-ins, the refusals, the bad command lines and the post-processing of a continuation.
+node_test_executable(continuation_tests STANDIN SOURCES test_continuation.cpp LIBS aero_common)
+target_compile_definitions(continuation_tests PRIVATE
+  AERO_POSTPROCESS="$<TARGET_FILE:postprocess>"
+  AERO_RUN_SUMMARY="$<TARGET_FILE:run_summary>")
+add_dependencies(continuation_tests postprocess run_summary)
+gtest_discover_tests(continuation_tests PROPERTIES LABELS integration TIMEOUT ${AERO_TIMEOUT_300}
+  ENVIRONMENT "OMP_NUM_THREADS=1;OPENBLAS_NUM_THREADS=1"
+  DISCOVERY_TIMEOUT ${AERO_DISCOVERY_TIMEOUT})
