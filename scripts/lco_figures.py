@@ -22,6 +22,7 @@ f_R = f_m + (f_m - f_c) / (r^p - 1) and GCI = F_s |f_m - f_c| / (r^p - 1) with t
 F_s = 3 that two grids call for (the observed order needs three). The medium points are drawn
 with +- GCI (amplitude and frequency); points without a coarse partner with the same settings,
 and the coarse ones, with the spread of their last five cycles (mostly smaller than the symbols).
+Where a (grid, model, q) was run with several settings, the line goes through the "large" one.
 Needs gnuplot (scripts/setup.sh installs gnuplot-nox). Exit status: 0 written, 2 bad arguments or
 a table that is not as above, 3 gnuplot missing or failed.
 """
@@ -135,6 +136,18 @@ def write_table(path, rows):
     print("wrote " + path)
 
 
+def drawn(points, grid, model):
+    """The points of one line, by q; where a q was run with several settings, the large-amplitude
+    settings' point is drawn (the table keeps both)."""
+    by_q = {}
+    for p in points:
+        if p["grid"] == grid and p["model"] == model:
+            old = by_q.get(p["q_psi"])
+            if old is None or (p["settings"] == "large" and old["settings"] != "large"):
+                by_q[p["q_psi"]] = p
+    return [by_q[q] for q in sorted(by_q)]
+
+
 def plot(points, out, q_onset):
     if shutil.which("gnuplot") is None:
         fail("gnuplot not found (scripts/setup.sh installs gnuplot-nox)", 3)
@@ -144,7 +157,7 @@ def plot(points, out, q_onset):
         series = []
         for grid in GRIDS:
             for model in MODELS:
-                pts = sorted((p for p in points if p["grid"] == grid and p["model"] == model), key=lambda p: p["q_psi"])
+                pts = drawn(points, grid, model)
                 if not pts:
                     continue
                 f = os.path.join(tmp, "%s_%s.dat" % (grid, model))
@@ -168,7 +181,7 @@ def plot(points, out, q_onset):
         for name, xl, yl, cols in figures:
             path = os.path.join(out, name)
             clauses = ", ".join("'%s' using %s with yerrorlines %s title '%s'" % (f, cols, st, t) for f, st, t in series)
-            script = ("set terminal pngcairo size 900,600 font ',11'\nset output '%s'\nset datafile missing 'NaN'\n"
+            script = ("set terminal pngcairo noenhanced size 900,600 font ',11'\nset output '%s'\nset datafile missing 'NaN'\n"
                       "set grid\nset key top left\nset xlabel '%s'\nset ylabel '%s'\nplot %s\n" % (path, xl, yl, clauses))
             r = subprocess.run(["gnuplot"], input=script, text=True, capture_output=True)
             if r.returncode != 0:
