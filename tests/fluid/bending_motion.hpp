@@ -1,10 +1,12 @@
 #pragma once
 // The wing plane of a generated delta-wing grid and a first-bending-like displacement of it, for
 // the tests of the subiterations at the coupled step (test_subiteration_convergence.cpp,
-// test_newton_krylov.cpp).
+// test_newton_krylov.cpp, test_multigrid_dual_time.cpp).
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
+#include "fluid_node/core/deforming_flow.hpp"
 #include "fluid_node/core/grid_generation.hpp"
 #include "fluid_node/core/grid_motion.hpp"
 
@@ -27,6 +29,21 @@ inline std::vector<double> bending(const StructuredGrid& g, const WingPlane& w, 
       d.insert(d.end(), {0.0, 0.0, a * y * y});
     }
   return d;
+}
+
+/// The warm start of the dual-time step tests: three committed steps of the bending motion
+/// 0.01 sin(0.4 n) m, five subiterations at dtau = dt/4 each (so the third step has a real U^{n-1},
+/// phi = 1/2), then step 4 begun and its grid moved, ready to subiterate.
+inline void begin_fourth_bending_step(DeformingGridFlow& flow, const StructuredGrid& g, const WingPlane& w, double dt) {
+  auto move = [&](int n) { flow.move_grid(bending(g, w, 0.01 * std::sin(0.4 * n))); };
+  for (int n = 1; n <= 3; ++n) {
+    flow.begin_step();
+    move(n);
+    for (int p = 0; p < 5; ++p) flow.subiteration(0.25 * dt);
+    flow.commit();
+  }
+  flow.begin_step();
+  move(4);
 }
 
 }  // namespace aero::fluid::testing

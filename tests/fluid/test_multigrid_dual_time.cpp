@@ -76,15 +76,7 @@ TEST(MultigridDualTime, ConvergesToTheFactoredStepOnADeformingGrid) {
   solver.set_time_levels_from_state();
   const double dt = 0.1;
   DeformingGridFlow flow(std::move(solver), AlgebraicGridMotion(g, w, kRootChordM), dt);
-  auto move = [&](DeformingGridFlow& f, int n) { f.move_grid(testing::bending(g, w, 0.01 * std::sin(0.4 * n))); };
-  for (int n = 1; n <= 3; ++n) {
-    flow.begin_step();
-    move(flow, n);
-    for (int p = 0; p < 5; ++p) flow.subiteration(0.25 * dt);
-    flow.commit();
-  }
-  flow.begin_step();
-  move(flow, 4);
+  testing::begin_fourth_bending_step(flow, g, w, dt);
   DeformingGridFlow fac = flow, cyc = flow;
   double r_f = 1.0;
   int p_f = 0;

@@ -212,15 +212,7 @@ TEST(NewtonKrylov, ConvergesToTheFactoredSchemesSolutionOnADeformingGrid) {
   EulerSolver solver = small_wing_solver(g, SchemeParameters{});
   const double dt = 0.1;
   DeformingGridFlow flow(std::move(solver), AlgebraicGridMotion(g, w, kRootChordM), dt);
-  auto move = [&](DeformingGridFlow& f, int n) { f.move_grid(bending(g, w, 0.01 * std::sin(0.4 * n))); };
-  for (int n = 1; n <= 3; ++n) {  // the third step has a real U^{n-1} (phi = 1/2)
-    flow.begin_step();
-    move(flow, n);
-    for (int p = 0; p < 5; ++p) flow.subiteration(0.25 * dt);
-    flow.commit();
-  }
-  flow.begin_step();
-  move(flow, 4);
+  testing::begin_fourth_bending_step(flow, g, w, dt);
   DeformingGridFlow fac = flow, kry = flow;
   double r_f = 1.0;
   int p_f = 0;
