@@ -6,7 +6,17 @@
 # Annu. Rev. Fluid Mech. 29, 1997, two grids, p = 2, F_s = 3): r = (316305 / 57195)^(1/3) =
 # 1.7684, r^2 - 1 = 2.1273; amplitude: Richardson 110 + 10 / 2.1273 = 114.70 mm, GCI
 # 3 x 10 / 2.1273 = 14.10 mm; frequency: 42.94 Hz, 2.82 Hz. A point without a coarse partner (other
-# settings) gets no row. Then: the three figures are PNG files; a wrong header, an unknown grid and
+# settings) gets no row.
+# Three grids (Celik et al., J. Fluids Eng. 130, 078001, 2008): co-rotational at 5 psi made from
+# f(h) = 60 + 30 h^1.5 mm and g(h) = 40 + 4 h^2 Hz with h = 1, 1/r32, 1/(r32 r21) on the coarse,
+# medium and baseline grids (r32 = 1.76841, r21 = (2474409 / 316305)^(1/3) = 1.98513), values
+# written to 6 decimals: the observed orders must come back as 1.500 and 2.000, the extrapolated
+# values as 60.00 mm and 40.00 Hz, GCI_fine = 1.25 |f1 - f2| / (r21^p - 1) = 5.70 mm and 0.41 Hz.
+# Von Karman at 3 psi, 20 / 30 / 28 mm (oscillatory: eps32 = -10, eps21 = 2; the fixed point of the
+# order equation with s = -1 is p = 2.7386, reported but not used) and 35 / 36 / 36 Hz
+# (no change on the finest pair): noted so, with the two-grid values of the finest pair
+# (r21^2 - 1 = 2.94074): 28 - 2 / 2.94074 = 27.32 mm, GCI 3 x 2 / 2.94074 = 2.04 mm; 36.00 Hz, 0.
+# Then: the three figures are PNG files; a wrong header, an unknown grid and
 # a missing file end with exit 2 and say what is wrong, leaving no table.
 set -uo pipefail
 src=$1
@@ -20,14 +30,28 @@ coarse,von-karman,1.6,0,0,,default,0.4
 coarse,von-karman,4.0,100.0,0.1,40.0,large,0.4
 medium,von-karman,4.0,110.0,0.1,42.0,large,0.4
 medium,von-karman,5.0,120.0,0.1,44.0,other,0.4
+coarse,corotational,5.0,90.0,0.1,44.0,large,0.4
+medium,corotational,5.0,72.756962,0.1,41.279071,large,0.4
+baseline,corotational,5.0,64.561047,0.1,40.324577,large,0.4
+coarse,von-karman,3.0,20.0,0.1,35.0,large,0.4
+medium,von-karman,3.0,30.0,0.1,36.0,large,0.4
+baseline,von-karman,3.0,28.0,0.1,36.0,large,0.4
 CSV
-"$src/scripts/lco_figures.py" --csv "$dir/points.csv" --out "$dir/img" --table "$dir/gc.csv" > "$dir/log" 2>&1 ||
-  fail "synthetic table: exit $? ($(cat "$dir/log"))"
-rows=$(grep -c '^von-karman,' "$dir/gc.csv")
-[ "$rows" = 1 ] || fail "expected one grid-convergence row (the 5 psi point has no coarse partner), got $rows"
-line=$(grep '^von-karman,4,' "$dir/gc.csv") || fail "no row for 4 psi in $dir/gc.csv"
-expect="von-karman,4,large,1.7684,100.00,110.00,114.70,14.10,40.00,42.00,42.94,2.82"
+"$src/scripts/lco_figures.py" --csv "$dir/points.csv" --out "$dir/img" --table "$dir/gc.csv" --table3 "$dir/gc3.csv" \
+  > "$dir/log" 2>&1 || fail "synthetic table: exit $? ($(cat "$dir/log"))"
+rows=$(grep -c '^coarse/medium,' "$dir/gc.csv")
+[ "$rows" = 3 ] || fail "expected three coarse/medium rows (the 5 psi von Karman point has no coarse partner), got $rows"
+rows=$(grep -c '^medium/baseline,' "$dir/gc.csv")
+[ "$rows" = 2 ] || fail "expected two medium/baseline rows, got $rows"
+line=$(grep '^coarse/medium,von-karman,4,' "$dir/gc.csv") || fail "no row for 4 psi in $dir/gc.csv"
+expect="coarse/medium,von-karman,4,large,0.4,1.7684,100.00,110.00,114.70,14.10,40.00,42.00,42.94,2.82"
 [ "$line" = "$expect" ] || fail "row '$line', expected '$expect'"
+line=$(grep '^corotational,5,' "$dir/gc3.csv") || fail "no three-grid row for 5 psi in $dir/gc3.csv"
+expect="corotational,5,large,0.4,1.9851,1.7684,90.00,72.76,64.56,1.500,60.00,5.70,,44.00,41.28,40.32,2.000,40.00,0.41,"
+[ "$line" = "$expect" ] || fail "three-grid row '$line', expected '$expect'"
+line=$(grep '^von-karman,3,' "$dir/gc3.csv") || fail "no three-grid row for 3 psi in $dir/gc3.csv"
+expect="von-karman,3,large,0.4,1.9851,1.7684,20.00,30.00,28.00,2.739,27.32,2.04,oscillatory,35.00,36.00,36.00,,36.00,0.00,no change"
+[ "$line" = "$expect" ] || fail "three-grid row '$line', expected '$expect'"
 for f in lco_amplitude lco_frequency lco_amplitude_onset; do
   [ -s "$dir/img/$f.png" ] || fail "$f.png not written"
   head -c 8 "$dir/img/$f.png" | od -An -c | grep -q 'P   N   G' || fail "$f.png is not a PNG"
