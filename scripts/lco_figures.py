@@ -2,7 +2,7 @@
 """The study's figures in the manner of Attar & Gordnier's Figs. 3 and 4 and its grid-convergence table.
 
     scripts/lco_figures.py [--csv FILE] [--out DIR] [--table FILE  the two-grid table (default docs/data/grid_convergence.csv), one line per point
-              computed on two neighbouring grids (coarse/medium, medium/baseline) with the same
+              computed on two neighbouring grids of the family (coarse/medium, medium/fine) with the same
               model, q, settings and time step
 --table3 FILE the three-grid table (default docs/data/grid_convergence_three_grid.csv), one line
               per point computed on all three grids with the same model, q, settings and time step
@@ -23,8 +23,15 @@ never credited above the formal one. Where the convergence is oscillatory (s < 0
 eps21 or eps32 is zero (no order to observe), the row says so ("oscillatory", "p < 0.5",
 "no change") and its GCI is the two-grid one of the two finest grids (F_s = 3, p = 2).
 
-A medium or baseline point with a partner on the next coarser grid (the same model, q, settings
-and time step) is drawn with +- its GCI (amplitude and frequency; for a baseline point the
+The grid family (Richardson needs one: every grid the one below refined by about the same ratio in
+every direction): coarse 41 x 31 x 45 (first normal spacing 2e-3 root chords), medium 71 x 55 x 81
+(1e-3), fine 141 x 109 x 161 (5e-4: configs/delta_wing_baseline.toml with `--set
+fluid.wall_spacing_c=5.0e-4`). The paper's baseline grid has the fine grid's node counts but a first
+spacing of 5e-5, ten times finer at the wall than the family's next member; its points ("baseline")
+are drawn but enter no Richardson estimate.
+
+A medium or fine point with a partner on the next coarser grid (the same model, q, settings
+and time step) is drawn with +- its GCI (amplitude and frequency; for a fine point the
 three-grid one where all three grids exist); the other points with the spread of their last five
 cycles (mostly smaller than the symbols). Where a (grid, model, q) was run with several settings, the line goes
 through the "large" one.
@@ -41,13 +48,15 @@ import tempfile
 
 HEADER = ["grid", "model", "q_psi", "amplitude_mm", "spread_mm", "frequency_hz", "settings", "dt_ms"]
 # Fluid grid node counts (configs/delta_wing_<grid>.toml, [fluid] grid_points).
-GRID_NODES = {"coarse": 41 * 31 * 45, "medium": 71 * 55 * 81, "baseline": 141 * 109 * 161}
+GRID_NODES = {"coarse": 41 * 31 * 45, "medium": 71 * 55 * 81, "fine": 141 * 109 * 161,
+              "baseline": 141 * 109 * 161}
 FORMAL_ORDER = 2.0  # second order in space (central differences, docs/fluid.md)
 SAFETY_FACTOR = 3.0  # Roache 1997: two grids
 SAFETY_FACTOR_THREE = 1.25  # Roache 1997, Celik et al. 2008: three grids, observed order
 MIN_ORDER = 0.5  # below it an observed order is not trusted (the row says "p < 0.5")
 MODELS = ["corotational", "von-karman"]
-GRIDS = ["coarse", "medium", "baseline"]
+FAMILY = ["coarse", "medium", "fine"]  # refined alike: the grids of a Richardson estimate
+GRIDS = FAMILY + ["baseline"]  # the paper's grid: the fine grid's nodes, 5e-5 at the wall
 
 
 def fail(msg, code=2):
@@ -146,9 +155,9 @@ def grid_convergence(points):
     (module docstring); sets gci_amplitude / gci_frequency on each point that has a row (its error bar)."""
     pairs, triples = [], []
     for f in points:
-        if f["amplitude_mm"] == 0 or f["grid"] == "coarse":
+        if f["amplitude_mm"] == 0 or f["grid"] not in FAMILY[1:]:
             continue
-        coarser = GRIDS[GRIDS.index(f["grid"]) - 1]
+        coarser = FAMILY[FAMILY.index(f["grid"]) - 1]
         c = partner(points, f, coarser)
         if c is None:
             continue
@@ -161,13 +170,13 @@ def grid_convergence(points):
             f["gci_" + name] = row[name + "_gci"]
         pairs.append(row)
     for f1 in points:
-        if f1["grid"] != "baseline" or f1["amplitude_mm"] == 0:
+        if f1["grid"] != "fine" or f1["amplitude_mm"] == 0:
             continue
         f2 = partner(points, f1, "medium")
         f3 = partner(points, f2, "coarse") if f2 else None
         if f3 is None:
             continue
-        r21, r32 = ratio("medium", "baseline"), ratio("coarse", "medium")
+        r21, r32 = ratio("medium", "fine"), ratio("coarse", "medium")
         row = {"model": f1["model"], "q_psi": f1["q_psi"], "settings": f1["settings"], "dt_ms": f1["dt_ms"],
                "r21": r21, "r32": r32}
         for key, name in (("amplitude_mm", "amplitude"), ("frequency_hz", "frequency")):
@@ -218,7 +227,7 @@ def write_table3(path, rows):
             (SAFETY_FACTOR_THREE, FORMAL_ORDER, MIN_ORDER))
     cols = ["model", "q_psi", "settings", "dt_ms", "r21", "r32"]
     for name, unit in (("amplitude", "mm"), ("frequency", "hz")):
-        cols += [name + s + "_" + unit for s in ("_coarse", "_medium", "_baseline")]
+        cols += [name + s + "_" + unit for s in ("_coarse", "_medium", "_fine")]
         cols += [name + "_observed_order", name + "_extrapolated_" + unit, name + "_gci_" + unit, name + "_note"]
     text += ",".join(cols) + "\n"
     for w in sorted(rows, key=lambda w: (w["model"], w["q_psi"], w["settings"], w["dt_ms"])):
@@ -264,7 +273,7 @@ def plot(points, out, q_onset):
                         d.write("%g %g %g %s %g\n" % (p["q_psi"], p["amplitude_mm"], ea,
                                                       "NaN" if math.isnan(fr) else "%g" % fr, ef))
                 lc = 1 if model == "corotational" else 2
-                dash, pt = {"coarse": (2, 6), "medium": (1, 7), "baseline": (1, 5)}[grid]
+                dash, pt = {"coarse": (2, 6), "medium": (1, 7), "fine": (1, 5), "baseline": (4, 9)}[grid]
                 series.append((f, "lc %d dt %d pt %d ps 1.2 lw 1.5" % (lc, dash, pt), "%s, %s grid" % (model, grid)))
         figures = [
             ("lco_amplitude.png", "dynamic pressure q [psi]", "LCO amplitude, TE tip z [mm]", "1:2:3"),
