@@ -19,9 +19,11 @@ discretization in CFD applications", J. Fluids Eng. 130, 078001, 2008, eqs. 3-6;
 order p solves p = |ln|eps32 / eps21| + ln((r21^p - s) / (r32^p - s))| / ln r21 (fixed-point
 iteration from the formal order), the extrapolated value is f_ext = (r21^p f1 - f2) / (r21^p - 1),
 and GCI_fine = 1.25 |f1 - f2| / (r21^p_used - 1) with p_used = min(p, 2): the observed order, but
-never credited above the formal one. Where the convergence is oscillatory (s < 0), p < 0.5, or
-eps21 or eps32 is zero (no order to observe), the row says so ("oscillatory", "p < 0.5",
-"no change") and its GCI is the two-grid one of the two finest grids (F_s = 3, p = 2).
+never credited above the formal one. Where the convergence is oscillatory (s < 0), divergent
+(|eps21| >= |eps32|: the convergence ratio R = eps21 / eps32 of Stern et al., J. Fluids Eng. 123,
+2001, outside (-1, 1)), p < 0.5, or eps21 or eps32 is zero (no order to observe), the row says so
+("oscillatory", "divergent", "p < 0.5", "no change") and its GCI is the two-grid one of the two
+finest grids (F_s = 3, p = 2).
 
 The grid family (Richardson needs one: every grid the one below refined by about the same ratio in
 every direction): coarse 41 x 31 x 45 (first normal spacing 2e-3 root chords), medium 71 x 55 x 81
@@ -136,6 +138,11 @@ def observed_order(f1, f2, f3, r21, r32):
     e21, e32 = f2 - f1, f3 - f2
     if e21 == 0 or e32 == 0:
         return None, "no change"
+    if abs(e21) >= abs(e32):
+        # The convergence ratio R = eps21 / eps32 (Stern et al., J. Fluids Eng. 123, 2001): the
+        # finest pair differs at least as much as the coarsest; the absolute value in eq. 3 would
+        # hide that and return a positive order.
+        return None, "divergent"
     s = 1.0 if e32 / e21 > 0 else -1.0
     p = FORMAL_ORDER
     for _ in range(200):
@@ -223,7 +230,7 @@ def write_table(path, rows):
 def write_table3(path, rows):
     text = ("# Written by scripts/lco_figures.py from the points table: three-grid observed order p, extrapolated\n"
             "# value and GCI_fine (Celik et al. 2008; F_s = %g, p_used = min(p, %g)); a note (oscillatory,\n"
-            "# p < %g, no change) means no order is trusted and the GCI is the two-grid one of the two finest grids\n" %
+            "# divergent, p < %g, no change) means no order is trusted and the GCI is the two-grid one of the two finest grids\n" %
             (SAFETY_FACTOR_THREE, FORMAL_ORDER, MIN_ORDER))
     cols = ["model", "q_psi", "settings", "dt_ms", "r21", "r32"]
     for name, unit in (("amplitude", "mm"), ("frequency", "hz")):

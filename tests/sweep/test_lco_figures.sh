@@ -16,6 +16,10 @@
 # order equation with s = -1 is p = 2.7386, reported but not used) and 35 / 36 / 36 Hz
 # (no change on the finest pair): noted so, with the two-grid values of the finest pair
 # (r21^2 - 1 = 2.94074): 28 - 2 / 2.94074 = 27.32 mm, GCI 3 x 2 / 2.94074 = 2.04 mm; 36.00 Hz, 0.
+# Co-rotational at 3 psi, 20 / 25 / 40 mm: divergent (|eps21| = 15 >= |eps32| = 5), no order, the
+# finest pair's two-grid values (40 + 15 / 2.94074 = 45.10 mm, GCI 45 / 2.94074 = 15.30 mm); and
+# 35 / 36 / 36.5 Hz, monotone: the order equation solved by bisection outside the script gives
+# p = 1.4171, extrapolated 36.80 Hz, GCI_fine 1.25 x 0.5 / (r21^1.4171 - 1) = 0.38 Hz.
 # The paper's baseline grid (the fine grid's nodes, not of the family) gets no row.
 # Then: the three figures are PNG files; a wrong header, an unknown grid and
 # a missing file end with exit 2 and say what is wrong, leaving no table.
@@ -38,13 +42,19 @@ coarse,von-karman,3.0,20.0,0.1,35.0,large,0.4
 medium,von-karman,3.0,30.0,0.1,36.0,large,0.4
 fine,von-karman,3.0,28.0,0.1,36.0,large,0.4
 baseline,corotational,5.0,70.0,0.1,40.5,large,0.4
+coarse,corotational,3.0,20.0,0.1,35.0,large,0.4
+medium,corotational,3.0,25.0,0.1,36.0,large,0.4
+fine,corotational,3.0,40.0,0.1,36.5,large,0.4
 CSV
 "$src/scripts/lco_figures.py" --csv "$dir/points.csv" --out "$dir/img" --table "$dir/gc.csv" --table3 "$dir/gc3.csv" \
   > "$dir/log" 2>&1 || fail "synthetic table: exit $? ($(cat "$dir/log"))"
 rows=$(grep -c '^coarse/medium,' "$dir/gc.csv")
-[ "$rows" = 3 ] || fail "expected three coarse/medium rows (the 5 psi von Karman point has no coarse partner), got $rows"
+[ "$rows" = 4 ] || fail "expected four coarse/medium rows (the 5 psi von Karman point has no coarse partner), got $rows"
 rows=$(grep -c '^medium/fine,' "$dir/gc.csv")
-[ "$rows" = 2 ] || fail "expected two medium/fine rows, got $rows"
+[ "$rows" = 3 ] || fail "expected three medium/fine rows, got $rows"
+line=$(grep '^corotational,3,' "$dir/gc3.csv") || fail "no three-grid row for 3 psi in $dir/gc3.csv"
+expect="corotational,3,large,0.4,1.9851,1.7684,20.00,25.00,40.00,,45.10,15.30,divergent,35.00,36.00,36.50,1.417,36.80,0.38,"
+[ "$line" = "$expect" ] || fail "three-grid row '$line', expected '$expect'"
 line=$(grep '^coarse/medium,von-karman,4,' "$dir/gc.csv") || fail "no row for 4 psi in $dir/gc.csv"
 expect="coarse/medium,von-karman,4,large,0.4,1.7684,100.00,110.00,114.70,14.10,40.00,42.00,42.94,2.82"
 [ "$line" = "$expect" ] || fail "row '$line', expected '$expect'"
