@@ -23,7 +23,8 @@ never credited above the formal one. Where the convergence is oscillatory (s < 0
 (|eps21| >= |eps32|: the convergence ratio R = eps21 / eps32 of Stern et al., J. Fluids Eng. 123,
 2001, outside (-1, 1)), p < 0.5, or eps21 or eps32 is zero (no order to observe), the row says so
 ("oscillatory", "divergent", "p < 0.5", "no change") and its GCI is the two-grid one of the two
-finest grids (F_s = 3, p = 2).
+finest grids (F_s = 3, p = 2). (With this family's ratios, r21 = 1.99 and r32 = 1.77, |R| >= 1 also
+holds for a convergent sequence of an order below about 0.3, below the 0.5 trusted anyway.)
 
 The grid family (Richardson needs one: every grid the one below refined by about the same ratio in
 every direction): coarse 41 x 31 x 45 (first normal spacing 2e-3 root chords), medium 71 x 55 x 81
