@@ -32,6 +32,10 @@ launch_usage_options() {
                       with scripts/run_two_hosts.sh the ranks span both hosts
   AEROELASTIC_BIN     environment: folder of the executables (default build/bin; PREFIX/bin
                       when run from an installation, cmake --install build --prefix PREFIX)
+  OMP_NUM_THREADS     environment: the fluid's OpenMP threads (default: one a core); runs side
+                      by side: 1 each (docs/performance.md)
+  OMP_WAIT_POLICY     environment: passive unless set (waiting threads sleep: a shared machine
+                      costs no more than its lost cores); active spins (docs/performance.md)
   Exit status: 0 completed (and post-processed); else the code of the node that failed (also
   when it failed after the coupler completed the run), 128 + N when stopped by signal N
   (Ctrl-C 130), or post-processing's code (docs/exit_codes.md)
@@ -322,6 +326,11 @@ launch_cleanup() {
 # progress display.
 launch_start() {
   echo "$script: case $case_file, run folder $out, DDS domain $domain, run id $run_id"
+  # OpenMP threads that wait sleep instead of spinning unless the environment says otherwise
+  # (docs/performance.md, "OpenMP wait policy"): the coarse case beside one busy process took
+  # 10x longer with libgomp's spinning default and the same time as on the idle machine with
+  # passive waiting; idle, both cost the same. OMP_WAIT_POLICY=active for cores of the run alone.
+  export OMP_WAIT_POLICY="${OMP_WAIT_POLICY:-passive}"
   interrupted=""
   trap 'launch_forward 2' INT
   trap 'launch_forward 15' TERM

@@ -5,7 +5,7 @@
 # transports) and its runtime on loopback (oob_tcp_if_include lo), so no other interface is
 # probed or used; no remote launch agent. Always: root allowed; more ranks than cores allowed; no
 # binding (the machine is shared); one OpenMP thread a rank unless OMP_NUM_THREADS says
-# otherwise; and a rank that waits in MPI yields its core (mpi_yield_when_idle 1: Open MPI's ranks
+# otherwise, waiting passively unless OMP_WAIT_POLICY says otherwise (docs/performance.md); and a rank that waits in MPI yields its core (mpi_yield_when_idle 1: Open MPI's ranks
 # poll while they wait, and Open MPI yields by itself only when the rank count exceeds the cores
 # it counts, not when other processes hold them; OMPI_MCA_mpi_yield_when_idle=0 in the
 # environment turns it off for a machine whose cores are the fluid's alone).
@@ -32,7 +32,8 @@ mpi_find_mpirun() {
 
 mpi_common_options() {
   mpi_cmd+=(--allow-run-as-root --oversubscribe --bind-to none --mca pml ob1 --mca mtl '^ofi,psm,psm2' --mca osc '^ucx'
-            --mca mpi_yield_when_idle "${OMPI_MCA_mpi_yield_when_idle:-1}" -x "OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}")
+            --mca mpi_yield_when_idle "${OMPI_MCA_mpi_yield_when_idle:-1}" -x "OMP_NUM_THREADS=${OMP_NUM_THREADS:-1}"
+            -x "OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive}")
 }
 
 mpi_local_command() {
