@@ -1,9 +1,19 @@
 #!/usr/bin/env python3
 """The study's figures in the manner of Attar & Gordnier's Figs. 3 and 4 and its grid-convergence table.
 
-    scripts/lco_figures.py [--csv FILE] [--out DIR] [--table FILE  the two-grid table (default docs/data/grid_convergence.csv), one line per point
-              computed on two neighbouring grids of the family (coarse/medium, medium/fine) with the same
-              model, q, settings and time step
+    scripts/lco_figures.py [--csv FILE] [--out DIR] [--table FILE] [--table3 FILE]
+
+--csv FILE    the points (default docs/data/lco_points.csv, the runs of docs/results.md), header
+              grid,model,q_psi,amplitude_mm,spread_mm,frequency_hz,settings,dt_ms
+              ('#' lines are comments; amplitude 0 marks the flutter onset, drawn on the amplitude
+              figures only; grid: coarse, medium, fine or baseline, below)
+--out DIR     where the figures go (default docs/img):
+                lco_amplitude.png        LCO amplitude [mm] against q [psi] (the paper's Fig. 3)
+                lco_frequency.png        LCO frequency [Hz] against q [psi] (the paper's Fig. 4)
+                lco_amplitude_onset.png  amplitude against q / q_onset (q_onset: the coarse grid's)
+--table FILE  the two-grid table (default docs/data/grid_convergence.csv), one line per point
+              computed on two neighbouring grids of the family (coarse/medium, medium/fine) with
+              the same model, q, settings and time step
 --table3 FILE the three-grid table (default docs/data/grid_convergence_three_grid.csv), one line
               per point computed on all three grids with the same model, q, settings and time step
 
@@ -22,7 +32,8 @@ and GCI_fine = 1.25 |f1 - f2| / (r21^p_used - 1) with p_used = min(p, 2): the ob
 never credited above the formal one. Where the convergence is oscillatory (s < 0), divergent
 (|eps21| >= |eps32|: the convergence ratio R = eps21 / eps32 of Stern et al., J. Fluids Eng. 123,
 2001, outside (-1, 1)), p < 0.5, or eps21 or eps32 is zero (no order to observe), the row says so
-("oscillatory", "divergent", "p < 0.5", "no change") and its GCI is the two-grid one of the two
+("oscillatory", "divergent", "p < 0.5", "no change", or "no order" where the order equation has
+no fixed point) and its GCI is the two-grid one of the two
 finest grids (F_s = 3, p = 2). (With this family's ratios, r21 = 1.99 and r32 = 1.77, |R| >= 1 also
 holds for a convergent sequence of an order below about 0.3, below the 0.5 trusted anyway.)
 
@@ -36,8 +47,8 @@ are drawn but enter no Richardson estimate.
 A medium or fine point with a partner on the next coarser grid (the same model, q, settings
 and time step) is drawn with +- its GCI (amplitude and frequency; for a fine point the
 three-grid one where all three grids exist); the other points with the spread of their last five
-cycles (mostly smaller than the symbols). Where a (grid, model, q) was run with several settings, the line goes
-through the "large" one.
+cycles (mostly smaller than the symbols). Where a (grid, model, q) was run with several settings,
+the line goes through the "large" one.
 Needs gnuplot (scripts/setup.sh installs gnuplot-nox). Exit status: 0 written, 2 bad arguments or
 a table that is not as above, 3 gnuplot missing or failed.
 """
@@ -152,10 +163,9 @@ def observed_order(f1, f2, f3, r21, r32):
             return None, "no order"
         p_new = abs(math.log(abs(e32 / e21)) + math.log(arg)) / math.log(r21)
         if abs(p_new - p) < 1e-12:
-            p = p_new
-            break
+            return p_new, ("oscillatory" if s < 0 else "")
         p = p_new
-    return p, ("oscillatory" if s < 0 else "")
+    return None, "no order"  # the fixed-point iteration did not settle
 
 
 def grid_convergence(points):
@@ -231,7 +241,7 @@ def write_table(path, rows):
 def write_table3(path, rows):
     text = ("# Written by scripts/lco_figures.py from the points table: three-grid observed order p, extrapolated\n"
             "# value and GCI_fine (Celik et al. 2008; F_s = %g, p_used = min(p, %g)); a note (oscillatory,\n"
-            "# divergent, p < %g, no change) means no order is trusted and the GCI is the two-grid one of the two finest grids\n" %
+            "# divergent, p < %g, no change, no order) means no order is trusted and the GCI is the two-grid one of the two finest grids\n" %
             (SAFETY_FACTOR_THREE, FORMAL_ORDER, MIN_ORDER))
     cols = ["model", "q_psi", "settings", "dt_ms", "r21", "r32"]
     for name, unit in (("amplitude", "mm"), ("frequency", "hz")):
